@@ -1,0 +1,28 @@
+# Every target creates (or reuses) the project-local virtual environment .venv first.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+ROBOT  ?= planar3
+OUT    ?=
+
+.PHONY: gen test bench sim campaign venv clean
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	touch $(STAMP)
+
+gen: $(STAMP)
+	$(PY) -m codegen gen $(ROBOT) $(if $(OUT),--out $(OUT))
+
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+bench: $(STAMP)
+	$(PY) -m benchmarks
+
+clean:
+	rm -rf generated/*/build .pytest_cache

@@ -1,0 +1,298 @@
+"""Robot descriptions: the data contract between the loaders and the derivation.
+
+A :class:`RobotDescription` is what every loader (DH YAML, URDF) produces and what every
+consumer (the symbolic derivation, the numeric test reference, code generation) reads. It is
+plain data: numbers, small sympy matrices for the constant joint transforms, and names.
+
+Kinematic chain
+---------------
+Joint ``i`` (0-based here, 1-based in names and in the docs) connects the frame of link ``i-1``
+(link ``-1`` is the base frame ``0`` of the DH table, i.e. ``base`` applied to the world) to the
+frame of link ``i`` by::
+
+    T_{i-1,i}(q_i) = pre_i @ M(axis_i, q_i) @ post_i
+
+where ``M`` is a rotation by ``q_i`` about ``axis_i`` (revolute) or a translation by ``q_i`` along
+``axis_i`` (prismatic), ``axis_i`` a unit vector expressed in the frame reached after ``pre_i``.
+
+- standard DH:  ``pre = 1``, ``axis = z``, ``post = Rz(theta) Tz(d) Tx(a) Rx(alpha)``
+- modified DH:  ``pre = Rx(alpha) Tx(a) Rz(theta) Tz(d)``, ``axis = z``, ``post = 1``
+- URDF:         ``pre = joint origin (with merged fixed joints before it)``, ``axis = <axis>``,
+  ``post = 1``
+
+Entries of ``pre``/``post`` may contain the kinematic symbols listed in
+``RobotDescription.kinematic_symbols`` (for display); :meth:`RobotDescription.numeric` substitutes
+their values.
+
+Inertial parameters
+-------------------
+Per link the 10 standard parameters, in the order of ALGORITHMS.md section 0::
+
+    [m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]
+
+with ``c`` the centre of mass in the link frame (m) and ``I`` the inertia about the link-frame
+origin, expressed in the link frame (kg m^2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Optional, Sequence
+
+import numpy as np
+import sympy as sp
+
+__all__ = [
+    "DescriptionError",
+    "Joint",
+    "RobotDescription",
+    "INERTIAL_PARAM_NAMES",
+    "EXTRA_PARAM_KINDS",
+    "standard_params_from_com",
+    "com_from_standard_params",
+    "rot_x",
+    "rot_z",
+    "trans",
+    "rotation_about_axis",
+    "rpy_matrix",
+]
+
+#: Names of the 10 standard inertial parameters of one link, in parameter-vector order.
+INERTIAL_PARAM_NAMES = ("m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz")
+
+#: Optional per-joint parameters, in the order their columns follow a joint's link blocks:
+#: rotor inertia (column ``vd_i``), viscous friction (``v_i``), Coulomb friction
+#: (``sign(qd_i)``), constant torque offset (``1``).
+EXTRA_PARAM_KINDS = ("Ia", "fv", "fc", "off")
+
+
+class DescriptionError(ValueError):
+    """A robot description is malformed.
+
+    Parameters
+    ----------
+    source : str
+        File the description came from (or ``"<memory>"``).
+    field : str
+        Dotted path of the offending field, e.g. ``"joints[2].inertial.mass"``.
+    message : str
+        What is wrong, in one sentence, with the offending value.
+    """
+
+    def __init__(self, source: str, field: str, message: str):
+        self.source = str(source)
+        self.field = str(field)
+        self.message = str(message)
+        where = f"{self.source}" + (f", field '{self.field}'" if self.field else "")
+        super().__init__(f"{where}: {self.message}")
+
+
+# ---------------------------------------------------------------------------------------------
+# Homogeneous transforms (sympy, exact where the input is exact)
+# ---------------------------------------------------------------------------------------------
+
+def rot_x(angle) -> sp.Matrix:
+    """Homogeneous rotation about x by ``angle`` (rad), 4x4 sympy matrix."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+
+
+def rot_z(angle) -> sp.Matrix:
+    """Homogeneous rotation about z by ``angle`` (rad), 4x4 sympy matrix."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+
+
+def trans(x=0, y=0, z=0) -> sp.Matrix:
+    """Homogeneous translation by ``(x, y, z)`` (m), 4x4 sympy matrix."""
+    return sp.Matrix([[1, 0, 0, x], [0, 1, 0, y], [0, 0, 1, z], [0, 0, 0, 1]])
+
+
+def rotation_about_axis(axis: Sequence, angle) -> sp.Matrix:
+    """3x3 rotation by ``angle`` about the unit vector ``axis`` (Rodrigues)."""
+    k = sp.Matrix(list(axis))
+    K = sp.Matrix([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.eye(3) + s * K + (1 - c) * (K * K)
+
+
+def rpy_matrix(rpy: Sequence[float]) -> np.ndarray:
+    """URDF roll-pitch-yaw to a 3x3 rotation, ``Rz(yaw) Ry(pitch) Rx(roll)`` (numpy)."""
+    r, p, y = (float(v) for v in rpy)
+    cr, sr, cp, spi, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+    return np.array([
+        [cy * cp, cy * spi * sr - sy * cr, cy * spi * cr + sy * sr],
+        [sy * cp, sy * spi * sr + cy * cr, sy * spi * cr - cy * sr],
+        [-spi, cp * sr, cp * cr],
+    ])
+
+
+# ---------------------------------------------------------------------------------------------
+# Inertial parameter conversions (numpy)
+# ---------------------------------------------------------------------------------------------
+
+def standard_params_from_com(mass: float, com: Sequence[float], inertia_com) -> np.ndarray:
+    """The 10 standard parameters from mass, COM and inertia about the COM.
+
+    Parameters
+    ----------
+    mass : float
+        Link mass (kg).
+    com : (3,) array_like
+        Centre of mass in the link frame (m).
+    inertia_com : (3, 3) array_like
+        Inertia about the COM, expressed in the link frame (kg m^2).
+
+    Returns
+    -------
+    (10,) ndarray
+        ``[m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]`` with ``I`` about the
+        link-frame origin: ``I_o = I_c + m (c^T c 1 - c c^T)``.
+    """
+    c = np.asarray(com, dtype=float).reshape(3)
+    Ic = np.asarray(inertia_com, dtype=float).reshape(3, 3)
+    Io = Ic + mass * (c @ c * np.eye(3) - np.outer(c, c))
+    return np.array([mass, *(mass * c), Io[0, 0], Io[0, 1], Io[1, 1], Io[0, 2], Io[1, 2],
+                     Io[2, 2]])
+
+
+def com_from_standard_params(theta: Sequence[float]):
+    """Inverse of :func:`standard_params_from_com`: ``(mass, com (3,), inertia_com (3, 3))``."""
+    t = np.asarray(theta, dtype=float).reshape(10)
+    m = t[0]
+    c = t[1:4] / m if m != 0 else np.zeros(3)
+    Io = np.array([[t[4], t[5], t[7]], [t[5], t[6], t[8]], [t[7], t[8], t[9]]])
+    Ic = Io - m * (c @ c * np.eye(3) - np.outer(c, c))
+    return m, c, Ic
+
+
+# ---------------------------------------------------------------------------------------------
+# The description
+# ---------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Joint:
+    """One moving joint and the link it drives.
+
+    Attributes
+    ----------
+    name : str
+        Joint name (``"q1"``-style default for DH tables).
+    type : {"revolute", "prismatic"}
+    pre, post : sympy.Matrix (4, 4)
+        Constant transforms around the joint motion, see the module docstring.
+    axis : tuple of 3 float
+        Unit joint axis, in the frame reached after ``pre``.
+    inertial : tuple of 10 float
+        Standard parameters of the driven link (see module docstring).
+    extras : dict
+        Optional per-joint parameters present in the model, keys a subset of
+        :data:`EXTRA_PARAM_KINDS` in that order, values their nominal numbers.
+    actuators : int
+        Number of concurrent actuators driving the joint (``m_i >= 1``).
+    limits : dict
+        Optional ``lower``, ``upper`` (rad or m), ``velocity`` (rad/s or m/s), ``effort``
+        (N m or N).
+    link_name : str
+        Name of the driven link (URDF child link, or ``"link<i>"``).
+    """
+
+    name: str
+    type: str
+    pre: sp.Matrix
+    axis: tuple
+    post: sp.Matrix
+    inertial: tuple
+    extras: dict = field(default_factory=dict)
+    actuators: int = 1
+    limits: dict = field(default_factory=dict)
+    link_name: str = ""
+
+    @property
+    def is_revolute(self) -> bool:
+        return self.type == "revolute"
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    """A serial manipulator: what the derivation needs and where it came from.
+
+    Attributes
+    ----------
+    name : str
+        Robot name, a C identifier (prefix of every generated symbol).
+    joints : tuple of Joint
+        Moving joints from base to tip.
+    gravity : tuple of 3 float
+        Gravitational acceleration in the world frame (m/s^2), e.g. ``(0, 0, -9.81)``.
+    base : sympy.Matrix (4, 4)
+        World to frame 0 (the frame before joint 1).
+    tool : sympy.Matrix (4, 4)
+        Last link frame to tool frame.
+    kinematic_symbols : tuple of (sympy.Symbol, float)
+        Symbols appearing in ``pre``/``post``/``base``/``tool``, with their values, in order.
+    convention : {"standard", "modified", "urdf"}
+    source : str
+        File the description was loaded from.
+    notes : str
+        Provenance of the numbers (free text from the description).
+    """
+
+    name: str
+    joints: tuple
+    gravity: tuple = (0.0, 0.0, -9.81)
+    base: sp.Matrix = field(default_factory=lambda: sp.eye(4))
+    tool: sp.Matrix = field(default_factory=lambda: sp.eye(4))
+    kinematic_symbols: tuple = ()
+    convention: str = "standard"
+    source: str = "<memory>"
+    notes: str = ""
+
+    @property
+    def n(self) -> int:
+        """Number of moving joints."""
+        return len(self.joints)
+
+    @property
+    def actuators(self) -> tuple:
+        """Actuator count per joint ``(m_1, ..., m_n)``."""
+        return tuple(j.actuators for j in self.joints)
+
+    def numeric(self) -> "RobotDescription":
+        """A copy with every kinematic symbol replaced by its value (no symbols left)."""
+        if not self.kinematic_symbols:
+            return self
+        subs = {s: _as_number(v) for s, v in self.kinematic_symbols}
+        joints = tuple(replace(j, pre=j.pre.xreplace(subs), post=j.post.xreplace(subs))
+                       for j in self.joints)
+        return replace(self, joints=joints, base=self.base.xreplace(subs),
+                       tool=self.tool.xreplace(subs), kinematic_symbols=())
+
+    def standard_params(self) -> np.ndarray:
+        """Nominal parameter vector ``theta`` in model order: link blocks, then joint extras."""
+        vals = [v for j in self.joints for v in j.inertial]
+        for j in self.joints:
+            vals.extend(j.extras[k] for k in EXTRA_PARAM_KINDS if k in j.extras)
+        return np.array(vals, dtype=float)
+
+    def param_names(self) -> list:
+        """Names matching :meth:`standard_params`, e.g. ``"m_1"``, ``"Ixx_2"``, ``"fv_3"``."""
+        names = [f"{p}_{i + 1}" for i in range(self.n) for p in INERTIAL_PARAM_NAMES]
+        for i, j in enumerate(self.joints):
+            names.extend(f"{k}_{i + 1}" for k in EXTRA_PARAM_KINDS if k in j.extras)
+        return names
+
+    def transforms_numeric(self) -> list:
+        """Per joint ``(pre, axis, post)`` as numpy arrays (4x4, (3,), 4x4), symbols valued."""
+        d = self.numeric()
+        return [(np.array(j.pre, dtype=float), np.array(j.axis, dtype=float),
+                 np.array(j.post, dtype=float)) for j in d.joints]
+
+
+def _as_number(v):
+    """A sympy number for ``v``: exact integers stay exact, floats become ``sympy.Float``."""
+    if isinstance(v, sp.Basic):
+        return v
+    if float(v).is_integer():
+        return sp.Integer(int(v))
+    return sp.Float(v)

@@ -1,0 +1,236 @@
+"""Straight-line symbolic programs and function specs: the contract between derive/ and codegen/.
+
+The derivation never builds huge expression trees. Every non-trivial intermediate quantity of a
+recursion is bound to a fresh symbol (``x0, x1, ...``) by an *assignment*; the outputs are small
+expressions over the inputs and those symbols. A :class:`Program` is that ordered list of
+assignments plus named output matrices. Code generation walks it in order (the sharing is kept),
+numeric evaluation compiles it to one Python function, and :meth:`Program.expand` substitutes
+everything back for display of small models.
+
+A :class:`FunctionSpec` names a program's input groups and outputs with shapes, units and docs;
+it is everything code generation needs to emit one C function and its Python wrapper.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+import sympy as sp
+
+__all__ = ["Program", "ProgramBuilder", "Arg", "FunctionSpec"]
+
+
+class ProgramBuilder:
+    """Collects assignments while a recursion runs.
+
+    Parameters
+    ----------
+    prefix : str
+        Name prefix of the intermediate symbols (``"x"`` gives ``x0, x1, ...``).
+
+    Notes
+    -----
+    :meth:`bind` returns atoms and numbers unchanged, so structural zeros and ones stay exact and
+    vanish from later products; any other expression gets a new symbol.
+    """
+
+    def __init__(self, prefix: str = "x"):
+        self.prefix = prefix
+        self.assignments: list = []
+        self._cache: dict = {}
+
+    def bind(self, expr) -> sp.Expr:
+        """Return a symbol standing for ``expr`` (or ``expr`` itself when it is trivial)."""
+        expr = sp.sympify(expr)
+        if expr.is_Atom or (expr.is_Mul and len(expr.args) == 2 and expr.args[0] == -1
+                            and expr.args[1].is_Atom):
+            return expr
+        hit = self._cache.get(expr)
+        if hit is not None:
+            return hit
+        s = sp.Symbol(f"{self.prefix}{len(self.assignments)}", real=True)
+        self.assignments.append((s, expr))
+        self._cache[expr] = s
+        self._cache[-expr] = -s
+        return s
+
+    def bind_matrix(self, M: sp.Matrix) -> sp.Matrix:
+        """Element-wise :meth:`bind` of a matrix."""
+        return M.applyfunc(self.bind)
+
+    def program(self, inputs, outputs) -> "Program":
+        """Freeze into a :class:`Program` (dead assignments pruned)."""
+        return Program(list(inputs), list(self.assignments), list(outputs)).pruned()
+
+
+@dataclass
+class Program:
+    """Ordered assignments and named outputs.
+
+    Attributes
+    ----------
+    inputs : list of (str, list of sympy.Symbol)
+        Input groups in call order, e.g. ``[("q", [q1, q2]), ("qd", [...])]``.
+    assignments : list of (sympy.Symbol, sympy.Expr)
+        ``symbol = expr`` in evaluation order; ``expr`` uses inputs and earlier symbols only.
+    outputs : list of (str, sympy.Matrix)
+        Output matrices over inputs and assigned symbols.
+    """
+
+    inputs: list
+    assignments: list
+    outputs: list
+
+    # -- structure ---------------------------------------------------------------------------
+    def input_symbols(self) -> list:
+        """All input symbols, flattened in call order."""
+        return [s for _, group in self.inputs for s in group]
+
+    def output(self, name: str) -> sp.Matrix:
+        """The output matrix called ``name``."""
+        for n, M in self.outputs:
+            if n == name:
+                return M
+        raise KeyError(name)
+
+    def pruned(self) -> "Program":
+        """A copy without assignments that no output depends on."""
+        needed = set()
+        for _, M in self.outputs:
+            for e in M:
+                needed |= e.free_symbols
+        keep = []
+        for s, e in reversed(self.assignments):
+            if s in needed:
+                keep.append((s, e))
+                needed |= e.free_symbols
+        keep.reverse()
+        return Program(self.inputs, keep, self.outputs)
+
+    def with_outputs(self, outputs) -> "Program":
+        """Same inputs and assignments, other outputs (pruned)."""
+        return Program(self.inputs, self.assignments, list(outputs)).pruned()
+
+    def subs_inputs(self, values: dict) -> "Program":
+        """Replace some input symbols by expressions (e.g. ``qd -> 0``) everywhere."""
+        out_assign, sub = [], dict(values)
+        for s, e in self.assignments:
+            e2 = e.xreplace(sub)
+            if e2.is_Atom:
+                sub[s] = e2
+            else:
+                out_assign.append((s, e2))
+        outs = [(n, M.xreplace(sub)) for n, M in self.outputs]
+        inputs = [(n, [x for x in g if x not in values]) for n, g in self.inputs]
+        return Program(inputs, out_assign, outs).pruned()
+
+    def op_count(self) -> int:
+        """Arithmetic operation count of assignments and outputs (sympy ``count_ops``)."""
+        total = sum(sp.count_ops(e) for _, e in self.assignments)
+        total += sum(sp.count_ops(e) for _, M in self.outputs for e in M)
+        return int(total)
+
+    # -- evaluation ---------------------------------------------------------------------------
+    def expand(self) -> dict:
+        """Outputs with every assignment substituted back: ``{name: sympy.Matrix}``.
+
+        Only sensible for small models; large ones stay in program form.
+        """
+        env: dict = {}
+        for s, e in self.assignments:
+            env[s] = e.xreplace(env)
+        return {n: M.xreplace(env) for n, M in self.outputs}
+
+    def lambdify(self) -> Callable:
+        """Compile to ``f(*groups) -> tuple of ndarray`` evaluating all outputs with numpy.
+
+        Each argument is an array whose first axis indexes the group's symbols; any trailing
+        axes broadcast, so ``f(q[:, None] ...)``-style batches evaluate in one call. Outputs have
+        shape ``(rows, cols, *batch)``.
+        """
+        from sympy.printing.numpy import NumPyPrinter
+
+        printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+        names = {}
+        lines = []
+        args = []
+        for k, (gname, group) in enumerate(self.inputs):
+            a = f"_in{k}"
+            args.append(a)
+            for i, s in enumerate(group):
+                names[s] = f"{a}[{i}]"
+        rename = {s: sp.Symbol(v) for s, v in names.items()}
+        for s, e in self.assignments:
+            lines.append(f"    {s.name} = {printer.doprint(e.xreplace(rename))}")
+        outs = []
+        for n, M in self.outputs:
+            rows = []
+            for i in range(M.rows):
+                row = []
+                for j in range(M.cols):
+                    row.append(f"_b({printer.doprint(M[i, j].xreplace(rename))})")
+                rows.append("[" + ", ".join(row) + "]")
+            outs.append("_np.array([" + ", ".join(rows) + "])")
+        src = (f"def _f({', '.join(args)}):\n"
+               f"    _shape = _np.broadcast_shapes(*[_np.shape(a)[1:] for a in ({', '.join(args)},)"
+               f" if _np.ndim(a) > 0])\n"
+               f"    _b = lambda v: _np.broadcast_to(v, _shape)\n"
+               + "\n".join(lines) + "\n"
+               f"    return ({', '.join(outs)}{',' if len(outs) == 1 else ''})\n")
+        ns = {"_np": np, "numpy": np}
+        exec(compile(src, "<program>", "exec"), ns)  # noqa: S102 - generated from sympy
+        fn = ns["_f"]
+
+        def call(*groups):
+            arrs = [np.asarray(g, dtype=float) for g in groups]
+            return fn(*arrs)
+
+        return call
+
+
+@dataclass(frozen=True)
+class Arg:
+    """One input or output of a generated function.
+
+    Attributes
+    ----------
+    name : str
+        C and Python argument name (``"q"``, ``"tau"``, ...).
+    shape : tuple of int
+        ``(rows, cols)``; stored column-major in C (CasADi convention), vectors are ``(n, 1)``.
+    doc : str
+        One line for the header: meaning, frame.
+    units : str
+        Units, e.g. ``"rad | m"``, ``"N m | N"``.
+    """
+
+    name: str
+    shape: tuple
+    doc: str = ""
+    units: str = ""
+
+
+@dataclass
+class FunctionSpec:
+    """Everything needed to generate one function.
+
+    Attributes
+    ----------
+    name : str
+        Function name without robot prefix (``"inverse_dynamics"``).
+    doc : str
+        Paragraph for the header and the Python docstring.
+    inputs : list of Arg
+        In call order; ``program.inputs`` has a group of the same name for each.
+    outputs : list of Arg
+        In return order; ``program.outputs`` has a matrix of the same name for each.
+    program : Program
+    """
+
+    name: str
+    doc: str
+    inputs: list
+    outputs: list
+    program: Program = field(repr=False, default=None)
