@@ -40,6 +40,8 @@ class ProgramBuilder:
         self.prefix = prefix
         self.assignments: list = []
         self._cache: dict = {}
+        self._expr_of: dict = {}
+        self._rate_of: dict = {}
 
     def bind(self, expr) -> sp.Expr:
         """Return a symbol standing for ``expr`` (or ``expr`` itself when it is trivial)."""
@@ -52,9 +54,64 @@ class ProgramBuilder:
             return hit
         s = sp.Symbol(f"{self.prefix}{len(self.assignments)}", real=True)
         self.assignments.append((s, expr))
+        self._expr_of[s] = expr
         self._cache[expr] = s
         self._cache[-expr] = -s
         return s
+
+    def time_derivative(self, expr, rates: dict):
+        """Time derivative of ``expr`` by forward-mode differentiation through the bindings.
+
+        Parameters
+        ----------
+        expr : sympy.Expr
+            Over inputs and symbols bound by this builder.
+        rates : dict
+            ``{input_symbol: its time derivative}``, e.g. ``{q1: qd1}``; other inputs are
+            constant.
+
+        Returns
+        -------
+        sympy.Expr
+            Bound expression of ``d expr / dt``; intermediate rates are memoised per builder
+            (call with the same ``rates`` each time).
+        """
+        expr = sp.sympify(expr)
+        terms = []
+        for s in sorted(expr.free_symbols, key=lambda x: x.name):
+            rate = self._rate(s, rates)
+            if rate != 0:
+                terms.append(sp.diff(expr, s) * rate)
+        return self.bind(sp.Add(*terms))
+
+    def _rate(self, s, rates):
+        if s in rates:
+            return rates[s]
+        if s not in self._expr_of:
+            return sp.Integer(0)
+        hit = self._rate_of.get(s)
+        if hit is None:
+            # iterative over the dependency chain to avoid deep recursion
+            stack = [s]
+            while stack:
+                top = stack[-1]
+                pending = [x for x in self._expr_of[top].free_symbols
+                           if x in self._expr_of and x not in self._rate_of and x not in rates]
+                if pending:
+                    stack.extend(sorted(pending, key=lambda x: x.name))
+                    continue
+                stack.pop()
+                if top in self._rate_of:
+                    continue
+                e = self._expr_of[top]
+                terms = []
+                for x in sorted(e.free_symbols, key=lambda y: y.name):
+                    r = rates.get(x, self._rate_of.get(x, sp.Integer(0)))
+                    if r != 0:
+                        terms.append(sp.diff(e, x) * r)
+                self._rate_of[top] = self.bind(sp.Add(*terms))
+            hit = self._rate_of[s]
+        return hit
 
     def bind_matrix(self, M: sp.Matrix) -> sp.Matrix:
         """Element-wise :meth:`bind` of a matrix."""

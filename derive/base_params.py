@@ -1,0 +1,168 @@
+"""Base (minimal identifiable) parameters by QR of a regressor stacked over random states.
+
+The classical procedure (Gautier 1990): evaluate ``W = [Y(s_1); ...; Y(s_K)]`` at random
+states, normalise its columns, and walk the columns in model order keeping a column when its
+distance to the span of the kept ones (``|R_kk|`` of a QR factorisation) is above a tolerance.
+Kept columns give the base parameters; every dropped column is a fixed linear combination of
+kept ones, ``W_2 = W_1 beta``, so ``theta_b = theta_1 + beta theta_2`` and ``Y_b = Y[:, kept]``
+satisfy ``Y_b theta_b = Y theta`` for every state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+from .program import Program
+
+__all__ = ["BaseParameters", "find_base_parameters"]
+
+#: Relative tolerance on |R_kk| for unit-norm columns; numerical dependence sits near 1e-14.
+RANK_TOL = 1e-8
+#: Coefficients are rounded to this many significant digits (deterministic output).
+SIG_DIGITS = 12
+
+
+@dataclass(frozen=True)
+class BaseParameters:
+    """Result of :func:`find_base_parameters`.
+
+    Attributes
+    ----------
+    independent : tuple of int
+        Indices (model order) of the standard parameters kept as base-parameter leaders.
+    names : tuple of str
+        Base-parameter names: the leader's name, suffixed ``R`` when others are regrouped in.
+    K : ndarray (pb, p)
+        ``theta_b = K theta``.
+    unidentifiable : tuple of int
+        Standard parameters with an identically zero regressor column.
+    """
+
+    independent: tuple
+    names: tuple
+    K: np.ndarray
+    unidentifiable: tuple
+    param_names: tuple
+
+    @property
+    def count(self) -> int:
+        return len(self.independent)
+
+    def expressions(self, theta_symbols) -> list:
+        """``theta_b`` as sympy expressions of the standard parameter symbols."""
+        out = []
+        for row in self.K:
+            terms = []
+            for c, s in zip(row, theta_symbols):
+                if c == 0:
+                    continue
+                terms.append(s if c == 1 else sp.Float(float(c), 12) * s)
+            out.append(sp.Add(*terms))
+        return out
+
+    def expression_strings(self) -> list:
+        """``["Izz_1 + 0.185 m_2 + ...", ...]`` for docs and ``params.json``."""
+        out = []
+        for row in self.K:
+            parts = []
+            for c, nm in zip(row, self.param_names):
+                if c == 0:
+                    continue
+                if c == 1:
+                    parts.append(f"+ {nm}")
+                elif c == -1:
+                    parts.append(f"- {nm}")
+                else:
+                    parts.append(f"{'-' if c < 0 else '+'} {abs(c):.12g}*{nm}")
+            s = " ".join(parts)
+            out.append(s[2:] if s.startswith("+ ") else "-" + s[2:])
+        return out
+
+
+def _random_states(desc, K: int, rng):
+    n = desc.n
+    q = np.empty((n, K))
+    for i, j in enumerate(desc.joints):
+        if j.is_revolute:
+            q[i] = rng.uniform(-np.pi, np.pi, K)
+        else:
+            q[i] = rng.uniform(-1.0, 1.0, K)
+    qd, v, vd = (rng.uniform(-2, 2, (n, K)) for _ in range(3))
+    return q, qd, v, vd
+
+
+def _round_sig(x: np.ndarray, digits: int) -> np.ndarray:
+    out = np.zeros_like(x)
+    nz = x != 0
+    mag = np.floor(np.log10(np.abs(x[nz])))
+    out[nz] = np.round(x[nz] / 10.0 ** mag, digits - 1) * 10.0 ** mag
+    return out
+
+
+#: Within a link block, the order in which columns are offered as leaders (indices into
+#: ``[m, mx, my, mz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz]``). Mass, ``mz`` and ``Iyy`` come last so
+#: that they are the ones regrouped into others, as in the usual hand-derived sets
+#: (``Izz_1R``, ``Ixx_2R`` = ``Ixx_2 - Iyy_2`` ...).
+LEADER_PRIORITY = (4, 5, 7, 8, 9, 1, 2, 6, 3, 0)
+
+
+def _priority_order(p: int, n: int) -> list:
+    order = [10 * i + k for i in range(n) for k in LEADER_PRIORITY]
+    return order + list(range(10 * n, p))
+
+
+def find_base_parameters(regressor: Program, desc, param_names, samples: int | None = None,
+                         seed: int = 0) -> BaseParameters:
+    """Base parameters of the regressor program ``Y(q, qd, v, vd)``.
+
+    Parameters
+    ----------
+    regressor : Program
+        Inputs ``q, qd, v, vd`` (each n), output ``Y`` (n, p).
+    desc : RobotDescription
+        Used for joint types (sampling ranges).
+    param_names : list of str
+        Names of the p standard parameters.
+    samples : int, optional
+        Number of random states (default ``max(40, 2 p / n)``).
+    seed : int
+        Seed of the state sampler (fixed: deterministic output).
+    """
+    f = regressor.lambdify()
+    p = len(param_names)
+    n = desc.n
+    K = samples or max(40, int(np.ceil(4 * p / n)))
+    rng = np.random.default_rng(seed)
+    (Y,) = f(*_random_states(desc, K, rng))  # (n, p, K)
+    W = np.transpose(Y, (2, 0, 1)).reshape(K * n, p)
+    norms = np.linalg.norm(W, axis=0)
+    scale_ref = max(norms.max(), 1e-300)
+    zero_cols = norms <= 1e-12 * scale_ref
+    Ws = W / np.where(zero_cols, 1.0, norms)
+    Ws[:, zero_cols] = 0.0
+    kept: list = []
+    for c in _priority_order(p, n):
+        if zero_cols[c]:
+            continue
+        trial = kept + [c]
+        R = np.linalg.qr(Ws[:, trial], mode="r")
+        if abs(R[-1, -1]) > RANK_TOL:
+            kept.append(c)
+    kept.sort()
+    dep = [c for c in range(p) if c not in kept and not zero_cols[c]]
+    Kmat = np.zeros((len(kept), p))
+    Kmat[np.arange(len(kept)), kept] = 1.0
+    if dep:
+        beta, *_ = np.linalg.lstsq(W[:, kept], W[:, dep], rcond=None)
+        beta[np.abs(beta) < 1e-10 * max(1.0, np.abs(beta).max())] = 0.0
+        beta = _round_sig(beta, SIG_DIGITS)
+        Kmat[:, dep] = beta
+    names = []
+    for r, c in enumerate(kept):
+        regrouped = np.count_nonzero(Kmat[r]) > 1
+        names.append(param_names[c] + ("R" if regrouped else ""))
+    return BaseParameters(tuple(kept), tuple(names), Kmat,
+                          tuple(int(c) for c in np.flatnonzero(zero_cols)), tuple(param_names))

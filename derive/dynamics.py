@@ -1,0 +1,201 @@
+"""Joint-space dynamics by a two-velocity recursive Newton-Euler formulation (sympy).
+
+The recursion of ALGORITHMS.md section 2 computes, for the Christoffel ``C``::
+
+    tau = D(q) vd + C(q, qd) v + g(q)        (+ joint extras: Ia vd + fv v + fc sign(qd) + off)
+
+Forward, in link frames (``V`` from ``qd``, ``Vr`` from ``v``)::
+
+    V_j  = X_j V_{j-1}  + S_j qd_j
+    Vr_j = X_j Vr_{j-1} + S_j v_j
+    Ar_j = X_j Ar_{j-1} + S_j vd_j + V_j x (S_j v_j),     Ar_0 = -gravity
+
+Backward::
+
+    f_j = I_j Ar_j + B_j Vr_j + X_{j+1}^T f_{j+1},   tau_j = S_j^T f_j
+    B_j Vr = 1/2 (V x* (I Vr) + Vr x* (I V) - I (V x Vr))
+
+Everything is linear in the link inertias ``I_j``, so the regressor columns come out of the same
+recursion (a 6x10 block per link, propagated towards the base) without differentiating
+anything with respect to the parameters. ``D`` and ``C`` are obtained column by column from the
+same recursion with unit ``vd`` or ``v``; unused work is pruned from the program.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .kinematics import Chain
+from .program import ProgramBuilder
+from .spatial import (add, force_cross, inertia_regressor, inertia_times, motion_cross,
+                      scale)
+from .symbols import RobotSymbols
+
+__all__ = ["Recursion", "joint_extras", "ldlt_solve"]
+
+
+def _vec_equal(a, b) -> bool:
+    return all(x == y for x, y in zip(a, b))
+
+
+class Recursion:
+    """Forward and backward passes of the two-velocity RNE on one chain.
+
+    Parameters
+    ----------
+    chain : Chain
+        Kinematics (and builder) of the robot.
+    """
+
+    def __init__(self, chain: Chain):
+        self.chain = chain
+        self.b: ProgramBuilder = chain.b
+        self.n = len(chain.X)
+
+    def _bind(self, vec):
+        return [self.b.bind(x) for x in vec]
+
+    def forward(self, qd, v, vd, gravity: bool):
+        """Link velocities and reference accelerations: lists ``V, Vr, Ar`` of 6-vectors."""
+        z6 = [sp.Integer(0)] * 6
+        V_prev, Vr_prev = z6, z6
+        if gravity:
+            g0 = self.chain.gravity_in_frame0()
+            A_prev = [sp.Integer(0)] * 3 + [-x for x in g0]
+        else:
+            A_prev = z6
+        Vs, Vrs, Ars = [], [], []
+        for j in range(self.n):
+            X, S = self.chain.X[j], self.chain.S[j]
+            V = self._bind(add(X.apply(V_prev), scale(qd[j], S)))
+            if _vec_equal(qd, v):
+                Vr = V
+            else:
+                Vr = self._bind(add(X.apply(Vr_prev), scale(v[j], S)))
+            Ar = self._bind(add(X.apply(A_prev), scale(vd[j], S),
+                                motion_cross(V, scale(v[j], S))))
+            Vs.append(V)
+            Vrs.append(Vr)
+            Ars.append(Ar)
+            V_prev, Vr_prev, A_prev = V, Vr, Ar
+        return Vs, Vrs, Ars
+
+    def torques(self, theta_blocks, qd, v, vd, gravity=True, rows_from=0):
+        """``D vd + C v + g`` (no extras) with symbolic link parameters, list of n expressions.
+
+        Rows above ``rows_from`` (0-based) are still computed but meant to be pruned.
+        """
+        Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
+        tau = [sp.Integer(0)] * self.n
+        f_next = None
+        for j in reversed(range(self.n)):
+            th = theta_blocks[j]
+            V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
+            f = inertia_times(th, Ar)
+            if Vr is V:
+                f = add(f, force_cross(V, self._bind(inertia_times(th, V))))
+            else:
+                IV = self._bind(inertia_times(th, V))
+                IVr = self._bind(inertia_times(th, Vr))
+                IVV = inertia_times(th, motion_cross(V, Vr))
+                half = sp.Rational(1, 2)
+                f = add(f, scale(half, add(force_cross(V, IVr), force_cross(Vr, IV),
+                                           scale(-1, IVV))))
+            if f_next is not None:
+                f = add(f, self.chain.X[j + 1].apply_transpose(f_next))
+            f = self._bind(f)
+            S = self.chain.S[j]
+            tau[j] = self.b.bind(sp.Add(*[s * x for s, x in zip(S, f)]))
+            f_next = f
+        return tau
+
+    def regressor(self, qd, v, vd, gravity=True):
+        """Regressor of the link parameters: nested list ``n x 10n``, columns per link block."""
+        Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
+        n = self.n
+        Y = [[sp.Integer(0)] * (10 * n) for _ in range(n)]
+        for j in range(n):
+            V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
+            if Vr is V:
+                Phi_V = inertia_regressor(V)
+                cols = [add([Phi_A[r][c] for r in range(6)],
+                            force_cross(V, [Phi_V[r][c] for r in range(6)]))
+                        for Phi_A in [inertia_regressor(Ar)] for c in range(10)]
+            else:
+                half = sp.Rational(1, 2)
+                a = [x - half * y for x, y in zip(Ar, motion_cross(V, Vr))]
+                Phi_a, Phi_V, Phi_Vr = inertia_regressor(a), inertia_regressor(V), \
+                    inertia_regressor(Vr)
+                cols = []
+                for c in range(10):
+                    cv = [Phi_V[r][c] for r in range(6)]
+                    cvr = [Phi_Vr[r][c] for r in range(6)]
+                    cols.append(add([Phi_a[r][c] for r in range(6)],
+                                    scale(half, add(force_cross(V, cvr), force_cross(Vr, cv)))))
+            cols = [self._bind(col) for col in cols]
+            for i in reversed(range(j + 1)):
+                if i < j:
+                    cols = [self._bind(self.chain.X[i + 1].apply_transpose(col))
+                            for col in cols]
+                S = self.chain.S[i]
+                for c in range(10):
+                    Y[i][10 * j + c] = self.b.bind(sp.Add(*[s * x for s, x in zip(S, cols[c])]))
+        return Y
+
+
+def joint_extras(sym: RobotSymbols, qd, v, vd, include_inertia=True, include_friction=True):
+    """Per-joint extra terms: ``(torque contributions (n), regressor columns)``.
+
+    Returns
+    -------
+    tau : list of sympy.Expr, length n
+        ``Ia_i vd_i + fv_i v_i + fc_i sign(qd_i) + off_i`` for the extras present.
+    columns : list of (row, expr)
+        One entry per extra parameter in model order: the row it acts on and its regressor
+        entry (``vd_i``, ``v_i``, ``sign(qd_i)``, ``1``).
+    """
+    n = len(sym.q)
+    tau = [sp.Integer(0)] * n
+    cols = []
+    for i, ex in enumerate(sym.extras):
+        for kind, s in ex.items():
+            entry = {"Ia": vd[i] if include_inertia else 0,
+                     "fv": v[i] if include_friction else 0,
+                     "fc": sp.sign(qd[i]) if include_friction else 0,
+                     "off": sp.Integer(1) if include_friction else 0}[kind]
+            cols.append((i, sp.sympify(entry)))
+            tau[i] = tau[i] + s * entry
+    return tau, cols
+
+
+def ldlt_solve(builder: ProgramBuilder, D, b):
+    """Solve ``D x = b`` for symmetric positive definite ``D`` by an unrolled LDL^T.
+
+    Parameters
+    ----------
+    D : sympy.Matrix (n, n) or nested list
+        Symmetric, only the lower triangle is read.
+    b : list of n expressions
+
+    Returns
+    -------
+    list of n bound expressions
+    """
+    n = len(b)
+    L = [[None] * n for _ in range(n)]
+    dinv = [None] * n
+    d = [None] * n
+    for j in range(n):
+        dj = D[j][j] - sp.Add(*[L[j][k] ** 2 * d[k] for k in range(j)])
+        d[j] = builder.bind(dj)
+        dinv[j] = builder.bind(1 / d[j])
+        for i in range(j + 1, n):
+            lij = (D[i][j] - sp.Add(*[L[i][k] * L[j][k] * d[k] for k in range(j)])) * dinv[j]
+            L[i][j] = builder.bind(lij)
+    y = [None] * n
+    for i in range(n):
+        y[i] = builder.bind(b[i] - sp.Add(*[L[i][k] * y[k] for k in range(i)]))
+    x = [None] * n
+    for i in reversed(range(n)):
+        x[i] = builder.bind(y[i] * dinv[i] - sp.Add(*[L[k][i] * x[k] for k in range(i + 1, n)]))
+    return x
