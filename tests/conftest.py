@@ -1,0 +1,20 @@
+"""Shared pytest configuration: hypothesis profiles.
+
+Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``, default ``"default"``):
+
+- ``default``: 25 examples per property, no deadline (sympy-built examples vary in time).
+- ``ci``: same example count, no deadline, derandomized so CI runs are reproducible.
+- ``thorough``: 300 examples, for occasional long local runs.
+"""
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+settings.register_profile("default", max_examples=25, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("ci", max_examples=25, deadline=None, derandomize=True,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.register_profile("thorough", max_examples=300, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
