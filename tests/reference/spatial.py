@@ -34,6 +34,8 @@ import numpy as np
 
 from .chain import as_chain, crf, crm, motion_transform, spatial_inertia
 from .finite_diff import derivative
+from .kinematics import (as_vector, link_transforms, point_jacobian, tool_jacobian,
+                         tool_jacobian_dot, tool_pose, world_geometry)
 
 __all__ = [
     "link_transforms",
@@ -51,128 +53,6 @@ __all__ = [
     "kinetic_energy",
     "potential_energy",
 ]
-
-
-def _vec(x, n, name):
-    a = np.asarray(x, dtype=float).reshape(-1)
-    if a.shape[0] != n:
-        raise ValueError(f"{name} has length {a.shape[0]}, the robot has {n} joints")
-    return a
-
-
-# ---------------------------------------------------------------------------------------------
-# Kinematics in the world frame
-# ---------------------------------------------------------------------------------------------
-
-def _world_geometry(ch, q):
-    """Link poses and joint axes/points in the world.
-
-    Returns
-    -------
-    poses : list of (4, 4) ndarray
-        World pose of each link frame.
-    z : (n, 3) ndarray
-        World direction of each joint axis.
-    o : (n, 3) ndarray
-        A world point on each joint axis (origin of the frame after ``pre``), m.
-    """
-    T = ch.base.copy()
-    poses, z, o = [], np.zeros((ch.n, 3)), np.zeros((ch.n, 3))
-    for i in range(ch.n):
-        Tj = T @ ch.pre[i]
-        z[i] = Tj[:3, :3] @ ch.axis[i]
-        o[i] = Tj[:3, 3]
-        T = T @ ch.joint_transform(i, q[i])
-        poses.append(T)
-    return poses, z, o
-
-
-def link_transforms(desc, q) -> list:
-    """World poses of the link frames.
-
-    Parameters
-    ----------
-    desc : RobotDescription or NumericChain
-    q : (n,) array_like
-        Joint positions (rad or m).
-
-    Returns
-    -------
-    list of n (4, 4) ndarray
-        ``base @ T_01(q_1) @ ... @ T_{i-1,i}(q_i)`` for each link ``i``.
-    """
-    ch = as_chain(desc)
-    return _world_geometry(ch, _vec(q, ch.n, "q"))[0]
-
-
-def tool_pose(desc, q) -> np.ndarray:
-    """(4, 4) world pose of the tool frame (last link pose times ``tool``)."""
-    ch = as_chain(desc)
-    poses = link_transforms(ch, q)
-    last = poses[-1] if poses else ch.base
-    return last @ ch.tool
-
-
-def _point_jacobian(ch, z, o, p, upto):
-    """(6, n) world Jacobian ``[v_p; omega]`` of a point ``p`` moving with link ``upto``."""
-    J = np.zeros((6, ch.n))
-    for k in range(upto + 1):
-        if ch.revolute[k]:
-            J[:3, k] = np.cross(z[k], p - o[k])
-            J[3:, k] = z[k]
-        else:
-            J[:3, k] = z[k]
-    return J
-
-
-def tool_jacobian(desc, q) -> np.ndarray:
-    """Geometric Jacobian of the tool frame in the world frame.
-
-    Parameters
-    ----------
-    desc : RobotDescription or NumericChain
-    q : (n,) array_like
-
-    Returns
-    -------
-    (6, n) ndarray
-        Rows 0-2: linear velocity of the tool-frame origin (m/s per joint rate); rows 3-5:
-        angular velocity of the tool frame (rad/s per joint rate); both in world coordinates.
-    """
-    ch = as_chain(desc)
-    q = _vec(q, ch.n, "q")
-    poses, z, o = _world_geometry(ch, q)
-    p = (poses[-1] @ ch.tool)[:3, 3]
-    return _point_jacobian(ch, z, o, p, ch.n - 1)
-
-
-def tool_jacobian_dot(desc, q, qd) -> np.ndarray:
-    """Time derivative of :func:`tool_jacobian` along the motion with joint rates ``qd``.
-
-    Analytic: the axis of joint ``i`` turns with link ``i-1``, so ``dz_i/dt = w_{i-1} x z_i``
-    and its point moves with velocity ``J_{o_i} qd``.
-
-    Returns
-    -------
-    (6, n) ndarray
-        ``dJ/dt`` in world coordinates (same row layout as :func:`tool_jacobian`).
-    """
-    ch = as_chain(desc)
-    q, qd = _vec(q, ch.n, "q"), _vec(qd, ch.n, "qd")
-    poses, z, o = _world_geometry(ch, q)
-    p = (poses[-1] @ ch.tool)[:3, 3]
-    pdot = _point_jacobian(ch, z, o, p, ch.n - 1)[:3] @ qd
-    Jd = np.zeros((6, ch.n))
-    for i in range(ch.n):
-        Ji = _point_jacobian(ch, z, o, o[i], i - 1) @ qd  # motion of link i-1 at o_i
-        odot, w_prev = Ji[:3], Ji[3:]
-        zdot = np.cross(w_prev, z[i])
-        if ch.revolute[i]:
-            Jd[:3, i] = np.cross(zdot, p - o[i]) + np.cross(z[i], pdot - odot)
-            Jd[3:, i] = zdot
-        else:
-            Jd[:3, i] = zdot
-    return Jd
 
 
 # ---------------------------------------------------------------------------------------------
@@ -202,8 +82,8 @@ def joint_extras(desc, qd, v=None, theta=None) -> np.ndarray:
         N m (revolute) or N (prismatic).
     """
     ch = as_chain(desc)
-    qd = _vec(qd, ch.n, "qd")
-    v = qd if v is None else _vec(v, ch.n, "v")
+    qd = as_vector(qd, ch.n, "qd")
+    v = qd if v is None else as_vector(v, ch.n, "v")
     _, ex = ch.split_theta(theta)
     return ex["fv"] * v + ex["fc"] * np.sign(qd) + ex["off"]
 
@@ -229,7 +109,7 @@ def rnea(desc, q, qd, qdd, theta=None, gravity=True, extras=True) -> np.ndarray:
         Joint torques (N m) / forces (N).
     """
     ch = as_chain(desc)
-    q, qd, qdd = (_vec(x, ch.n, nm) for x, nm in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+    q, qd, qdd = (as_vector(x, ch.n, nm) for x, nm in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
     links, ex = ch.split_theta(theta)
     S = ch.motion_subspace
     a = np.zeros(6)
@@ -271,7 +151,7 @@ def crba(desc, q, theta=None) -> np.ndarray:
         diagonal. Symmetric; positive definite for physically consistent parameters.
     """
     ch = as_chain(desc)
-    q = _vec(q, ch.n, "q")
+    q = as_vector(q, ch.n, "q")
     links, ex = ch.split_theta(theta)
     S = ch.motion_subspace
     Xs = [motion_transform(ch.joint_transform(i, q[i])) for i in range(ch.n)]
@@ -323,7 +203,7 @@ def coriolis_christoffel(desc, q, qd, theta=None, h=None) -> np.ndarray:
         ``C(q, qd)``; ``dD/dt - 2 C`` is skew-symmetric.
     """
     ch = as_chain(desc)
-    q, qd = _vec(q, ch.n, "q"), _vec(qd, ch.n, "qd")
+    q, qd = as_vector(q, ch.n, "q"), as_vector(qd, ch.n, "qd")
     G = np.zeros((ch.n, ch.n, ch.n))  # G[i, k, j] = dD_kj / dq_i
     for i in range(ch.n):
         e = np.zeros(ch.n)
@@ -341,7 +221,7 @@ def inertia_dot(desc, q, qd, theta=None, h=None) -> np.ndarray:
     (n, n) ndarray
     """
     ch = as_chain(desc)
-    q, qd = _vec(q, ch.n, "q"), _vec(qd, ch.n, "qd")
+    q, qd = as_vector(q, ch.n, "q"), as_vector(qd, ch.n, "qd")
     return derivative(lambda s: crba(ch, q + s * qd, theta), h)
 
 
@@ -358,7 +238,7 @@ def rnea_slotine_li(desc, q, qd, v, vd, theta=None) -> np.ndarray:
         N m / N.
     """
     ch = as_chain(desc)
-    v, vd = _vec(v, ch.n, "v"), _vec(vd, ch.n, "vd")
+    v, vd = as_vector(v, ch.n, "v"), as_vector(vd, ch.n, "vd")
     return (crba(ch, q, theta) @ vd + coriolis_christoffel(ch, q, qd, theta) @ v
             + gravity_torque(ch, q, theta) + joint_extras(ch, qd, v, theta))
 
@@ -372,7 +252,7 @@ def forward_dynamics(desc, q, qd, tau, theta=None) -> np.ndarray:
         ``qdd`` (rad/s^2 or m/s^2).
     """
     ch = as_chain(desc)
-    tau = _vec(tau, ch.n, "tau")
+    tau = as_vector(tau, ch.n, "tau")
     bias = rnea(ch, q, qd, np.zeros(ch.n), theta)
     return np.linalg.solve(crba(ch, q, theta), tau - bias)
 
@@ -394,13 +274,13 @@ def kinetic_energy(desc, q, qd, theta=None) -> float:
         J; equals ``1/2 qd^T crba(q) qd``.
     """
     ch = as_chain(desc)
-    q, qd = _vec(q, ch.n, "q"), _vec(qd, ch.n, "qd")
+    q, qd = as_vector(q, ch.n, "q"), as_vector(qd, ch.n, "qd")
     links, ex = ch.split_theta(theta)
-    poses, z, o = _world_geometry(ch, q)
+    poses, z, o = world_geometry(ch, q)
     total = 0.5 * float(ex["Ia"] @ qd ** 2)
     for i in range(ch.n):
         R, p = poses[i][:3, :3], poses[i][:3, 3]
-        tw = _point_jacobian(ch, z, o, p, i) @ qd
+        tw = point_jacobian(ch, z, o, p, i) @ qd
         u, w = R.T @ tw[:3], R.T @ tw[3:]
         m, h, P = links[i][0], links[i][1:4], links[i][4:]
         I = np.array([[P[0], P[1], P[3]], [P[1], P[2], P[4]], [P[3], P[4], P[5]]])
@@ -415,7 +295,7 @@ def potential_energy(desc, q, theta=None) -> float:
     is ``m_i`` times the world COM. Zero at the world origin; ``g(q) = dP/dq``.
     """
     ch = as_chain(desc)
-    q = _vec(q, ch.n, "q")
+    q = as_vector(q, ch.n, "q")
     links, _ = ch.split_theta(theta)
     P = 0.0
     for T, p in zip(link_transforms(ch, q), links):
