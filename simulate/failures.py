@@ -1,0 +1,248 @@
+"""Actuator failure injection.
+
+An actuator ``(i, j)`` (joint ``i``, actuator ``j``, both 1-based as in the scenario files and in
+ALGORITHMS.md) is healthy until its failure time ``t_ij``; from then on it applies a constant
+torque regardless of its command:
+
+``stuck``
+    a given constant ``value`` (N m or N), the failure model (3.5) of the paper;
+``lock``
+    lock-in-place: the torque it was applying immediately before the failure instant,
+    ``tau_ij(t_ij^-)`` (with a zero-order hold, the command of the last control tick before
+    ``t_ij``; a failure at ``t = 0`` locks at the first command);
+``float``
+    zero torque (the actuator comes loose).
+
+All three are constant after the failure, so the compensation theory of section 3 covers them.
+
+Actuators are numbered joint-major in arrays: index ``k = sum(m_1..m_{i-1}) + (j - 1)``.
+At most ``m_i - 1`` actuators of joint ``i`` may fail (assumption (A.1)); :func:`parse_failures`
+rejects anything else with a :class:`~simulate.errors.ScenarioError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from .errors import ScenarioError
+
+__all__ = ["FAILURE_MODES", "FailureEvent", "FailureInjector", "parse_failures",
+           "actuator_index", "check_admissible"]
+
+#: Recognised failure modes.
+FAILURE_MODES = ("stuck", "lock", "float")
+
+
+@dataclass(frozen=True)
+class FailureEvent:
+    """One actuator failure.
+
+    Attributes
+    ----------
+    joint, actuator : int
+        1-based joint and actuator numbers.
+    time : float
+        Failure instant (s), ``>= 0``.
+    mode : {"stuck", "lock", "float"}
+    value : float or None
+        Stuck torque for ``mode == "stuck"`` (N m or N); ``None`` otherwise.
+    """
+
+    joint: int
+    actuator: int
+    time: float
+    mode: str = "stuck"
+    value: Optional[float] = None
+
+    def as_dict(self) -> dict:
+        """Plain-data form (for JSON)."""
+        return {"joint": self.joint, "actuator": self.actuator, "time": self.time,
+                "mode": self.mode, "value": self.value}
+
+
+def actuator_index(actuators: Sequence[int], joint: int, actuator: int) -> int:
+    """Joint-major array index of the 1-based actuator ``(joint, actuator)``."""
+    return int(sum(actuators[: joint - 1]) + actuator - 1)
+
+
+def check_admissible(events: Sequence[FailureEvent], actuators: Sequence[int],
+                     source: str = "<memory>", field: str = "failures") -> None:
+    """Raise :class:`ScenarioError` unless every joint keeps at least one healthy actuator.
+
+    Parameters
+    ----------
+    events : sequence of FailureEvent
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+    source, field : str
+        Where the events came from, for the message.
+    """
+    for i, m in enumerate(actuators, start=1):
+        failed = sorted({e.actuator for e in events if e.joint == i})
+        if len(failed) > m - 1:
+            raise ScenarioError(
+                source, field,
+                f"joint {i} has {m} actuator(s) and {len(failed)} failing ({failed}); at most "
+                f"m_i - 1 = {m - 1} may fail so that one healthy actuator remains")
+
+
+def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
+                   field: str = "failures") -> list:
+    """Validate a scenario's failure list and return :class:`FailureEvent` objects.
+
+    Parameters
+    ----------
+    spec : list of dict or None
+        Each entry has ``joint`` and ``actuator`` (1-based), ``time`` (s), optional ``mode``
+        (default ``"stuck"``) and, for ``stuck``, ``value`` (N m).
+    actuators : sequence of int
+        ``(m_1, ..., m_n)`` of the robot.
+    source, field : str
+        Scenario file and field path, used in error messages.
+
+    Returns
+    -------
+    list of FailureEvent
+        Sorted by time (stable).
+
+    Raises
+    ------
+    ScenarioError
+        Malformed entry, unknown joint/actuator, duplicate actuator, or more than ``m_i - 1``
+        failures on one joint.
+    """
+    if spec is None:
+        return []
+    if not isinstance(spec, (list, tuple)):
+        raise ScenarioError(source, field, f"expected a list of failure events, got {spec!r}")
+    n = len(actuators)
+    events, seen = [], set()
+    for k, item in enumerate(spec):
+        f = f"{field}[{k}]"
+        if not isinstance(item, dict):
+            raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
+        unknown = set(item) - {"joint", "actuator", "time", "mode", "value"}
+        if unknown:
+            raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
+        for key in ("joint", "actuator", "time"):
+            if key not in item:
+                raise ScenarioError(source, f"{f}.{key}", "missing")
+        joint, act = item["joint"], item["actuator"]
+        if not isinstance(joint, int) or not 1 <= joint <= n:
+            raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint number 1..{n}")
+        m = actuators[joint - 1]
+        if not isinstance(act, int) or not 1 <= act <= m:
+            raise ScenarioError(source, f"{f}.actuator",
+                                f"{act!r} is not an actuator of joint {joint} (1..{m})")
+        try:
+            time = float(item["time"])
+        except (TypeError, ValueError):
+            raise ScenarioError(source, f"{f}.time", f"{item['time']!r} is not a number")
+        if not np.isfinite(time) or time < 0:
+            raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
+        mode = item.get("mode", "stuck")
+        if mode not in FAILURE_MODES:
+            raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
+        value = item.get("value")
+        if mode == "stuck":
+            if value is None:
+                raise ScenarioError(source, f"{f}.value", "a 'stuck' failure needs a value")
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise ScenarioError(source, f"{f}.value", f"{value!r} is not a number")
+            if not np.isfinite(value):
+                raise ScenarioError(source, f"{f}.value", f"{value!r} is not finite")
+        elif value is not None:
+            raise ScenarioError(source, f"{f}.value", f"mode {mode!r} takes no value")
+        if (joint, act) in seen:
+            raise ScenarioError(source, f, f"actuator ({joint}, {act}) fails twice")
+        seen.add((joint, act))
+        events.append(FailureEvent(joint, act, time, mode, value))
+    check_admissible(events, actuators, source, field)
+    return sorted(events, key=lambda e: e.time)
+
+
+class FailureInjector:
+    """Turns commanded actuator torques into the torques actually applied.
+
+    Parameters
+    ----------
+    events : sequence of FailureEvent
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+
+    Notes
+    -----
+    The integrator calls :meth:`activate` at the start of every integration segment (segments
+    are split at failure instants), passing the torques applied during the previous segment so
+    that ``lock`` can freeze them, and then :meth:`apply` to get the applied torques.
+    """
+
+    def __init__(self, events: Sequence[FailureEvent], actuators: Sequence[int]):
+        self.actuators = tuple(int(m) for m in actuators)
+        self.events = sorted(events, key=lambda e: e.time)
+        check_admissible(self.events, self.actuators)
+        self.n_act = sum(self.actuators)
+        self.reset()
+
+    def reset(self) -> None:
+        """Back to all healthy (before time 0)."""
+        self.failed = np.zeros(self.n_act, dtype=bool)
+        self.stuck = np.zeros(self.n_act)
+        self._next = 0
+
+    @property
+    def times(self) -> list:
+        """Distinct failure instants, increasing (s)."""
+        return sorted({e.time for e in self.events})
+
+    def activate(self, t: float, previous: Optional[np.ndarray], command: np.ndarray,
+                 tol: float = 1e-12) -> bool:
+        """Fail every actuator whose failure time is ``<= t + tol``.
+
+        Parameters
+        ----------
+        t : float
+            Current time (s).
+        previous : (M,) ndarray or None
+            Torques applied just before ``t`` (``None`` at the very start).
+        command : (M,) ndarray
+            Torques commanded now (used by ``lock`` when ``previous`` is ``None``).
+        tol : float
+            Time tolerance (s).
+
+        Returns
+        -------
+        bool
+            Whether any actuator failed in this call.
+        """
+        changed = False
+        while self._next < len(self.events) and self.events[self._next].time <= t + tol:
+            ev = self.events[self._next]
+            k = actuator_index(self.actuators, ev.joint, ev.actuator)
+            if ev.mode == "stuck":
+                val = ev.value
+            elif ev.mode == "float":
+                val = 0.0
+            else:
+                val = (previous if previous is not None else command)[k]
+            self.failed[k] = True
+            self.stuck[k] = float(val)
+            self._next += 1
+            changed = True
+        return changed
+
+    def next_time(self, after: float, tol: float = 1e-12) -> float:
+        """First pending failure instant strictly after ``after`` (``inf`` if none)."""
+        for ev in self.events[self._next:]:
+            if ev.time > after + tol:
+                return ev.time
+        return np.inf
+
+    def apply(self, command: np.ndarray) -> np.ndarray:
+        """Applied torques: the command for healthy actuators, the stuck value for failed ones."""
+        return np.where(self.failed, self.stuck, command)

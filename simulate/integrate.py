@@ -1,0 +1,200 @@
+"""Fixed-step integration of the closed loop: RK4 plant, sampled controller, failure events.
+
+Timing model
+------------
+- The controller runs every ``dt`` (the control period): at tick ``t_k = k dt`` it reads the
+  state and the reference and returns the actuator commands, which are held constant until
+  ``t_{k+1}`` (zero-order hold).
+- The plant is integrated with classical RK4 on ``substeps`` equal sub-steps per period. A
+  failure instant falling strictly inside a sub-step splits it, so each actuator's torque is
+  constant on every RK4 step and the event takes effect exactly at its time (no rounding to
+  the grid). Events at or before a segment start (within 1e-12 s) are active on that segment.
+- Applied actuator torques are the commands of healthy actuators and the stuck values of failed
+  ones (:class:`~simulate.failures.FailureInjector`); joint torques are their per-joint sums.
+- Samples are logged at the control ticks, ``t_k`` for ``k = 0 .. N - 1`` with
+  ``N = round(duration / dt)``; the logged applied torque is the one applied right after
+  ``t_k``; ``V`` and estimate norms use the estimates the command at ``t_k`` was computed with.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+import numpy as np
+
+from .failures import FailureInjector
+from .lyapunov import ideal_estimates, lyapunov
+from .plant import Plant
+
+__all__ = ["rk4_step", "integrate_fixed", "SimResult", "simulate"]
+
+
+def rk4_step(f: Callable, t: float, x: np.ndarray, h: float) -> np.ndarray:
+    """One classical Runge-Kutta step of ``x' = f(t, x)`` from ``t`` to ``t + h``."""
+    k1 = f(t, x)
+    k2 = f(t + 0.5 * h, x + 0.5 * h * k1)
+    k3 = f(t + 0.5 * h, x + 0.5 * h * k2)
+    k4 = f(t + h, x + h * k3)
+    return x + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def integrate_fixed(f: Callable, x0, t0: float, t1: float, steps: int) -> np.ndarray:
+    """Integrate ``x' = f(t, x)`` over ``[t0, t1]`` with ``steps`` RK4 steps; final state."""
+    x = np.asarray(x0, dtype=float)
+    h = (t1 - t0) / steps
+    for k in range(steps):
+        x = rk4_step(f, t0 + k * h, x, h)
+    return x
+
+
+@dataclass
+class SimResult:
+    """Logged closed-loop signals at the control ticks.
+
+    Attributes
+    ----------
+    t : (N,) ndarray
+        Sample times (s).
+    q, qd, q_des, qd_des, e, r : (N, n) ndarray
+        State, reference, tracking error ``q - q_d`` and filtered error.
+    u_cmd, u_act : (N, M) ndarray
+        Commanded and applied actuator torques (joint-major).
+    failed : (N, M) ndarray of bool
+        Failure state right after each tick.
+    theta_norm : (N, M) ndarray
+        ``||theta_hat_ij||`` per actuator.
+    p_hat : (N, M) ndarray
+    V : (N,) ndarray or None
+        Lyapunov function (3.16), when requested.
+    theta_hat_final, p_hat_final : ndarray
+        Estimates at the end of the run.
+    actuators : tuple of int
+    events : list of FailureEvent
+    dt : float
+    label : str
+    """
+
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    q_des: np.ndarray
+    qd_des: np.ndarray
+    e: np.ndarray
+    r: np.ndarray
+    u_cmd: np.ndarray
+    u_act: np.ndarray
+    failed: np.ndarray
+    theta_norm: np.ndarray
+    p_hat: np.ndarray
+    V: Optional[np.ndarray]
+    theta_hat_final: np.ndarray
+    p_hat_final: np.ndarray
+    actuators: tuple
+    events: list = field(default_factory=list)
+    dt: float = 0.0
+    label: str = ""
+
+
+def simulate(plant: Plant, controller, trajectory: Callable, events, duration: float,
+             dt: float, substeps: int = 4, x0: Optional[np.ndarray] = None,
+             theta_true: Optional[np.ndarray] = None, progress: bool = False,
+             label: str = "") -> SimResult:
+    """Run the sampled closed loop.
+
+    Parameters
+    ----------
+    plant : Plant
+        Robot with its true parameters.
+    controller : object
+        Has ``step(q, qd, q_des, qd_des, qdd_des) -> (M,)``, ``theta_hat`` (M, p), ``p_hat``
+        (M,) and ``lam``.
+    trajectory : callable
+        ``traj(t) -> (q_d, qd_d, qdd_d)``.
+    events : sequence of FailureEvent
+    duration : float
+        Simulated time (s).
+    dt : float
+        Control period (s).
+    substeps : int
+        RK4 steps per control period (>= 1).
+    x0 : (2n,) array_like, optional
+        Initial ``[q, qd]``; default the reference at ``t = 0`` (zero initial error).
+    theta_true : (p,) array_like, optional
+        When given and the controller has ``Gamma``/``gamma``, ``V(t)`` is logged.
+    progress : bool
+        Show a tqdm progress bar.
+    label : str
+        Name stored in the result.
+
+    Returns
+    -------
+    SimResult
+    """
+    n, M = plant.n, plant.n_act
+    N = int(round(duration / dt))
+    substeps = max(1, int(substeps))
+    h = dt / substeps
+    injector = FailureInjector(events, plant.actuators)
+    if x0 is None:
+        qd0, qdd0, _ = trajectory(0.0)
+        x0 = np.concatenate([qd0, qdd0])
+    x = np.asarray(x0, dtype=float).copy()
+    want_V = theta_true is not None and hasattr(controller, "Gamma")
+    logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_des", "qd_des", "e", "r")}
+    u_cmd_log, u_act_log = np.empty((N, M)), np.empty((N, M))
+    failed_log = np.zeros((N, M), dtype=bool)
+    th_norm, p_log = np.empty((N, M)), np.empty((N, M))
+    V = np.empty(N) if want_V else None
+    lam = np.asarray(controller.lam, dtype=float)
+    prev_applied = None
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=N, desc=label or "simulate", unit="step", mininterval=0.5,
+                   leave=False)
+    for k in range(N):
+        t = k * dt
+        q, qd = x[:n], x[n:]
+        qdes, qddes, qdddes = trajectory(t)
+        theta_before, p_before = controller.theta_hat, controller.p_hat
+        u = np.asarray(controller.step(q, qd, qdes, qddes, qdddes), dtype=float)
+        injector.activate(t, prev_applied, u)
+        e = q - qdes
+        r = (qd - qddes) + lam * e
+        if want_V:
+            ts, ps = ideal_estimates(theta_true, plant.actuators, injector.failed,
+                                     injector.stuck, controller.Gamma, controller.gamma)
+            V[k] = lyapunov(r, plant.mass_matrix(q), theta_before, p_before, ts, ps,
+                            controller.Gamma, controller.gamma)
+        for name, val in (("q", q), ("qd", qd), ("q_des", qdes), ("qd_des", qddes), ("e", e),
+                          ("r", r)):
+            logs[name][k] = val
+        u_cmd_log[k] = u
+        u_act_log[k] = injector.apply(u)
+        failed_log[k] = injector.failed
+        th_norm[k] = np.linalg.norm(theta_before, axis=1)
+        p_log[k] = p_before
+        # integrate over [t, t + dt] on the sub-step grid, split at failure instants
+        for s in range(substeps):
+            a, b = t + s * h, t + (s + 1) * h
+            while True:
+                injector.activate(a, prev_applied, u)
+                applied = injector.apply(u)
+                tau = plant.joint_torque(applied)
+                stop = min(b, injector.next_time(a))
+                x = rk4_step(lambda _t, y: plant.rhs(y, tau), a, x, stop - a)
+                prev_applied = applied
+                if stop >= b - 1e-15:
+                    break
+                a = stop
+        if bar is not None and (k + 1) % 200 == 0:
+            bar.update(200)
+    if bar is not None:
+        bar.update(N - bar.n)
+        bar.close()
+    return SimResult(t=np.arange(N) * dt, u_cmd=u_cmd_log, u_act=u_act_log, failed=failed_log,
+                     theta_norm=th_norm, p_hat=p_log, V=V,
+                     theta_hat_final=controller.theta_hat, p_hat_final=controller.p_hat,
+                     actuators=plant.actuators, events=list(injector.events), dt=dt,
+                     label=label, **logs)
