@@ -18,7 +18,7 @@ __all__ = ["link_transforms", "tool_pose", "tool_jacobian", "tool_jacobian_dot",
 
 
 def as_vector(x, n: int, name: str) -> np.ndarray:
-    """``x`` as a float ``(n,)`` array; ``ValueError`` naming ``name`` if its length is not ``n``."""
+    """``x`` as a float ``(n,)`` array; ``ValueError`` (naming ``name``) if its length is wrong."""
     a = np.asarray(x, dtype=float).reshape(-1)
     if a.shape[0] != n:
         raise ValueError(f"{name} has length {a.shape[0]}, the robot has {n} joints")

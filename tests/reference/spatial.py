@@ -38,6 +38,7 @@ from .kinematics import (as_vector, link_transforms, point_jacobian, tool_jacobi
                          tool_jacobian_dot, tool_pose, world_geometry)
 
 __all__ = [
+    "as_chain",
     "link_transforms",
     "tool_pose",
     "tool_jacobian",

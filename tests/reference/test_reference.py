@@ -42,7 +42,8 @@ def _planar_2r(convention, l1, l2, lc1, lc2, m1, m2, Izz1, Izz2):
         return tuple(standard_params_from_com(m, com, np.diag([0.3 * izz, 0.8 * izz, izz])))
 
     if convention == "standard":  # link frame at the distal joint
-        rows = [(sp.eye(4), trans(x=l1), (lc1 - l1, 0, 0)), (sp.eye(4), trans(x=l2), (lc2 - l2, 0, 0))]
+        rows = [(sp.eye(4), trans(x=l1), (lc1 - l1, 0, 0)),
+                (sp.eye(4), trans(x=l2), (lc2 - l2, 0, 0))]
     else:  # link frame at the proximal joint
         rows = [(sp.eye(4), sp.eye(4), (lc1, 0, 0)), (trans(x=l1), sp.eye(4), (lc2, 0, 0))]
     joints = tuple(
