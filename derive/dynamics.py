@@ -16,8 +16,10 @@ Backward::
     B_j Vr = 1/2 (V x* (I Vr) + Vr x* (I V) - I (V x Vr))
 
 Everything is linear in the link inertias ``I_j``, so the regressor columns come out of the same
-recursion (a 6x10 block per link, propagated towards the base) without differentiating
-anything with respect to the parameters. ``D`` and ``C`` are obtained column by column from the
+recursion without differentiating anything with respect to the parameters: link ``j``'s own
+force is a 6x10 block ``K_j theta_j``, and row ``i <= j`` of its columns is ``S_i^(j) . K_j``
+with ``S_i^(j)`` joint ``i``'s axis carried forward into frame ``j`` (one motion transform per
+pair, instead of carrying ten force columns back). ``D`` and ``C`` are obtained column by column from the
 same recursion with unit ``vd`` or ``v``; unused work is pruned from the program.
 """
 
@@ -114,6 +116,7 @@ class Recursion:
         Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
         n = self.n
         Y = [[sp.Integer(0)] * (10 * n) for _ in range(n)]
+        axes: list = []
         for j in range(n):
             V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
             if Vr is V:
@@ -133,13 +136,11 @@ class Recursion:
                     cols.append(add([Phi_a[r][c] for r in range(6)],
                                     scale(half, add(force_cross(V, cvr), force_cross(Vr, cv)))))
             cols = [self._bind(col) for col in cols]
-            for i in reversed(range(j + 1)):
-                if i < j:
-                    cols = [self._bind(self.chain.X[i + 1].apply_transpose(col))
-                            for col in cols]
-                S = self.chain.S[i]
+            # joint axes i <= j expressed in frame j (columns of link j's body Jacobian)
+            axes = [self._bind(self.chain.X[j].apply(a)) for a in axes] + [self.chain.S[j]]
+            for i, a in enumerate(axes):
                 for c in range(10):
-                    Y[i][10 * j + c] = self.b.bind(sp.Add(*[s * x for s, x in zip(S, cols[c])]))
+                    Y[i][10 * j + c] = self.b.bind(sp.Add(*[s * x for s, x in zip(a, cols[c])]))
         return Y
 
 
