@@ -1,0 +1,256 @@
+"""Pieces shared by the description loaders: exact numbers, safe expressions, physical checks.
+
+Every ``check_*`` function raises :class:`~derive.description.DescriptionError` naming the source
+file, the dotted field path and the offending value; nothing else escapes for bad input.
+
+Exactness rules (ALGORITHMS.md section 0 relies on structural zeros staying zero):
+
+- integers, and floats with an integral value, become exact ``sympy.Integer``;
+- other floats become ``sympy.Float``;
+- an angle within :data:`ANGLE_SNAP_TOL` of a multiple of pi/2 becomes that exact multiple, so
+  ``cos(pi/2)`` is exactly 0 in every transform built from it.
+"""
+
+from __future__ import annotations
+
+import ast
+import keyword
+import math
+import re
+from typing import Mapping, Sequence
+
+import numpy as np
+import sympy as sp
+
+from derive.description import DescriptionError, rot_x, rot_z, trans
+
+__all__ = [
+    "ANGLE_SNAP_TOL",
+    "INERTIA_REL_TOL",
+    "C_IDENTIFIER",
+    "exact_number",
+    "snap_angle",
+    "parse_expression",
+    "rot_y",
+    "rotation_from_rpy",
+    "transform_from_xyz_rpy",
+    "check_identifier",
+    "sanitize_identifier",
+    "check_inertial",
+    "show",
+]
+
+#: An angle this close (rad) to a multiple of pi/2 is replaced by the exact multiple.
+ANGLE_SNAP_TOL = 1e-12
+#: Relative tolerance of the positive-semidefinite and triangle-inequality checks.
+INERTIA_REL_TOL = 1e-12
+#: Regular expression of a C identifier.
+C_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+_C_KEYWORDS = frozenset("""auto break case char const continue default do double else enum extern
+float for goto if inline int long register restrict return short signed sizeof static struct
+switch typedef union unsigned void volatile while _Bool _Complex _Imaginary bool true false""".split())
+
+
+def show(value) -> str:
+    """Short printable form of an offending value for error messages."""
+    text = repr(value) if isinstance(value, str) else str(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+# ---------------------------------------------------------------------------------------------
+# Exact numbers
+# ---------------------------------------------------------------------------------------------
+
+def exact_number(value) -> sp.Expr:
+    """A sympy number for a finite int/float: integral values exact, others ``sympy.Float``."""
+    if isinstance(value, sp.Basic):
+        return value
+    if isinstance(value, (int, np.integer)):
+        return sp.Integer(int(value))
+    v = float(value)
+    if v.is_integer():
+        return sp.Integer(int(v))
+    return sp.Float(v)
+
+
+def snap_angle(angle: sp.Expr) -> sp.Expr:
+    """``angle`` (rad), replaced by ``k pi / 2`` when numeric and within :data:`ANGLE_SNAP_TOL`."""
+    if angle.free_symbols:
+        return angle
+    v = float(angle)
+    k = round(v / (math.pi / 2))
+    if abs(v - k * math.pi / 2) <= ANGLE_SNAP_TOL:
+        return sp.Rational(k, 2) * sp.pi
+    return angle
+
+
+_BINARY = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
+           ast.Mult: lambda a, b: a * b, ast.Div: lambda a, b: a / b,
+           ast.Pow: lambda a, b: a ** b}
+_FUNCTIONS = {"sqrt": sp.sqrt}
+
+
+def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
+                     field: str) -> sp.Expr:
+    """Parse an arithmetic expression over ``pi``, ``sqrt`` and the declared ``symbols``.
+
+    The string is parsed with :mod:`ast` (never evaluated): only numbers, ``+ - * / **``,
+    parentheses, ``pi``, ``sqrt(...)`` and names from ``symbols`` are accepted.
+
+    Parameters
+    ----------
+    text : str
+        The expression, e.g. ``"-pi/2"`` or ``"l1/2"``.
+    symbols : mapping of str to sympy.Symbol
+        Declared kinematic symbols.
+    source, field : str
+        Where the expression came from, for error messages.
+
+    Returns
+    -------
+    sympy.Expr
+        Exact where the text is exact (``"1/2"`` gives ``Rational(1, 2)``).
+    """
+    def fail(why: str):
+        raise DescriptionError(source, field, f"{why} in expression {text!r}")
+
+    def build(node):
+        if isinstance(node, ast.Expression):
+            return build(node.body)
+        if isinstance(node, ast.Constant) and type(node.value) in (int, float):
+            if not math.isfinite(node.value):
+                fail(f"non-finite number {node.value}")
+            return exact_number(node.value)
+        if isinstance(node, ast.Name):
+            if node.id == "pi":
+                return sp.pi
+            if node.id in symbols:
+                return symbols[node.id]
+            declared = ", ".join(symbols) or "none"
+            fail(f"name {node.id!r} is not declared in 'symbols' (declared: {declared})")
+        if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
+            return _BINARY[type(node.op)](build(node.left), build(node.right))
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+            operand = build(node.operand)
+            return -operand if isinstance(node.op, ast.USub) else operand
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+                and node.func.id in _FUNCTIONS and len(node.args) == 1 and not node.keywords):
+            return _FUNCTIONS[node.func.id](build(node.args[0]))
+        fail(f"unsupported construct {ast.unparse(node)!r}")
+
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except SyntaxError:
+        fail("syntax error")
+    try:
+        expr = build(tree)
+    except ZeroDivisionError:
+        fail("division by zero")
+    if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or (not expr.free_symbols
+                                                   and not expr.is_real):
+        fail("value is not a finite real number")
+    return expr
+
+
+# ---------------------------------------------------------------------------------------------
+# Rotations and transforms (sympy, exact where the angles snap)
+# ---------------------------------------------------------------------------------------------
+
+def rot_y(angle) -> sp.Matrix:
+    """Homogeneous rotation about y by ``angle`` (rad), 4x4 sympy matrix."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    return sp.Matrix([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]])
+
+
+def rotation_from_rpy(rpy: Sequence) -> sp.Matrix:
+    """URDF roll-pitch-yaw ``Rz(yaw) Ry(pitch) Rx(roll)`` as a 4x4 sympy matrix.
+
+    Same convention as :func:`derive.description.rpy_matrix`; each angle is snapped with
+    :func:`snap_angle` first, so multiples of pi/2 give exact 0 and +-1 entries.
+    """
+    r, p, y = (snap_angle(exact_number(a)) for a in rpy)
+    return rot_z(y) * rot_y(p) * rot_x(r)
+
+
+def transform_from_xyz_rpy(xyz: Sequence, rpy: Sequence) -> sp.Matrix:
+    """Homogeneous transform ``Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll)`` (m, rad), 4x4 sympy."""
+    x, y, z = (exact_number(v) for v in xyz)
+    return trans(x, y, z) * rotation_from_rpy(rpy)
+
+
+# ---------------------------------------------------------------------------------------------
+# Names
+# ---------------------------------------------------------------------------------------------
+
+def check_identifier(name, source: str, field: str) -> str:
+    """``name`` if it is a C identifier that is not a C keyword, else DescriptionError."""
+    if not isinstance(name, str) or not C_IDENTIFIER.match(name):
+        raise DescriptionError(source, field, f"{show(name)} is not a C identifier")
+    if name in _C_KEYWORDS:
+        raise DescriptionError(source, field, f"{name!r} is a C keyword, not usable as a name")
+    return name
+
+
+def sanitize_identifier(text: str) -> str:
+    """Turn arbitrary text into a C identifier (``"ur5e-arm"`` gives ``"ur5e_arm"``)."""
+    name = re.sub(r"[^A-Za-z0-9_]", "_", str(text).strip()) or "robot"
+    if name[0].isdigit():
+        name = "_" + name
+    if name in _C_KEYWORDS or keyword.iskeyword(name):
+        name += "_robot"
+    return name
+
+
+# ---------------------------------------------------------------------------------------------
+# Inertial parameters
+# ---------------------------------------------------------------------------------------------
+
+def check_inertial(mass: float, com: Sequence[float], inertia_com, source: str, field: str,
+                   physical: bool = True, scale: float = 0.0,
+                   parts: Sequence[str] = ("mass", "com", "inertia")) -> None:
+    """Check that mass, COM and inertia about the COM describe a rigid body.
+
+    Parameters
+    ----------
+    mass : float
+        Link mass (kg), must be ``>= 0``.
+    com : (3,) array_like
+        Centre of mass (m); must be zero when ``mass == 0`` (no first moment).
+    inertia_com : (3, 3) array_like
+        Symmetric inertia about the COM (kg m^2); must be positive semidefinite.
+    source, field : str
+        Where the values came from.
+    physical : bool
+        Also require the principal moments to satisfy the triangle inequality
+        ``I1 + I2 >= I3`` (every real body does; some published data sets do not).
+    scale : float
+        Magnitude the relative tolerance refers to (default: the trace of ``inertia_com``).
+    parts : 3 str
+        Field names of mass, COM and inertia below ``field``, used in the error's field path.
+
+    Raises
+    ------
+    DescriptionError
+        Naming the first violated condition and the offending values.
+    """
+    f_mass, f_com, f_inertia = (f"{field}.{p}" if field else p for p in parts)
+    c = np.asarray(com, dtype=float).reshape(3)
+    Ic = np.asarray(inertia_com, dtype=float).reshape(3, 3)
+    values = [float(mass), *c.tolist(), *Ic.ravel().tolist()]
+    if not all(math.isfinite(v) for v in values):
+        raise DescriptionError(source, field, f"inertial values must be finite, got {values}")
+    if mass < 0:
+        raise DescriptionError(source, f_mass, f"mass must be >= 0, got {mass}")
+    if mass == 0 and np.any(c != 0):
+        raise DescriptionError(source, f_com, "a massless link must have its COM at the "
+                               f"origin, got {c.tolist()}")
+    moments = np.linalg.eigvalsh(Ic)
+    tol = INERTIA_REL_TOL * max(scale, float(np.trace(Ic)), 1e-300)
+    shown = [float(f"{v:.6g}") for v in moments]
+    if moments[0] < -tol:
+        raise DescriptionError(source, f_inertia, "inertia about the COM must be positive "
+                               f"semidefinite, got principal moments {shown}")
+    if physical and moments[0] + moments[1] < moments[2] - tol:
+        raise DescriptionError(source, f_inertia, f"principal moments {shown} violate the "
+                               f"triangle inequality {shown[0]} + {shown[1]} >= {shown[2]}")
