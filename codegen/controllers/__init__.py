@@ -1,0 +1,1 @@
+"""Generated controllers: template contexts (C) and the Python runtime copied into packages."""
