@@ -217,13 +217,30 @@ def coriolis_christoffel(desc, q, qd, theta=None, h=None) -> np.ndarray:
 def inertia_dot(desc, q, qd, theta=None, h=None) -> np.ndarray:
     """``dD/dt`` along joint rates ``qd``: finite difference of :func:`crba` along ``qd``.
 
+    The 4th-order stencil steps by ``h`` along the unit vector ``qd / |qd|`` (same accuracy as
+    :func:`coriolis_christoffel`).
+
+    Parameters
+    ----------
+    desc : RobotDescription or NumericChain
+    q, qd : (n,) array_like
+        Joint positions and rates (rad, m; rad/s, m/s).
+    theta : (p,) array_like, optional
+    h : float, optional
+        Step along the unit direction of ``qd``; default that of ``derivative``.
+
     Returns
     -------
     (n, n) ndarray
+        ``sum_i dD/dq_i qd_i`` (zero at rest).
     """
     ch = as_chain(desc)
     q, qd = as_vector(q, ch.n, "q"), as_vector(qd, ch.n, "qd")
-    return derivative(lambda s: crba(ch, q + s * qd, theta), h)
+    speed = np.linalg.norm(qd)
+    if speed == 0.0:
+        return np.zeros((ch.n, ch.n))
+    u = qd / speed  # unit direction: the step is a distance in q whatever the speed
+    return speed * derivative(lambda s: crba(ch, q + s * u, theta), h)
 
 
 def rnea_slotine_li(desc, q, qd, v, vd, theta=None) -> np.ndarray:

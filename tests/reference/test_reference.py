@@ -247,6 +247,8 @@ def test_tool_jacobian_against_finite_differences(desc, seed):
         W = dT[i][:3, :3] @ T[:3, :3].T  # skew(angular velocity per unit rate)
         J_fd[:3, i] = dT[i][:3, 3]
         J_fd[3:, i] = (W[2, 1], W[0, 2], W[1, 0])
-    _close(ref.tool_jacobian(ch, q), J_fd, 1e-10)
-    Jd_fd = derivative(lambda s: ref.tool_jacobian(ch, q + s * qd))
-    _close(ref.tool_jacobian_dot(ch, q, qd), Jd_fd, 1e-10)
+    J = ref.tool_jacobian(ch, q)
+    _close(J, J_fd, 1e-10)
+    rate = max(1.0, np.abs(qd).max())
+    Jd_fd = derivative(lambda s: ref.tool_jacobian(ch, q + s * qd), 1e-3 / rate)
+    _close(ref.tool_jacobian_dot(ch, q, qd), Jd_fd, 1e-10, rate * np.abs(J).max())
