@@ -22,7 +22,8 @@ from typing import Mapping, Sequence
 import numpy as np
 import sympy as sp
 
-from derive.description import DescriptionError, rot_x, rot_z, trans
+from derive.description import (DescriptionError, rot_x, rot_z, standard_params_from_com,
+                                trans)
 
 __all__ = [
     "ANGLE_SNAP_TOL",
@@ -47,9 +48,10 @@ INERTIA_REL_TOL = 1e-12
 #: Regular expression of a C identifier.
 C_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
-_C_KEYWORDS = frozenset("""auto break case char const continue default do double else enum extern
-float for goto if inline int long register restrict return short signed sizeof static struct
-switch typedef union unsigned void volatile while _Bool _Complex _Imaginary bool true false""".split())
+_C_KEYWORDS = frozenset("""auto break case char const continue default do double else enum
+extern float for goto if inline int long register restrict return short signed sizeof static
+struct switch typedef union unsigned void volatile while _Bool _Complex _Imaginary bool true
+false""".split())
 
 
 def show(value) -> str:
@@ -208,7 +210,7 @@ def sanitize_identifier(text: str) -> str:
 
 def check_inertial(mass: float, com: Sequence[float], inertia_com, source: str, field: str,
                    physical: bool = True, scale: float = 0.0,
-                   parts: Sequence[str] = ("mass", "com", "inertia")) -> None:
+                   parts: Sequence[str] = ("mass", "com", "inertia")) -> np.ndarray:
     """Check that mass, COM and inertia about the COM describe a rigid body.
 
     Parameters
@@ -229,6 +231,11 @@ def check_inertial(mass: float, com: Sequence[float], inertia_com, source: str, 
     parts : 3 str
         Field names of mass, COM and inertia below ``field``, used in the error's field path.
 
+    Returns
+    -------
+    (10,) ndarray
+        The standard parameters (:func:`derive.description.standard_params_from_com`).
+
     Raises
     ------
     DescriptionError
@@ -245,6 +252,11 @@ def check_inertial(mass: float, com: Sequence[float], inertia_com, source: str, 
     if mass == 0 and np.any(c != 0):
         raise DescriptionError(source, f_com, "a massless link must have its COM at the "
                                f"origin, got {c.tolist()}")
+    with np.errstate(over="ignore", invalid="ignore"):
+        theta = standard_params_from_com(mass, c, Ic)
+    if not np.all(np.isfinite(theta)):
+        raise DescriptionError(source, field, f"inertial values overflow: mass {mass}, "
+                                              f"COM {c.tolist()}")
     moments = np.linalg.eigvalsh(Ic)
     tol = INERTIA_REL_TOL * max(scale, float(np.trace(Ic)), 1e-300)
     shown = [float(f"{v:.6g}") for v in moments]
@@ -254,3 +266,4 @@ def check_inertial(mass: float, com: Sequence[float], inertia_com, source: str, 
     if physical and moments[0] + moments[1] < moments[2] - tol:
         raise DescriptionError(source, f_inertia, f"principal moments {shown} violate the "
                                f"triangle inequality {shown[0]} + {shown[1]} >= {shown[2]}")
+    return theta

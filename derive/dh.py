@@ -22,8 +22,7 @@ import sympy as sp
 from derive.checks import (check_identifier, check_inertial, exact_number, parse_expression,
                            show, snap_angle, transform_from_xyz_rpy)
 from derive.description import (DescriptionError, EXTRA_PARAM_KINDS, Joint, RobotDescription,
-                                com_from_standard_params, rot_x, rot_z,
-                                standard_params_from_com, trans)
+                                com_from_standard_params, rot_x, rot_z, trans)
 from derive.schema import DH_SCHEMA, validate
 
 __all__ = ["description_from_dh", "EXTRA_FIELDS"]
@@ -100,8 +99,7 @@ def _inertial(doc: dict, source: str, field: str) -> tuple:
         i = {k: d["inertia"].get(k, 0.0) for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")}
         Ic = np.array([[i["ixx"], i["ixy"], i["ixz"]], [i["ixy"], i["iyy"], i["iyz"]],
                        [i["ixz"], i["iyz"], i["izz"]]], dtype=float)
-        check_inertial(d["mass"], d["com"], Ic, source, f"{field}.inertial", physical)
-        theta = standard_params_from_com(d["mass"], d["com"], Ic)
+        theta = check_inertial(d["mass"], d["com"], Ic, source, f"{field}.inertial", physical)
     else:
         theta = np.array(doc["params"], dtype=float)
         if not np.all(np.isfinite(theta)):
@@ -110,7 +108,8 @@ def _inertial(doc: dict, source: str, field: str) -> tuple:
         if theta[0] == 0 and np.any(theta[1:4] != 0):
             raise DescriptionError(source, f"{field}.params", "a massless link must have zero "
                                    f"first moments, got {theta[1:4].tolist()}")
-        mass, com, Ic = com_from_standard_params(theta)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            mass, com, Ic = com_from_standard_params(theta)
         check_inertial(mass, com, Ic, source, field, physical, parts=("params",) * 3,
                        scale=theta[4] + theta[6] + theta[9])
     return tuple(float(v) for v in theta)

@@ -63,8 +63,9 @@ def _check_duplicate_keys(node, source: str, path: list) -> None:
         for key_node, value_node in node.value:
             key = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
             if key is not None and key in seen:
+                line = key_node.start_mark.line + 1
                 raise DescriptionError(source, field_path(path + [key]),
-                                       f"duplicate key {key!r} (line {key_node.start_mark.line + 1})")
+                                       f"duplicate key {key!r} (line {line})")
             seen.add(key)
             _check_duplicate_keys(value_node, source, path + [key])
     elif isinstance(node, yaml.SequenceNode):

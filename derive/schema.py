@@ -147,7 +147,8 @@ def _translate(err: ValidationError, source: str) -> DescriptionError:
         lo, hi = err.schema.get("minItems"), err.schema.get("maxItems")
         count = f"exactly {lo}" if lo == hi else (f"at least {lo}" if kind == "minItems"
                                                   else f"at most {hi}")
-        message = f"{leaf} must have {count} entries, got {len(inst)}: {show(inst)}"
+        noun = "entry" if (lo if kind == "minItems" else hi) == 1 else "entries"
+        message = f"{leaf} must have {count} {noun}, got {len(inst)}: {show(inst)}"
     elif kind == "pattern" and value == C_IDENTIFIER.pattern:
         message = f"{show(inst)} is not a C identifier"
     elif kind == "minLength":

@@ -35,8 +35,7 @@ from urdf_parser_py.xml_reflection import core as _xml
 
 from derive.checks import (check_identifier, check_inertial, rotation_from_rpy,
                            sanitize_identifier, transform_from_xyz_rpy)
-from derive.description import DescriptionError, Joint, RobotDescription, \
-    standard_params_from_com
+from derive.description import DescriptionError, Joint, RobotDescription
 
 __all__ = ["parse_urdf", "description_from_urdf"]
 
@@ -45,15 +44,54 @@ log = logging.getLogger(__name__)
 _MOVING = {"revolute": "revolute", "continuous": "revolute", "prismatic": "prismatic"}
 
 
-def _field_from_xpath(xpath: str) -> str:
-    """``/robot[@name='r']/link[@name='l']/inertial/mass[@value]`` to ``link[l].inertial...``."""
+def _element_field(element) -> str:
+    """Dotted field of an lxml element: ``link[l1].inertial.mass``."""
     parts = []
-    for tag, preds in re.findall(r"/([^/\[]+)((?:\[[^\]]*\])*)", xpath)[1:]:
-        name = re.search(r"@name='([^']*)'", preds)
-        attr = re.search(r"\[@(\w+)\]", preds)
-        parts.append(f"{tag}[{name.group(1)}]" if name else tag + (f".{attr.group(1)}"
-                                                                    if attr else ""))
-    return ".".join(parts)
+    while element is not None and element.getparent() is not None:
+        name = element.get("name")
+        parts.append(f"{element.tag}[{name}]" if name is not None else str(element.tag))
+        element = element.getparent()
+    return ".".join(reversed(parts))
+
+
+def _locate(root, message: str):
+    """Best guess of the element a location-less parser message is about: (field, line)."""
+    duplicate = re.search(r"defined multiple times: (\w+)", message)
+    quoted = re.findall(r"'([^']*)'", message)
+    for element in root.iter(tag=etree.Element):
+        twins = element.findall(duplicate.group(1)) if duplicate else []
+        if len(twins) > 1:
+            return _element_field(twins[1]), twins[1].sourceline
+        for attr, value in element.attrib.items():
+            if quoted and quoted[-1] in (value.strip(), *value.split()):
+                return f"{_element_field(element)}.{attr}", element.sourceline
+    return "", None
+
+
+def _parse_error(root, source: str, exc) -> DescriptionError:
+    """DescriptionError for an urdf_parser_py failure, located where possible."""
+    inner = " ".join(str(getattr(exc, "e", exc)).split())
+    if not isinstance(exc, _xml.ParseError):
+        inner = f"invalid URDF: {inner}"
+        field, line = _locate(root, inner)
+    else:
+        where, field, line = str(exc.path), "", None
+        try:
+            hits = root.getroottree().xpath(where)
+        except etree.Error:
+            hits = []
+        if hits:
+            attr = re.search(r"\[@(\w+)\]$", where)
+            field = _element_field(hits[0]) + (f".{attr.group(1)}" if attr else "")
+            line = hits[0].sourceline
+            value = hits[0].get(attr.group(1)) if attr else None
+            if value is not None and repr(value) not in inner:
+                inner += f", got {value!r}"
+        if inner.startswith("Invalid joint type"):
+            field += ".type"
+            inner = (f"unsupported joint type {inner.split(':', 1)[1].strip()!r}; expected "
+                     "revolute, continuous, prismatic or fixed")
+    return DescriptionError(source, field, inner + (f" (line {line})" if line else ""))
 
 
 def parse_urdf(path: Path, source: str):
@@ -83,27 +121,13 @@ def parse_urdf(path: Path, source: str):
     _xml.on_error = _xml_pkg.on_error = messages.append
     try:
         robot = _urdf.Robot.from_xml(root, _xml.Path("robot", tree=etree.ElementTree(root)))
-    except _xml.ParseError as exc:
-        where = str(exc.path)
-        try:
-            hits = root.getroottree().xpath(where)
-            line = f" (line {hits[0].sourceline})" if hits else ""
-        except etree.Error:
-            line = ""
-        inner = str(exc.e).strip()
-        field = _field_from_xpath(where)
-        if inner.startswith("Invalid joint type"):
-            field += ".type"
-            inner = (f"unsupported joint type {inner.split(':', 1)[1].strip()!r}; expected "
-                     "revolute, continuous, prismatic or fixed")
-        raise DescriptionError(source, field, f"{inner}{line}") from None
     except Exception as exc:  # urdf_parser_py raises bare ValueError/AssertionError too
-        raise DescriptionError(source, "", f"invalid URDF: {exc}") from None
+        raise _parse_error(root, source, exc) from None
     finally:
         _xml.on_error = _xml_pkg.on_error = saved
     for message in messages:
         if "defined multiple times" in message:
-            raise DescriptionError(source, "", f"invalid URDF: {message}")
+            raise _parse_error(root, source, ValueError(message))
         log.info("%s: %s", source, message)
     return robot, root
 
@@ -219,14 +243,15 @@ class _Converter:
         rpy = origin.rpy if origin and origin.rpy else (0, 0, 0)
         Ic = np.array(inertial.inertia.to_matrix(), dtype=float)
         try:
-            check_inertial(float(inertial.mass), xyz, Ic, self.tree.source, field, self.physical,
+            mass = float(inertial.mass)
+            check_inertial(mass, xyz, Ic, self.tree.source, field, self.physical,
                            parts=("mass", "origin.xyz", "inertia"))
+            R = X[:3, :3] @ np.array(rotation_from_rpy(rpy)[:3, :3], dtype=float)
+            return check_inertial(mass, X[:3, :3] @ xyz + X[:3, 3], R @ Ic @ R.T,
+                                  self.tree.source, field, physical=False)
         except DescriptionError as err:
             raise DescriptionError(err.source, err.field, err.message
                                    + self.tree.line("link", name)) from None
-        R = X[:3, :3] @ np.array(rotation_from_rpy(rpy)[:3, :3], dtype=float)
-        return standard_params_from_com(float(inertial.mass), X[:3, :3] @ xyz + X[:3, 3],
-                                        R @ Ic @ R.T)
 
     def merge(self, name: str, X: sp.Matrix, body: np.ndarray, driver=None) -> None:
         """Add link ``name`` and its off-chain subtree to ``body`` (``X``: body -> link)."""

@@ -1,0 +1,4 @@
+name: bad
+convention: standard
+notes: an unclosed flow sequence
+joints: [ {type: revolute, a: 1

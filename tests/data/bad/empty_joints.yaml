@@ -1,0 +1,4 @@
+name: bad
+convention: standard
+notes: no joints
+joints: []

@@ -1,0 +1,3 @@
+name: bad
+notes: the URDF file does not exist
+urdf: nothere.urdf
