@@ -1,10 +1,9 @@
 """Translate sympy expressions and :class:`~derive.program.Program` objects into CasADi graphs.
 
 :class:`SympyToCasadi` maps sympy expressions onto CasADi ``SX`` (or ``MX``) scalars. The walk is
-iterative (explicit stack, post-order), so deep sympy trees never hit the recursion limit, and it
-is memoised on the sympy expression, so a repeated subtree becomes one CasADi node.
-:func:`program_to_casadi` binds each assigned symbol of a program to the node of its expression,
-which keeps the program's sharing.
+iterative (explicit stack, post-order), so deep trees never hit the recursion limit, and memoised
+on the sympy expression, so a repeated subtree becomes one CasADi node. :func:`program_to_casadi`
+binds each assigned symbol to the node of its expression, which keeps a program's sharing.
 
 Semantics (each checked in ``tests/codegen/test_bridge.py``):
 
@@ -12,16 +11,17 @@ Semantics (each checked in ``tests/codegen/test_bridge.py``):
 * ``Piecewise`` becomes nested ``casadi.if_else``; it must end in a ``True`` branch. For ``SX``
   both branches are always evaluated (no short circuit); a NaN/Inf in the untaken branch does
   not leak (``if_else_zero`` gives an exact 0), but its cost is paid.
-* Integer powers are exact products: ``constpow`` expands ``x**n`` into ``sq``/``*`` chains by
-  repeated squaring (negative bases fine, no ``pow`` in C); ``x**-n`` is ``1/x**n``.
-  ``x**(k/2)`` uses ``sqrt``; other rational or float exponents use ``pow`` (NaN for a negative
-  base, like numpy; sympy's principal root is complex there).
+* Integer powers (``|n| <= 1024``) are ``sq``/``*`` chains by repeated squaring, cached so
+  ``x**2, x**3, x**6`` share nodes (negative bases fine, no ``pow`` in C); ``x**-n = 1/x**n``,
+  ``x**(k/2) = x**(k//2)*sqrt(x)``. Other exponents use ``pow`` (NaN for a negative base, as in
+  numpy; sympy's principal root is complex there).
 * ``Min``/``Max`` become ``fmin``/``fmax``, which ignore a NaN operand (numpy propagates it).
 * ``nan``, ``zoo``, ``oo``, ``-oo`` and ``I`` raise :class:`ValueError`.
 """
 
 from __future__ import annotations
 
+import gc
 import math
 from types import SimpleNamespace
 
@@ -70,7 +70,7 @@ _NON_FINITE = tuple(getattr(sp.core.numbers, n) for n in (
 
 def _is_neg_rational_pow(arg) -> bool:
     """``True`` for ``b**e`` with a negative rational ``e`` (a denominator factor of a Mul)."""
-    return arg.is_Pow and arg.exp.is_Rational and arg.exp.is_negative
+    return arg.is_Pow and arg.exp.is_Rational and arg.exp.p < 0  # no assumption queries
 
 
 _KIDS = SimpleNamespace(  # children of a node, in the order its combine function gets them
@@ -96,8 +96,8 @@ class SympyToCasadi:
 
     Notes
     -----
-    The cache lives as long as the converter: expressions converted by one instance share
-    their common subexpressions. :meth:`assign` binds further symbols (program variables).
+    The cache lives as long as the converter: expressions converted by one instance share their
+    subexpressions. :meth:`assign` binds further symbols (a program's intermediate variables).
 
     Examples
     --------
@@ -115,32 +115,20 @@ class SympyToCasadi:
         self.kind = kind
         self._bin, self._un = kind.binary, kind.unary
         self._one = kind(1.0)
-        self._memo, self._pos_pow_cache, self._bound = {}, {}, {}
+        self._memo, self._pos_pow_cache, self._consts = {}, {}, {}
         for s, v in items:
             if v.shape != (1, 1):
                 raise ValueError(f"value of symbol {s} must be 1x1, got shape {v.shape}")
             self._bind(s, v)
         self._handlers, self._tbl = {}, self._table()
 
-    @property
-    def symbols(self) -> dict:
-        """Bound symbols (mapping first, then assignments) and their CasADi values."""
-        return dict(self._bound)
-
     def assign(self, symbol, expr):
-        """Convert ``expr`` and bind ``symbol`` to the result.
-
-        Parameters
-        ----------
-        symbol : sympy.Symbol
-            A symbol not bound yet.
-        expr : sympy.Expr
-            Expression over already bound symbols.
+        """Convert ``expr`` (over bound symbols) and bind the new ``symbol`` to the result.
 
         Returns
         -------
         casadi.SX or casadi.MX
-            The 1x1 value now standing for ``symbol`` (the node of ``expr``, not a copy).
+            The 1x1 node now standing for ``symbol`` (the node of ``expr`` itself, no copy).
         """
         value = self.convert(expr)
         self._bind(symbol, value)
@@ -168,22 +156,24 @@ class SympyToCasadi:
         ValueError
             ``nan``, infinities, ``I``, or a ``Piecewise`` without a ``True`` branch.
         """
-        expr, memo = sp.sympify(expr), self._memo
+        expr = expr if isinstance(expr, sp.Basic) else sp.sympify(expr)
+        memo, handlers = self._memo, self._handlers
         stack = [(expr, None)]
+        pop, push = stack.pop, stack.append
         while stack:
-            node, kids = stack.pop()
-            if node in memo:
+            node, kids = pop()
+            if node in memo:            # a DAG node reached twice before it was combined
                 continue
-            handler = self._handlers.get(type(node))
-            if handler is None:
-                handler = self._handlers[type(node)] = self._resolve(type(node), node)
-            children, combine = handler
+            try:
+                children, combine = handlers[type(node)]
+            except KeyError:
+                children, combine = handlers[type(node)] = self._resolve(type(node), node)
             if kids is None:
                 kids = children(node)
-                todo = [k for k in kids if k not in memo]
+                todo = [(k, None) for k in kids if k not in memo]
                 if todo:
-                    stack.append((node, kids))
-                    stack.extend((k, None) for k in todo)
+                    push((node, kids))
+                    stack += todo
                     continue
             memo[node] = combine(node, [memo[k] for k in kids])
         return memo[expr]
@@ -199,19 +189,20 @@ class SympyToCasadi:
     def _bind(self, symbol, value):
         if not isinstance(symbol, sp.Symbol):
             raise TypeError(f"only sympy Symbols can be bound, got {_describe(symbol)}")
-        if symbol in self._bound:
+        if symbol in self._memo:       # symbols enter the memo only here
             raise ValueError(f"symbol {symbol} is bound twice")
-        self._bound[symbol] = value
         self._memo[symbol] = value
 
     def _const(self, value):
         try:
             value = float(value)
-        except OverflowError:
+        except OverflowError:          # an Integer or Rational beyond the double range
             value = math.inf
         if not math.isfinite(value):
             raise ValueError(f"non-finite constant {value} cannot be converted")
-        return self.kind(value)
+        if value not in self._consts:
+            self._consts[value] = self.kind(value)
+        return self._consts[value]
 
     def _table(self) -> dict:
         """Node class -> (children function, combine function)."""
@@ -220,7 +211,8 @@ class SympyToCasadi:
             sp.Symbol: (K.none, self._unknown_symbol),
             sp.Integer: (K.none, lambda n, v: const(int(n))),
             sp.Rational: (K.none, lambda n, v: const(n.p / n.q)),
-            sp.Float: (K.none, lambda n, v: const(n)), sp.NumberSymbol: (K.none, lambda n, v: const(n)),
+            sp.Float: (K.none, lambda n, v: const(n)),
+            sp.NumberSymbol: (K.none, lambda n, v: const(n)),
             boolalg.BooleanTrue: (K.none, lambda n, v: self._one),
             boolalg.BooleanFalse: (K.none, lambda n, v: self.kind(0.0)),
             sp.Mul: (K.mul, self._mul), sp.Pow: (K.pow, self._pow),
@@ -229,6 +221,7 @@ class SympyToCasadi:
             sp.Piecewise: (K.piecewise, self._piecewise),
             boolalg.Not: (K.args, lambda n, v: un(ca.OP_NOT, v[0])),
             boolalg.Implies: (K.args, lambda n, v: bi(ca.OP_OR, un(ca.OP_NOT, v[0]), v[1])),
+            boolalg.ITE: (K.args, lambda n, v: ca.if_else(*v)),   # sympy makes these in conds
         }
         table.update({c: (K.args, lambda n, v, op=op: un(op, v[0])) for c, op in _UNARY.items()})
         table.update({c: (K.args, lambda n, v, op=op: bi(ca.OP_DIV, self._one, un(op, v[0])))
@@ -261,21 +254,22 @@ class SympyToCasadi:
             acc = b(op, acc, v)
         return acc
 
-    def _pos_pow(self, base_expr, base, exp):
-        """``base**exp`` for a positive sympy Rational ``exp``, cached per (base, exp)."""
-        key = (base_expr, exp)
-        if key in self._pos_pow_cache:
-            return self._pos_pow_cache[key]
-        if exp.q == 1:
-            val = base if exp.p == 1 else self._bin(ca.OP_CONSTPOW, base, self.kind(float(exp.p)))
-        elif exp.q == 2:
-            val = self._un(ca.OP_SQRT, base)
-            k = (exp.p - 1) // 2
-            if k:
-                val = self._bin(ca.OP_MUL, self._pos_pow(base_expr, base, sp.Integer(k)), val)
-        else:
-            val = self._bin(ca.OP_CONSTPOW, base, self.kind(exp.p / exp.q))
-        self._pos_pow_cache[key] = val
+    def _pos_pow(self, base_expr, base, p, q=1):
+        """``base**(p/q)``, ``p, q > 0`` coprime, cached per (base, p, q) (see module notes)."""
+        key = (base_expr, p, q)
+        val = self._pos_pow_cache.get(key)
+        if val is None:
+            if q == 1 and p <= 1024:
+                val = (base if p == 1 else self._bin(ca.OP_MUL, base, self._pos_pow(
+                    base_expr, base, p - 1)) if p % 2 else self._un(
+                    ca.OP_SQ, self._pos_pow(base_expr, base, p // 2)))
+            elif q == 2:
+                val = self._un(ca.OP_SQRT, base)
+                if p > 1:
+                    val = self._bin(ca.OP_MUL, self._pos_pow(base_expr, base, p // 2), val)
+            else:
+                val = self._bin(ca.OP_CONSTPOW, base, self.kind(p / q))
+            self._pos_pow_cache[key] = val
         return val
 
     def _pow(self, node, vals):
@@ -283,11 +277,11 @@ class SympyToCasadi:
         if b is sp.S.Exp1:
             return self._un(ca.OP_EXP, base)
         if e.is_Rational:
-            if e.is_zero:
+            if e.p == 0:
                 return self._one
-            if e.is_positive:
-                return self._pos_pow(b, base, e)
-            return self._bin(ca.OP_DIV, self._one, self._pos_pow(b, base, -e))
+            if e.p > 0:
+                return self._pos_pow(b, base, e.p, e.q)
+            return self._bin(ca.OP_DIV, self._one, self._pos_pow(b, base, -e.p, e.q))
         if e.is_Float:
             return self._bin(ca.OP_CONSTPOW, base, self._const(e))
         return self._bin(ca.OP_POW, base, vals[1])
@@ -296,15 +290,13 @@ class SympyToCasadi:
         num, den, neg = [], [], False
         for a, v in zip(node.args, vals):
             if a.is_Rational:
-                p, q = a.p, a.q
-                if p < 0:
-                    neg, p = not neg, -p
+                neg, p, q = neg ^ (a.p < 0), abs(a.p), a.q
                 if p != 1:
                     num.append(self._const(p))
                 if q != 1:
                     den.append(self._const(q))
             elif _is_neg_rational_pow(a):
-                den.append(self._pos_pow(a.base, v, -a.exp))
+                den.append(self._pos_pow(a.base, v, -a.exp.p, a.exp.q))
             else:
                 num.append(v)
         out = self._fold(ca.OP_MUL, num) if num else self._one
@@ -368,9 +360,15 @@ def program_to_casadi(program, sx_inputs=None):
             raise ValueError(f"input {name!r}: expected shape ({len(syms)}, 1), got {vec.shape}")
         pairs.extend(zip(syms, ca.vertsplit(vec) if len(syms) else []))
     conv = SympyToCasadi(pairs, kind=type(sx_inputs[0]) if sx_inputs else ca.SX)
-    for symbol, expr in program.assignments:
-        conv.assign(symbol, expr)
-    outputs = [conv.convert_matrix(M) for _, M in program.outputs]
+    gc_was_enabled = gc.isenabled()
+    gc.disable()  # the walk allocates many acyclic objects; cyclic GC passes cost ~30% here
+    try:
+        for symbol, expr in program.assignments:
+            conv.assign(symbol, expr)
+        outputs = [conv.convert_matrix(M) for _, M in program.outputs]
+    finally:
+        if gc_was_enabled:
+            gc.enable()
     return sx_inputs, outputs
 
 

@@ -1,0 +1,1 @@
+"""Tests of the code generation package (sympy -> CasADi bridge, emitted C and wrappers)."""
