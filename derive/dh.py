@@ -68,9 +68,11 @@ class _Numbers:
         return snap_angle(value) if angle else value
 
     def number(self, raw, field: str) -> float:
-        """Float value of a number or expression string, symbols substituted."""
+        """Float value of a number or expression string, symbols substituted (not recorded)."""
+        if not isinstance(raw, str):
+            return _finite(raw, self.source, field)
         subs = {self.symbols[k]: v for k, v in self.values.items()}
-        return float(self.expr(raw, field).xreplace(subs))
+        return float(parse_expression(raw, self.symbols, self.source, field).xreplace(subs))
 
     def kinematic_symbols(self) -> tuple:
         """``(Symbol, value)`` pairs of the used symbols, in declaration order."""

@@ -57,20 +57,36 @@ def available_robots() -> list:
     return sorted({p.stem for p in ROBOTS_DIR.iterdir() if p.suffix in suffixes})
 
 
-def _check_duplicate_keys(node, source: str, path: list) -> None:
-    if isinstance(node, yaml.MappingNode):
-        seen = set()
-        for key_node, value_node in node.value:
-            key = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
-            if key is not None and key in seen:
-                line = key_node.start_mark.line + 1
-                raise DescriptionError(source, field_path(path + [key]),
-                                       f"duplicate key {key!r} (line {line})")
-            seen.add(key)
-            _check_duplicate_keys(value_node, source, path + [key])
-    elif isinstance(node, yaml.SequenceNode):
-        for i, item in enumerate(node.value):
-            _check_duplicate_keys(item, source, path + [i])
+_MAX_NODES = 100_000
+
+
+def _check_node_tree(root, source: str) -> None:
+    """Reject duplicate mapping keys, and alias expansions that are cyclic or huge."""
+    def path(link) -> list:  # links are (parent link, key) pairs, so pushing is O(1)
+        out = []
+        while link is not None:
+            link, key = link
+            out.append(key)
+        return out[::-1]
+
+    stack, count = [(root, None)], 0
+    while stack:
+        node, link = stack.pop()
+        count += 1
+        if count > _MAX_NODES:
+            raise DescriptionError(source, field_path(path(link)[:1]), "the document expands to "
+                                   f"more than {_MAX_NODES} nodes (recursive or nested aliases?)")
+        if isinstance(node, yaml.MappingNode):
+            seen = set()
+            for key_node, value_node in node.value:
+                key = key_node.value if isinstance(key_node, yaml.ScalarNode) else None
+                if key is not None and key in seen:
+                    raise DescriptionError(source, field_path(path((link, key))), "duplicate "
+                                           f"key {key!r} (line {key_node.start_mark.line + 1})")
+                seen.add(key)
+                stack.append((value_node, (link, key)))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((item, (link, i)) for i, item in enumerate(node.value))
 
 
 def _line_of(root, field: str) -> int:
@@ -109,7 +125,7 @@ def read_yaml(path: Path, source: str):
         node = loader.get_single_node()
         if node is None:
             raise DescriptionError(source, "", "the file is empty")
-        _check_duplicate_keys(node, source, [])
+        _check_node_tree(node, source)
         return loader.construct_document(node), node
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)

@@ -269,6 +269,7 @@ BAD_CASES = [
     ("infinite_length.yaml", "joints[0].a", "inf"),
     ("not_a_mapping.yaml", "", "mapping"),
     ("empty.yaml", "", "empty"),
+    ("recursive_alias.yaml", "name", "aliases"),
     ("bad_mass_value.urdf", "link[link1].inertial.mass", "'abc'"),
     ("duplicate_inertial.urdf", "link[link1].inertial", "inertial"),
     ("zero_axis.urdf", "joint[j1].axis", "[0.0, 0.0, 0.0]"),
