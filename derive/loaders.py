@@ -14,6 +14,7 @@ the dotted field path and the offending value; YAML-related errors also give the
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 from pathlib import Path
 from typing import Union
 
@@ -145,11 +146,12 @@ def _wrapper_description(doc: dict, source: str, base_dir: Path) -> RobotDescrip
     friction = {joint: {kind: float(values[key]) for key, kind in EXTRA_FIELDS.items()
                         if key in values}
                 for joint, values in doc.get("friction", {}).items()}
-    return _urdf.description_from_urdf(
+    desc = _urdf.description_from_urdf(
         urdf_path, source=_display(urdf_path), name=doc["name"], notes=doc["notes"].strip(),
         base_link=doc.get("base_link"), tip_link=doc.get("tip_link"),
         gravity=doc.get("gravity"), actuators=doc.get("actuators"), friction=friction,
         inertia_check=doc.get("inertia_check", "physical"), options_source=source)
+    return replace(desc, source=source)  # the file that was loaded: the wrapper
 
 
 def description_from_dict(doc, source: str = "<memory>",

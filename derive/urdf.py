@@ -165,7 +165,10 @@ class _Tree:
         if unreachable:
             raise DescriptionError(source, "", "links not connected to the root (a cycle): "
                                                f"{', '.join(sorted(unreachable))}")
-        self._moving = {}
+        self.has_moving = {}  # link -> whether its subtree has a moving joint
+        for name in reversed(self.subtree(self.root)):
+            self.has_moving[name] = any(j.type != "fixed" or self.has_moving[j.child]
+                                        for j in self.children[name])
 
     def line(self, kind: str, name: str) -> str:
         hits = self.root_element.xpath(f"{kind}[@name=$n]", n=name)
@@ -184,18 +187,12 @@ class _Tree:
             stack.extend(j.child for j in reversed(self.children[name]))
         return out
 
-    def has_moving(self, link: str) -> bool:
-        if link not in self._moving:
-            self._moving[link] = any(j.type != "fixed" or self.has_moving(j.child)
-                                     for j in self.children[link])
-        return self._moving[link]
-
     def automatic_tip(self, base: str) -> str:
         """Tip link of the single moving chain below ``base`` (see the module docstring)."""
         link = base
         while True:
             branches = [j for j in self.children[link]
-                        if j.type != "fixed" or self.has_moving(j.child)]
+                        if j.type != "fixed" or self.has_moving[j.child]]
             if len(branches) > 1:
                 raise self.error("link", link, "", f"the tree branches at link {link!r} into "
                                  f"{', '.join(repr(j.name) for j in branches)}; name tip_link "
@@ -255,20 +252,24 @@ class _Converter:
 
     def merge(self, name: str, X: sp.Matrix, body: np.ndarray, driver=None) -> None:
         """Add link ``name`` and its off-chain subtree to ``body`` (``X``: body -> link)."""
-        if self.tree.links[name].inertial is not None:
-            body += self.link_params(name, np.array(X, dtype=float))
-        elif driver is not None:
+        if self.tree.links[name].inertial is None and driver is not None:
             raise self.tree.error("link", name, ".inertial", f"link {name!r} moved by joint "
                                   f"{driver!r} has no <inertial>")
-        for j in self.tree.children[name]:
-            if j.name in self.on_path:
-                continue
-            if j.type not in ("fixed",) + tuple(_MOVING):
-                raise self.tree.error("joint", j.name, ".type", f"joint {j.name!r} of type "
-                                      f"{j.type!r} cannot be merged into a rigid body")
-            if j.type != "fixed":
-                log.info("%s: joint %r is off the chain, locked at 0", self.tree.source, j.name)
-            self.merge(j.child, X * _origin(j.origin), body)
+        stack = [(name, X)]
+        while stack:
+            link, T = stack.pop()
+            if self.tree.links[link].inertial is not None:
+                body += self.link_params(link, np.array(T, dtype=float))
+            for j in self.tree.children[link]:
+                if j.name in self.on_path:
+                    continue
+                if j.type not in ("fixed",) + tuple(_MOVING):
+                    raise self.tree.error("joint", j.name, ".type", f"joint {j.name!r} of type "
+                                          f"{j.type!r} cannot be merged into a rigid body")
+                if j.type != "fixed":
+                    log.info("%s: joint %r is off the chain, locked at 0", self.tree.source,
+                             j.name)
+                stack.append((j.child, T * _origin(j.origin)))
 
 
 def _axis(j, tree: _Tree) -> tuple:

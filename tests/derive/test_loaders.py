@@ -204,6 +204,7 @@ def test_urdf_off_axis_joint_rotates_about_its_axis(caplog, capsys):
 
 def test_arm6_wrapper_and_bare_urdf():
     wrapped, bare = load_description("arm6"), load_description(ROBOTS_DIR / "arm6.urdf")
+    assert (wrapped.source, bare.source) == ("robots/arm6.yaml", "robots/arm6.urdf")
     assert wrapped.name == bare.name == "arm6" and wrapped.n == bare.n == 6
     assert wrapped.actuators == (2,) * 6 and bare.actuators == (1,) * 6
     # tool0 hangs 0.02 + 0.06 below link 6; the bare file has two fixed leaves there
@@ -221,8 +222,11 @@ def test_arm6_wrapper_and_bare_urdf():
     assert bare.joints[0].extras == {}
 
 
-def test_wrapper_tip_on_a_branched_tree_locks_the_other_branch():
-    desc = load_description(URDF / "branched_tip.yaml")
+def test_wrapper_tip_on_a_branched_tree_locks_the_other_branch(caplog):
+    with caplog.at_level(logging.INFO, logger="derive.urdf"):
+        desc = load_description(URDF / "branched_tip.yaml")
+    assert "'jb' is off the chain" in caplog.text
+    assert desc.source.endswith("branched_tip.yaml")
     assert [j.name for j in desc.joints] == ["j1", "ja"] and desc.actuators == (1, 3)
     assert desc.joints[1].extras == {"fv": 0.1, "off": -0.2}
     # arm_b (0.5 kg point at 0.3 + 0.1 along x) is locked at zero and merged into link1
