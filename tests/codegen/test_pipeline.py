@@ -15,6 +15,7 @@ from codegen import emit, pipeline, render
 from tests.codegen.toy_model import toy_model
 
 ROOT = Path(__file__).resolve().parents[2]
+GOLDEN = sorted(p.parent.name for p in (ROOT / "generated").glob("*/params.json"))
 EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "_build.py",
             "_runtime.py", "example.c", "model.md", "model.tex", "params.json", "{r}.c", "{r}.h",
             "{r}_api.c", "{r}_functions.casadi"]
@@ -123,6 +124,23 @@ def test_regenerating_replaces_the_package(toy, tmp_path):
     (out / "stale.txt").write_text("old")
     pipeline.generate(toy, out, compile_check=False)
     assert not (out / "stale.txt").exists()
+
+
+@pytest.mark.parametrize("robot", GOLDEN)
+def test_committed_package_is_up_to_date(robot, tmp_path):
+    """generated/<robot> is the golden copy; `make gen ROBOT=<robot>` is the update switch."""
+    import importlib
+
+    import derive
+
+    pipeline.generate(derive.load(robot), tmp_path / robot, compile_check=False)
+    fresh, golden = _tree(tmp_path / robot), _tree(ROOT / "generated" / robot)
+    stale = sorted(k for k in fresh.keys() | golden.keys() if fresh.get(k) != golden.get(k))
+    assert not stale, (f"generated/{robot} differs from a fresh generation in {stale}: run "
+                       f"`make gen ROBOT={robot}` and commit the result")
+    pkg = importlib.import_module(f"generated.{robot}")
+    assert pkg.ROBOT == robot and pkg.inverse_dynamics(*[[0.0] * pkg.N_JOINTS] * 3).shape == (
+        pkg.N_JOINTS,)
 
 
 # -- early checks -----------------------------------------------------------------------------
