@@ -115,13 +115,13 @@ def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
         Exact where the text is exact (``"1/2"`` gives ``Rational(1, 2)``).
     """
     def fail(why: str):
-        raise DescriptionError(source, field, f"{why} in expression {text!r}")
+        raise DescriptionError(source, field, f"{why} in expression {show(text)}")
 
     def build(node):
         if isinstance(node, ast.Expression):
             return build(node.body)
         if isinstance(node, ast.Constant) and type(node.value) in (int, float):
-            if not math.isfinite(node.value):
+            if isinstance(node.value, float) and not math.isfinite(node.value):
                 fail(f"non-finite number {node.value}")
             return exact_number(node.value)
         if isinstance(node, ast.Name):
@@ -132,7 +132,10 @@ def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
             declared = ", ".join(symbols) or "none"
             fail(f"name {node.id!r} is not declared in 'symbols' (declared: {declared})")
         if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-            return _BINARY[type(node.op)](build(node.left), build(node.right))
+            left, right = build(node.left), build(node.right)
+            if isinstance(node.op, ast.Pow) and not (right.is_number and abs(right) <= 64):
+                fail(f"exponent {right} is not a number of magnitude <= 64")
+            return _BINARY[type(node.op)](left, right)
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
             operand = build(node.operand)
             return -operand if isinstance(node.op, ast.USub) else operand
@@ -141,17 +144,27 @@ def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
             return _FUNCTIONS[node.func.id](build(node.args[0]))
         fail(f"unsupported construct {ast.unparse(node)!r}")
 
+    if len(text) > 1000:
+        fail("more than 1000 characters")
     try:
-        tree = ast.parse(text.strip(), mode="eval")
-    except SyntaxError:
+        expr = build(ast.parse(text.strip(), mode="eval"))
+    except DescriptionError:
+        raise
+    except (SyntaxError, ValueError, OverflowError):  # ValueError: too long integer literals
         fail("syntax error")
-    try:
-        expr = build(tree)
     except ZeroDivisionError:
         fail("division by zero")
-    if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or (not expr.free_symbols
-                                                   and not expr.is_real):
+    except RecursionError:
+        fail("nesting too deep")
+    if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
         fail("value is not a finite real number")
+    if not expr.free_symbols:
+        try:
+            finite = bool(expr.is_real) and math.isfinite(float(expr))
+        except (OverflowError, TypeError):
+            finite = False
+        if not finite:
+            fail("value is not a finite real number")
     return expr
 
 

@@ -16,6 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from jsonschema import Draft202012Validator
 
+from derive.checks import parse_expression
 from derive.description import DescriptionError, rpy_matrix, standard_params_from_com
 from derive.loaders import (ROBOTS_DIR, available_robots, description_from_dict,
                             load_description)
@@ -322,6 +323,25 @@ def test_unsupported_suffix(tmp_path):
     p = tmp_path / "robot.json"
     p.write_text("{}")
     assert "unsupported file type '.json'" in _error(p).message
+
+
+_BAD_EXPRESSIONS = ["9**9**9**9", "(10**60)**64", "1" * 999, "(" * 300 + "1" + ")" * 300,
+                    "sqrt(-1)", "1/0", "l**l", "2pi", "x", "sin(1)", "[1][0]", "l.real",
+                    "1 if l else 2", "x" * 1001]
+
+
+@pytest.mark.parametrize("text", _BAD_EXPRESSIONS)
+def test_expression_parser_rejects_code_and_unbounded_values(text):
+    with pytest.raises(DescriptionError) as info:
+        parse_expression(text, {"l": sp.Symbol("l", real=True)}, "src.yaml", "joints[0].a")
+    assert info.value.field == "joints[0].a" and "expression" in info.value.message
+
+
+def test_expression_parser_is_exact():
+    l1 = sp.Symbol("l1", real=True)
+    assert parse_expression("-pi/2 + l1/2", {"l1": l1}, "s", "f") == -sp.pi / 2 + l1 / 2
+    assert parse_expression("1/3", {}, "s", "f") == sp.Rational(1, 3)
+    assert parse_expression("sqrt(2)/2", {}, "s", "f") == sp.sqrt(2) / 2
 
 
 def _error(arg) -> DescriptionError:
