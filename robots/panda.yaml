@@ -11,9 +11,10 @@ notes: >
   masses (kg), centres of mass (m, link frame) and inertia about the COM (kg m^2, axes of the
   link frame) of the retrieved feasible set, as listed in Tables VIII-IX of the paper's
   supplementary material and transcribed in the authors' public repository
-  (marcocognetti/FrankaEmikaPandaDynModel, matlab/ConvertDynPars2VREP/DynPars2VREP.m). Link 7
-  is the bare link without gripper. The paper's sigmoid friction model is not representable
-  as viscous plus Coulomb terms and is left out. One actuator per joint, as on the robot.
+  (marcocognetti/FrankaEmikaPandaDynModel, matlab/ConvertDynPars2VREP/DynPars2VREP.m); link 7
+  carries whatever end-effector load the identification experiments had (see the paper). The
+  paper's sigmoid friction model is not representable as viscous plus Coulomb terms and is
+  left out. One actuator per joint, as on the robot.
 gravity: [0, 0, -9.81]
 symbols: {d1: 0.333, d3: 0.316, a4: 0.0825, a5: -0.0825, d5: 0.384, a7: 0.088, dF: 0.107}
 tool: {xyz: [0, 0, dF], rpy: [0, 0, 0]}
