@@ -6,9 +6,11 @@ same straight-line program), at random states with perturbed parameters.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
+import sys
 import threading
 import warnings
 from pathlib import Path
@@ -212,6 +214,47 @@ def test_makefile_builds_library_and_example(small, tmp_path):
     assert "tau[0] =" in proc.stdout
     for f in (f"lib{model.name}.a", f"lib{model.name}.so", "example"):
         assert (work / "build" / f).is_file()
+
+
+def test_cmake_builds_library_and_example(small, tmp_path):
+    model, _, out, _ = small
+    cmake = shutil.which("cmake")
+    if cmake is None:
+        pytest.skip("no cmake")
+    work = tmp_path / model.name
+    shutil.copytree(out, work, ignore=shutil.ignore_patterns("build"))
+    for cmd in ([cmake, "-S", str(work), "-B", str(tmp_path / "b")],
+                [cmake, "--build", str(tmp_path / "b")]):
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+    proc = subprocess.run([str(tmp_path / "b" / f"{model.name}_example")], capture_output=True,
+                          text=True)
+    assert proc.returncode == 0 and "tau[0] =" in proc.stdout
+
+
+_STANDALONE = """
+import sys
+for blocked in ("sympy", "derive", "codegen", "casadi", "jinja2"):
+    sys.modules[blocked] = None  # importing any of them now fails
+sys.path.insert(0, sys.argv[1])
+import {robot} as pkg
+n = pkg.N_JOINTS
+print(pkg.backend(), pkg.inverse_dynamics([0.1] * n, [0.0] * n, [0.0] * n).tolist())
+"""
+
+
+def test_package_works_standalone_without_the_repository(small, tmp_path):
+    model, _, out, pkg = small
+    shutil.copytree(out, tmp_path / model.name, ignore=shutil.ignore_patterns("build"))
+    proc = subprocess.run([sys.executable, "-c", _STANDALONE.format(robot=model.name),
+                           str(tmp_path)], cwd=tmp_path, capture_output=True, text=True,
+                          env=dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache")))
+    assert proc.returncode == 0, proc.stderr
+    backend, tau = proc.stdout.split(" ", 1)
+    n = pkg.N_JOINTS
+    assert backend == "c"
+    np.testing.assert_array_equal(json.loads(tau), pkg.inverse_dynamics([0.1] * n, [0.0] * n,
+                                                                  [0.0] * n))
 
 
 def test_python_single_and_batched_match_sympy(generated):
