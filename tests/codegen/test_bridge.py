@@ -1,20 +1,21 @@
 """The sympy -> CasADi bridge, construct by construct.
 
-Every construct is converted, wrapped in a :class:`casadi.Function` and evaluated at seeded random
-points; the reference is ``sympy.lambdify(..., "numpy")`` of the same expression, to 1e-12
-relative. Edge cases (zeros, negative bases, branch boundaries, NaN in untaken branches), deep and
-DAG-shaped trees, programs with shared assignments and empty input groups, error reporting, a
-conversion-speed check and a C compile check follow.
+Each construct is converted, wrapped in a :class:`casadi.Function` and evaluated at seeded random
+points against ``sympy.lambdify(..., "numpy")`` to 1e-12 relative. Then edge values, deep and
+DAG-shaped trees, programs (sharing, empty groups), errors, speed, and the generated C.
 """
 
 from __future__ import annotations
 
+import inspect
 import math
 import random
 import re
 import shutil
 import subprocess
+import sys
 import time
+from functools import partial, reduce
 
 import casadi as ca
 import numpy as np
@@ -29,32 +30,27 @@ from codegen.sympy_to_casadi import (SympyToCasadi, UnknownSymbolError,
 from derive.program import Program
 
 X, Y, Z = SYMS = sp.symbols("x y z", real=True)
-R = sp.Rational
-RTOL = 1e-12
-N_POINTS = 64
+R, RTOL = sp.Rational, 1e-12
 
 
-def _points(domain: str, n: int = N_POINTS, seed: int = 0) -> np.ndarray:
+_DOMAINS = {  # name -> sampler(rng, shape); "grid" has exact zeros, ties and integers
+    "any": lambda r, s: r.uniform(-3.0, 3.0, s), "pos": lambda r, s: r.uniform(0.05, 4.0, s),
+    "unit": lambda r, s: r.uniform(-0.99, 0.99, s), "ge1": lambda r, s: r.uniform(1.01, 4.0, s),
+    "nonzero": lambda r, s: r.choice([-1.0, 1.0], s) * r.uniform(0.2, 3.0, s),
+    "grid": lambda r, s: r.choice([-2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0], s)}
+
+
+def _points(domain: str, n: int = 64, seed: int = 0) -> np.ndarray:
     """``(n, 3)`` sample points of a named domain."""
-    rng = np.random.default_rng(seed)
-    if domain == "any":
-        return rng.uniform(-3.0, 3.0, (n, 3))
-    if domain == "pos":
-        return rng.uniform(0.05, 4.0, (n, 3))
-    if domain == "nonzero":
-        return rng.choice([-1.0, 1.0], (n, 3)) * rng.uniform(0.2, 3.0, (n, 3))
-    if domain == "unit":
-        return rng.uniform(-0.99, 0.99, (n, 3))
-    if domain == "ge1":
-        return rng.uniform(1.01, 4.0, (n, 3))
-    if domain == "grid":  # exact zeros, ties and integers
-        return rng.choice([-2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0], (n, 3))
-    raise ValueError(domain)
+    return _DOMAINS[domain](np.random.default_rng(seed), (n, 3))
 
 
 def _casadi_function(expr, syms=SYMS, kind=ca.SX):
+    """``f(*syms)`` of one expression, or of a column of them for a list."""
     xs = [kind.sym(s.name) for s in syms]
-    return ca.Function("f", xs, [SympyToCasadi(dict(zip(syms, xs))).convert(expr)])
+    conv = SympyToCasadi(dict(zip(syms, xs)))
+    out = ca.vertcat(*map(conv.convert, expr)) if isinstance(expr, list) else conv.convert(expr)
+    return ca.Function("f", xs, [out])
 
 
 def _casadi_eval(expr, pts, syms=SYMS, kind=ca.SX) -> np.ndarray:
@@ -69,11 +65,10 @@ def _numpy_eval(expr, pts, syms=SYMS) -> np.ndarray:
     return np.broadcast_to(np.asarray(out, dtype=float), (len(pts),))
 
 
-def _check(expr, domain="any", syms=SYMS, kind=ca.SX):
+def _check(expr, domain="any", kind=ca.SX):
     pts = _points(domain)
-    got, want = _casadi_eval(expr, pts, syms, kind), _numpy_eval(expr, pts, syms)
+    got, want = _casadi_eval(expr, pts, SYMS, kind), _numpy_eval(expr, pts)
     np.testing.assert_allclose(got, want, rtol=RTOL, atol=1e-300, err_msg=str(expr))
-    return got
 
 
 ZOO = [  # (id, expression, sample domain)
@@ -83,11 +78,11 @@ ZOO = [  # (id, expression, sample domain)
     ("div_pow", X * Z / Y ** 2, "nonzero"), ("div_sqrt", X / sp.sqrt(Y), "pos"),
     ("pow2", X ** 2, "any"), ("pow3_neg_base", X ** 3, "any"), ("pow4", (X - Y) ** 4, "any"),
     ("pow7", X ** 7, "any"), ("pow10", X ** 10, "any"), ("pow_m1", 1 / X, "nonzero"),
-    ("pow_m2", X ** -2, "nonzero"), ("pow_m3", X ** -3, "nonzero"),
-    ("pow_m5", (X + 4) ** -5, "any"), ("sqrt", sp.sqrt(X), "pos"),
-    ("rsqrt", 1 / sp.sqrt(X), "pos"), ("pow_3_2", X ** R(3, 2), "pos"),
-    ("pow_m3_2", X ** R(-3, 2), "pos"), ("pow_5_2", X ** R(5, 2), "pos"),
-    ("pow_1_3", X ** R(1, 3), "pos"), ("pow_m2_3", X ** R(-2, 3), "pos"),
+    ("pow_m2", X ** -2, "nonzero"), ("pow_m3", X ** -3, "nonzero"), ("sqrt", sp.sqrt(X), "pos"),
+    ("pow_m5", (X + 4) ** -5, "any"), ("rsqrt", 1 / sp.sqrt(X), "pos"),
+    ("pow_3_2", X ** R(3, 2), "pos"), ("pow_m3_2", X ** R(-3, 2), "pos"),
+    ("pow_5_2", X ** R(5, 2), "pos"), ("pow_1_3", X ** R(1, 3), "pos"),
+    ("pow_m2_3", X ** R(-2, 3), "pos"),
     ("pow_float", X ** 2.5, "pos"), ("pow_float_int", X ** sp.Float(3.0), "any"),
     ("pow_symbolic", X ** Y, "pos"), ("pow_number_base", 2 ** X, "any"),
     ("sin", sp.sin(X), "any"), ("cos", sp.cos(X), "any"), ("tan", sp.tan(X), "unit"),
@@ -114,6 +109,12 @@ ZOO = [  # (id, expression, sample domain)
     ("piecewise_xor", sp.Piecewise((X, sp.Xor(X > 0, Y > 0)), (Z, True)), "any"),
     ("piecewise_ite", sp.Piecewise((X, sp.ITE(X > Y, Y > 0, Z > 0)), (Y, True)), "any"),
     ("piecewise_implies", sp.Piecewise((X, sp.Implies(X > 0, Y > 0)), (Z, True)), "any"),
+    ("piecewise_bool_consts", sp.Piecewise((X, sp.false), (2 * X, X > 0), (3, sp.true),
+                                           evaluate=False), "any"),
+    # untaken branches that are NaN or Inf on the grid (log/sqrt of negatives, 1/0) must not leak
+    ("guard_log", sp.Piecewise((sp.log(X), X > 0), (0, True)), "grid"),
+    ("guard_sqrt", sp.Piecewise((sp.sqrt(X), X >= 0), (-1, True)), "grid"),
+    ("guard_div", sp.Piecewise((1 / X, sp.Ne(X, 0)), (5, True)), "grid"),
     ("piecewise_nested", sp.Piecewise((sp.Piecewise((1, Y > 0), (2, True)), X > 0),
                                       (3, True)), "any"),
     ("integer", X + 7, "any"), ("big_integer", X * 10 ** 15, "any"),
@@ -125,14 +126,10 @@ ZOO = [  # (id, expression, sample domain)
 ]
 
 
+@pytest.mark.parametrize("kind", [ca.SX, ca.MX], ids=["SX", "MX"])
 @pytest.mark.parametrize("expr, domain", [(e, d) for _, e, d in ZOO], ids=[i for i, _, _ in ZOO])
-def test_zoo_matches_numpy(expr, domain):
-    _check(expr, domain)
-
-
-@pytest.mark.parametrize("expr, domain", [(e, d) for _, e, d in ZOO], ids=[i for i, _, _ in ZOO])
-def test_zoo_with_mx(expr, domain):
-    _check(expr, domain, kind=ca.MX)
+def test_zoo_matches_numpy(expr, domain, kind):
+    _check(expr, domain, kind)
 
 
 _UNARY_OPS = [sp.sin, sp.cos, sp.tanh, sp.atan, sp.Abs, sp.sign, sp.floor,
@@ -143,17 +140,15 @@ _BINARY_OPS = [lambda a, b: a + b, lambda a, b: a - b, lambda a, b: a * b, sp.Mi
                lambda a, b: sp.Piecewise((a, a > b), (b - a, True), evaluate=False)]
 
 
-def _expr_trees():
-    leaves = st.sampled_from([X, Y, Z, sp.Integer(2), R(-1, 3), sp.Float(0.75), sp.pi])
-
-    def extend(kids):
-        return st.one_of(
-            st.tuples(st.sampled_from(_UNARY_OPS), kids).map(lambda t: t[0](t[1])),
-            st.tuples(st.sampled_from(_BINARY_OPS), kids, kids).map(lambda t: t[0](t[1], t[2])))
-    return st.recursive(leaves, extend, max_leaves=12)
+_EXPR_TREES = st.recursive(
+    st.sampled_from([X, Y, Z, sp.Integer(2), R(-1, 3), sp.Float(0.75), sp.pi]),
+    lambda kids: st.one_of(
+        st.tuples(st.sampled_from(_UNARY_OPS), kids).map(lambda t: t[0](t[1])),
+        st.tuples(st.sampled_from(_BINARY_OPS), kids, kids).map(lambda t: t[0](t[1], t[2]))),
+    max_leaves=12)
 
 
-@given(_expr_trees())
+@given(_EXPR_TREES)
 def test_random_expression_trees(expr):
     """Random compositions of bounded operations agree with numpy (absolute floor 1e-12)."""
     pts = _points("any", 8, seed=3)
@@ -168,18 +163,16 @@ def test_integer_powers_property(n, x):
 
 
 def test_exact_edge_values():
-    xs = [ca.SX.sym(n) for n in "xyz"]
-    conv = SympyToCasadi(dict(zip(SYMS, xs)))
-    exprs = [sp.sign(X), sp.Abs(X), sp.Heaviside(X), sp.Heaviside(X, 1), X ** 3, X ** -3,
-             X ** 10, sp.Min(X, Y, Z), sp.Max(X, Y, Z), sp.floor(X), sp.ceiling(X)]
-    g = ca.Function("g", xs, [ca.vertcat(*[conv.convert(e) for e in exprs])])
+    g = _casadi_function([sp.sign(X), sp.Abs(X), sp.Heaviside(X), sp.Heaviside(X, 1), X ** 3,
+                          X ** -3, X ** 10, sp.Min(X, Y, Z), sp.Max(X, Y, Z), sp.floor(X),
+                          sp.ceiling(X), sp.true, sp.false])
 
     def at(*v):
         return np.asarray(g(*v)).ravel().tolist()
 
     assert at(0.0, 1.0, 2.0)[:4] == [0.0, 0.0, 0.5, 1.0]
     assert at(-1.5, 1.0, 2.0) == [-1.0, 1.5, 0.0, 0.0, -3.375, 1 / -3.375, 1.5 ** 10, -1.5,
-                                  2.0, -2.0, -1.0]
+                                  2.0, -2.0, -1.0, 1.0, 0.0]
     assert at(-2.0, 5.0, -7.0)[4:9] == [-8.0, -0.125, 1024.0, -7.0, 5.0]
     assert math.isnan(at(math.nan, 0.0, 0.0)[0])                  # sign(nan) is nan
 
@@ -187,36 +180,15 @@ def test_exact_edge_values():
 def test_piecewise_hits_every_branch_and_boundaries():
     pw = sp.Piecewise((X ** 2, X < 0), (sp.sin(X), X <= 1), (Y, True))
     f = _casadi_function(pw, (X, Y))
-    for x, want in [(-2.0, 4.0), (-1e-300, 1e-600), (0.0, 0.0), (0.5, math.sin(0.5)),
+    for x, want in [(-2.0, 4.0), (-0.5, 0.25), (0.0, 0.0), (0.5, math.sin(0.5)),
                     (1.0, math.sin(1.0)), (1.0 + 1e-15, 7.0), (3.0, 7.0)]:
         assert float(f(x, 7.0)) == want
-
-
-def test_untaken_nan_and_inf_branches_do_not_leak():
-    guarded = [sp.Piecewise((sp.log(X), X > 0), (0, True)),
-               sp.Piecewise((sp.sqrt(X), X >= 0), (-1, True)),
-               sp.Piecewise((1 / X, sp.Ne(X, 0)), (5, True))]
-    g = ca.Function("g", [xs := ca.SX.sym("x")],
-                    [ca.vertcat(*[SympyToCasadi({X: xs}).convert(e) for e in guarded])])
-    assert np.asarray(g(-1.0)).ravel().tolist() == [0.0, -1.0, -1.0]
-    assert np.asarray(g(0.0)).ravel().tolist() == [0.0, 0.0, 5.0]
-
-
-def test_boolean_constants():
-    conv = SympyToCasadi({X: ca.SX.sym("x")})
-    assert float(ca.evalf(conv.convert(sp.true))) == 1.0
-    assert float(ca.evalf(conv.convert(sp.false))) == 0.0
-    pw = sp.Piecewise((X, sp.false), (2 * X, X > 0), (3, sp.true), evaluate=False)
-    f = _casadi_function(pw, (X,))
-    assert float(f(2.0)) == 4.0 and float(f(-2.0)) == 3.0
 
 
 def test_memo_shares_subtrees():
     xs = ca.SX.sym("x")
     conv = SympyToCasadi({X: xs})
-    a = conv.convert(sp.sin(X) * sp.cos(X))
-    b = conv.convert(sp.sin(X) * sp.cos(X))
-    assert ca.is_equal(a, b, 0)                           # the very same node
+    assert ca.is_equal(conv.convert(sp.sin(X) * sp.cos(X)), conv.convert(sp.cos(X) * sp.sin(X)), 0)
     f = ca.Function("f", [xs], [conv.convert(sp.sin(X) * sp.cos(X) + sp.sin(X) ** 2)])
     assert f.n_instructions() == 7                        # in, sin, cos, *, sq, +, out
 
@@ -230,9 +202,7 @@ def test_dag_tree_does_not_blow_up():
     f = ca.Function("f", [xs, ys], [SympyToCasadi({X: xs, Y: ys}).convert(e)])
     assert time.perf_counter() - t0 < 1.0
     assert f.n_instructions() < 4 * 60 + 10
-    v = 0.3
-    for _ in range(60):
-        v = (v + 0.2) * (v - 0.2)
+    v = reduce(lambda v, _: (v + 0.2) * (v - 0.2), range(60), 0.3)
     assert float(f(0.3, 0.2)) == pytest.approx(v, rel=RTOL, abs=1e-300)
 
 
@@ -241,8 +211,18 @@ def test_deep_chain_of_5000_nested_additions():
     e, vals = X, np.linspace(-1.0, 1.0, 7)
     for i in range(5000):
         e = sp.Add(e, terms[i % 7] * (i % 3 + 1), evaluate=False)
+    depth, node = 0, e
+    while node.is_Add:
+        depth, node = depth + 1, node.args[0]
+    assert depth == 5000
     xs = [ca.SX.sym(s.name) for s in [X, *terms]]
-    out = SympyToCasadi(dict(zip([X, *terms], xs))).convert(e)
+    conv = SympyToCasadi(dict(zip([X, *terms], xs)))
+    limit = sys.getrecursionlimit()
+    sys.setrecursionlimit(len(inspect.stack(0)) + 100)   # far below the depth: no recursion
+    try:
+        out = conv.convert(e)
+    finally:
+        sys.setrecursionlimit(limit)
     f = ca.Function("f", xs, [out])
     want = 0.25 + sum(vals[i % 7] * (i % 3 + 1) for i in range(5000))
     assert float(f(0.25, *vals)) == pytest.approx(want, rel=RTOL)
@@ -250,8 +230,7 @@ def test_deep_chain_of_5000_nested_additions():
 
 def _shared_program(n: int = 200) -> Program:
     """Assignments that each use the previous symbol several times (exponential if expanded)."""
-    q = list(sp.symbols("q1:4", real=True))
-    p = [sp.Symbol("m", real=True)]
+    q, p = list(sp.symbols("q1:4", real=True)), [sp.Symbol("m", real=True)]
     assign = [(sp.Symbol("x0", real=True), sp.sin(q[0]) * sp.cos(q[1]))]
     for k in range(1, n):
         prev = assign[-1][0]
@@ -269,12 +248,12 @@ def test_program_sharing_is_linear_and_values_match():
     assert f.name_in() == ["q", "theta", "unused"] and f.name_out() == ["M", "g"]
     assert f.size_in(2) == (0, 1) and f.size_out(0) == (2, 2) and f.size_out(1) == (3, 1)
     assert f.sparsity_out(1).is_dense() and f.sparsity_out(0).is_dense()
-    assert f.n_instructions() < 15 * 200                   # ~11 per assignment
-    q, m = np.array([0.3, -0.7, 1.1]), np.array([0.8])
-    want_M, want_g = prog.lambdify()(q, m, np.zeros(0))
-    got = f(q, m, ca.DM.zeros(0, 1))
-    np.testing.assert_allclose(np.asarray(got[0]), want_M, rtol=RTOL)
-    np.testing.assert_allclose(np.asarray(got[1]), want_g, rtol=RTOL)
+    counts = [program_to_function("s", _shared_program(n)).n_instructions() for n in (50, 100)]
+    assert f.n_instructions() - counts[1] == 2 * (counts[1] - counts[0])   # exactly linear
+    assert f.n_instructions() < 10 * 200
+    args = (np.array([0.3, -0.7, 1.1]), np.array([0.8]), np.zeros(0))
+    for got, want in zip(f(*args[:2], ca.DM.zeros(0, 1)), prog.lambdify()(*args)):
+        np.testing.assert_allclose(np.asarray(got), want, rtol=RTOL)
 
 
 def test_program_with_only_empty_groups_and_custom_names():
@@ -283,71 +262,57 @@ def test_program_with_only_empty_groups_and_custom_names():
                     ("none", sp.zeros(0, 3))])
     f = program_to_function("consts", prog, ["u", "v"], ["out", "empty"])
     assert f.name_in() == ["u", "v"] and f.size_in(0) == (0, 1) and f.size_out(1) == (0, 3)
-    res = f(ca.DM.zeros(0, 1), ca.DM.zeros(0, 1))
-    np.testing.assert_allclose(np.asarray(res[0]), [[math.sqrt(2) + math.pi, 1], [0, 0.25]],
-                               rtol=RTOL)
+    res = np.asarray(f(ca.DM.zeros(0, 1), ca.DM.zeros(0, 1))[0])
+    np.testing.assert_allclose(res, [[math.sqrt(2) + math.pi, 1], [0, 0.25]], rtol=RTOL)
     ins, outs = program_to_casadi(prog)
     assert [v.shape for v in ins] == [(0, 1), (0, 1)] and outs[1].shape == (0, 3)
 
 
 def test_program_with_given_mx_inputs():
     prog = _shared_program(20)
-    q, m = ca.MX.sym("q", 3), ca.MX.sym("m", 1)
-    ins, outs = program_to_casadi(prog, [q, m, ca.MX.sym("e", 0)])
+    ins, outs = program_to_casadi(prog, [ca.MX.sym("q", 3), ca.MX.sym("m"), ca.MX.sym("e", 0)])
     assert all(isinstance(o, ca.MX) for o in outs)
-    f_mx = ca.Function("f", ins, outs)
-    f_sx = program_to_function("f", prog)
     args = ([0.1, 0.2, 0.3], [1.5], ca.DM.zeros(0, 1))
-    for a, b in zip(f_mx(*args), f_sx(*args)):
+    for a, b in zip(ca.Function("f", ins, outs)(*args), program_to_function("f", prog)(*args)):
         np.testing.assert_allclose(np.asarray(a), np.asarray(b), rtol=RTOL)
 
 
-def test_errors_name_the_construct():
-    conv = SympyToCasadi({X: ca.SX.sym("x")})
-    with pytest.raises(UnknownSymbolError, match="'w'"):
-        conv.convert(X + sp.Symbol("w"))
-    with pytest.raises(UnsupportedConstructError, match="'f'"):
-        conv.convert(sp.sin(sp.Function("f")(X)))
-    with pytest.raises(UnsupportedConstructError, match="Mod"):
-        conv.convert(sp.Mod(X, 3))
-    for bad in (sp.nan, sp.zoo, sp.oo, -sp.oo, X + sp.I, X * sp.zoo):
-        with pytest.raises(ValueError):
-            conv.convert(bad)
-    with pytest.raises(ValueError, match="True branch"):
-        conv.convert(sp.Piecewise((X, X > 0)))
-    with pytest.raises(ValueError, match="bound twice"):
-        conv.assign(X, X + 1)
-    with pytest.raises(TypeError):
-        SympyToCasadi({X: ca.SX.sym("x"), Y: ca.MX.sym("y")})
-    with pytest.raises(ValueError, match="1x1"):
-        SympyToCasadi({X: ca.SX.sym("x", 2)})
-    x0, x1 = sp.symbols("x0 x1")
-    prog = Program([("q", [X])], [(x0, x1 + X), (x1, X)], [("o", sp.Matrix([x0]))])
-    with pytest.raises(UnknownSymbolError, match="'x1'"):
-        program_to_casadi(prog)
-    with pytest.raises(ValueError, match="expected shape"):
-        program_to_casadi(Program([("q", [X])], [], [("o", sp.Matrix([X]))]),
-                          [ca.SX.sym("q", 2)])
+_X0, _X1 = sp.symbols("x0 x1")
+_ERRORS = {  # id -> (call on a converter binding X only, exception, message pattern)
+    "unknown_symbol": (lambda c: c.convert(X + sp.Symbol("w")), UnknownSymbolError, "'w'"),
+    "undef": (lambda c: c.convert(sp.sin(sp.Function("f")(X))), UnsupportedConstructError, "'f'"),
+    "mod": (lambda c: c.convert(sp.Mod(X, 3)), UnsupportedConstructError, "Mod"),
+    **{f"non_finite_{i}": (lambda c, b=b: c.convert(b), ValueError, "non-finite or complex")
+       for i, b in enumerate((sp.nan, sp.zoo, sp.oo, -sp.oo, X + sp.I, X * sp.zoo))},
+    "no_default": (lambda c: c.convert(sp.Piecewise((X, X > 0))), ValueError, "True branch"),
+    "rebind": (lambda c: c.assign(X, X + 1), ValueError, "bound twice"),
+    "mixed_kinds": (lambda c: SympyToCasadi({X: ca.SX.sym("x"), Y: ca.MX.sym("y")}), TypeError,
+                    "casadi.SX or all casadi.MX"),
+    "not_scalar": (lambda c: SympyToCasadi({X: ca.SX.sym("x", 2)}), ValueError, "1x1"),
+    "use_before_assign": (lambda c: program_to_casadi(Program(
+        [("q", [X])], [(_X0, _X1 + X), (_X1, X)], [("o", sp.Matrix([_X0]))])),
+        UnknownSymbolError, "'x1'"),
+    "input_shape": (lambda c: program_to_casadi(Program([("q", [X])], [], [("o", sp.Matrix([X]))]),
+                                                [ca.SX.sym("q", 2)]), ValueError, "expected shape"),
+}
+
+
+@pytest.mark.parametrize("call, exc, match", list(_ERRORS.values()), ids=list(_ERRORS))
+def test_errors_name_the_construct(call, exc, match):
+    with pytest.raises(exc, match=match):
+        call(SympyToCasadi({X: ca.SX.sym("x")}))
 
 
 def _random_program(n: int, seed: int = 0, evaluate: bool = True) -> Program:
-    """A recursion-like program: each assignment combines recent symbols.
+    """A recursion-like program; every step maps ``[-1, 1]`` into itself (values stay finite).
 
-    Every operation maps ``[-1, 1]`` into itself, so values stay finite for inputs there.
-    ``evaluate=False`` builds the same node types unevaluated, which is ~20x faster to set up.
+    ``evaluate=False`` builds the same node types unevaluated, several times faster to set up.
     """
     rng = random.Random(seed)
     q, qd, p = (list(sp.symbols(f"{s}1:{k + 1}", real=True)) for s, k in
                 (("q", 6), ("qd", 6), ("p", 60)))
-    pool, assign, ev = q + qd + p, [], {"evaluate": evaluate}
-    half = R(1, 2)
-
-    def add(*xs):
-        return sp.Add(*xs, **ev)
-
-    def mul(*xs):
-        return sp.Mul(*xs, **ev)
-
+    pool, assign, ev, half = q + qd + p, [], {"evaluate": evaluate}, R(1, 2)
+    add, mul = partial(sp.Add, **ev), partial(sp.Mul, **ev)
     for k in range(n):
         a, b, c, d = (rng.choice(pool[-200:]) if rng.random() < 0.7 else rng.choice(pool)
                       for _ in range(4))
@@ -357,35 +322,27 @@ def _random_program(n: int, seed: int = 0, evaluate: bool = True) -> Program:
              else mul(half, add(mul(a, b), mul(-1, c, d))) if r < 0.8
              else mul(half, add(a, sp.Pow(b, 2, **ev))) if r < 0.9
              else mul(half, add(mul(a, b, c), mul(R(981, 1000), d))))
-        s = sp.Symbol(f"x{k}", real=True)
-        assign.append((s, e))
-        pool.append(s)
+        assign.append((sp.Symbol(f"x{k}", real=True), e))
+        pool.append(assign[-1][0])
     return Program([("q", q), ("qd", qd), ("p", p), ("e", [])], assign,
                    [("M", sp.Matrix(6, 6, pool[-36:]))])
 
 
-def _eval_program(f, prog, seed=1):
-    rng = np.random.default_rng(seed)
-    args = [rng.uniform(-1, 1, len(g)) for _, g in prog.inputs]
-    got = f.call([ca.DM(a.reshape(-1, 1)) for a in args])
-    return [np.asarray(v) for v in got], list(prog.lambdify()(*args))
-
-
 def test_random_program_values():
     prog = _random_program(1500)
-    f = program_to_function("rand", prog)
-    got, want = _eval_program(f, prog)
-    np.testing.assert_allclose(got[0], want[0], rtol=RTOL, atol=1e-14)
+    args = [np.random.default_rng(1).uniform(-1, 1, len(g)) for _, g in prog.inputs]
+    got = program_to_function("rand", prog).call([ca.DM(a.reshape(-1, 1)) for a in args])
+    np.testing.assert_allclose(np.asarray(got[0]), prog.lambdify()(*args)[0], rtol=RTOL, atol=1e-14)
 
 
 def test_conversion_speed_20k_assignments():
     prog = _random_program(20000, seed=2, evaluate=False)
     t0 = time.perf_counter()
     ins, outs = program_to_casadi(prog)
-    t_convert = time.perf_counter() - t0
+    t1 = time.perf_counter()
     f = ca.Function("big", ins, outs)
-    t_function = time.perf_counter() - t0 - t_convert
-    print(f"\n20000 assignments: convert {t_convert:.3f} s, casadi.Function {t_function:.3f} s, "
+    t_convert, t_function = t1 - t0, time.perf_counter() - t1
+    print(f"\n20k assignments: convert {t_convert:.3f} s, Function {t_function:.3f} s, "
           f"{f.n_instructions()} instructions")
     assert t_convert < 3.0                                # typically 0.3-0.6 s
     assert f.n_instructions() < 5 * 20000
@@ -395,26 +352,36 @@ def test_conversion_speed_20k_assignments():
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 
 
+@pytest.fixture
+def cc(tmp_path, monkeypatch):
+    """Path of a C compiler (the test is skipped without one); cwd is ``tmp_path``."""
+    path = shutil.which("cc") or shutil.which("gcc")
+    if path is None:
+        pytest.skip("no C compiler")
+    monkeypatch.chdir(tmp_path)
+    return path
+
+
 def _compile(cc, args):
     return subprocess.run([cc, *args], capture_output=True, text=True)
 
 
-def test_generated_c_compiles(tmp_path, monkeypatch):
-    """Generated C compiles with the strict flags, except for CasADi's own unused parameters.
-
-    Every CasADi-generated function takes ``(arg, res, iw, w, mem)`` whether it uses them or
-    not, so ``-Wextra -Werror`` fails on ``-Wunused-parameter`` for any function (CasADi issues
-    #1875/#2014). The test requires that this is the *only* diagnostic of the strict command,
-    then that the file compiles with ``-Wno-unused-parameter`` added.
-    """
-    cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.skip("no C compiler")
-    monkeypatch.chdir(tmp_path)
+def _zoo_function(name, exprs):
     xs = [ca.SX.sym(s.name) for s in SYMS]
     conv = SympyToCasadi(dict(zip(SYMS, xs)))
-    f = ca.Function("bridge_zoo", [ca.vertcat(*xs)],
-                    [ca.vertcat(*[conv.convert(e) for _, e, _ in ZOO])], ["xyz"], ["zoo"])
+    return ca.Function(name, [ca.vertcat(*xs)], [ca.vertcat(*map(conv.convert, exprs))],
+                       ["xyz"], ["zoo"])
+
+
+def test_generated_c_compiles_and_matches_casadi(cc, tmp_path):
+    """Generated C compiles with the strict flags, but for CasADi's own unused parameters.
+
+    CasADi functions always take ``(arg, res, iw, w, mem)``, so ``-Wextra -Werror`` fails on
+    ``-Wunused-parameter`` (CasADi #1875/#2014). That must be the *only* diagnostic, and the file
+    must compile once ``-Wno-unused-parameter`` is added. The zoo compiled into a shared library
+    and loaded back with ``casadi.external`` must agree with the CasADi VM.
+    """
+    f = _zoo_function("bridge_zoo", [e for _, e, _ in ZOO])
     f.generate("zoo.c", {"with_header": True})
     program_to_function("bridge_prog", _shared_program(30)).generate("prog.c")
     for src in ("zoo.c", "prog.c"):
@@ -424,22 +391,8 @@ def test_generated_c_compiles(tmp_path, monkeypatch):
                 proc.stderr
             proc = _compile(cc, [*STRICT, "-Wno-unused-parameter", "-c", src])
         assert proc.returncode == 0, proc.stderr
-
-
-def test_generated_c_matches_casadi(tmp_path, monkeypatch):
-    """The compiled zoo, loaded back with ``casadi.external``, agrees with the CasADi VM."""
-    cc = shutil.which("cc") or shutil.which("gcc")
-    if cc is None:
-        pytest.skip("no C compiler")
-    monkeypatch.chdir(tmp_path)
-    exprs = [e for _, e, d in ZOO if d == "any"]
-    xs = [ca.SX.sym(s.name) for s in SYMS]
-    conv = SympyToCasadi(dict(zip(SYMS, xs)))
-    f = ca.Function("bridge_any", [ca.vertcat(*xs)],
-                    [ca.vertcat(*[conv.convert(e) for e in exprs])])
-    f.generate("any.c")
-    proc = _compile(cc, ["-std=c99", "-O1", "-fPIC", "-shared", "any.c", "-o", "any.so", "-lm"])
+    proc = _compile(cc, ["-std=c99", "-O1", "-fPIC", "-shared", "zoo.c", "-o", "zoo.so", "-lm"])
     assert proc.returncode == 0, proc.stderr
-    g = ca.external("bridge_any", str(tmp_path / "any.so"))
-    for p in _points("any", 16):
+    g = ca.external("bridge_zoo", str(tmp_path / "zoo.so"))
+    for p in [*_points("any", 16), *_points("pos", 16), *_points("grid", 16)]:
         np.testing.assert_allclose(np.asarray(g(p)), np.asarray(f(p)), rtol=RTOL, atol=1e-300)
