@@ -28,7 +28,7 @@ from pathlib import Path
 
 from . import build, emit, render
 
-__all__ = ["generate", "check_metadata", "package_files", "REQUIRED_METADATA"]
+__all__ = ["generate", "check_metadata", "package_files", "REQUIRED_METADATA", "RESERVED_NAMES"]
 
 #: Keys every model's metadata must have.
 REQUIRED_METADATA = ("robot", "n", "convention", "source", "joint_names", "joint_types",
@@ -45,6 +45,9 @@ _TEMPLATES = (  # (template, output name pattern)
     ("docs/README.md.j2", "README.md"),
 )
 _VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"))
+#: Module-level names of the generated ``__init__.py`` that a function may not take.
+RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
+                            "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend"})
 _THETA = "theta"
 
 
@@ -83,8 +86,10 @@ def check_metadata(meta: dict, robot: str) -> dict:
     return meta
 
 
-def _check_theta(functions, p: int) -> None:
+def _check_functions(functions, p: int) -> None:
     for ef in functions:
+        if ef.name in RESERVED_NAMES:
+            raise ValueError(f"function name {ef.name!r} is reserved in the generated package")
         for a in ef.inputs:
             if a.name == _THETA and a.shape[0] != p:
                 raise ValueError(f"{ef.c_name}: input theta has {a.shape[0]} entries but the "
@@ -128,7 +133,7 @@ def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> li
         meta = check_metadata(model.metadata(), robot)
     with _stage(progress, "casadi"):
         functions = emit.casadi_functions(robot, specs)
-        _check_theta(functions, len(meta["param_names"]))
+        _check_functions(functions, len(meta["param_names"]))
     with _stage(progress, "C"):
         files = {f"{robot}.c": emit.emit_c(robot, functions).encode(),
                  f"{robot}_functions.casadi": emit.serialize_functions(functions)}

@@ -134,7 +134,7 @@ class Library:
                 return d / name
         try:
             return build.build_shared(self.package_dir, self.robot, local, digest=digest)
-        except PermissionError:
+        except OSError:  # read-only package (permissions or file system): per-user cache
             return build.build_shared(self.package_dir, self.robot, cached, digest=digest)
 
     def _load_casadi(self) -> dict:

@@ -208,8 +208,8 @@ def test_makefile_builds_library_and_example(small, tmp_path):
         pytest.skip("no make")
     work = tmp_path / model.name
     shutil.copytree(out, work, ignore=shutil.ignore_patterns("build"))
-    proc = subprocess.run(["make", "-s", "-C", str(work), "all", "run-example"], capture_output=True,
-                          text=True)
+    proc = subprocess.run(["make", "-s", "-C", str(work), "all", "run-example"],
+                          capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert "tau[0] =" in proc.stdout
     for f in (f"lib{model.name}.a", f"lib{model.name}.so", "example"):
