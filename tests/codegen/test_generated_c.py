@@ -149,10 +149,12 @@ def _parse(stdout: str) -> dict:
 
 def test_sources_compile_with_strict_warnings(generated, tmp_path):
     model, _, out, _ = generated
-    for src in (f"{model.name}.c", f"{model.name}_api.c", "example.c"):
-        proc = subprocess.run([CC, *STRICT, "-O2", "-c", str(out / src), "-I", str(out), "-o",
-                               str(tmp_path / (src + ".o"))], capture_output=True, text=True)
-        assert proc.returncode == 0, f"{src}:\n{proc.stderr}"
+    sources = sorted(out.glob("*.c"))
+    assert {f"{model.name}.c", f"{model.name}_api.c", "example.c"} <= {s.name for s in sources}
+    for src in sources:
+        proc = subprocess.run([CC, *STRICT, "-O2", "-c", str(src), "-I", str(out), "-o",
+                               str(tmp_path / (src.name + ".o"))], capture_output=True, text=True)
+        assert proc.returncode == 0, f"{src.name}:\n{proc.stderr}"
 
 
 def test_library_exports_only_prefixed_symbols(generated):
