@@ -71,9 +71,13 @@ def find_compiler(cc=None) -> list:
 
 
 def sources(package_dir, robot: str) -> list:
-    """The C sources of a package, in compile order: ``<robot>.c``, ``<robot>_api.c``."""
+    """The C sources of a package, in compile order: ``<robot>.c``, ``<robot>_api.c`` and,
+    when present, the concurrent controller ``<robot>_concurrent.c``."""
     d = Path(package_dir)
-    return [d / f"{robot}.c", d / f"{robot}_api.c"]
+    out = [d / f"{robot}.c", d / f"{robot}_api.c"]
+    if (d / f"{robot}_concurrent.c").exists():
+        out.append(d / f"{robot}_concurrent.c")
+    return out
 
 
 def library_name(robot: str) -> str:

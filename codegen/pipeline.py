@@ -27,6 +27,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from . import build, emit, render
+from .controllers.concurrent import CONCURRENT_TEMPLATES, concurrent_context
 
 __all__ = ["generate", "check_metadata", "package_files", "REQUIRED_METADATA", "RESERVED_NAMES"]
 
@@ -43,8 +44,9 @@ _TEMPLATES = (  # (template, output name pattern)
     ("c/CMakeLists.txt.j2", "CMakeLists.txt"),
     ("python/__init__.py.j2", "__init__.py"),
     ("docs/README.md.j2", "README.md"),
-)
-_VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"))
+) + CONCURRENT_TEMPLATES
+_VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"),
+             ("controllers/concurrent_runtime.py", "_concurrent.py"))
 #: Module-level names of the generated ``__init__.py`` that a function may not take.
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
                             "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend"})
@@ -258,7 +260,8 @@ def _context(robot: str, functions, meta: dict) -> dict:
         "cflags": " ".join(build.CFLAGS), "ldflags": " ".join(build.LDFLAGS),
         "libs": " ".join(build.LIBS),
         "fallback_file": f"{robot}_functions.casadi",
-        "sources": [f"{robot}.c", f"{robot}_api.c"],
+        "sources": [f"{robot}.c", f"{robot}_api.c", f"{robot}_concurrent.c"],
+        "cc": concurrent_context(meta),
     }
 
 

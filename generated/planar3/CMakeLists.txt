@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(planar3_SOURCES planar3.c planar3_api.c)
+set(planar3_SOURCES planar3.c planar3_api.c planar3_concurrent.c)
 
 add_library(planar3_static STATIC ${planar3_SOURCES})
 add_library(planar3_shared SHARED ${planar3_SOURCES})

@@ -6,7 +6,7 @@ AR ?= ar
 CFLAGS ?= -O3 -std=c99 -fPIC
 LDLIBS ?= -lm
 
-SOURCES := planar3.c planar3_api.c
+SOURCES := planar3.c planar3_api.c planar3_concurrent.c
 OBJECTS := $(SOURCES:%.c=build/%.o)
 
 .PHONY: all clean run-example

@@ -17,7 +17,7 @@ from . import _runtime
 
 __all__ = [
     "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES", "THETA",
-    "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
+    "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend", "ConcurrentController",
     "fk",
     "jacobian",
     "inertia",
@@ -381,3 +381,13 @@ def base_regressor(q, qd, v, vd):
         base regressor [mixed]
     """
     return _base_regressor(q, qd, v, vd)
+
+
+from ._concurrent import make_controller_class as _make_controller_class  # noqa: E402
+
+#: Adaptive failure-compensation controller of the concurrently actuated joints (see
+#: ``planar3_concurrent.h``); ``ConcurrentController(lam=..., K=..., Gamma=..., gamma=...,
+#: theta0=None, dt=1e-3)``, ``u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref)``.
+ConcurrentController = _make_controller_class(
+    _LIB, N_JOINTS, ACTUATORS, len(PARAM_NAMES), len(BASE_PARAM_NAMES), THETA, BASE_MAP,
+    regressor, base_regressor)

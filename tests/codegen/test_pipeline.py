@@ -18,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = sorted(p.parent.name for p in (ROOT / "generated").glob("*/params.json"))
 EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "_build.py",
             "_runtime.py", "example.c", "model.md", "model.tex", "params.json", "{r}.c", "{r}.h",
-            "{r}_api.c", "{r}_functions.casadi"]
+            "{r}_api.c", "{r}_functions.casadi", "_concurrent.py", "{r}_concurrent.c",
+            "{r}_concurrent.h"]
 
 
 @pytest.fixture(scope="module")
