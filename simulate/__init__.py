@@ -1,0 +1,28 @@
+"""Closed-loop simulation of concurrently actuated manipulators with actuator failures.
+
+Modules
+-------
+plant         ``Dynamics``/``Regressor`` protocols, the plant, backend adapters
+robots        where a robot's plant and regressor come from (generated, model, reference)
+failures      failure events (stuck, lock, float), admissibility, injection
+trajectories  sums of sines, CSV splines
+controllers   ``NumpyConcurrentController`` (section 3 of ALGORITHMS.md), ``FixedController``
+lyapunov      ``V(t)`` (3.16) and the ideal estimates after failures
+integrate     RK4 plant, sampled controller with zero-order hold
+metrics       figures of merit (``metrics.json``)
+plots         PNG figures
+scenario      scenario YAML schema and checks
+runner        one scenario end to end
+campaign      every admissible failure pattern
+cli           ``python -m simulate run|campaign ROBOT``
+"""
+
+from .controllers import FixedController, NumpyConcurrentController
+from .errors import ScenarioError
+from .failures import FailureEvent, FailureInjector, parse_failures
+from .integrate import SimResult, rk4_step, simulate
+from .plant import Dynamics, Plant, Regressor
+
+__all__ = ["NumpyConcurrentController", "FixedController", "ScenarioError", "FailureEvent",
+           "FailureInjector", "parse_failures", "SimResult", "simulate", "rk4_step", "Plant",
+           "Dynamics", "Regressor"]

@@ -148,6 +148,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     V = np.empty(N) if want_V else None
     lam = np.asarray(controller.lam, dtype=float)
     prev_applied = None
+    ideal_key = None
     bar = None
     if progress:
         from tqdm import tqdm
@@ -163,8 +164,11 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         e = q - qdes
         r = (qd - qddes) + lam * e
         if want_V:
-            ts, ps = ideal_estimates(theta_true, plant.actuators, injector.failed,
-                                     injector.stuck, controller.Gamma, controller.gamma)
+            key = (injector.failed.tobytes(), injector.stuck.tobytes())
+            if key != ideal_key:  # the ideal estimates change only with the failure pattern
+                ts, ps = ideal_estimates(theta_true, plant.actuators, injector.failed,
+                                         injector.stuck, controller.Gamma, controller.gamma)
+                ideal_key = key
             V[k] = lyapunov(r, plant.mass_matrix(q), theta_before, p_before, ts, ps,
                             controller.Gamma, controller.gamma)
         for name, val in (("q", q), ("qd", qd), ("q_des", qdes), ("qd_des", qddes), ("e", e),

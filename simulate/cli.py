@@ -1,0 +1,102 @@
+"""Command line: ``python -m simulate run ROBOT ...`` and ``python -m simulate campaign ROBOT``.
+
+Errors in a scenario (or an unknown robot) print one line naming the file and the field and
+exit with status 2; no traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from dataclasses import replace
+
+from .errors import ScenarioError
+
+__all__ = ["main", "build_parser"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``python -m simulate``."""
+    p = argparse.ArgumentParser(prog="python -m simulate",
+                                description="Closed-loop simulation of the adaptive "
+                                            "actuator-failure-compensation controller.")
+    sub = p.add_subparsers(dest="command", required=True)
+    backends = ("auto", "generated", "model", "reference")
+
+    def common(sp):
+        sp.add_argument("robot", help="robot name, e.g. planar3")
+        sp.add_argument("--scenario", help="scenario YAML (default "
+                                           "simulate/scenarios/<robot>_default.yaml)")
+        sp.add_argument("--out", help="output directory")
+        sp.add_argument("--plant", choices=backends, help="plant dynamics backend")
+        sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
+        sp.add_argument("--duration", type=float, help="override the duration (s)")
+        sp.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
+    common(run)
+    run.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
+    camp = sub.add_parser("campaign", help="every admissible failure pattern")
+    common(camp)
+    camp.add_argument("--samples", type=int, default=1, help="random draws per pattern [1]")
+    camp.add_argument("--seed", type=int, default=0, help="random seed [0]")
+    camp.add_argument("--jobs", type=int, default=1, help="worker processes [1]")
+    camp.add_argument("--max-patterns", type=int, help="random subset of the patterns")
+    camp.add_argument("--modes", default="stuck",
+                      help="comma-separated failure modes to draw from [stuck]")
+    camp.add_argument("--fraction", type=float, default=0.5,
+                      help="stuck values within +-fraction of the peak joint torque [0.5]")
+    return p
+
+
+def _scenario(args):
+    from .scenario import default_scenario_path, load_scenario
+
+    path = args.scenario or default_scenario_path(args.robot)
+    sc = load_scenario(path)
+    if sc.robot != args.robot:
+        raise ScenarioError(path, "robot", f"the scenario is for {sc.robot!r}, not "
+                                           f"{args.robot!r}")
+    backends = dict(sc.backends)
+    for key in ("plant", "regressor"):
+        if getattr(args, key):
+            backends[key] = getattr(args, key)
+    sc = replace(sc, backends=backends)
+    if args.duration:
+        sc = replace(sc, duration=args.duration)
+    return sc
+
+
+def main(argv=None) -> int:
+    """Entry point; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        sc = _scenario(args)
+        if args.command == "run":
+            from .runner import run_scenario, summary_table
+
+            doc = run_scenario(sc, args.out, progress=not args.no_progress,
+                               plots=not args.no_plots)
+            print(summary_table(doc))
+            print(f"wrote {', '.join(doc['files'])}")
+            return 0 if doc["adaptive"].get("final_window_ok", True) else 1
+        from .campaign import campaign_table, run_campaign
+
+        modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
+        bad = [m for m in modes if m not in ("stuck", "lock", "float")]
+        if bad:
+            raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad}")
+        doc = run_campaign(sc, samples=args.samples, seed=args.seed, jobs=args.jobs,
+                           max_patterns=args.max_patterns, modes=modes,
+                           fraction=args.fraction, progress=not args.no_progress,
+                           out_dir=args.out)
+        print(campaign_table(doc))
+        print(f"wrote {doc['out_dir']}/campaign.json")
+        return 0 if doc["reconverged"] == doc["runs"] else 1
+    except ScenarioError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

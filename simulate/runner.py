@@ -1,0 +1,212 @@
+"""Run a scenario end to end: build plant and controllers, simulate, write metrics and figures.
+
+Outputs in the run directory: ``metrics.json`` (adaptive run, fixed run when compared, setup and
+run times) and the PNG figures of :func:`simulate.plots.plot_all`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .controllers import FixedController, NumpyConcurrentController
+from .errors import ScenarioError
+from .integrate import SimResult, simulate
+from .metrics import compute_metrics, to_jsonable
+from .plant import Plant
+from .robots import RobotModel, load_robot
+from .scenario import Scenario, resolve_parameters
+from .trajectories import make_trajectory
+
+__all__ = ["RunSetup", "build", "run_once", "run_scenario", "summary_table",
+           "DEFAULT_THRESHOLD"]
+
+#: Default re-convergence threshold and final-window target (rad).
+DEFAULT_THRESHOLD = 1e-3
+
+
+@dataclass
+class RunSetup:
+    """Everything a run needs, built from a scenario and a robot.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    robot : RobotModel
+    plant : Plant
+    theta_true, theta0 : (p,) ndarray
+    trajectory : callable
+    events : list of FailureEvent
+    x0 : (2n,) ndarray
+    """
+
+    scenario: Scenario
+    robot: RobotModel
+    plant: Plant
+    theta_true: np.ndarray
+    theta0: np.ndarray
+    trajectory: object
+    events: list
+    x0: np.ndarray
+
+    def adaptive(self) -> NumpyConcurrentController:
+        """A fresh adaptive controller with the scenario's gains."""
+        try:
+            return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
+                                             self.theta0, self.scenario.dt,
+                                             **self.scenario.controller)
+        except ValueError as exc:
+            raise ScenarioError(self.scenario.source, "controller", str(exc)) from exc
+
+    def fixed(self) -> FixedController:
+        """The non-adaptive comparison controller (same ``theta0``, ``lam``, ``K``)."""
+        c = self.scenario.controller
+        return FixedController(self.robot.regressor, self.robot.actuators, self.theta0,
+                               lam=c.get("lam", 5.0), K=c.get("K", 10.0),
+                               saturation=c.get("saturation"))
+
+
+def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:
+    """Assemble a :class:`RunSetup` (robot loaded with the scenario's backends if not given).
+
+    Parameters
+    ----------
+    sc : Scenario
+    robot : RobotModel, optional
+    events : list of FailureEvent, optional
+        Overrides the scenario's failures (used by the campaign).
+    """
+    if robot is None:
+        try:
+            robot = load_robot(sc.robot, **sc.backends)
+        except LookupError as exc:
+            raise ScenarioError(sc.source, "robot", str(exc)) from exc
+    theta_true, theta0 = resolve_parameters(sc, robot.theta_nominal)
+    plant = Plant(robot.make_dynamics(theta_true), robot.actuators)
+    traj = make_trajectory(sc.trajectory, robot.n, sc.source, "trajectory", sc.base_dir)
+    if events is None:
+        events = sc.failures(robot.actuators)
+    q0, qd0, _ = traj(0.0)
+    if sc.initial_error is not None:
+        err = np.asarray(sc.initial_error, dtype=float)
+        if err.shape != (robot.n,):
+            raise ScenarioError(sc.source, "initial_error",
+                                f"has {err.size} entries, the robot has {robot.n} joints")
+        q0 = q0 + err
+    return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
+                    np.concatenate([q0, qd0]))
+
+
+def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "",
+             lyapunov: bool = True) -> SimResult:
+    """Simulate one controller on the setup (``V`` logged for adaptive controllers)."""
+    sc = setup.scenario
+    return simulate(setup.plant, controller, setup.trajectory, setup.events, sc.duration, sc.dt,
+                    sc.substeps, x0=setup.x0,
+                    theta_true=setup.theta_true if lyapunov else None, progress=progress,
+                    label=label)
+
+
+def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = True,
+                 plots: bool = True, robot: Optional[RobotModel] = None) -> dict:
+    """Run a scenario (adaptive, and fixed when ``comparison``) and write the results.
+
+    Parameters
+    ----------
+    sc : Scenario
+    out_dir : str, optional
+        Default ``sim_out/<robot>/<scenario name>/``.
+    progress : bool
+        tqdm progress bars.
+    plots : bool
+        Write the PNG figures.
+    robot : RobotModel, optional
+        Pre-loaded robot (else loaded from the scenario's backends).
+
+    Returns
+    -------
+    dict
+        The content of ``metrics.json`` plus ``"results"`` (the :class:`SimResult` objects,
+        not written) and ``"files"``.
+    """
+    out_dir = out_dir or os.path.join("sim_out", sc.robot, sc.name)
+    t0 = time.perf_counter()
+    setup = build(sc, robot)
+    t_setup = time.perf_counter() - t0
+    mcfg = sc.metrics
+    thr = float(mcfg.get("threshold", DEFAULT_THRESHOLD))
+    window = float(mcfg.get("final_window", 2.0))
+    target = float(mcfg.get("target", DEFAULT_THRESHOLD))
+    t1 = time.perf_counter()
+    adaptive = run_once(setup, setup.adaptive(), progress, label="adaptive")
+    t_adapt = time.perf_counter() - t1
+    results = {"adaptive": adaptive}
+    doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
+           "actuators": list(setup.robot.actuators),
+           "backends": {"plant": setup.robot.plant_backend,
+                        "regressor": setup.robot.regressor_backend},
+           "controller": sc.controller, "duration_s": sc.duration, "dt_s": sc.dt,
+           "substeps": sc.substeps,
+           "failures": [e.as_dict() for e in setup.events],
+           "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
+                                               / max(np.linalg.norm(setup.theta_true), 1e-300)),
+           "adaptive": compute_metrics(adaptive, thr, window, target),
+           "runtime_s": {"setup": t_setup, "adaptive": t_adapt}}
+    if sc.comparison:
+        t2 = time.perf_counter()
+        fixed = run_once(setup, setup.fixed(), progress, label="fixed", lyapunov=False)
+        doc["runtime_s"]["fixed"] = time.perf_counter() - t2
+        doc["fixed"] = compute_metrics(fixed, thr, window, target)
+        results["fixed"] = fixed
+    os.makedirs(out_dir, exist_ok=True)
+    files = []
+    if plots:
+        from .plots import plot_all
+        files = plot_all(adaptive, out_dir, results.get("fixed"), thr)
+    doc = to_jsonable(doc)
+    path = os.path.join(out_dir, "metrics.json")
+    with open(path, "w") as fh:
+        json.dump(doc, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    files.insert(0, path)
+    return {**doc, "results": results, "files": files, "out_dir": out_dir}
+
+
+def _fmt(x, spec=".2e") -> str:
+    return "-" if x is None else format(x, spec)
+
+
+def summary_table(doc: dict) -> str:
+    """A short plain-text summary of :func:`run_scenario`'s result."""
+    a = doc["adaptive"]
+    f = doc.get("fixed")
+    n = len(a["final_window"]["max"])
+    w = a["final_window"]["seconds"]
+    lines = [f"{doc['robot']} / {doc['scenario']}: {doc['duration_s']:g} s at "
+             f"{1 / doc['dt_s']:g} Hz, plant={doc['backends']['plant']}, "
+             f"regressor={doc['backends']['regressor']}",
+             f"{'joint':>5}  {'max|e| last %gs adaptive' % w:>26}  {'fixed':>10}  "
+             f"{'RMS adaptive':>12}  {'RMS fixed':>10}"]
+    for i in range(n):
+        lines.append(f"{i + 1:>5}  {_fmt(a['final_window']['max'][i]):>26}  "
+                     f"{_fmt(f['final_window']['max'][i]) if f else '-':>10}  "
+                     f"{_fmt(a['overall']['rms'][i]):>12}  "
+                     f"{_fmt(f['overall']['rms'][i]) if f else '-':>10}")
+    for ev in a["failures"]:
+        rc = ev["reconverge_s"]
+        lines.append(f"failure J{ev['joint']}A{ev['actuator']} {ev['mode']} at {ev['time']:g} s"
+                     f" -> re-converged (< {a['threshold']:g} rad) after "
+                     f"{_fmt(rc, '.3f') + ' s' if rc is not None else 'NEVER'}")
+    ok = a.get("final_window_ok")
+    lines.append(f"target max|e| < {a['final_window'].get('target', '-')} rad in the last "
+                 f"{w:g} s: {'met' if ok else 'NOT met'}; estimates "
+                 f"{'finite' if a['estimates']['finite'] else 'NOT finite'}, "
+                 f"max ||theta_hat_ij|| = {max(a['estimates']['theta_norm_max']):.3g}")
+    rt = doc["runtime_s"]
+    lines.append("runtime: " + ", ".join(f"{k} {v:.1f} s" for k, v in rt.items()))
+    return "\n".join(lines)

@@ -1,0 +1,33 @@
+# Default scenario for the 3-link planar arm (vertical plane, two actuators per joint).
+# Two stuck-actuator failures on different joints; the controller starts 30 % off the truth.
+name: planar3_default
+robot: planar3
+description: >
+  15 s at 1 kHz. Joint 1 actuator 1 sticks at +20 N m from 2 s, joint 3 actuator 2 sticks at
+  -5 N m from 4.5 s. Target: max |e| < 1e-3 rad on every joint over the last 2 s.
+duration: 15.0
+control_rate: 1000      # Hz
+substeps: 4             # RK4 steps per control period (4 kHz plant)
+controller:
+  # Gains per actuator, joint-major [J1A1, J1A2, J2A1, J2A2, J3A1, J3A2]. K and Gamma shrink
+  # along the arm with the effective inertia: at 1 kHz the sampled loop needs
+  # dt * eig(D^-1 sum_j K_ij) well below 1, and link 3 has an effective inertia ~0.04 kg m^2.
+  lam: 40.0                                # 1/s
+  K: [250, 250, 15, 15, 5, 5]              # N m s/rad
+  Gamma: [15, 15, 1.5, 1.5, 0.5, 0.5]      # adaptation gain, every parameter of theta_hat_ij
+  gamma: 3000.0                            # failure-estimate gain
+true_parameters: {scale: 1.0}         # the plant uses the nominal parameters
+initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
+trajectory:
+  type: sines
+  offsets: [0.4, 0.6, -0.4]           # rad
+  amplitudes:  [[0.5, 0.2, 0.1], [0.4, 0.2, 0.1], [0.5, 0.2, 0.1]]   # rad
+  frequencies: [[0.21, 0.53, 1.1], [0.29, 0.67, 1.3], [0.37, 0.79, 1.7]]  # Hz
+failures:
+  - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 20.0}    # N m
+  - {joint: 3, actuator: 2, time: 4.5, mode: stuck, value: -5.0}    # N m
+metrics:
+  threshold: 1.0e-3     # rad, re-convergence
+  final_window: 2.0     # s
+  target: 1.0e-3        # rad
+comparison: true
