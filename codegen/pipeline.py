@@ -11,7 +11,9 @@ leaves the previous output untouched.
 Files of a package for robot ``r``::
 
     r.h  r.c  r_api.c  Makefile  CMakeLists.txt  example.c      C library and build files
-    __init__.py  _runtime.py  _build.py  r_functions.casadi     Python package (+ fallback)
+    r_concurrent.h  r_concurrent.c                              concurrent-actuation controller
+    __init__.py  _runtime.py  _build.py  _concurrent.py         Python package
+    r_functions.casadi                                          CasADi fallback (no compiler)
     params.json  model.tex  model.md  README.md                 data and documentation
 """
 
@@ -49,7 +51,8 @@ _VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"),
              ("controllers/concurrent_runtime.py", "_concurrent.py"))
 #: Module-level names of the generated ``__init__.py`` that a function may not take.
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
-                            "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend"})
+                            "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
+                            "ConcurrentController"})
 _THETA = "theta"
 
 
