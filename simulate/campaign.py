@@ -10,9 +10,11 @@ combinations, the empty pattern excluded); with two actuators per joint that is
   stuck actuator can push or brake with up to ``fraction`` of what the joint needs);
 - mode ``stuck`` by default; ``modes`` may add ``lock`` and ``float`` (drawn uniformly).
 
-A run **re-converged** when, after its last failure, the tracking error falls below the
-scenario's threshold and stays below it until the end (metrics ``reconverge_s`` of the last
-segment is not ``None``). The campaign reports the share of runs that did.
+A run **re-converged** when its estimates stayed finite and, after its last failure, the
+tracking error fell below the scenario's threshold and stayed there: every joint's maximum
+``|e_i|`` over the final window (``metrics.final_window``, default the last 2 s) is below the
+threshold. ``reconverge_after_last_s`` reports when that started (metrics ``reconverge_s`` of
+the last segment). The campaign reports the share of runs that re-converged.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from .errors import ScenarioError
 from .failures import FailureEvent
 from .metrics import compute_metrics, to_jsonable
 from .robots import load_robot
@@ -74,15 +77,17 @@ def draw_events(pattern, rng, peak, t_range, fraction: float = 0.5,
 
 
 def _one(args):
-    sc, pattern_id, sample, events, robot = args
+    sc, pattern_id, sample, events, impl, robot = args
     setup = build(sc, robot, events)
-    res = run_once(setup, setup.adaptive(), lyapunov=False)
+    res = run_once(setup, setup.adaptive(impl), lyapunov=False)
     thr = float(sc.metrics.get("threshold", DEFAULT_THRESHOLD))
     m = compute_metrics(res, thr, float(sc.metrics.get("final_window", 2.0)))
     last = m["segments"][-1]["reconverge_s"]
+    ok = (last is not None and m["estimates"]["finite"]
+          and m["final_window"]["max_all"] is not None and m["final_window"]["max_all"] < thr)
     return {"pattern": pattern_id, "sample": sample,
             "failures": [e.as_dict() for e in events],
-            "reconverged": last is not None and m["estimates"]["finite"],
+            "reconverged": bool(ok),
             "reconverge_after_last_s": last,
             "final_window_max": m["final_window"]["max_all"],
             "max_abs_error": max(m["overall"]["max"]),
@@ -97,14 +102,14 @@ def _worker_init(robot_name, backends):
 
 
 def _worker_run(args):
-    sc, pid, s, ev = args
-    return _one((sc, pid, s, ev, _WORKER["robot"]))
+    return _one((*args, _WORKER["robot"]))
 
 
 def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                  duration: Optional[float] = None, t_range=None, fraction: float = 0.5,
                  modes: Sequence[str] = ("stuck",), max_patterns: Optional[int] = None,
-                 jobs: int = 1, progress: bool = True, out_dir: Optional[str] = None) -> dict:
+                 jobs: int = 1, progress: bool = True, out_dir: Optional[str] = None,
+                 impl: str = "numpy") -> dict:
     """Run the campaign and write ``campaign.json``.
 
     Parameters
@@ -131,6 +136,8 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         tqdm bar over runs.
     out_dir : str, optional
         Default ``sim_out/<robot>/campaign/``.
+    impl : {"numpy", "generated"}
+        Adaptive controller implementation.
 
     Returns
     -------
@@ -141,6 +148,10 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         sc = replace(sc, duration=float(duration))
     robot = load_robot(sc.robot, **sc.backends)
     setup = build(replace(sc, failures_spec=[]), robot)
+    try:
+        setup.adaptive(impl)
+    except LookupError as exc:
+        raise ScenarioError(sc.source, "controller", str(exc)) from exc
     peak = peak_joint_torque(setup)
     t_range = tuple(t_range) if t_range else (0.1 * sc.duration, 0.45 * sc.duration)
     rng = np.random.default_rng(seed)
@@ -148,7 +159,7 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
     if max_patterns is not None and max_patterns < len(patterns):
         keep = sorted(rng.choice(len(patterns), size=max_patterns, replace=False))
         patterns = [patterns[k] for k in keep]
-    tasks = [(sc, pid, s, draw_events(pat, rng, peak, t_range, fraction, modes))
+    tasks = [(sc, pid, s, draw_events(pat, rng, peak, t_range, fraction, modes), impl)
              for pid, pat in enumerate(patterns) for s in range(samples)]
     t0 = time.perf_counter()
     bar = None
@@ -175,6 +186,7 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
     ok = sum(r["reconverged"] for r in rows)
     doc = to_jsonable({
         "robot": sc.robot, "scenario": sc.name, "actuators": list(robot.actuators),
+        "controller_impl": impl, "plant": robot.plant_backend,
         "patterns": [[list(x) for x in p] for p in patterns], "samples": samples,
         "seed": seed, "duration_s": sc.duration, "failure_time_range_s": list(t_range),
         "stuck_fraction_of_peak": fraction, "peak_joint_torque": peak, "modes": list(modes),

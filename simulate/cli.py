@@ -32,6 +32,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
+        sp.add_argument("--controller", choices=("numpy", "generated"), default="numpy",
+                        help="adaptive controller: numpy reference or the generated C one")
 
     run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
     common(run)
@@ -76,7 +78,7 @@ def main(argv=None) -> int:
             from .runner import run_scenario, summary_table
 
             doc = run_scenario(sc, args.out, progress=not args.no_progress,
-                               plots=not args.no_plots)
+                               plots=not args.no_plots, impl=args.controller)
             print(summary_table(doc))
             print(f"wrote {', '.join(doc['files'])}")
             return 0 if doc["adaptive"].get("final_window_ok", True) else 1
@@ -89,7 +91,7 @@ def main(argv=None) -> int:
         doc = run_campaign(sc, samples=args.samples, seed=args.seed, jobs=args.jobs,
                            max_patterns=args.max_patterns, modes=modes,
                            fraction=args.fraction, progress=not args.no_progress,
-                           out_dir=args.out)
+                           out_dir=args.out, impl=args.controller)
         print(campaign_table(doc))
         print(f"wrote {doc['out_dir']}/campaign.json")
         return 0 if doc["reconverged"] == doc["runs"] else 1

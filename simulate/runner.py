@@ -14,7 +14,7 @@ from typing import Optional
 
 import numpy as np
 
-from .controllers import FixedController, NumpyConcurrentController
+from .controllers import FixedController, NumpyConcurrentController, gain_matrix
 from .errors import ScenarioError
 from .integrate import SimResult, simulate
 from .metrics import compute_metrics, to_jsonable
@@ -24,7 +24,7 @@ from .scenario import Scenario, resolve_parameters
 from .trajectories import make_trajectory
 
 __all__ = ["RunSetup", "build", "run_once", "run_scenario", "summary_table",
-           "DEFAULT_THRESHOLD"]
+           "generated_controller", "DEFAULT_THRESHOLD"]
 
 #: Default re-convergence threshold and final-window target (rad).
 DEFAULT_THRESHOLD = 1e-3
@@ -54,14 +54,26 @@ class RunSetup:
     events: list
     x0: np.ndarray
 
-    def adaptive(self) -> NumpyConcurrentController:
-        """A fresh adaptive controller with the scenario's gains."""
+    def adaptive(self, impl: str = "numpy"):
+        """A fresh adaptive controller with the scenario's gains.
+
+        Parameters
+        ----------
+        impl : {"numpy", "generated"}
+            :class:`NumpyConcurrentController` (the reference) or the generated package's
+            ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only).
+        """
+        sc = self.scenario
         try:
-            return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
-                                             self.theta0, self.scenario.dt,
-                                             **self.scenario.controller)
+            if impl == "numpy":
+                return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
+                                                 self.theta0, sc.dt, **sc.controller)
+            if impl == "generated":
+                return generated_controller(self.robot.name, self.robot.actuators,
+                                            self.theta0, sc.dt, sc.controller)
         except ValueError as exc:
-            raise ScenarioError(self.scenario.source, "controller", str(exc)) from exc
+            raise ScenarioError(sc.source, "controller", str(exc)) from exc
+        raise ValueError(f"controller implementation {impl!r} is not 'numpy' or 'generated'")
 
     def fixed(self) -> FixedController:
         """The non-adaptive comparison controller (same ``theta0``, ``lam``, ``K``)."""
@@ -69,6 +81,37 @@ class RunSetup:
         return FixedController(self.robot.regressor, self.robot.actuators, self.theta0,
                                lam=c.get("lam", 5.0), K=c.get("K", 10.0),
                                saturation=c.get("saturation"))
+
+
+def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
+    """The generated package's ``ConcurrentController`` with the scenario's gain options.
+
+    Raises
+    ------
+    LookupError
+        No generated package (or no controller in it) for ``robot``.
+    """
+    import importlib
+
+    try:
+        mod = importlib.import_module(f"generated.{robot}")
+        cls = mod.ConcurrentController
+    except (ImportError, AttributeError) as exc:
+        raise LookupError(f"generated.{robot} has no ConcurrentController") from exc
+    M, p = sum(actuators), np.asarray(theta0).size
+    G = gain_matrix(gains.get("Gamma", 1.0), M, p)
+    if G.ndim != 2:
+        raise ValueError("the generated controller takes diagonal Gamma only")
+    kw = dict(lam=gains.get("lam", 5.0), K=gains.get("K", 10.0), Gamma=G,
+              gamma=gains.get("gamma", 1.0), theta0=theta0, dt=dt,
+              sigma=gains.get("sigma", 0.0), deadzone=gains.get("deadzone", 0.0),
+              u_max=gains.get("saturation"))
+    if gains.get("theta_bounds") is not None:
+        lo, hi = gains["theta_bounds"]
+        kw["bounds"] = (np.broadcast_to(lo, (p,)), np.broadcast_to(hi, (p,)))
+        if gains.get("p_bounds") is not None:
+            kw["p_bounds"] = tuple(float(b) for b in gains["p_bounds"])
+    return cls(**kw)
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:
@@ -113,7 +156,8 @@ def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "
 
 
 def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = True,
-                 plots: bool = True, robot: Optional[RobotModel] = None) -> dict:
+                 plots: bool = True, robot: Optional[RobotModel] = None,
+                 impl: str = "numpy") -> dict:
     """Run a scenario (adaptive, and fixed when ``comparison``) and write the results.
 
     Parameters
@@ -127,6 +171,8 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
         Write the PNG figures.
     robot : RobotModel, optional
         Pre-loaded robot (else loaded from the scenario's backends).
+    impl : {"numpy", "generated"}
+        Adaptive controller implementation, see :meth:`RunSetup.adaptive`.
 
     Returns
     -------
@@ -143,14 +189,18 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
     window = float(mcfg.get("final_window", 2.0))
     target = float(mcfg.get("target", DEFAULT_THRESHOLD))
     t1 = time.perf_counter()
-    adaptive = run_once(setup, setup.adaptive(), progress, label="adaptive")
+    try:
+        ctrl = setup.adaptive(impl)
+    except LookupError as exc:
+        raise ScenarioError(sc.source, "controller", str(exc)) from exc
+    adaptive = run_once(setup, ctrl, progress, label="adaptive")
     t_adapt = time.perf_counter() - t1
     results = {"adaptive": adaptive}
     doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
            "actuators": list(setup.robot.actuators),
            "backends": {"plant": setup.robot.plant_backend,
                         "regressor": setup.robot.regressor_backend},
-           "controller": sc.controller, "duration_s": sc.duration, "dt_s": sc.dt,
+           "controller": sc.controller, "controller_impl": impl, "duration_s": sc.duration, "dt_s": sc.dt,
            "substeps": sc.substeps,
            "failures": [e.as_dict() for e in setup.events],
            "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)

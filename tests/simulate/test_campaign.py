@@ -34,7 +34,7 @@ def test_small_campaign_reconverges(tmp_path):
     from simulate.scenario import default_scenario_path, load_scenario
 
     sc = load_scenario(default_scenario_path("planar3"))
-    doc = run_campaign(replace(sc), samples=1, seed=3, duration=6.0, max_patterns=3,
+    doc = run_campaign(replace(sc), samples=1, seed=3, duration=8.0, max_patterns=3,
                        progress=False, out_dir=str(tmp_path))
     assert doc["runs"] == 3 and doc["share"] == 1.0
     assert (tmp_path / "campaign.json").exists()

@@ -142,3 +142,27 @@ def test_on_the_generated_planar3_if_available():
     res = run_once(setup, setup.adaptive(), lyapunov=False)
     assert np.all(final_max(res) < 1e-3)
     assert np.all(np.isfinite(res.theta_hat_final))
+
+
+def test_generated_controller_matches_the_numpy_reference():
+    """Same closed loop (planar3, two failures) with both implementations, 1 s at 1 kHz."""
+    pytest.importorskip("generated.planar3")
+    from dataclasses import replace
+
+    from simulate.runner import build, run_once
+    from simulate.scenario import default_scenario_path, load_scenario
+
+    sc = replace(load_scenario(default_scenario_path("planar3")), duration=1.0,
+                 failures_spec=[{"joint": 1, "actuator": 1, "time": 0.3, "value": 20.0},
+                                {"joint": 3, "actuator": 2, "time": 0.6, "mode": "lock"}])
+    setup = build(sc)
+    try:
+        gen = setup.adaptive("generated")
+    except LookupError:
+        pytest.skip("no generated ConcurrentController")
+    a = run_once(setup, setup.adaptive("numpy"))
+    b = run_once(setup, gen)
+    assert np.allclose(a.u_cmd, b.u_cmd, rtol=1e-9, atol=1e-8)
+    assert np.allclose(a.theta_hat_final, b.theta_hat_final, rtol=1e-9, atol=1e-12)
+    assert np.allclose(a.p_hat_final, b.p_hat_final, rtol=1e-9, atol=1e-10)
+    assert np.allclose(a.V, b.V, rtol=1e-9)

@@ -1,0 +1,81 @@
+"""Gain suggestions that scale with each joint's effective inertia and regressor size.
+
+At a control period ``dt`` the sampled loop stays well damped while
+``dt * eig(D^-1 sum_j K_ij)`` is a fraction of one, and the adaptation loops of joint ``i``
+oscillate at about ``sqrt(m_i Gamma_i ||Y_i||^2 / D_eff,i)`` and ``sqrt(m_i gamma_i / D_eff,i)``
+with ``D_eff,i = 1 / (D^-1)_ii``. Setting, per actuator of joint ``i``,
+
+    K_ij     = kappa  * D_eff,i / m_i
+    Gamma_ij = beta   * D_eff,i / (m_i ||Y_i||^2_max)
+    gamma_ij = beta_p * D_eff,i / m_i
+
+with the smallest ``D_eff,i`` and the largest ``||Y_i||^2`` met along the reference makes every
+joint equally fast (``kappa`` in 1/s, ``beta`` and ``beta_p`` in 1/s^2), from a 3-link arm to a
+PUMA wrist whose link inertias are five orders of magnitude smaller than the shoulder's.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import numpy as np
+
+__all__ = ["suggest_gains", "loop_speed"]
+
+
+def _samples(trajectory: Callable, duration: float, samples: int):
+    return [trajectory(t) for t in np.linspace(0.0, duration, samples)]
+
+
+def suggest_gains(mass_matrix: Callable, regressor: Callable, trajectory: Callable,
+                  actuators: Sequence[int], duration: float, kappa: float = 300.0,
+                  beta: float = 1e5, beta_p: float = 1e4, samples: int = 300) -> dict:
+    """Per-actuator ``K``, ``Gamma``, ``gamma`` lists (joint-major) from the rule above.
+
+    Parameters
+    ----------
+    mass_matrix : callable
+        ``D(q) -> (n, n)`` (true or nominal parameters).
+    regressor : callable
+        ``Y(q, qd, v, vd) -> (n, p)``.
+    trajectory : callable
+        ``traj(t) -> (q_d, qd_d, qdd_d)``.
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+    duration : float
+        Reference length sampled (s).
+    kappa, beta, beta_p : float
+        Loop speeds, see the module docstring.
+    samples : int
+        Number of reference samples.
+
+    Returns
+    -------
+    dict
+        ``{"K": [...], "Gamma": [...], "gamma": [...], "D_eff": [...], "Y2": [...]}``.
+    """
+    dinv, y2 = [], []
+    for q, qd, qdd in _samples(trajectory, duration, samples):
+        dinv.append(np.diag(np.linalg.inv(mass_matrix(q))))
+        y2.append(np.sum(np.asarray(regressor(q, qd, qd, qdd)) ** 2, axis=1))
+    d_eff = 1.0 / np.max(dinv, axis=0)
+    y2max = np.max(y2, axis=0)
+    m = np.asarray(actuators, dtype=float)
+    per = np.repeat
+    return {"K": per(kappa * d_eff / m, actuators).tolist(),
+            "Gamma": per(beta * d_eff / (m * y2max), actuators).tolist(),
+            "gamma": per(beta_p * d_eff / m, actuators).tolist(),
+            "D_eff": d_eff.tolist(), "Y2": y2max.tolist()}
+
+
+def loop_speed(mass_matrix: Callable, trajectory: Callable, actuators: Sequence[int], K,
+               duration: float, samples: int = 300) -> float:
+    """``max_t max |eig(D(q_d)^-1 diag(sum_j K_ij))|`` (1/s); times ``dt`` it should stay < ~0.5."""
+    K = np.asarray(K, dtype=float)
+    joint_of = np.repeat(np.arange(len(actuators)), actuators)
+    ksum = np.bincount(joint_of, weights=K, minlength=len(actuators))
+    worst = 0.0
+    for q, _, _ in _samples(trajectory, duration, samples):
+        ev = np.linalg.eigvals(np.linalg.solve(mass_matrix(q), np.diag(ksum)))
+        worst = max(worst, float(np.max(np.abs(ev))))
+    return worst

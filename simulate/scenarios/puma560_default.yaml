@@ -1,0 +1,37 @@
+# Default scenario for the PUMA 560 (rigid-body parameters only, two actuators per joint).
+# Three failures on different joints; the controller starts 30 % off the truth.
+name: puma560_default
+robot: puma560
+description: >
+  15 s at 1 kHz. Shoulder (joint 2) actuator 1 sticks at +20 N m from 2 s, elbow (joint 3)
+  actuator 2 sticks at -5 N m from 4 s, wrist joint 5 actuator 1 locks in place at 6 s.
+duration: 15.0
+control_rate: 1000      # Hz
+substeps: 4             # RK4 steps per control period
+controller:
+  # Per actuator, joint-major [J1A1, J1A2, ..., J6A2], from simulate.gains.suggest_gains with
+  # kappa = 300 1/s, beta = 1e5 1/s^2, beta_p = 1e5 1/s^2 along this reference: the gains scale
+  # with each joint's effective inertia, which drops from ~1.7 kg m^2 (joint 1) to ~4e-5 kg m^2
+  # (joint 6, no motor inertia in this model).
+  lam: 60.0                                                         # 1/s
+  K: [257, 257, 203, 203, 36.7, 36.7, 0.249, 0.249, 0.0951, 0.0951, 0.00589, 0.00589]
+  Gamma: [6.7, 6.7, 7.1, 7.1, 1.67, 1.67, 0.00844, 0.00844, 0.0124, 0.0124, 0.0005, 0.0005]
+  gamma: [85800, 85800, 67500, 67500, 12200, 12200, 83.1, 83.1, 31.7, 31.7, 1.96, 1.96]
+true_parameters: {scale: 1.0}
+initial_estimate: {scale: 0.7}
+trajectory:
+  type: sines
+  offsets: [0.0, -0.6, 0.4, 0.0, 1.0, 0.0]       # rad; q5 stays away from the wrist singularity
+  amplitudes: [[0.5, 0.2, 0.1], [0.5, 0.2, 0.1], [0.5, 0.2, 0.1],
+               [0.3, 0.15, 0.05], [0.3, 0.15, 0.05], [0.3, 0.15, 0.05]]          # rad
+  frequencies: [[0.21, 0.53, 1.1], [0.29, 0.67, 1.3], [0.37, 0.79, 1.7],
+                [0.23, 0.59, 1.19], [0.31, 0.71, 1.43], [0.41, 0.83, 1.61]]      # Hz
+failures:
+  - {joint: 2, actuator: 1, time: 2.0, mode: stuck, value: 20.0}    # N m
+  - {joint: 3, actuator: 2, time: 4.0, mode: stuck, value: -5.0}    # N m
+  - {joint: 5, actuator: 1, time: 6.0, mode: lock}
+metrics:
+  threshold: 1.0e-3     # rad
+  final_window: 2.0     # s
+  target: 1.0e-3        # rad
+comparison: true
