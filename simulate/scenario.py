@@ -106,14 +106,14 @@ class Scenario:
         return parse_failures(self.failures_spec, actuators, self.source, "failures")
 
 
-def _number(doc, key, default, source, positive=True):
+def _number(doc, key, default, source, prefix=""):
     val = doc.get(key, default)
     try:
         val = float(val)
     except (TypeError, ValueError):
-        raise ScenarioError(source, key, f"{val!r} is not a number")
-    if not np.isfinite(val) or (positive and val <= 0):
-        raise ScenarioError(source, key, f"{val!r} must be a finite positive number")
+        raise ScenarioError(source, prefix + key, f"{val!r} is not a number")
+    if not np.isfinite(val) or val <= 0:
+        raise ScenarioError(source, prefix + key, f"{val!r} must be a finite positive number")
     return val
 
 
@@ -165,7 +165,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     for key in metrics:
         if key not in ("threshold", "final_window", "target"):
             raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
-        _number(metrics, key, None, f"{source}", True)
+        _number(metrics, key, None, source, "metrics.")
     backends = _mapping(doc, "backends", source)
     from .robots import BACKENDS
     for key, val in backends.items():

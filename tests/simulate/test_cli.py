@@ -35,7 +35,7 @@ def test_default_scenarios_parse():
     ({"robot": "planar3", "substeps": 0}, "substeps"),
     ({"robot": "planar3", "controller": {"K": -1}}, "controller.K"),
     ({"robot": "planar3", "controller": {"kp": 1}}, "controller.kp"),
-    ({"robot": "planar3", "metrics": {"threshold": "x"}}, "threshold"),
+    ({"robot": "planar3", "metrics": {"threshold": "x"}}, "metrics.threshold"),
 ])
 def test_scenario_errors_name_the_field(doc, field):
     with pytest.raises(ScenarioError) as err:

@@ -6,7 +6,6 @@ import pytest
 from simulate.gains import loop_speed, suggest_gains
 
 from . import standin
-from .conftest import GAINS2  # noqa: F401 - fixture module import
 
 
 def test_suggested_gains_follow_the_rule(traj2):
