@@ -291,6 +291,10 @@ class SympyToCasadi:
         for a, v in zip(node.args, vals):
             if a.is_Rational:
                 neg, p, q = neg ^ (a.p < 0), abs(a.p), a.q
+                if q & (q - 1) == 0:           # power of two: p/q is exact, multiply by it
+                    if p != q:
+                        num.append(self._const(p / q))
+                    continue
                 if p != 1:
                     num.append(self._const(p))
                 if q != 1:

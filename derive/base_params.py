@@ -10,6 +10,7 @@ satisfy ``Y_b theta_b = Y theta`` for every state.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,6 +22,8 @@ __all__ = ["BaseParameters", "find_base_parameters"]
 
 #: Relative tolerance on |R_kk| for unit-norm columns; numerical dependence sits near 1e-14.
 RANK_TOL = 1e-8
+#: Below this ratio of extreme singular values of the kept columns, a warning is issued.
+COND_WARN = 1e-6
 #: Coefficients are rounded to this many significant digits (deterministic output).
 SIG_DIGITS = 12
 
@@ -152,6 +155,14 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
         if abs(R[-1, -1]) > RANK_TOL:
             kept.append(c)
     kept.sort()
+    if kept:
+        sv = np.linalg.svd(Ws[:, kept], compute_uv=False)
+        if sv[-1] < COND_WARN * sv[0]:
+            warnings.warn(f"{desc.name}: the base parameters are ill-conditioned (smallest "
+                          f"singular value {sv[-1] / sv[0]:.1e} of the largest): some "
+                          f"parameters are barely identifiable, so the regrouping "
+                          f"coefficients are large and inaccurate", RuntimeWarning,
+                          stacklevel=2)
     dep = [c for c in range(p) if c not in kept and not zero_cols[c]]
     Kmat = np.zeros((len(kept), p))
     Kmat[np.arange(len(kept)), kept] = 1.0

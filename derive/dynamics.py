@@ -93,16 +93,17 @@ class Recursion:
         for j in reversed(range(self.n)):
             th = theta_blocks[j]
             V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
-            f = inertia_times(th, Ar)
             if Vr is V:
-                f = add(f, force_cross(V, self._bind(inertia_times(th, V))))
+                f = add(inertia_times(th, Ar), force_cross(V, self._bind(inertia_times(th, V))))
             else:
+                # I Ar + B Vr = I (Ar - V x Vr / 2) + (V x* I Vr + Vr x* I V) / 2
+                half = sp.Rational(1, 2)
                 IV = self._bind(inertia_times(th, V))
                 IVr = self._bind(inertia_times(th, Vr))
-                IVV = inertia_times(th, motion_cross(V, Vr))
-                half = sp.Rational(1, 2)
-                f = add(f, scale(half, add(force_cross(V, IVr), force_cross(Vr, IV),
-                                           scale(-1, IVV))))
+                a = self._bind([x - half * y for x, y in zip(Ar, motion_cross(V, Vr))])
+                # bind the sum before halving: sympy distributes a number over a sum
+                inner = self._bind(add(force_cross(V, IVr), force_cross(Vr, IV)))
+                f = add(inertia_times(th, a), scale(half, inner))
             if f_next is not None:
                 f = add(f, self.chain.X[j + 1].apply_transpose(f_next))
             f = self._bind(f)
@@ -111,12 +112,52 @@ class Recursion:
             f_next = f
         return tau
 
+    def carried_axes(self) -> list:
+        """``axes[j][i]`` = joint ``i``'s axis expressed in frame ``j`` (``i <= j``), bound."""
+        if getattr(self, "_axes", None) is None:
+            axes, cur = [], []
+            for j in range(self.n):
+                cur = [self._bind(self.chain.X[j].apply(a)) for a in cur] + [self.chain.S[j]]
+                axes.append(cur)
+            self._axes = axes
+        return self._axes
+
+    def coriolis_columns(self, theta_blocks, qd):
+        """Christoffel ``C(q, qd)`` as a nested list ``n x n``.
+
+        Column ``k`` is the recursion with ``v = e_k``, ``vd = 0`` and no gravity; instead of
+        carrying each link's force back to the base, row ``l`` is summed as
+        ``sum_{j >= max(l, k)} S_l^(j) . f_j^(k)`` with the carried axes.
+        """
+        n = self.n
+        zero = [sp.Integer(0)] * n
+        Vs, _, _ = self.forward(qd, qd, zero, False)
+        axes = self.carried_axes()
+        half = sp.Rational(1, 2)
+        IV = [self._bind(inertia_times(theta_blocks[j], Vs[j])) for j in range(n)]
+        C = [[sp.Integer(0)] * n for _ in range(n)]
+        for k in range(n):
+            psi = None
+            for j in range(k, n):
+                th, V, s = theta_blocks[j], Vs[j], axes[j][k]
+                if j == k:
+                    psi = self._bind(motion_cross(V, s))
+                else:
+                    psi = self._bind(self.chain.X[j].apply(psi))
+                a = self._bind([x - half * y for x, y in zip(psi, motion_cross(V, s))])
+                Is = self._bind(inertia_times(th, s))
+                inner = self._bind(add(force_cross(V, Is), force_cross(s, IV[j])))
+                f = self._bind(add(inertia_times(th, a), scale(half, inner)))
+                for l in range(j + 1):
+                    C[l][k] = C[l][k] + sp.Add(*[x * y for x, y in zip(axes[j][l], f)])
+        return [[self.b.bind(e) for e in row] for row in C]
+
     def regressor(self, qd, v, vd, gravity=True):
         """Regressor of the link parameters: nested list ``n x 10n``, columns per link block."""
         Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
         n = self.n
         Y = [[sp.Integer(0)] * (10 * n) for _ in range(n)]
-        axes: list = []
+        axes = self.carried_axes()
         for j in range(n):
             V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
             if Vr is V:
@@ -137,8 +178,7 @@ class Recursion:
                                     scale(half, add(force_cross(V, cvr), force_cross(Vr, cv)))))
             cols = [self._bind(col) for col in cols]
             # joint axes i <= j expressed in frame j (columns of link j's body Jacobian)
-            axes = [self._bind(self.chain.X[j].apply(a)) for a in axes] + [self.chain.S[j]]
-            for i, a in enumerate(axes):
+            for i, a in enumerate(axes[j]):
                 for c in range(10):
                     Y[i][10 * j + c] = self.b.bind(sp.Add(*[s * x for s, x in zip(a, cols[c])]))
         return Y

@@ -61,13 +61,7 @@ class _Derivation:
                 D[i][i] = b.bind(D[i][i] + exd["Ia"])
         self.D = D
         t2 = time.perf_counter()
-        C = [[None] * n for _ in range(n)]
-        for k in range(n):
-            e_k = [sp.Integer(int(i == k)) for i in range(n)]
-            col = rec.torques(blocks, qd, e_k, zero, gravity=False)
-            for i in range(n):
-                C[i][k] = col[i]
-        self.C = C
+        self.C = rec.coriolis_columns(blocks, qd)
         t3 = time.perf_counter()
         # forward dynamics: D qdd = tau - h, h = C qd + g + friction
         h = rec.torques(blocks, qd, qd, zero, gravity=True)

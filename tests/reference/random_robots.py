@@ -63,20 +63,42 @@ def inertial_params(draw) -> np.ndarray:
     return _inertial_from(mass, com, s, euler)
 
 
+#: Geometry is either exact or clearly generic: a random length or gravity component within
+#: this of zero, or a random angle within it of a multiple of pi/2, is snapped to the exact
+#: value. (A robot 1e-10 rad away from a special angle has parameters whose influence is 1e-10
+#: of the others: numerically neither identifiable nor dependent, which no real design has.)
+SANE_MARGIN = 1e-3
+
+
+def _snap_length(x: float) -> float:
+    return 0.0 if abs(x) < SANE_MARGIN else x
+
+
+def _snap_angle(x: float):
+    k = round(x / (np.pi / 2))
+    return SPECIAL_ANGLES_BY_QUARTER.get(k, sp.Integer(k) * sp.pi / 2) \
+        if abs(x - k * np.pi / 2) < SANE_MARGIN else x
+
+
+SPECIAL_ANGLES_BY_QUARTER = {0: sp.Integer(0), 1: sp.pi / 2, -1: -sp.pi / 2, 2: sp.pi,
+                             -2: -sp.pi}
+
+
 def _angle():
-    return st.one_of(st.sampled_from(SPECIAL_ANGLES), _uniform(-np.pi, np.pi))
+    return st.one_of(st.sampled_from(SPECIAL_ANGLES), _uniform(-np.pi, np.pi).map(_snap_angle))
 
 
 def _length():
-    return st.one_of(st.just(0.0), _uniform(-1.0, 1.0))
+    return st.one_of(st.just(0.0), _uniform(-1.0, 1.0).map(_snap_length))
 
 
 @st.composite
 def _rigid_transform(draw) -> sp.Matrix:
-    R = rotation_from_euler(*(draw(_uniform(-np.pi, np.pi)) for _ in range(3)))
+    R = rotation_from_euler(*(float(draw(_uniform(-np.pi, np.pi).map(_snap_angle)))
+                              for _ in range(3)))
     T = np.eye(4)
     T[:3, :3] = R
-    T[:3, 3] = [draw(_uniform(-1.0, 1.0)) for _ in range(3)]
+    T[:3, 3] = [draw(_uniform(-1.0, 1.0).map(_snap_length)) for _ in range(3)]
     return sp.Matrix(T)
 
 
@@ -145,7 +167,8 @@ def robots(draw, min_joints: int = 1, max_joints: int = 7,
             inertial=tuple(float(x) for x in draw(inertial_params())),
             extras=draw(_extras()) if extras and draw(st.booleans()) else {},
             actuators=draw(st.integers(1, 3)), link_name=f"link{i + 1}"))
-    gravity = tuple(draw(_uniform(-15.0, 15.0)) / np.sqrt(3.0) for _ in range(3))
+    gravity = tuple(draw(_uniform(-15.0, 15.0).map(_snap_length)) / np.sqrt(3.0)
+                    for _ in range(3))
     base = draw(_rigid_transform()) if draw(st.booleans()) else sp.eye(4)
     tool = draw(_rigid_transform()) if draw(st.booleans()) else sp.eye(4)
     return RobotDescription(name=f"random{n}", joints=tuple(joints), gravity=gravity,
