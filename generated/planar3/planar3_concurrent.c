@@ -1,5 +1,4 @@
 /* generated from codegen/templates/c/concurrent.c.j2, do not edit */
-/* generated from c/concurrent.c.j2, do not edit */
 #include <math.h>
 #include "planar3.h"
 #include "planar3_concurrent.h"

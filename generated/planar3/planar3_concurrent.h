@@ -1,5 +1,4 @@
 /* generated from codegen/templates/c/concurrent.h.j2, do not edit */
-/* generated from c/concurrent.h.j2, do not edit */
 /*
  * Adaptive actuator-failure compensation for the concurrently actuated joints of planar3.
  *
