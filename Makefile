@@ -5,6 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 ROBOT  ?= planar3
 OUT    ?=
+SCENARIO ?=
 
 .PHONY: gen test bench sim campaign venv clean
 
@@ -23,6 +24,12 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+sim: $(STAMP)
+	$(PY) -m simulate run $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
+
+campaign: $(STAMP)
+	$(PY) -m simulate campaign $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
 
 clean:
 	rm -rf generated/*/build .pytest_cache
