@@ -147,13 +147,19 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
     Ws = W / np.where(zero_cols, 1.0, norms)
     Ws[:, zero_cols] = 0.0
     kept: list = []
+    basis = np.zeros((Ws.shape[0], 0))
     for c in _priority_order(p, n):
         if zero_cols[c]:
             continue
-        trial = kept + [c]
-        R = np.linalg.qr(Ws[:, trial], mode="r")
-        if abs(R[-1, -1]) > RANK_TOL:
+        # distance of the unit column to the span of the kept ones (|R_kk| of a QR), by
+        # Gram-Schmidt with one re-orthogonalisation
+        w = Ws[:, c].copy()
+        for _ in range(2):
+            w -= basis @ (basis.T @ w)
+        dist = np.linalg.norm(w)
+        if dist > RANK_TOL:
             kept.append(c)
+            basis = np.column_stack([basis, w / dist])
     kept.sort()
     if kept:
         sv = np.linalg.svd(Ws[:, kept], compute_uv=False)

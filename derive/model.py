@@ -40,6 +40,9 @@ class _Derivation:
         chain = self.chain = Chain(desc, q, b)
         self.tool = chain.tool_pose()
         self.J = chain.frame_jacobian(self.tool)
+        rates = dict(zip(q, qd))
+        self.Jdot = self.J.applyfunc(lambda e: b.time_derivative(e, rates))
+        self.link_poses = chain.world_poses()[1:]
         t1 = time.perf_counter()
         rec = Recursion(chain)
         blocks = sym.theta_blocks
@@ -158,6 +161,9 @@ class Model:
         progs = {
             "fk": d.program([("q", q)], [("T", d.tool)]),
             "jacobian": d.program([("q", q)], [("J", d.J)]),
+            "jacobian_dot": d.program([("q", q), ("qd", qd)], [("Jdot", d.Jdot)]),
+            "link_poses": d.program([("q", q)], [(f"T{i + 1}", T)
+                                                 for i, T in enumerate(d.link_poses)]),
             "inertia": d.program([("q", q), ("theta", th)], [("D", mat(d.D))]),
             "coriolis": d.program([("q", q), ("qd", qd), ("theta", th)], [("C", mat(d.C))]),
             "gravity": d.program([("q", q), ("theta", th)], [("g", mat(d.g))]),
@@ -202,7 +208,7 @@ class Model:
         for s, e in d.builder.assignments:
             env[s] = e.xreplace(env)
         for key, M in (("D", sp.Matrix(d.D)), ("C", sp.Matrix(d.C)), ("g", sp.Matrix(d.g)),
-                       ("Y", d.Y), ("T", d.tool), ("J", d.J)):
+                       ("Y", d.Y), ("T", d.tool), ("J", d.J), ("Jdot", d.Jdot)):
             full[key] = M.xreplace(env)
         return full
 
@@ -239,6 +245,19 @@ class Model:
     def jacobian(self) -> sp.Matrix:
         """Geometric tool Jacobian (6, n), rows ``[linear; angular]``, world frame."""
         return self._expanded["J"]
+
+    @property
+    def jacobian_dot(self) -> sp.Matrix:
+        """Time derivative of :attr:`jacobian` (6, n), a function of ``q`` and ``qd``."""
+        return self._expanded["Jdot"]
+
+    def link_pose(self, k: int) -> sp.Matrix:
+        """World pose (4, 4) of link frame ``k`` (1-based)."""
+        d = self.display
+        env: dict = {}
+        for s, e in d.builder.assignments:
+            env[s] = e.xreplace(env)
+        return d.link_poses[k - 1].xreplace(env)
 
     @property
     def base_params(self) -> list:

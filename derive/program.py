@@ -207,27 +207,25 @@ class Program:
         axes broadcast, so ``f(q[:, None] ...)``-style batches evaluate in one call. Outputs have
         shape ``(rows, cols, *batch)``.
         """
-        from sympy.printing.numpy import NumPyPrinter
-
-        printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
         names = {}
         lines = []
         args = []
         for k, (gname, group) in enumerate(self.inputs):
             a = f"_in{k}"
             args.append(a)
-            for i, s in enumerate(group):
-                names[s] = f"{a}[{i}]"
-        rename = {s: sp.Symbol(v) for s, v in names.items()}
-        for s, e in self.assignments:
-            lines.append(f"    {s.name} = {printer.doprint(e.xreplace(rename))}")
+            for i, sym in enumerate(group):
+                names[sym] = f"{a}[{i}]"
+        pr = _PyPrinter(names)
+        for sym, e in self.assignments:
+            names[sym] = sym.name
+            lines.append(f"    {sym.name} = {pr(e)}")
         outs = []
         for n, M in self.outputs:
             rows = []
             for i in range(M.rows):
                 row = []
                 for j in range(M.cols):
-                    row.append(f"_b({printer.doprint(M[i, j].xreplace(rename))})")
+                    row.append(f"_b({pr(M[i, j])})")
                 rows.append("[" + ", ".join(row) + "]")
             outs.append("_np.array([" + ", ".join(rows) + "])")
         src = (f"def _f({', '.join(args)}):\n"
@@ -245,6 +243,59 @@ class Program:
             return fn(*arrs)
 
         return call
+
+
+_NP_FUNCS = {sp.sin: "sin", sp.cos: "cos", sp.tan: "tan", sp.asin: "arcsin",
+             sp.acos: "arccos", sp.atan: "arctan", sp.exp: "exp", sp.log: "log",
+             sp.sign: "sign", sp.Abs: "abs", sp.sinh: "sinh", sp.cosh: "cosh",
+             sp.tanh: "tanh", sp.atan2: "arctan2"}
+
+
+class _PyPrinter:
+    """Minimal, fast numpy source printer for the constructs programs contain.
+
+    sympy's printers order terms canonically, which dominates their cost on large programs;
+    evaluation does not need that, so this one prints operands in their stored order.
+    """
+
+    def __init__(self, names: dict):
+        self.names = names
+        self.memo: dict = {}
+
+    def __call__(self, e) -> str:
+        hit = self.memo.get(e)
+        if hit is not None:
+            return hit
+        out = self._print(e)
+        self.memo[e] = out
+        return out
+
+    def _print(self, e) -> str:
+        if e.is_Symbol:
+            try:
+                return self.names[e]
+            except KeyError:
+                raise ValueError(f"symbol {e} is neither an input nor assigned") from None
+        if e.is_Integer:
+            return f"{int(e)}.0"
+        if e.is_Rational:
+            return f"({int(e.p)}.0/{int(e.q)}.0)"
+        if e.is_Float:
+            return repr(float(e))
+        if e is sp.pi:
+            return repr(float(sp.pi))
+        if e.is_Add:
+            return "(" + " + ".join(self(a) for a in e.args) + ")"
+        if e.is_Mul:
+            return "(" + "*".join(self(a) for a in e.args) + ")"
+        if e.is_Pow:
+            return f"({self(e.base)}**{self(e.exp)})"
+        f = _NP_FUNCS.get(e.func)
+        if f is not None:
+            return f"_np.{f}(" + ", ".join(self(a) for a in e.args) + ")"
+        if e.is_Number:
+            return repr(float(e))
+        raise ValueError(f"cannot evaluate construct {e.func.__name__} numerically")
 
 
 @dataclass(frozen=True)

@@ -198,7 +198,7 @@ int planar3_regressor_batch(long n_states, const double *q, const double *qd, co
  *   Yb       [3x9]   base regressor (mixed)
  *                     column-major: Yb(i, j) = Yb[i + 3*j]
  *
- * Stack use: 224 bytes of work arrays plus the locals of planar3_base_regressor_casadi.
+ * Stack use: 232 bytes of work arrays plus the locals of planar3_base_regressor_casadi.
  */
 int planar3_base_regressor(const double *q, const double *qd, const double *v, const double *vd, double *Yb);
 
@@ -277,7 +277,7 @@ int planar3_regressor_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi
 #define PLANAR3_BASE_REGRESSOR_SZ_ARG 4
 #define PLANAR3_BASE_REGRESSOR_SZ_RES 1
 #define PLANAR3_BASE_REGRESSOR_SZ_IW 1
-#define PLANAR3_BASE_REGRESSOR_SZ_W 22
+#define PLANAR3_BASE_REGRESSOR_SZ_W 23
 int planar3_base_regressor_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_base_regressor_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 

@@ -48,7 +48,7 @@ def check_model(desc, seed=0, k=3, base=True):
     """All properties of the module docstring for one description."""
     model = Model(desc)
     f = {name: model.program(name).lambdify()
-         for name in ("fk", "jacobian", "inertia", "coriolis", "gravity", "inverse_dynamics",
+         for name in ("fk", "jacobian", "jacobian_dot", "link_poses", "inertia", "coriolis", "gravity", "inverse_dynamics",
                       "forward_dynamics", "regressor")}
     rng = np.random.default_rng(seed)
     chain = ref.as_chain(desc)
@@ -86,6 +86,11 @@ def check_model(desc, seed=0, k=3, base=True):
         _close(T, ref.tool_pose(chain, q))
         (J,) = f["jacobian"](q)
         _close(J, ref.tool_jacobian(chain, q))
+        (Jd,) = f["jacobian_dot"](q, qd)
+        _close(Jd, ref.tool_jacobian_dot(chain, q, qd), rtol=1e-8)
+        poses = f["link_poses"](q)
+        for T, T_ref in zip(poses, ref.link_transforms(chain, q)):
+            _close(T, T_ref)
     if base:
         bp = model.base
         fb = model.program("base_regressor").lambdify()
