@@ -200,37 +200,45 @@ class Model:
         return res
 
     # -- display matrices ---------------------------------------------------------------------
-    @cached_property
-    def _expanded(self) -> dict:
-        d = self.display
-        full = {}
-        env: dict = {}
-        for s, e in d.builder.assignments:
-            env[s] = e.xreplace(env)
-        for key, M in (("D", sp.Matrix(d.D)), ("C", sp.Matrix(d.C)), ("g", sp.Matrix(d.g)),
-                       ("Y", d.Y), ("T", d.tool), ("J", d.J), ("Jdot", d.Jdot)):
-            full[key] = M.xreplace(env)
-        return full
+    def _expanded(self, key: str) -> sp.Matrix:
+        """A display matrix with its intermediate symbols substituted back (cached)."""
+        cache = self.__dict__.setdefault("_expanded_cache", {})
+        if key not in cache:
+            d = self.display
+            mats = {"D": lambda: sp.Matrix(d.D), "C": lambda: sp.Matrix(d.C),
+                    "g": lambda: sp.Matrix(d.g), "Y": lambda: d.Y, "T": lambda: d.tool,
+                    "J": lambda: d.J, "Jdot": lambda: d.Jdot}
+            if key in mats:
+                M = mats[key]()
+            else:  # "T<k>": pose of link k
+                M = d.link_poses[int(key[1:]) - 1]
+            cache[key] = d.program(self._all_inputs(), [(key, M)]).expand()[key]
+        return cache[key]
+
+    def _all_inputs(self) -> list:
+        s = self.symbols
+        return [("q", s.q), ("qd", s.qd), ("qdd", s.qdd), ("v", s.v), ("vd", s.vd),
+                ("tau", s.tau), ("theta", s.theta)]
 
     @property
     def D(self) -> sp.Matrix:
         """Inertia matrix ``D(q)`` (n, n) with symbolic parameters, fully expanded."""
-        return self._expanded["D"]
+        return self._expanded("D")
 
     @property
     def C(self) -> sp.Matrix:
         """Christoffel Coriolis/centrifugal matrix ``C(q, qd)`` (n, n)."""
-        return self._expanded["C"]
+        return self._expanded("C")
 
     @property
     def g(self) -> sp.Matrix:
         """Gravity vector ``g(q)`` (n, 1)."""
-        return self._expanded["g"]
+        return self._expanded("g")
 
     @property
     def Y(self) -> sp.Matrix:
         """Regressor ``Y(q, qd, v, vd)`` (n, p)."""
-        return self._expanded["Y"]
+        return self._expanded("Y")
 
     def Y_row(self, i: int) -> sp.Matrix:
         """Row ``Y_i`` (1, p) of the regressor, ``i`` 1-based as in the paper."""
@@ -239,25 +247,21 @@ class Model:
     @property
     def tool_pose(self) -> sp.Matrix:
         """Tool pose in the world frame (4, 4)."""
-        return self._expanded["T"]
+        return self._expanded("T")
 
     @property
     def jacobian(self) -> sp.Matrix:
         """Geometric tool Jacobian (6, n), rows ``[linear; angular]``, world frame."""
-        return self._expanded["J"]
+        return self._expanded("J")
 
     @property
     def jacobian_dot(self) -> sp.Matrix:
         """Time derivative of :attr:`jacobian` (6, n), a function of ``q`` and ``qd``."""
-        return self._expanded["Jdot"]
+        return self._expanded("Jdot")
 
     def link_pose(self, k: int) -> sp.Matrix:
         """World pose (4, 4) of link frame ``k`` (1-based)."""
-        d = self.display
-        env: dict = {}
-        for s, e in d.builder.assignments:
-            env[s] = e.xreplace(env)
-        return d.link_poses[k - 1].xreplace(env)
+        return self._expanded(f"T{k}")
 
     @property
     def base_params(self) -> list:

@@ -193,16 +193,19 @@ class ConcurrentController:
         self._addr = [self._in[k].ctypes.data for k in range(5)]
         self._c = (step, rhs)
 
-    def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
-        """Commands ``u`` (n_act,) at the current estimates, then advance them over ``dt``."""
+    def _inputs_to_c(self, *signals) -> bool:
+        """Copy the five input signals into the C buffers; False on the numpy fallback."""
         if self._c is None:
             self._bind_c()
         if self._c:
-            buf = self._in
-            buf[0], buf[1], buf[2], buf[3], buf[4] = q, qd, q_ref, qd_ref, qdd_ref
-            a = self._addr
-            self._c[0](ctypes.addressof(self._state), a[0], a[1], a[2], a[3], a[4],
-                       self._u.ctypes.data)
+            for k, x in enumerate(signals):
+                self._in[k] = x
+        return bool(self._c)
+
+    def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
+        """Commands ``u`` (n_act,) at the current estimates, then advance them over ``dt``."""
+        if self._inputs_to_c(q, qd, q_ref, qd_ref, qdd_ref):
+            self._c[0](ctypes.addressof(self._state), *self._addr, self._u.ctypes.data)
             return self._u.copy()
         u, dth, dp = self._rhs_numpy(q, qd, q_ref, qd_ref, qdd_ref)
         th = self._view(self._state.theta_hat)
@@ -219,17 +222,12 @@ class ConcurrentController:
 
         The estimates are not changed.
         """
-        if self._c is None:
-            self._bind_c()
-        if self._c:
-            buf = self._in
-            buf[0], buf[1], buf[2], buf[3], buf[4] = q, qd, q_ref, qd_ref, qdd_ref
-            a = self._addr
+        if self._inputs_to_c(q, qd, q_ref, qd_ref, qdd_ref):
             u = np.zeros(self._na)
             dth = np.zeros((self._na, self._view(self._state.theta_hat).shape[1]))
             dp = np.zeros(self._na)
-            self._c[1](ctypes.addressof(self._state), a[0], a[1], a[2], a[3], a[4],
-                       u.ctypes.data, dth.ctypes.data, dp.ctypes.data)
+            self._c[1](ctypes.addressof(self._state), *self._addr, u.ctypes.data,
+                       dth.ctypes.data, dp.ctypes.data)
             return u, dth[:, :self.np], dp
         return self._rhs_numpy(q, qd, q_ref, qd_ref, qdd_ref)
 
