@@ -78,9 +78,7 @@ def bench_c(model, iters: int = 200_000, controller: bool = True) -> dict:
         src += "    return 0;\n}\n"
         (pkg / "bench.c").write_text(src)
         cc = build.find_compiler()
-        sources = [str(p) for p in build.sources(pkg, robot)]
-        if has_ctrl:
-            sources.append(str(pkg / f"{robot}_concurrent.c"))
+        sources = [str(p) for p in build.sources(pkg, robot)]  # controller included
         exe = pkg / "bench"
         subprocess.run([*cc, *[f for f in build.CFLAGS if f != "-fPIC"], "-o", str(exe),
                         str(pkg / "bench.c"), *sources, "-lm"], check=True,

@@ -39,6 +39,22 @@ def motion_subspace(joint) -> list:
     return [sp.expand(s) for s in X.apply(twist)]
 
 
+def _child_offset(joint, qi):
+    """``R^T p`` of ``T_{i-1,i}`` in closed form when ``pre`` is the identity (standard DH).
+
+    With ``T = M(q) post``: a rotation ``M`` about an axis through the origin cancels,
+    ``R^T p = R_post^T p_post``, a constant; a translation gives
+    ``R_post^T (p_post + axis q)``. Returns ``None`` otherwise (the parent-frame offset is then
+    the constant one).
+    """
+    if joint.pre != sp.eye(4):
+        return None
+    Rp, pp = joint.post[:3, :3], joint.post[:3, 3]
+    if not joint.is_revolute:
+        pp = pp + sp.Matrix(list(joint.axis)) * qi
+    return [sp.expand(x) for x in Rp.T * pp]
+
+
 class Chain:
     """Kinematics of a serial chain, bound to a program builder.
 
@@ -68,7 +84,7 @@ class Chain:
             T = j.pre * joint_motion(j, qi) * j.post
             T = self._bind_pose(T)
             self.local.append(T)
-            self.X.append(transform_from_homogeneous(T))
+            self.X.append(transform_from_homogeneous(T, _child_offset(j, qi), builder.bind))
             self.S.append(motion_subspace(j))
         self._world = None
 

@@ -48,19 +48,28 @@ class Transform:
     E : 3x3 nested list
         Rotation, parent coordinates to child coordinates.
     r : list of 3
-        Child origin in parent coordinates (m).
+        Child origin relative to the parent origin (m), in parent coordinates, or in child
+        coordinates when ``in_child``. Whichever of the two is constant (child coordinates for
+        standard DH, parent coordinates for modified DH and URDF joints) gives the cheaper
+        products.
+    in_child : bool
     """
 
-    __slots__ = ("E", "r")
+    __slots__ = ("E", "r", "in_child", "bind")
 
-    def __init__(self, E, r):
+    def __init__(self, E, r, in_child: bool = False, bind=None):
         self.E = E
         self.r = r
+        self.in_child = in_child
+        self.bind = bind or (lambda x: x)
 
     def apply(self, m):
         """``X m`` for a parent-frame motion vector; result in child coordinates."""
         w, v = m[:3], m[3:]
         w2 = _matvec(self.E, w)
+        if self.in_child:
+            w2 = [self.bind(x) for x in w2]
+            return w2 + [a - b for a, b in zip(_matvec(self.E, v), cross3(self.r, w2))]
         vv = [v[i] - c for i, c in enumerate(cross3(self.r, w))]
         return w2 + _matvec(self.E, vv)
 
@@ -68,13 +77,22 @@ class Transform:
         """``X^T f`` for a child-frame force; result in parent coordinates."""
         n, fl = f[:3], f[3:]
         fp = _matTvec(self.E, fl)
+        if self.in_child:
+            nn = [self.bind(a + b) for a, b in zip(n, cross3(self.r, fl))]
+            return _matTvec(self.E, nn) + fp
         n_p = [a + b for a, b in zip(_matTvec(self.E, n), cross3(self.r, fp))]
         return n_p + fp
 
 
-def transform_from_homogeneous(T) -> Transform:
-    """Motion transform from the 4x4 pose ``T = [R p; 0 1]`` of a child frame in its parent."""
+def transform_from_homogeneous(T, r_child=None, bind=None) -> Transform:
+    """Motion transform from the 4x4 pose ``T = [R p; 0 1]`` of a child frame in its parent.
+
+    ``r_child`` (3), when given, is ``R^T p`` (the child origin offset in child coordinates),
+    typically a constant the caller knows in closed form.
+    """
     E = [[T[j, i] for j in range(3)] for i in range(3)]  # R^T
+    if r_child is not None:
+        return Transform(E, list(r_child), in_child=True, bind=bind)
     r = [T[0, 3], T[1, 3], T[2, 3]]
     return Transform(E, r)
 

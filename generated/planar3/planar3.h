@@ -83,7 +83,7 @@ int planar3_jacobian_batch(long n_states, const double *q, double *J);
  *   D        [3x3]   inertia matrix (kg m^2 | kg)
  *                     column-major: D(i, j) = D[i + 3*j]
  *
- * Stack use: 264 bytes of work arrays plus the locals of planar3_inertia_casadi.
+ * Stack use: 208 bytes of work arrays plus the locals of planar3_inertia_casadi.
  */
 int planar3_inertia(const double *q, const double *theta, double *D);
 
@@ -102,7 +102,7 @@ int planar3_inertia_batch(long n_states, const double *q, const double *theta, d
  *   C        [3x3]   Coriolis matrix (N m s)
  *                     column-major: C(i, j) = C[i + 3*j]
  *
- * Stack use: 384 bytes of work arrays plus the locals of planar3_coriolis_casadi.
+ * Stack use: 376 bytes of work arrays plus the locals of planar3_coriolis_casadi.
  */
 int planar3_coriolis(const double *q, const double *qd, const double *theta, double *C);
 
@@ -119,7 +119,7 @@ int planar3_coriolis_batch(long n_states, const double *q, const double *qd, con
  * Outputs
  *   g        [3]     gravity torques (N m | N)
  *
- * Stack use: 176 bytes of work arrays plus the locals of planar3_gravity_casadi.
+ * Stack use: 160 bytes of work arrays plus the locals of planar3_gravity_casadi.
  */
 int planar3_gravity(const double *q, const double *theta, double *g);
 
@@ -138,7 +138,7 @@ int planar3_gravity_batch(long n_states, const double *q, const double *theta, d
  * Outputs
  *   tau      [3]     joint torques / forces (N m | N)
  *
- * Stack use: 328 bytes of work arrays plus the locals of planar3_inverse_dynamics_casadi.
+ * Stack use: 280 bytes of work arrays plus the locals of planar3_inverse_dynamics_casadi.
  */
 int planar3_inverse_dynamics(const double *q, const double *qd, const double *qdd, const double *theta, double *tau);
 
@@ -158,7 +158,7 @@ int planar3_inverse_dynamics_batch(long n_states, const double *q, const double 
  * Outputs
  *   qdd      [3]     joint accelerations (rad/s^2 | m/s^2)
  *
- * Stack use: 336 bytes of work arrays plus the locals of planar3_forward_dynamics_casadi.
+ * Stack use: 288 bytes of work arrays plus the locals of planar3_forward_dynamics_casadi.
  */
 int planar3_forward_dynamics(const double *q, const double *qd, const double *tau, const double *theta, double *qdd);
 
@@ -178,7 +178,7 @@ int planar3_forward_dynamics_batch(long n_states, const double *q, const double 
  *   Y        [3x30]  regressor (mixed)
  *                     column-major: Y(i, j) = Y[i + 3*j]
  *
- * Stack use: 224 bytes of work arrays plus the locals of planar3_regressor_casadi.
+ * Stack use: 216 bytes of work arrays plus the locals of planar3_regressor_casadi.
  */
 int planar3_regressor(const double *q, const double *qd, const double *v, const double *vd, double *Y);
 
@@ -198,7 +198,7 @@ int planar3_regressor_batch(long n_states, const double *q, const double *qd, co
  *   Yb       [3x9]   base regressor (mixed)
  *                     column-major: Yb(i, j) = Yb[i + 3*j]
  *
- * Stack use: 232 bytes of work arrays plus the locals of planar3_base_regressor_casadi.
+ * Stack use: 224 bytes of work arrays plus the locals of planar3_base_regressor_casadi.
  */
 int planar3_base_regressor(const double *q, const double *qd, const double *v, const double *vd, double *Yb);
 
@@ -235,49 +235,49 @@ int planar3_jacobian_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_
 #define PLANAR3_INERTIA_SZ_ARG 2
 #define PLANAR3_INERTIA_SZ_RES 1
 #define PLANAR3_INERTIA_SZ_IW 1
-#define PLANAR3_INERTIA_SZ_W 29
+#define PLANAR3_INERTIA_SZ_W 22
 int planar3_inertia_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_inertia_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_CORIOLIS_SZ_ARG 3
 #define PLANAR3_CORIOLIS_SZ_RES 1
 #define PLANAR3_CORIOLIS_SZ_IW 1
-#define PLANAR3_CORIOLIS_SZ_W 43
+#define PLANAR3_CORIOLIS_SZ_W 42
 int planar3_coriolis_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_coriolis_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_GRAVITY_SZ_ARG 2
 #define PLANAR3_GRAVITY_SZ_RES 1
 #define PLANAR3_GRAVITY_SZ_IW 1
-#define PLANAR3_GRAVITY_SZ_W 18
+#define PLANAR3_GRAVITY_SZ_W 16
 int planar3_gravity_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_gravity_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_INVERSE_DYNAMICS_SZ_ARG 4
 #define PLANAR3_INVERSE_DYNAMICS_SZ_RES 1
 #define PLANAR3_INVERSE_DYNAMICS_SZ_IW 1
-#define PLANAR3_INVERSE_DYNAMICS_SZ_W 35
+#define PLANAR3_INVERSE_DYNAMICS_SZ_W 29
 int planar3_inverse_dynamics_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_inverse_dynamics_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_FORWARD_DYNAMICS_SZ_ARG 4
 #define PLANAR3_FORWARD_DYNAMICS_SZ_RES 1
 #define PLANAR3_FORWARD_DYNAMICS_SZ_IW 1
-#define PLANAR3_FORWARD_DYNAMICS_SZ_W 36
+#define PLANAR3_FORWARD_DYNAMICS_SZ_W 30
 int planar3_forward_dynamics_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_forward_dynamics_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_REGRESSOR_SZ_ARG 4
 #define PLANAR3_REGRESSOR_SZ_RES 1
 #define PLANAR3_REGRESSOR_SZ_IW 1
-#define PLANAR3_REGRESSOR_SZ_W 22
+#define PLANAR3_REGRESSOR_SZ_W 21
 int planar3_regressor_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_regressor_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
 #define PLANAR3_BASE_REGRESSOR_SZ_ARG 4
 #define PLANAR3_BASE_REGRESSOR_SZ_RES 1
 #define PLANAR3_BASE_REGRESSOR_SZ_IW 1
-#define PLANAR3_BASE_REGRESSOR_SZ_W 23
+#define PLANAR3_BASE_REGRESSOR_SZ_W 22
 int planar3_base_regressor_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_base_regressor_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
