@@ -24,7 +24,8 @@ _FLOOR = 1e-9  # lower clip for log-scale error plots
 
 
 def _event_text(ev) -> str:
-    what = {"stuck": f"stuck {ev.value:+.3g}", "lock": "locked", "float": "floating"}[ev.mode]
+    what = f"stuck {ev.value:+.3g}" if ev.mode == "stuck" else \
+        {"lock": "locked", "float": "floating"}[ev.mode]
     return f"J{ev.joint}A{ev.actuator} {what}"
 
 
