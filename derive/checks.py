@@ -3,7 +3,7 @@
 Every ``check_*`` function raises :class:`~derive.description.DescriptionError` naming the source
 file, the dotted field path and the offending value; nothing else escapes for bad input.
 
-Exactness rules (ALGORITHMS.md section 0 relies on structural zeros staying zero):
+Exactness rules (docs/conventions.md relies on structural zeros staying zero):
 
 - integers, and floats with an integral value, become exact ``sympy.Integer``;
 - other floats become ``sympy.Float``;

@@ -26,7 +26,7 @@ their values.
 
 Inertial parameters
 -------------------
-Per link the 10 standard parameters, in the order of ALGORITHMS.md section 0::
+Per link the 10 standard parameters, in the order of docs/conventions.md::
 
     [m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]
 

@@ -1,6 +1,6 @@
 """Joint-space dynamics by a two-velocity recursive Newton-Euler formulation (sympy).
 
-The recursion of ALGORITHMS.md section 2 computes, for the Christoffel ``C``::
+The recursion of docs/conventions.md computes, for the Christoffel ``C``::
 
     tau = D(q) vd + C(q, qd) v + g(q)        (+ joint extras: Ia vd + fv v + fc sign(qd) + off)
 

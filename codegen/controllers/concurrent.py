@@ -1,4 +1,4 @@
-"""Files of the concurrent-actuation failure-compensation controller (ALGORITHMS.md section 3).
+"""Files of the concurrent-actuation failure-compensation controller (docs/conventions.md).
 
 The C controller is two thin templates (``c/concurrent.h.j2``, ``c/concurrent.c.j2``) rendered
 with the sizes computed here; it calls the generated ``<robot>_regressor`` and

@@ -1,5 +1,5 @@
 # generated from codegen/controllers/concurrent_runtime.py, do not edit
-"""Python side of the generated concurrent-actuation controller (ALGORITHMS.md section 3).
+"""Python side of the generated concurrent-actuation controller (docs/conventions.md).
 
 Copied verbatim into every generated package as ``_concurrent.py``; it depends on numpy and the
 package's ``_runtime`` only. :class:`ConcurrentController` owns a C state struct (laid out here

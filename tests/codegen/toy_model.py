@@ -4,7 +4,7 @@ It exists so that code generation can be tested without the derivation: every fu
 standard set is built with :class:`derive.program.ProgramBuilder` from a small closed-form
 Lagrangian (fine for two joints, hopeless for six), the base parameters come from a numeric QR
 of the stacked regressor. Standard DH, ``T_{i-1,i} = Rz(q_i) Tx(a_i)``, gravity ``-9.81`` along
-world ``y``; parameters per link in the order of ALGORITHMS.md section 0.
+world ``y``; parameters per link in the order of docs/conventions.md.
 """
 
 from __future__ import annotations
