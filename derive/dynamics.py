@@ -1,6 +1,7 @@
 """Joint-space dynamics by a two-velocity recursive Newton-Euler formulation (sympy).
 
-This recursion (Echeandia and Wensing's body-level factorisation of the Coriolis terms) computes, for the Christoffel ``C``::
+This recursion (with Echeandia and Wensing's body-level factorisation of the Coriolis
+terms) computes, for the Christoffel ``C``::
 
     tau = D(q) vd + C(q, qd) v + g(q)        (+ joint extras: Ia vd + fv v + fc sign(qd) + off)
 
