@@ -137,8 +137,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     h = dt / substeps
     injector = FailureInjector(events, plant.actuators)
     if x0 is None:
-        qd0, qdd0, _ = trajectory(0.0)
-        x0 = np.concatenate([qd0, qdd0])
+        q_start, qd_start, _ = trajectory(0.0)
+        x0 = np.concatenate([q_start, qd_start])
     x = np.asarray(x0, dtype=float).copy()
     want_V = theta_true is not None and hasattr(controller, "Gamma")
     logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_des", "qd_des", "e", "r")}
