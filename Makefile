@@ -6,6 +6,7 @@ STAMP  := $(VENV)/.installed
 ROBOT  ?= planar3
 OUT    ?=
 SCENARIO ?=
+SAMPLES ?=
 
 .PHONY: gen test bench sim campaign venv clean
 
@@ -26,10 +27,13 @@ bench: $(STAMP)
 	$(PY) -m benchmarks
 
 sim: $(STAMP)
+	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)
 	$(PY) -m simulate run $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
 
 campaign: $(STAMP)
-	$(PY) -m simulate campaign $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
+	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)
+	$(PY) -m simulate campaign $(ROBOT) --jobs 2 $(if $(SCENARIO),--scenario $(SCENARIO)) \
+	    $(if $(SAMPLES),--samples $(SAMPLES)) $(if $(OUT),--out $(OUT))
 
 clean:
 	rm -rf generated/*/build .pytest_cache

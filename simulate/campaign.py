@@ -109,7 +109,7 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                  duration: Optional[float] = None, t_range=None, fraction: float = 0.5,
                  modes: Sequence[str] = ("stuck",), max_patterns: Optional[int] = None,
                  jobs: int = 1, progress: bool = True, out_dir: Optional[str] = None,
-                 impl: str = "numpy") -> dict:
+                 impl: str = "auto") -> dict:
     """Run the campaign and write ``campaign.json``.
 
     Parameters
@@ -136,7 +136,7 @@ def run_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         tqdm bar over runs.
     out_dir : str, optional
         Default ``sim_out/<robot>/campaign/``.
-    impl : {"numpy", "generated"}
+    impl : {"auto", "numpy", "generated"}
         Adaptive controller implementation.
 
     Returns

@@ -32,8 +32,9 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
-        sp.add_argument("--controller", choices=("numpy", "generated"), default="numpy",
-                        help="adaptive controller: numpy reference or the generated C one")
+        sp.add_argument("--controller", choices=("auto", "numpy", "generated"), default="auto",
+                        help="adaptive controller: the generated C one (auto: when the "
+                             "package exists) or the numpy reference")
 
     run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
     common(run)

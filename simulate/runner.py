@@ -54,16 +54,23 @@ class RunSetup:
     events: list
     x0: np.ndarray
 
-    def adaptive(self, impl: str = "numpy"):
+    def adaptive(self, impl: str = "auto"):
         """A fresh adaptive controller with the scenario's gains.
 
         Parameters
         ----------
-        impl : {"numpy", "generated"}
+        impl : {"auto", "numpy", "generated"}
             :class:`NumpyConcurrentController` (the reference) or the generated package's
-            ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only).
+            ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only); ``"auto"`` takes
+            the generated one when the package exists and the gains fit it.
         """
         sc = self.scenario
+        if impl == "auto":
+            try:
+                return generated_controller(self.robot.name, self.robot.actuators,
+                                            self.theta0, sc.dt, sc.controller)
+            except (LookupError, ValueError):
+                impl = "numpy"
         try:
             if impl == "numpy":
                 return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
@@ -157,7 +164,7 @@ def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "
 
 def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = True,
                  plots: bool = True, robot: Optional[RobotModel] = None,
-                 impl: str = "numpy") -> dict:
+                 impl: str = "auto") -> dict:
     """Run a scenario (adaptive, and fixed when ``comparison``) and write the results.
 
     Parameters
@@ -171,7 +178,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
         Write the PNG figures.
     robot : RobotModel, optional
         Pre-loaded robot (else loaded from the scenario's backends).
-    impl : {"numpy", "generated"}
+    impl : {"auto", "numpy", "generated"}
         Adaptive controller implementation, see :meth:`RunSetup.adaptive`.
 
     Returns
@@ -200,7 +207,10 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
            "actuators": list(setup.robot.actuators),
            "backends": {"plant": setup.robot.plant_backend,
                         "regressor": setup.robot.regressor_backend},
-           "controller": sc.controller, "controller_impl": impl, "duration_s": sc.duration, "dt_s": sc.dt,
+           "controller": sc.controller,
+           "controller_impl": ("numpy" if isinstance(ctrl, NumpyConcurrentController)
+                               else "generated"),
+           "duration_s": sc.duration, "dt_s": sc.dt,
            "substeps": sc.substeps,
            "failures": [e.as_dict() for e in setup.events],
            "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
