@@ -1,0 +1,48 @@
+"""The demonstrations of the concurrent-actuation controller, with an independent plant.
+
+The default planar3 scenario (two actuators per joint, gravity on, estimates 30 % off, joint 1
+actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
+1 kHz) is run with the numeric reference of tests/reference as the plant (no generated
+dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
+every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
+error above the target.
+"""
+
+import numpy as np
+import pytest
+
+from simulate.robots import load_robot
+from simulate.runner import build, run_once
+from simulate.scenario import default_scenario_path, load_scenario
+
+from .conftest import final_max
+
+
+@pytest.fixture(scope="module")
+def planar3_reference_setup():
+    pytest.importorskip("generated.planar3")
+    sc = load_scenario(default_scenario_path("planar3"))
+    robot = load_robot("planar3", plant="reference", regressor="generated")
+    assert robot.plant_backend == "reference"
+    return build(sc, robot)
+
+
+def test_planar3_default_scenario_on_the_reference_plant(planar3_reference_setup):
+    setup = planar3_reference_setup
+    ctrl = setup.adaptive("generated")
+    res = run_once(setup, ctrl, lyapunov=False)
+    fin = final_max(res)
+    assert np.all(fin < 1e-3), fin
+    assert np.all(np.isfinite(res.theta_hat_final)) and np.all(np.isfinite(res.p_hat_final))
+    # bounded: no estimate grows beyond a few times the size of the true parameters
+    assert res.theta_norm.max() < 5 * np.linalg.norm(setup.theta_true)
+
+
+def test_planar3_fixed_controller_keeps_a_persistent_error():
+    pytest.importorskip("generated.planar3")
+    sc = load_scenario(default_scenario_path("planar3"))
+    setup = build(sc, load_robot("planar3", plant="generated", regressor="generated"))
+    fin_fixed = final_max(run_once(setup, setup.fixed(), lyapunov=False))
+    fin_adaptive = final_max(run_once(setup, setup.adaptive("generated"), lyapunov=False))
+    assert fin_fixed.max() > 1e-3
+    assert np.all(fin_fixed > 5 * fin_adaptive)
