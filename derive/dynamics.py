@@ -113,6 +113,68 @@ class Recursion:
             f_next = f
         return tau
 
+    def _inertia_to_parent(self, X, th):
+        """Link inertia parameters ``th`` (10, child frame) expressed in the parent frame."""
+        m, hx, hy, hz, Ixx, Ixy, Iyy, Ixz, Iyz, Izz = th
+        E = X.E  # parent -> child; R = E^T maps child coordinates to parent ones
+        h = [hx, hy, hz]
+        I = [[Ixx, Ixy, Ixz], [Ixy, Iyy, Iyz], [Ixz, Iyz, Izz]]
+        p = X.r
+        if X.in_child:  # shift in child coordinates (p constant there), then rotate
+            pg = sum(a * b for a, b in zip(p, h))
+            pp = sum(a * a for a in p)
+            S = [[self.b.bind(I[i][j] + m * ((pp if i == j else 0) - p[i] * p[j])
+                              + (2 * pg if i == j else 0) - p[i] * h[j] - h[i] * p[j])
+                  for j in range(3)] for i in range(3)]
+            hc = [self.b.bind(h[i] + m * p[i]) for i in range(3)]
+            hp = [self.b.bind(sum(E[k][i] * hc[k] for k in range(3))) for i in range(3)]
+            Ip = self._rotate_sym(E, S)
+        else:  # rotate, then shift in parent coordinates (p constant there)
+            g = [self.b.bind(sum(E[k][i] * h[k] for k in range(3))) for i in range(3)]
+            R = self._rotate_sym(E, I)
+            pg = sum(a * b for a, b in zip(p, g))
+            pp = sum(a * a for a in p)
+            Ip = [[self.b.bind(R[i][j] + m * ((pp if i == j else 0) - p[i] * p[j])
+                               + (2 * pg if i == j else 0) - p[i] * g[j] - g[i] * p[j])
+                   for j in range(3)] for i in range(3)]
+            hp = [self.b.bind(g[i] + m * p[i]) for i in range(3)]
+        return [m, *hp, Ip[0][0], Ip[0][1], Ip[1][1], Ip[0][2], Ip[1][2], Ip[2][2]]
+
+    def _rotate_sym(self, E, S):
+        """``E^T S E`` for symmetric 3x3 ``S`` (bound), as a nested list."""
+        T = [[self.b.bind(sum(S[i][k] * E[k][j] for k in range(3))) for j in range(3)]
+             for i in range(3)]  # S E
+        out = [[None] * 3 for _ in range(3)]
+        for i in range(3):
+            for j in range(i, 3):
+                out[i][j] = out[j][i] = self.b.bind(sum(E[k][i] * T[k][j] for k in range(3)))
+        return out
+
+    def inertia_matrix(self, theta_blocks):
+        """``D(q)`` (nested list n x n, no rotor inertia) by the composite-rigid-body algorithm.
+
+        Composite inertias are carried towards the base as 10-parameter sets (each transform is
+        a rotation ``E^T S E`` plus a parallel-axis shift by the constant joint offset); then
+        ``D_kk = S_k . Ic_k S_k`` and the force ``Ic_k S_k`` is carried down to fill column
+        ``k`` above the diagonal.
+        """
+        n = self.n
+        comp = [None] * n
+        comp[n - 1] = list(theta_blocks[n - 1])
+        for j in reversed(range(n - 1)):
+            moved = self._inertia_to_parent(self.chain.X[j + 1], comp[j + 1])
+            comp[j] = [self.b.bind(a + b) for a, b in zip(theta_blocks[j], moved)]
+        D = [[None] * n for _ in range(n)]
+        for k in range(n):
+            S = self.chain.S[k]
+            F = self._bind(inertia_times(comp[k], S))
+            D[k][k] = self.b.bind(sp.Add(*[a * b for a, b in zip(S, F)]))
+            for j in reversed(range(k)):
+                F = self._bind(self.chain.X[j + 1].apply_transpose(F))
+                D[j][k] = D[k][j] = self.b.bind(
+                    sp.Add(*[a * b for a, b in zip(self.chain.S[j], F)]))
+        return D
+
     def carried_axes(self) -> list:
         """``axes[j][i]`` = joint ``i``'s axis expressed in frame ``j`` (``i <= j``), bound."""
         if getattr(self, "_axes", None) is None:

@@ -52,13 +52,7 @@ class _Derivation:
         self.tau = [b.bind(a + e) for a, e in zip(tid, ex)]
         # gravity, inertia (lower triangle, column by column), Coriolis columns
         self.g = rec.torques(blocks, zero, zero, zero, gravity=True)
-        D = [[None] * n for _ in range(n)]
-        for k in range(n):
-            e_k = [sp.Integer(int(i == k)) for i in range(n)]
-            col = rec.torques(blocks, zero, zero, e_k, gravity=False, rows_from=k)
-            for i in range(k, n):
-                D[i][k] = col[i]
-                D[k][i] = col[i]
+        D = rec.inertia_matrix(blocks)
         for i, exd in enumerate(sym.extras):
             if "Ia" in exd:
                 D[i][i] = b.bind(D[i][i] + exd["Ia"])

@@ -83,7 +83,7 @@ int planar3_jacobian_batch(long n_states, const double *q, double *J);
  *   D        [3x3]   inertia matrix (kg m^2 | kg)
  *                     column-major: D(i, j) = D[i + 3*j]
  *
- * Stack use: 208 bytes of work arrays plus the locals of planar3_inertia_casadi.
+ * Stack use: 176 bytes of work arrays plus the locals of planar3_inertia_casadi.
  */
 int planar3_inertia(const double *q, const double *theta, double *D);
 
@@ -158,7 +158,7 @@ int planar3_inverse_dynamics_batch(long n_states, const double *q, const double 
  * Outputs
  *   qdd      [3]     joint accelerations (rad/s^2 | m/s^2)
  *
- * Stack use: 288 bytes of work arrays plus the locals of planar3_forward_dynamics_casadi.
+ * Stack use: 280 bytes of work arrays plus the locals of planar3_forward_dynamics_casadi.
  */
 int planar3_forward_dynamics(const double *q, const double *qd, const double *tau, const double *theta, double *qdd);
 
@@ -235,7 +235,7 @@ int planar3_jacobian_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_
 #define PLANAR3_INERTIA_SZ_ARG 2
 #define PLANAR3_INERTIA_SZ_RES 1
 #define PLANAR3_INERTIA_SZ_IW 1
-#define PLANAR3_INERTIA_SZ_W 22
+#define PLANAR3_INERTIA_SZ_W 18
 int planar3_inertia_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_inertia_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
@@ -263,7 +263,7 @@ int planar3_inverse_dynamics_casadi_work(casadi_int *sz_arg, casadi_int *sz_res,
 #define PLANAR3_FORWARD_DYNAMICS_SZ_ARG 4
 #define PLANAR3_FORWARD_DYNAMICS_SZ_RES 1
 #define PLANAR3_FORWARD_DYNAMICS_SZ_IW 1
-#define PLANAR3_FORWARD_DYNAMICS_SZ_W 30
+#define PLANAR3_FORWARD_DYNAMICS_SZ_W 29
 int planar3_forward_dynamics_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_forward_dynamics_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
