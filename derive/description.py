@@ -43,6 +43,7 @@ import numpy as np
 import sympy as sp
 
 __all__ = [
+    "InputError",
     "DescriptionError",
     "Joint",
     "RobotDescription",
@@ -66,13 +67,13 @@ INERTIAL_PARAM_NAMES = ("m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz"
 EXTRA_PARAM_KINDS = ("Ia", "fv", "fc", "off")
 
 
-class DescriptionError(ValueError):
-    """A robot description is malformed.
+class InputError(ValueError):
+    """Bad user input located in a file: the base of the project's input errors.
 
     Parameters
     ----------
     source : str
-        File the description came from (or ``"<memory>"``).
+        File the input came from (or ``"<memory>"``).
     field : str
         Dotted path of the offending field, e.g. ``"joints[2].inertial.mass"``.
     message : str
@@ -85,6 +86,10 @@ class DescriptionError(ValueError):
         self.message = str(message)
         where = f"{self.source}" + (f", field '{self.field}'" if self.field else "")
         super().__init__(f"{where}: {self.message}")
+
+
+class DescriptionError(InputError):
+    """A robot description is malformed (see :class:`InputError` for the fields)."""
 
 
 # ---------------------------------------------------------------------------------------------

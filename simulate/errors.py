@@ -6,10 +6,12 @@ and the offending field) and exits with status 2, without a traceback.
 
 from __future__ import annotations
 
+from derive.description import InputError
+
 __all__ = ["ScenarioError"]
 
 
-class ScenarioError(ValueError):
+class ScenarioError(InputError):
     """A scenario (YAML file or in-memory mapping) is malformed or not admissible.
 
     Parameters
@@ -21,10 +23,3 @@ class ScenarioError(ValueError):
     message : str
         What is wrong, in one sentence, with the offending value.
     """
-
-    def __init__(self, source: str, field: str, message: str):
-        self.source = str(source)
-        self.field = str(field)
-        self.message = str(message)
-        where = self.source + (f", field '{self.field}'" if self.field else "")
-        super().__init__(f"{where}: {self.message}")
