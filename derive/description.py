@@ -37,7 +37,7 @@ origin, expressed in the link frame (kg m^2).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Optional, Sequence
+from typing import Sequence
 
 import numpy as np
 import sympy as sp

@@ -20,8 +20,9 @@ Everything is linear in the link inertias ``I_j``, so the regressor columns come
 recursion without differentiating anything with respect to the parameters: link ``j``'s own
 force is a 6x10 block ``K_j theta_j``, and row ``i <= j`` of its columns is ``S_i^(j) . K_j``
 with ``S_i^(j)`` joint ``i``'s axis carried forward into frame ``j`` (one motion transform per
-pair, instead of carrying ten force columns back). ``D`` and ``C`` are obtained column by column from the
-same recursion with unit ``vd`` or ``v``; unused work is pruned from the program.
+pair, instead of carrying ten force columns back). ``C`` is obtained column by column from
+the same recursion with unit ``v`` and ``D`` by the composite-rigid-body algorithm; unused work
+is pruned from the program.
 """
 
 from __future__ import annotations

@@ -22,7 +22,7 @@ from .base_params import BaseParameters, find_base_parameters
 from .description import RobotDescription
 from .dynamics import Recursion, joint_extras, ldlt_solve
 from .kinematics import Chain
-from .program import Arg, FunctionSpec, Program, ProgramBuilder
+from .program import Program, ProgramBuilder
 from .symbols import RobotSymbols, make_symbols
 
 __all__ = ["Model"]

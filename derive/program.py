@@ -14,7 +14,7 @@ it is everything code generation needs to emit one C function and its Python wra
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
+from typing import Callable
 
 import numpy as np
 import sympy as sp
@@ -210,7 +210,7 @@ class Program:
         names = {}
         lines = []
         args = []
-        for k, (gname, group) in enumerate(self.inputs):
+        for k, (_, group) in enumerate(self.inputs):
             a = f"_in{k}"
             args.append(a)
             for i, sym in enumerate(group):
@@ -220,7 +220,7 @@ class Program:
             names[sym] = sym.name
             lines.append(f"    {sym.name} = {pr(e)}")
         outs = []
-        for n, M in self.outputs:
+        for _, M in self.outputs:
             rows = []
             for i in range(M.rows):
                 row = []

@@ -6,7 +6,6 @@ N. Matrices are stored column-major in the generated C (CasADi convention).
 
 from __future__ import annotations
 
-import numpy as np
 
 from .program import Arg, FunctionSpec
 

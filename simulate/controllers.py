@@ -27,7 +27,7 @@ The Lyapunov function and the ideal estimates it is measured against live in
 
 from __future__ import annotations
 
-from typing import Callable, Optional, Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 

@@ -15,7 +15,18 @@ from codegen import emit, pipeline, render
 from tests.codegen.toy_model import toy_model
 
 ROOT = Path(__file__).resolve().parents[2]
-GOLDEN = sorted(p.parent.name for p in (ROOT / "generated").glob("*/params.json"))
+def _committed_packages() -> list:
+    """Generated packages under version control (the golden copies); packages generated on
+    demand (ignored by git, e.g. by `make sim ROBOT=puma560`) are not golden."""
+    try:
+        out = subprocess.run(["git", "ls-files", "generated/*/params.json"], cwd=ROOT,
+                             capture_output=True, text=True, check=True).stdout.split()
+    except (OSError, subprocess.CalledProcessError):
+        out = [str(p.relative_to(ROOT)) for p in (ROOT / "generated").glob("*/params.json")]
+    return sorted(Path(p).parent.name for p in out)
+
+
+GOLDEN = _committed_packages()
 EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "_build.py",
             "_runtime.py", "example.c", "model.md", "model.tex", "params.json", "{r}.c", "{r}.h",
             "{r}_api.c", "{r}_functions.casadi", "_concurrent.py", "{r}_concurrent.c",

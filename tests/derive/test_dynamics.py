@@ -48,8 +48,8 @@ def check_model(desc, seed=0, k=3, base=True):
     """All properties of the module docstring for one description."""
     model = Model(desc)
     f = {name: model.program(name).lambdify()
-         for name in ("fk", "jacobian", "jacobian_dot", "link_poses", "inertia", "coriolis", "gravity", "inverse_dynamics",
-                      "forward_dynamics", "regressor")}
+         for name in ("fk", "jacobian", "jacobian_dot", "link_poses", "inertia", "coriolis",
+                      "gravity", "inverse_dynamics", "forward_dynamics", "regressor")}
     rng = np.random.default_rng(seed)
     chain = ref.as_chain(desc)
     for q, qd, qdd, v, vd in _states(rng, desc, k):
