@@ -20,12 +20,14 @@ from .program import Program
 
 __all__ = ["BaseParameters", "find_base_parameters"]
 
-#: Relative tolerance on |R_kk| for unit-norm columns; numerical dependence sits near 1e-14.
-RANK_TOL = 1e-8
+#: Relative tolerance on |R_kk| for unit-norm columns: numerical dependence sits near 1e-14,
+#: while small but real offsets (millimetres) leave genuine columns well above 1e-10.
+RANK_TOL = 1e-10
 #: Below this ratio of extreme singular values of the kept columns, a warning is issued.
 COND_WARN = 1e-6
-#: Coefficients are rounded to this many significant digits (deterministic output).
-SIG_DIGITS = 12
+#: Coefficients are rounded to this many significant digits (deterministic output; 14 keeps
+#: Y_b theta_b = Y theta to ~1e-12 even with regrouping coefficients in the thousands).
+SIG_DIGITS = 14
 
 
 @dataclass(frozen=True)

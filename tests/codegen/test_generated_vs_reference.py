@@ -48,13 +48,13 @@ def test_dynamics_match_reference(robot):
         assert _rel(pkg.inverse_dynamics(q, qd, qdd, th), tau) < 1e-10
         assert _rel(pkg.inertia(q, th), ref.crba(chain, q, th)) < 1e-10
         assert _rel(pkg.gravity(q, th), ref.gravity_torque(chain, q, th)) < 1e-10
-        assert _rel(pkg.coriolis(q, qd, th), ref.coriolis_christoffel(chain, q, qd, th)) < 1e-8
-        assert _rel(pkg.forward_dynamics(q, qd, tau, th), qdd) < 1e-9
+        assert _rel(pkg.coriolis(q, qd, th), ref.coriolis_christoffel(chain, q, qd, th)) < 1e-10
+        assert _rel(pkg.forward_dynamics(q, qd, tau, th), qdd) < 1e-10
         assert _rel(pkg.regressor(q, qd, qd, qdd) @ th, tau) < 1e-10
         assert _rel(pkg.regressor(q, qd, v, vd) @ th,
-                    ref.rnea_slotine_li(chain, q, qd, v, vd, th)) < 1e-8
+                    ref.rnea_slotine_li(chain, q, qd, v, vd, th)) < 1e-10
         assert _rel(pkg.base_regressor(q, qd, v, vd) @ pkg.base_params(th),
-                    pkg.regressor(q, qd, v, vd) @ th) < 1e-9
+                    pkg.regressor(q, qd, v, vd) @ th) < 1e-10
         assert _rel(pkg.fk(q), ref.tool_pose(chain, q)) < 1e-12
         assert _rel(pkg.jacobian(q), ref.tool_jacobian(chain, q)) < 1e-12
 
