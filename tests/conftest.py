@@ -1,6 +1,7 @@
 """Shared pytest configuration: hypothesis profiles.
 
-Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``, default ``"default"``):
+Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``; default ``"ci"`` when
+``CI`` is set, as in the CI job, else ``"default"``):
 
 - ``default``: 25 examples per property, no deadline (sympy-built examples vary in time).
 - ``ci``: same example count, no deadline, derandomized so CI runs are reproducible.
@@ -17,4 +18,4 @@ settings.register_profile("ci", max_examples=25, deadline=None, derandomize=True
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("thorough", max_examples=300, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
-settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci" if os.environ.get("CI") else "default"))
