@@ -14,12 +14,6 @@ __all__ = ["ScenarioError"]
 class ScenarioError(InputError):
     """A scenario (YAML file or in-memory mapping) is malformed or not admissible.
 
-    Parameters
-    ----------
-    source : str
-        File the scenario came from (or ``"<memory>"``).
-    field : str
-        Dotted path of the offending field, e.g. ``"failures[2].actuator"``.
-    message : str
-        What is wrong, in one sentence, with the offending value.
+    ``source``, ``field`` (e.g. ``"failures[2].actuator"``) and ``message`` as in
+    :class:`derive.description.InputError`.
     """
