@@ -5,7 +5,8 @@ actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.
 1 kHz) is run with the numeric reference of tests/reference as the plant (no generated
 dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
 every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
-error above the target.
+error above the target. The PUMA 560 default scenario (three failures on different joints) is
+run on its freshly generated package.
 """
 
 import numpy as np
@@ -46,3 +47,26 @@ def test_planar3_fixed_controller_keeps_a_persistent_error():
     fin_adaptive = final_max(run_once(setup, setup.adaptive("generated"), lyapunov=False))
     assert fin_fixed.max() > 1e-3
     assert np.all(fin_fixed > 5 * fin_adaptive)
+
+
+def test_puma560_default_scenario(tmp_path_factory, monkeypatch):
+    """PUMA 560, two actuators per joint, three failures on different joints, 15 s at 1 kHz:
+    the generated controller meets the target on every joint, the fixed one does not."""
+    import sys
+
+    import codegen
+    import derive
+    from codegen.pipeline import generate
+
+    out = tmp_path_factory.mktemp("puma") / "puma560"
+    generate(derive.load("puma560"), out, compile_check=True)
+    monkeypatch.setitem(sys.modules, "generated.puma560", codegen.load(out))
+    sc = load_scenario(default_scenario_path("puma560"))
+    assert len({ev["joint"] for ev in sc.failures_spec}) >= 3
+    setup = build(sc, load_robot("puma560", plant="generated", regressor="generated"))
+    res = run_once(setup, setup.adaptive("generated"), lyapunov=False)
+    fin = final_max(res)
+    assert np.all(fin < 1e-3), fin
+    assert np.all(np.isfinite(res.theta_hat_final))
+    fin_fixed = final_max(run_once(setup, setup.fixed(), lyapunov=False))
+    assert fin_fixed.max() > 1e-3 and np.all(fin_fixed > 2 * fin)
