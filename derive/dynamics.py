@@ -84,11 +84,8 @@ class Recursion:
             V_prev, Vr_prev, A_prev = V, Vr, Ar
         return Vs, Vrs, Ars
 
-    def torques(self, theta_blocks, qd, v, vd, gravity=True, rows_from=0):
-        """``D vd + C v + g`` (no extras) with symbolic link parameters, list of n expressions.
-
-        Rows above ``rows_from`` (0-based) are still computed but meant to be pruned.
-        """
+    def torques(self, theta_blocks, qd, v, vd, gravity=True):
+        """``D vd + C v + g`` (no extras) with symbolic link parameters, list of n expressions."""
         Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
         tau = [sp.Integer(0)] * self.n
         f_next = None
@@ -225,10 +222,10 @@ class Recursion:
         for j in range(n):
             V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
             if Vr is V:
-                Phi_V = inertia_regressor(V)
+                Phi_A, Phi_V = inertia_regressor(Ar), inertia_regressor(V)
                 cols = [add([Phi_A[r][c] for r in range(6)],
                             force_cross(V, [Phi_V[r][c] for r in range(6)]))
-                        for Phi_A in [inertia_regressor(Ar)] for c in range(10)]
+                        for c in range(10)]
             else:
                 half = sp.Rational(1, 2)
                 a = [x - half * y for x, y in zip(Ar, motion_cross(V, Vr))]
