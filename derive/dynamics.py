@@ -194,23 +194,27 @@ class Recursion:
         zero = [sp.Integer(0)] * n
         Vs, _, _ = self.forward(qd, qd, zero, False)
         axes = self.carried_axes()
-        half = sp.Rational(1, 2)
         IV = [self._bind(inertia_times(theta_blocks[j], Vs[j])) for j in range(n)]
+        # twice the link forces, 2 f = I (2 psi - V x s) + V x* I s + s x* I V, halved at the end
         C = [[sp.Integer(0)] * n for _ in range(n)]
         for k in range(n):
-            psi = None
+            psi2 = None
             for j in range(k, n):
                 th, V, s = theta_blocks[j], Vs[j], axes[j][k]
-                if j == k:
-                    psi = self._bind(motion_cross(V, s))
+                u = self._bind(motion_cross(V, s))
+                if j == k:  # psi = V_k x S_k = u
+                    a = u
+                    psi2 = self._bind([2 * x for x in u]) if k < n - 1 else None
                 else:
-                    psi = self._bind(self.chain.X[j].apply(psi))
-                a = self._bind([x - half * y for x, y in zip(psi, motion_cross(V, s))])
+                    psi2 = self._bind(self.chain.X[j].apply(psi2))
+                    a = self._bind([x - y for x, y in zip(psi2, u)])
                 Is = self._bind(inertia_times(th, s))
-                inner = self._bind(add(force_cross(V, Is), force_cross(s, IV[j])))
-                f = self._bind(add(inertia_times(th, a), scale(half, inner)))
+                f2 = self._bind(add(inertia_times(th, a), force_cross(V, Is),
+                                    force_cross(s, IV[j])))
                 for l in range(j + 1):
-                    C[l][k] = C[l][k] + sp.Add(*[x * y for x, y in zip(axes[j][l], f)])
+                    C[l][k] = C[l][k] + sp.Add(*[x * y for x, y in zip(axes[j][l], f2)])
+        half = sp.Rational(1, 2)
+        C = [[half * self.b.bind(e) for e in row] for row in C]
         return [[self.b.bind(e) for e in row] for row in C]
 
     def regressor(self, qd, v, vd, gravity=True):

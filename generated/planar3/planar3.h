@@ -102,7 +102,7 @@ int planar3_inertia_batch(long n_states, const double *q, const double *theta, d
  *   C        [3x3]   Coriolis matrix (N m s)
  *                     column-major: C(i, j) = C[i + 3*j]
  *
- * Stack use: 376 bytes of work arrays plus the locals of planar3_coriolis_casadi.
+ * Stack use: 344 bytes of work arrays plus the locals of planar3_coriolis_casadi.
  */
 int planar3_coriolis(const double *q, const double *qd, const double *theta, double *C);
 
@@ -242,7 +242,7 @@ int planar3_inertia_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_i
 #define PLANAR3_CORIOLIS_SZ_ARG 3
 #define PLANAR3_CORIOLIS_SZ_RES 1
 #define PLANAR3_CORIOLIS_SZ_IW 1
-#define PLANAR3_CORIOLIS_SZ_W 42
+#define PLANAR3_CORIOLIS_SZ_W 38
 int planar3_coriolis_casadi(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int planar3_coriolis_casadi_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 
