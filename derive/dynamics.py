@@ -84,25 +84,18 @@ class Recursion:
             V_prev, Vr_prev, A_prev = V, Vr, Ar
         return Vs, Vrs, Ars
 
-    def torques(self, theta_blocks, qd, v, vd, gravity=True):
-        """``D vd + C v + g`` (no extras) with symbolic link parameters, list of n expressions."""
-        Vs, Vrs, Ars = self.forward(qd, v, vd, gravity)
+    def torques(self, theta_blocks, qd, qdd, gravity=True):
+        """``D qdd + C qd + g`` (no extras) with symbolic link parameters, list of n expressions.
+
+        The one-velocity recursion (``v = qd``): the link forces reduce to
+        ``I A + V x* (I V)``. ``C`` with a second velocity is :meth:`coriolis_columns`.
+        """
+        Vs, _, Ars = self.forward(qd, qd, qdd, gravity)
         tau = [sp.Integer(0)] * self.n
         f_next = None
         for j in reversed(range(self.n)):
-            th = theta_blocks[j]
-            V, Vr, Ar = Vs[j], Vrs[j], Ars[j]
-            if Vr is V:
-                f = add(inertia_times(th, Ar), force_cross(V, self._bind(inertia_times(th, V))))
-            else:
-                # I Ar + B Vr = I (Ar - V x Vr / 2) + (V x* I Vr + Vr x* I V) / 2
-                half = sp.Rational(1, 2)
-                IV = self._bind(inertia_times(th, V))
-                IVr = self._bind(inertia_times(th, Vr))
-                a = self._bind([x - half * y for x, y in zip(Ar, motion_cross(V, Vr))])
-                # bind the sum before halving: sympy distributes a number over a sum
-                inner = self._bind(add(force_cross(V, IVr), force_cross(Vr, IV)))
-                f = add(inertia_times(th, a), scale(half, inner))
+            th, V, Ar = theta_blocks[j], Vs[j], Ars[j]
+            f = add(inertia_times(th, Ar), force_cross(V, self._bind(inertia_times(th, V))))
             if f_next is not None:
                 f = add(f, self.chain.X[j + 1].apply_transpose(f_next))
             f = self._bind(f)

@@ -53,10 +53,10 @@ def _sym_latex(name: str, i: int, j: int | None) -> str:
     return f"{name}_{{{i + 1}{',' + str(j + 1) if j is not None else ''}}}"
 
 
-def _expanded_elements(matrix, env, theta, qs, limit):
+def _expanded_elements(matrix, theta, qs, limit):
     out = []
     for idx in range(len(matrix)):
-        e = matrix[idx].xreplace(env)
+        e = matrix[idx]
         if e == 0:
             out.append(None)
             continue
@@ -80,11 +80,7 @@ def term_blocks(model):
     d = model.display
     sym = model.symbols
     theta = list(sym.theta)
-    env: dict = {}
     small = model.n <= 3
-    if small:
-        for s, e in d.builder.assignments:
-            env[s] = e.xreplace(env)
     terms = [("Inertia matrix", "D", sp.Matrix(d.D)),
              ("Coriolis matrix (Christoffel)", "C", sp.Matrix(d.C)),
              ("Gravity vector", "g", sp.Matrix(d.g)),
@@ -92,7 +88,8 @@ def term_blocks(model):
     inputs = [("q", sym.q), ("qd", sym.qd), ("v", sym.v), ("vd", sym.vd), ("theta", theta)]
     blocks = []
     for title, name, M in terms:
-        elems = _expanded_elements(M, env, theta, sym.q, EXPAND_LIMIT) if small else None
+        elems = (_expanded_elements(model._expanded(name), theta, sym.q, EXPAND_LIMIT)
+                 if small else None)
         if elems is not None:
             entries = [(i // M.cols, i % M.cols, e) for i, e in enumerate(elems) if e is not None]
             inter = []

@@ -47,11 +47,11 @@ class _Derivation:
         rec = Recursion(chain)
         blocks = sym.theta_blocks
         # inverse dynamics with symbolic parameters
-        tid = rec.torques(blocks, qd, qd, qdd, gravity=True)
+        tid = rec.torques(blocks, qd, qdd, gravity=True)
         ex, _ = joint_extras(sym, qd, qd, qdd)
         self.tau = [b.bind(a + e) for a, e in zip(tid, ex)]
         # gravity, inertia (lower triangle, column by column), Coriolis columns
-        self.g = rec.torques(blocks, zero, zero, zero, gravity=True)
+        self.g = rec.torques(blocks, zero, zero, gravity=True)
         D = rec.inertia_matrix(blocks)
         for i, exd in enumerate(sym.extras):
             if "Ia" in exd:
@@ -61,7 +61,7 @@ class _Derivation:
         self.C = rec.coriolis_columns(blocks, qd)
         t3 = time.perf_counter()
         # forward dynamics: D qdd = tau - h, h = C qd + g + friction
-        h = rec.torques(blocks, qd, qd, zero, gravity=True)
+        h = rec.torques(blocks, qd, zero, gravity=True)
         exh, _ = joint_extras(sym, qd, qd, zero)
         rhs = [b.bind(t - a - e) for t, a, e in zip(tau, h, exh)]
         self.qdd = ldlt_solve(b, D, rhs)

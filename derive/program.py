@@ -113,10 +113,6 @@ class ProgramBuilder:
             hit = self._rate_of[s]
         return hit
 
-    def bind_matrix(self, M: sp.Matrix) -> sp.Matrix:
-        """Element-wise :meth:`bind` of a matrix."""
-        return M.applyfunc(self.bind)
-
     def program(self, inputs, outputs) -> "Program":
         """Freeze into a :class:`Program` (dead assignments pruned)."""
         return Program(list(inputs), list(self.assignments), list(outputs)).pruned()
@@ -141,17 +137,6 @@ class Program:
     outputs: list
 
     # -- structure ---------------------------------------------------------------------------
-    def input_symbols(self) -> list:
-        """All input symbols, flattened in call order."""
-        return [s for _, group in self.inputs for s in group]
-
-    def output(self, name: str) -> sp.Matrix:
-        """The output matrix called ``name``."""
-        for n, M in self.outputs:
-            if n == name:
-                return M
-        raise KeyError(name)
-
     def pruned(self) -> "Program":
         """A copy without assignments that no output depends on."""
         needed = set()
@@ -165,23 +150,6 @@ class Program:
                 needed |= e.free_symbols
         keep.reverse()
         return Program(self.inputs, keep, self.outputs)
-
-    def with_outputs(self, outputs) -> "Program":
-        """Same inputs and assignments, other outputs (pruned)."""
-        return Program(self.inputs, self.assignments, list(outputs)).pruned()
-
-    def subs_inputs(self, values: dict) -> "Program":
-        """Replace some input symbols by expressions (e.g. ``qd -> 0``) everywhere."""
-        out_assign, sub = [], dict(values)
-        for s, e in self.assignments:
-            e2 = e.xreplace(sub)
-            if e2.is_Atom:
-                sub[s] = e2
-            else:
-                out_assign.append((s, e2))
-        outs = [(n, M.xreplace(sub)) for n, M in self.outputs]
-        inputs = [(n, [x for x in g if x not in values]) for n, g in self.inputs]
-        return Program(inputs, out_assign, outs).pruned()
 
     def op_count(self) -> int:
         """Arithmetic operation count of assignments and outputs (sympy ``count_ops``)."""

@@ -130,18 +130,12 @@ def test_kinematic_symbols_display_matches_numeric():
         pytest.skip("puma560 uses no kinematic symbols")
     disp = model.programs(numeric=False)["inverse_dynamics"]
     vals = {s: v for s, v in model.desc.kinematic_symbols}
-    prog = disp.subs_inputs({})
-    env = dict(vals)
     rng = np.random.default_rng(5)
     q, qd, qdd = (rng.uniform(-1, 1, model.n) for _ in range(3))
     th = model.theta_nominal
-    import sympy as sp
-
-    for s, e in prog.assignments:
-        env[s] = sp.sympify(e).xreplace(env)
-    sub = dict(zip(model.symbols.q, q)) | dict(zip(model.symbols.qd, qd)) | \
+    sub = dict(vals) | dict(zip(model.symbols.q, q)) | dict(zip(model.symbols.qd, qd)) | \
         dict(zip(model.symbols.qdd, qdd)) | dict(zip(model.symbols.theta, th))
-    tau_disp = np.array([float(e.xreplace(env).xreplace(sub)) for e in prog.outputs[0][1]])
+    tau_disp = np.array([float(e.xreplace(sub)) for e in disp.expand()["tau"]])
     (tau_num,) = model.program("inverse_dynamics").lambdify()(q, qd, qdd, th)
     _close(tau_disp, tau_num[:, 0])
     assert any(model.D[0, 0].has(s) for s, _ in model.desc.kinematic_symbols)
