@@ -165,8 +165,8 @@ class Model:
                                           [("tau", mat(d.tau))]),
             "forward_dynamics": d.program([("q", q), ("qd", qd), ("tau", tau), ("theta", th)],
                                           [("qdd", mat(d.qdd))]),
-            "regressor": d.program([("q", q), ("qd", qd), ("v", v), ("vd", vd)],
-                                   [("Y", d.Y)]),
+            "regressor": (self._regressor_program if numeric else
+                          d.program([("q", q), ("qd", qd), ("v", v), ("vd", vd)], [("Y", d.Y)])),
         }
         if numeric:
             Yb = d.Y[:, list(self.base.independent)]
@@ -183,13 +183,16 @@ class Model:
         return self._numeric_programs[name]
 
     @cached_property
+    def _regressor_program(self) -> Program:
+        """Numeric-kinematics ``Y(q, qd, v, vd)``, shared by base parameters and code generation."""
+        s, d = self.symbols, self.numeric
+        return d.program([("q", s.q), ("qd", s.qd), ("v", s.v), ("vd", s.vd)], [("Y", d.Y)])
+
+    @cached_property
     def base(self) -> BaseParameters:
         """Base (minimal identifiable) parameters, see :class:`BaseParameters`."""
         t0 = time.perf_counter()
-        d = self.numeric
-        prog = d.program([("q", self.symbols.q), ("qd", self.symbols.qd),
-                          ("v", self.symbols.v), ("vd", self.symbols.vd)], [("Y", d.Y)])
-        res = find_base_parameters(prog, self.desc, self.param_names)
+        res = find_base_parameters(self._regressor_program, self.desc, self.param_names)
         self.timings["base parameters"] = time.perf_counter() - t0
         return res
 
