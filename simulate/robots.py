@@ -10,7 +10,7 @@ parameters. Three backends provide them; each can serve the plant or the regress
 ``model``
     the symbolic model of :mod:`derive` compiled to numpy (``Program.lambdify``).
 ``reference``
-    the numeric test oracle :mod:`tests.reference.spatial` (CRBA/RNEA; its regressor is built
+    the numeric test oracle :mod:`reference.spatial` (CRBA/RNEA; its regressor is built
     column by column, ``Y[:, k] = (D vd + C v + g)(theta = e_k)``, slow but independent).
 
 ``auto`` picks the first available of generated, model, reference for both. The generated
@@ -95,7 +95,7 @@ def _regressor(backend: str, name: str, desc, gen, derive_model):
     if backend == "model":
         fn = _Lazy(derive_model, "regressor")
         return lambda q, qd, v, vd: np.asarray(fn(q, qd, v, vd), dtype=float).reshape(n, -1)
-    from tests.reference import spatial
+    from reference import spatial
     chain = spatial.as_chain(desc)
     p = desc.standard_params().size
     return numeric_regressor(lambda q, qd, v, vd, th: spatial.rnea_slotine_li(chain, q, qd, v,
@@ -111,7 +111,7 @@ def _dynamics_factory(backend: str, desc, gen, derive_model, n: int):
         fd, dm = _Lazy(derive_model, "forward_dynamics"), _Lazy(derive_model, "inertia")
         return lambda th: ParametricDynamics(lambda q, qd, tau, t: fd(q, qd, tau, t), th, n,
                                              lambda q, t: dm(q, t))
-    from tests.reference import spatial
+    from reference import spatial
     chain = spatial.as_chain(desc)
     return lambda th: ParametricDynamics(
         lambda q, qd, tau, t: spatial.forward_dynamics(chain, q, qd, tau, t), th, n,

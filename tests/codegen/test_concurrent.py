@@ -14,7 +14,7 @@ import pytest
 import codegen
 from derive.loaders import load_description
 from simulate.controllers import NumpyConcurrentController
-from tests.reference import spatial as ref
+from reference import spatial as ref
 
 GEN = "generated/planar3"
 

@@ -14,7 +14,7 @@ import codegen
 from codegen.pipeline import generate
 from derive.loaders import load_description
 from derive.model import Model
-from tests.reference import spatial as ref
+from reference import spatial as ref
 from tests.reference.random_robots import random_theta
 from tests.shipped import SHIPPED_ROBOTS
 

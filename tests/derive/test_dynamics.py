@@ -21,8 +21,8 @@ from hypothesis import strategies as st
 import derive
 from derive.loaders import load_description
 from derive.model import Model
-from tests.reference import spatial as ref
-from tests.reference.finite_diff import gradient
+from reference import spatial as ref
+from reference.finite_diff import gradient
 from tests.reference.random_robots import random_theta, robots
 from tests.shipped import SHIPPED_ROBOTS
 

@@ -19,9 +19,9 @@ import sympy as sp
 from hypothesis import given, strategies as st
 
 from derive.description import Joint, RobotDescription, rot_x, standard_params_from_com, trans
-from tests.reference import spatial as ref
-from tests.reference.chain import as_chain
-from tests.reference.finite_diff import derivative, gradient
+from reference import spatial as ref
+from reference.chain import as_chain
+from reference.finite_diff import derivative, gradient
 from tests.reference.random_robots import random_state, random_theta, robots
 
 SEEDS = st.integers(0, 2**32 - 1)

@@ -41,7 +41,7 @@ def test_regressor_dynamics_and_numeric_regressor():
 
 def test_planar3_backends_agree():
     """Regressor of the symbolic model against the numeric reference plant (if present)."""
-    pytest.importorskip("tests.reference.spatial")
+
     from simulate.robots import load_robot
 
     try:

@@ -3,8 +3,8 @@ tool Jacobian and its time derivative.
 
 Built from joint axes and points expressed in the world frame, without 6D spatial algebra, so
 these functions also serve as an independent check of the recursions in
-:mod:`tests.reference.spatial` (which re-exports them). Every function accepts a
-``RobotDescription`` or a :class:`~tests.reference.chain.NumericChain`.
+:mod:`reference.spatial` (which re-exports them). Every function accepts a
+``RobotDescription`` or a :class:`~reference.chain.NumericChain`.
 """
 
 from __future__ import annotations

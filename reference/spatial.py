@@ -2,8 +2,8 @@
 
 An oracle for the symbolic derivation and the generated code: it shares no code with them and
 reads only the data of a :class:`~derive.description.RobotDescription` (through
-:func:`tests.reference.chain.as_chain`). Every function accepts either a description or an
-already converted :class:`~tests.reference.chain.NumericChain` (faster in loops).
+:func:`reference.chain.as_chain`). Every function accepts either a description or an
+already converted :class:`~reference.chain.NumericChain` (faster in loops).
 
 Conventions
 -----------
@@ -22,7 +22,7 @@ Algorithms
 - :func:`rnea`: recursive Newton-Euler with 6D vectors in link frames (Featherstone).
 - :func:`crba`: composite rigid body algorithm.
 - :func:`coriolis_christoffel`, :func:`inertia_dot`: Christoffel symbols and ``dD/dt`` from
-  finite differences of :func:`crba` (see :mod:`tests.reference.finite_diff` for accuracy).
+  finite differences of :func:`crba` (see :mod:`reference.finite_diff` for accuracy).
 - :func:`kinetic_energy`, :func:`potential_energy`, :func:`tool_jacobian`,
   :func:`tool_jacobian_dot`: world-frame kinematics (joint axes and points), no 6D algebra, so
   they are independent checks of the recursions.
@@ -188,7 +188,7 @@ def coriolis_christoffel(desc, q, qd, theta=None, h=None) -> np.ndarray:
     ``C_kj = sum_i c_ijk qd_i``, ``c_ijk = 1/2 (dD_kj/dq_i + dD_ki/dq_j - dD_ij/dq_k)``, with
     ``dD/dq_i`` by a 4th-order central difference of :func:`crba`: with the default step the
     error of ``C qd`` is below ~1e-12 relative to ``max|D| max|qd|^2`` (measured, see
-    :mod:`tests.reference.finite_diff`).
+    :mod:`reference.finite_diff`).
 
     Parameters
     ----------
