@@ -20,20 +20,16 @@ symbol of the library carries the robot prefix.
 
 from __future__ import annotations
 
-import keyword
 import re
 from dataclasses import dataclass, field
 
 import casadi
 
+from derive import names as _names
+
 __all__ = ["EmittedFunction", "casadi_functions", "emit_c", "serialize_functions",
            "check_identifier", "exported_symbols"]
 
-_C_KEYWORDS = frozenset(
-    "auto break case char const continue default do double else enum extern float for goto if "
-    "inline int long register restrict return short signed sizeof static struct switch typedef "
-    "union unsigned void volatile while _Bool _Complex _Imaginary".split())
-_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _BANNER = ("/* generated from the function specs of {robot} by codegen/emit.py with the CasADi "
            "{version} code generator, do not edit */\n")
 
@@ -74,12 +70,8 @@ class EmittedFunction:
 
 
 def check_identifier(name: str, what: str) -> str:
-    """Raise ``ValueError`` unless ``name`` is a usable C and Python identifier."""
-    if not isinstance(name, str) or not _IDENT.match(name):
-        raise ValueError(f"{what} {name!r} is not a valid C identifier")
-    if name in _C_KEYWORDS or keyword.iskeyword(name):
-        raise ValueError(f"{what} {name!r} is a reserved word in C or Python")
-    return name
+    """Raise ``ValueError`` unless ``name`` obeys the identifier rule (:mod:`derive.names`)."""
+    return _names.check_identifier(name, what)
 
 
 def _check_spec(robot: str, spec) -> None:

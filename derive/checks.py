@@ -14,9 +14,7 @@ Exactness rules (docs/conventions.md relies on structural zeros staying zero):
 from __future__ import annotations
 
 import ast
-import keyword
 import math
-import re
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -24,6 +22,7 @@ import sympy as sp
 
 from derive.description import (DescriptionError, rot_x, rot_z, standard_params_from_com,
                                 trans)
+from derive.names import IDENTIFIER, identifier_problem, sanitize
 
 __all__ = [
     "ANGLE_SNAP_TOL",
@@ -45,13 +44,8 @@ __all__ = [
 ANGLE_SNAP_TOL = 1e-12
 #: Relative tolerance of the positive-semidefinite and triangle-inequality checks.
 INERTIA_REL_TOL = 1e-12
-#: Regular expression of a C identifier.
-C_IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-
-_C_KEYWORDS = frozenset("""auto break case char const continue default do double else enum
-extern float for goto if inline int long register restrict return short signed sizeof static
-struct switch typedef union unsigned void volatile while _Bool _Complex _Imaginary bool true
-false""".split())
+#: Regular expression of a usable name (the rule of :mod:`derive.names`).
+C_IDENTIFIER = IDENTIFIER
 
 
 def show(value) -> str:
@@ -199,22 +193,19 @@ def transform_from_xyz_rpy(xyz: Sequence, rpy: Sequence) -> sp.Matrix:
 # ---------------------------------------------------------------------------------------------
 
 def check_identifier(name, source: str, field: str) -> str:
-    """``name`` if it is a C identifier that is not a C keyword, else DescriptionError."""
-    if not isinstance(name, str) or not C_IDENTIFIER.match(name):
-        raise DescriptionError(source, field, f"{show(name)} is not a C identifier")
-    if name in _C_KEYWORDS:
-        raise DescriptionError(source, field, f"{name!r} is a C keyword, not usable as a name")
+    """``name`` if it obeys the identifier rule of :mod:`derive.names`, else DescriptionError."""
+    problem = identifier_problem(name)
+    if problem is not None:
+        hint = (f"; {sanitize(name)!r} would do, or give --name NAME on the command line"
+                if isinstance(name, str) else "")
+        raise DescriptionError(source, field, f"{show(name)} is not usable as a name: "
+                                              f"{problem}{hint}")
     return name
 
 
 def sanitize_identifier(text: str) -> str:
-    """Turn arbitrary text into a C identifier (``"ur5e-arm"`` gives ``"ur5e_arm"``)."""
-    name = re.sub(r"[^A-Za-z0-9_]", "_", str(text).strip()) or "robot"
-    if name[0].isdigit():
-        name = "_" + name
-    if name in _C_KEYWORDS or keyword.iskeyword(name):
-        name += "_robot"
-    return name
+    """Arbitrary text made a usable name (:func:`derive.names.sanitize`)."""
+    return sanitize(text)
 
 
 # ---------------------------------------------------------------------------------------------

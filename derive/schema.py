@@ -21,6 +21,7 @@ from jsonschema.exceptions import ValidationError, best_match
 
 from derive.checks import C_IDENTIFIER, show
 from derive.description import DescriptionError
+from derive.names import identifier_problem
 
 __all__ = ["DH_SCHEMA", "URDF_WRAPPER_SCHEMA", "validate", "field_path"]
 
@@ -150,7 +151,7 @@ def _translate(err: ValidationError, source: str) -> DescriptionError:
         noun = "entry" if (lo if kind == "minItems" else hi) == 1 else "entries"
         message = f"{leaf} must have {count} {noun}, got {len(inst)}: {show(inst)}"
     elif kind == "pattern" and value == C_IDENTIFIER.pattern:
-        message = f"{show(inst)} is not a C identifier"
+        message = f"{show(inst)} is not usable as a name: {identifier_problem(inst)}"
     elif kind == "minLength":
         message = f"{leaf} must not be empty"
     else:
