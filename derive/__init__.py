@@ -14,13 +14,16 @@ from .model import Model
 __all__ = ["load", "load_description", "Model", "RobotDescription", "Joint", "DescriptionError"]
 
 
-def load_description(name_or_path) -> RobotDescription:
-    """Load a robot description (see :func:`derive.loaders.load_description`)."""
+def load_description(name_or_path, options=None) -> RobotDescription:
+    """Load a robot description (see :func:`derive.loaders.load_description`).
+
+    ``options`` is a :class:`derive.loaders.LoadOptions` (default none).
+    """
     from .loaders import load_description as _load
 
-    return _load(name_or_path)
+    return _load(name_or_path, options)
 
 
-def load(name_or_path) -> Model:
-    """Load a robot and return its (lazily derived) :class:`Model`."""
-    return Model(load_description(name_or_path))
+def load(name_or_path, options=None) -> Model:
+    """Load a robot and return its (lazily derived) :class:`Model` (``options`` as above)."""
+    return Model(load_description(name_or_path, options))

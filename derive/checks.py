@@ -22,6 +22,7 @@ import sympy as sp
 
 from derive.description import (DescriptionError, rot_x, rot_z, standard_params_from_com,
                                 trans)
+from derive.angles import SNAP_TOL, snap_angle
 from derive.names import IDENTIFIER, identifier_problem, sanitize
 
 __all__ = [
@@ -41,7 +42,7 @@ __all__ = [
 ]
 
 #: An angle this close (rad) to a multiple of pi/2 is replaced by the exact multiple.
-ANGLE_SNAP_TOL = 1e-12
+ANGLE_SNAP_TOL = SNAP_TOL
 #: Relative tolerance of the positive-semidefinite and triangle-inequality checks.
 INERTIA_REL_TOL = 1e-12
 #: Regular expression of a usable name (the rule of :mod:`derive.names`).
@@ -68,17 +69,6 @@ def exact_number(value) -> sp.Expr:
     if v.is_integer():
         return sp.Integer(int(v))
     return sp.Float(v)
-
-
-def snap_angle(angle: sp.Expr) -> sp.Expr:
-    """``angle`` (rad), replaced by ``k pi / 2`` when numeric and within :data:`ANGLE_SNAP_TOL`."""
-    if angle.free_symbols:
-        return angle
-    v = float(angle)
-    k = round(v / (math.pi / 2))
-    if abs(v - k * math.pi / 2) <= ANGLE_SNAP_TOL:
-        return sp.Rational(k, 2) * sp.pi
-    return angle
 
 
 _BINARY = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
@@ -172,20 +162,21 @@ def rot_y(angle) -> sp.Matrix:
     return sp.Matrix([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]])
 
 
-def rotation_from_rpy(rpy: Sequence) -> sp.Matrix:
+def rotation_from_rpy(rpy: Sequence, snap=snap_angle) -> sp.Matrix:
     """URDF roll-pitch-yaw ``Rz(yaw) Ry(pitch) Rx(roll)`` as a 4x4 sympy matrix.
 
-    Same convention as :func:`derive.description.rpy_matrix`; each angle is snapped with
-    :func:`snap_angle` first, so multiples of pi/2 give exact 0 and +-1 entries.
+    Same convention as :func:`derive.description.rpy_matrix`; each angle goes through ``snap``
+    first (default :func:`derive.angles.snap_angle`, or an :class:`derive.angles.AngleSnapper`),
+    so multiples of pi/2 give exact 0 and +-1 entries.
     """
-    r, p, y = (snap_angle(exact_number(a)) for a in rpy)
+    r, p, y = (snap(exact_number(a)) for a in rpy)
     return rot_z(y) * rot_y(p) * rot_x(r)
 
 
-def transform_from_xyz_rpy(xyz: Sequence, rpy: Sequence) -> sp.Matrix:
+def transform_from_xyz_rpy(xyz: Sequence, rpy: Sequence, snap=snap_angle) -> sp.Matrix:
     """Homogeneous transform ``Trans(xyz) Rz(yaw) Ry(pitch) Rx(roll)`` (m, rad), 4x4 sympy."""
     x, y, z = (exact_number(v) for v in xyz)
-    return trans(x, y, z) * rotation_from_rpy(rpy)
+    return trans(x, y, z) * rotation_from_rpy(rpy, snap)
 
 
 # ---------------------------------------------------------------------------------------------

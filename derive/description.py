@@ -241,6 +241,9 @@ class RobotDescription:
         File the description was loaded from.
     notes : str
         Provenance of the numbers (free text from the description).
+    notices : tuple of str
+        One line per thing the loader changed or chose for the user (a sanitised name, locked
+        joints, angles taken as exact); shown by the command line (docs/urdf.md).
     """
 
     name: str
@@ -252,6 +255,7 @@ class RobotDescription:
     convention: str = "standard"
     source: str = "<memory>"
     notes: str = ""
+    notices: tuple = ()
 
     @property
     def n(self) -> int:

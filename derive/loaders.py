@@ -5,7 +5,12 @@ Accepted inputs (formats in robots/README.md):
 - a bare robot name, resolved to ``robots/<name>.yaml``, ``.yml``, then ``.urdf``;
 - a path to a DH YAML file (:mod:`derive.dh`);
 - a path to a YAML wrapper around a URDF file (a document with an ``urdf`` field);
-- a path to a bare ``.urdf`` file (:mod:`derive.urdf`).
+- a path to a bare ``.urdf`` file (:mod:`derive.urdf`), or a xacro file (``.xacro``,
+  :mod:`derive.xacro_loader`).
+
+:class:`LoadOptions` carries what the command line can add (docs/urdf.md): another robot name,
+the chain ends, whether URDF ``<dynamics>`` count, whether near-right angles stay literal, and
+the ROS package directories of xacro files.
 
 Every problem with the input raises :class:`~derive.description.DescriptionError` naming the file,
 the dotted field path and the offending value; YAML-related errors also give the line number.
@@ -14,9 +19,9 @@ the dotted field path and the offending value; YAML-related errors also give the
 from __future__ import annotations
 
 import re
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Union
+from typing import Optional, Union
 
 import yaml
 
@@ -26,12 +31,48 @@ from derive.schema import URDF_WRAPPER_SCHEMA, field_path, validate
 from derive import urdf as _urdf
 
 __all__ = ["ROBOTS_DIR", "available_robots", "load_description", "description_from_dict",
-           "read_yaml"]
+           "read_yaml", "LoadOptions"]
+
+
+@dataclass(frozen=True)
+class LoadOptions:
+    """Choices made outside the description file (the command line's flags).
+
+    Attributes
+    ----------
+    name : str, optional
+        Robot name replacing the file's (``--name``); must obey :mod:`derive.names`.
+    base, tip : str, optional
+        Chain ends of a URDF (``--base``, ``--tip``), replacing a wrapper's ``base_link`` and
+        ``tip_link``.
+    urdf_friction : bool
+        URDF ``<dynamics damping friction>`` as viscous and Coulomb columns (default on;
+        ``--no-urdf-friction``).
+    keep_angles : bool
+        Keep URDF angles near a multiple of pi/2 as written (``--keep-angles``).
+    package_paths : tuple of str
+        ROS package directories for xacro files (``--package-path``, repeatable).
+    """
+
+    name: Optional[str] = None
+    base: Optional[str] = None
+    tip: Optional[str] = None
+    urdf_friction: bool = True
+    keep_angles: bool = False
+    package_paths: tuple = ()
+
+    def urdf_kwargs(self) -> dict:
+        return dict(urdf_friction=self.urdf_friction, keep_angles=self.keep_angles,
+                    package_paths=tuple(self.package_paths))
+
+
+_COMMAND_LINE = "command line"
 
 #: Directory of the shipped robot descriptions.
 ROBOTS_DIR = Path(__file__).resolve().parents[1] / "robots"
 _REPO_ROOT = ROBOTS_DIR.parent
 _YAML_SUFFIXES = (".yaml", ".yml")
+_URDF_SUFFIXES = (".urdf", ".xacro")
 
 
 class _Loader(yaml.SafeLoader):
@@ -137,7 +178,8 @@ def read_yaml(path: Path, source: str):
         loader.dispose()
 
 
-def _wrapper_description(doc: dict, source: str, base_dir: Path) -> RobotDescription:
+def _wrapper_description(doc: dict, source: str, base_dir: Path,
+                         options: LoadOptions) -> RobotDescription:
     validate(doc, URDF_WRAPPER_SCHEMA, source)
     urdf_path = base_dir / doc["urdf"]
     if not urdf_path.is_file():
@@ -148,14 +190,16 @@ def _wrapper_description(doc: dict, source: str, base_dir: Path) -> RobotDescrip
                 for joint, values in doc.get("friction", {}).items()}
     desc = _urdf.description_from_urdf(
         urdf_path, source=_display(urdf_path), name=doc["name"], notes=doc["notes"].strip(),
-        base_link=doc.get("base_link"), tip_link=doc.get("tip_link"),
+        base_link=options.base or doc.get("base_link"), tip_link=options.tip or doc.get("tip_link"),
         gravity=doc.get("gravity"), actuators=doc.get("actuators"), friction=friction,
-        inertia_check=doc.get("inertia_check", "physical"), options_source=source)
+        inertia_check=doc.get("inertia_check", "physical"), options_source=source,
+        **options.urdf_kwargs())
     return replace(desc, source=source)  # the file that was loaded: the wrapper
 
 
 def description_from_dict(doc, source: str = "<memory>",
-                          base_dir: Union[str, Path, None] = None) -> RobotDescription:
+                          base_dir: Union[str, Path, None] = None,
+                          options: Optional[LoadOptions] = None) -> RobotDescription:
     """Build a description from an already parsed YAML document.
 
     Parameters
@@ -166,17 +210,34 @@ def description_from_dict(doc, source: str = "<memory>",
         Name used in errors and recorded as ``RobotDescription.source``.
     base_dir : str or Path, optional
         Directory a wrapper's ``urdf`` path is relative to (default: current directory).
+    options : LoadOptions, optional
+        Command-line choices; ``name`` replaces the document's ``name``.
     """
+    options = options or LoadOptions()
+    if options.name is not None:
+        _check_name(options.name)
+        if isinstance(doc, dict):
+            doc = {**doc, "name": options.name}
     if isinstance(doc, dict) and "urdf" in doc:
-        return _wrapper_description(doc, source, Path(base_dir or "."))
+        return _wrapper_description(doc, source, Path(base_dir or "."), options)
+    for flag, value in (("--base", options.base), ("--tip", options.tip)):
+        if value is not None:
+            raise DescriptionError(_COMMAND_LINE, flag, f"{flag} {value!r} applies to URDF "
+                                   f"descriptions only; {source} is a DH table")
     return description_from_dh(doc, source)
 
 
-def _load_yaml(path: Path) -> RobotDescription:
+def _check_name(name: str) -> str:
+    from derive.checks import check_identifier
+
+    return check_identifier(name, _COMMAND_LINE, "--name")
+
+
+def _load_yaml(path: Path, options: LoadOptions) -> RobotDescription:
     source = _display(path)
     doc, node = read_yaml(path, source)
     try:
-        return description_from_dict(doc, source, path.parent)
+        return description_from_dict(doc, source, path.parent, options)
     except DescriptionError as err:
         if err.source != source or not err.field or "(line " in err.message:
             raise
@@ -184,14 +245,18 @@ def _load_yaml(path: Path) -> RobotDescription:
                                f"{err.message} (line {_line_of(node, err.field)})") from None
 
 
-def load_description(name_or_path: Union[str, Path]) -> RobotDescription:
+def load_description(name_or_path: Union[str, Path],
+                     options: Optional[LoadOptions] = None) -> RobotDescription:
     """Load a robot description by robot name or file path.
 
     Parameters
     ----------
     name_or_path : str or Path
         A bare name such as ``"planar3"`` (looked up in :data:`ROBOTS_DIR`: ``<name>.yaml``,
-        ``<name>.yml``, then ``<name>.urdf``), or a path to a ``.yaml``/``.yml``/``.urdf`` file.
+        ``<name>.yml``, then ``<name>.urdf``), or a path to a ``.yaml``/``.yml``/``.urdf``/
+        ``.xacro`` file.
+    options : LoadOptions, optional
+        Command-line choices (default none).
 
     Returns
     -------
@@ -217,9 +282,14 @@ def load_description(name_or_path: Union[str, Path]) -> RobotDescription:
                                    f"available: {', '.join(available_robots()) or 'none'}")
     if not path.is_file():
         raise DescriptionError(text, "", f"file {text!r} not found")
+    options = options or LoadOptions()
     if path.suffix.lower() in _YAML_SUFFIXES:
-        return _load_yaml(path)
-    if path.suffix.lower() == ".urdf":
-        return _urdf.description_from_urdf(path, source=_display(path))
+        return _load_yaml(path, options)
+    if path.suffix.lower() in _URDF_SUFFIXES:
+        name = _check_name(options.name) if options.name is not None else None
+        return _urdf.description_from_urdf(path, source=_display(path), name=name,
+                                           base_link=options.base, tip_link=options.tip,
+                                           options_source=_display(path),
+                                           **options.urdf_kwargs())
     raise DescriptionError(text, "", f"unsupported file type {path.suffix!r}; "
-                                     "expected .yaml, .yml or .urdf")
+                                     "expected .yaml, .yml, .urdf or .xacro")

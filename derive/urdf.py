@@ -33,9 +33,11 @@ from urdf_parser_py import urdf as _urdf
 from urdf_parser_py import xml_reflection as _xml_pkg
 from urdf_parser_py.xml_reflection import core as _xml
 
+from derive.angles import AngleSnapper
 from derive.checks import (check_identifier, check_inertial, rotation_from_rpy,
-                           sanitize_identifier, transform_from_xyz_rpy)
-from derive.description import DescriptionError, Joint, RobotDescription
+                           transform_from_xyz_rpy)
+from derive.description import DescriptionError, EXTRA_PARAM_KINDS, Joint, RobotDescription
+from derive.names import sanitize
 
 __all__ = ["parse_urdf", "description_from_urdf"]
 
@@ -94,8 +96,12 @@ def _parse_error(root, source: str, exc) -> DescriptionError:
     return DescriptionError(source, field, inner + (f" (line {line})" if line else ""))
 
 
-def parse_urdf(path: Path, source: str):
-    """Parse a URDF file: ``(urdf_parser_py Robot, lxml root element)``.
+def parse_urdf(path: Path, source: str, package_paths=()):
+    """Parse a URDF or xacro file: ``(urdf_parser_py Robot, lxml root element)``.
+
+    Files ending in ``.xacro`` are expanded first (:mod:`derive.xacro_loader`, ``$(find pkg)``
+    and ``package://`` resolved from ``package_paths``); line numbers then refer to the
+    expanded document.
 
     Raises
     ------
@@ -103,10 +109,15 @@ def parse_urdf(path: Path, source: str):
         For unreadable files, XML syntax errors and anything urdf_parser_py rejects, with the
         line number where known.
     """
-    try:
-        data = Path(path).read_bytes()
-    except OSError as exc:
-        raise DescriptionError(source, "", f"cannot read the file: {exc}") from None
+    if Path(path).suffix.lower() == ".xacro":
+        from derive.xacro_loader import expand
+
+        data = expand(Path(path), source, package_paths)
+    else:
+        try:
+            data = Path(path).read_bytes()
+        except OSError as exc:
+            raise DescriptionError(source, "", f"cannot read the file: {exc}") from None
     parser = etree.XMLParser(resolve_entities=False, no_network=True)
     try:
         root = etree.fromstring(data, parser)
@@ -217,16 +228,20 @@ class _Tree:
         return joints[::-1]
 
 
-def _origin(element) -> sp.Matrix:
+def _origin(element, snap) -> sp.Matrix:
     """Exact-where-possible 4x4 transform of an ``<origin>`` (identity when absent)."""
     if element is None:
         return sp.eye(4)
-    return transform_from_xyz_rpy(element.xyz or (0, 0, 0), element.rpy or (0, 0, 0))
+    return transform_from_xyz_rpy(element.xyz or (0, 0, 0), element.rpy or (0, 0, 0), snap)
 
 
 class _Converter:
-    def __init__(self, tree: _Tree, on_path: set, physical: bool):
-        self.tree, self.on_path, self.physical = tree, on_path, physical
+    def __init__(self, tree: _Tree, on_path: set, physical: bool, snap: AngleSnapper):
+        self.tree, self.on_path, self.physical, self.snap = tree, on_path, physical, snap
+        self.locked: list = []  # moving joints off the chain, merged rigidly at q = 0
+
+    def origin(self, element) -> sp.Matrix:
+        return _origin(element, self.snap)
 
     def link_params(self, name: str, X: np.ndarray) -> np.ndarray:
         """Standard parameters of link ``name`` in the body frame, ``X`` body -> link."""
@@ -241,11 +256,14 @@ class _Converter:
         Ic = np.array(inertial.inertia.to_matrix(), dtype=float)
         try:
             mass = float(inertial.mass)
+            if mass == 0.0:  # no first moment wherever its COM is said to be (docs/urdf.md)
+                xyz = np.zeros(3)
             check_inertial(mass, xyz, Ic, self.tree.source, field, self.physical,
                            parts=("mass", "origin.xyz", "inertia"))
-            R = X[:3, :3] @ np.array(rotation_from_rpy(rpy)[:3, :3], dtype=float)
-            return check_inertial(mass, X[:3, :3] @ xyz + X[:3, 3], R @ Ic @ R.T,
-                                  self.tree.source, field, physical=False)
+            R = X[:3, :3] @ np.array(rotation_from_rpy(rpy, self.snap)[:3, :3], dtype=float)
+            com = X[:3, :3] @ xyz + X[:3, 3] if mass != 0.0 else np.zeros(3)
+            return check_inertial(mass, com, R @ Ic @ R.T, self.tree.source, field,
+                                  physical=False)
         except DescriptionError as err:
             raise DescriptionError(err.source, err.field, err.message
                                    + self.tree.line("link", name)) from None
@@ -269,7 +287,8 @@ class _Converter:
                 if j.type != "fixed":
                     log.info("%s: joint %r is off the chain, locked at 0", self.tree.source,
                              j.name)
-                stack.append((j.child, T * _origin(j.origin)))
+                    self.locked.append(j.name)
+                stack.append((j.child, T * self.origin(j.origin)))
 
 
 def _axis(j, tree: _Tree) -> tuple:
@@ -298,6 +317,24 @@ def _limits(j, tree: _Tree) -> dict:
     return out
 
 
+def _dynamics(j, tree: _Tree) -> dict:
+    """``<dynamics damping friction>`` of a moving joint as extras ``{"fv", "fc"}`` (written
+    attributes only, even when 0)."""
+    dyn, out = j.dynamics, {}
+    if dyn is None:
+        return out
+    for attr, key in (("damping", "fv"), ("friction", "fc")):
+        value = getattr(dyn, attr)
+        if value is None:
+            continue
+        value = float(value)
+        if not (math.isfinite(value) and value >= 0):
+            raise tree.error("joint", j.name, f".dynamics.{attr}", f"{attr} must be finite and "
+                             f">= 0, got {value}")
+        out[key] = value
+    return out
+
+
 def _per_joint(option, names: list, key: str, source: str, default):
     """Expand an ``actuators``/``friction`` option to one value per moving joint."""
     if option is None:
@@ -320,7 +357,8 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
                           notes: str = "", base_link: Optional[str] = None,
                           tip_link: Optional[str] = None, gravity=None, actuators=None,
                           friction: Optional[dict] = None, inertia_check: str = "physical",
-                          options_source: Optional[str] = None) -> RobotDescription:
+                          options_source: Optional[str] = None, urdf_friction: bool = True,
+                          keep_angles: bool = False, package_paths=()) -> RobotDescription:
     """Build a description from a URDF file.
 
     Parameters
@@ -345,6 +383,14 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
         ``"psd"`` skips the triangle inequality on the principal moments.
     options_source : str, optional
         File that gave the options (a YAML wrapper), blamed for errors in them.
+    urdf_friction : bool
+        Take ``<dynamics damping friction>`` as the viscous and Coulomb extras ``fv``, ``fc``
+        (``friction`` entries override them key by key).
+    keep_angles : bool
+        Keep angles near a multiple of pi/2 as written (:mod:`derive.angles`).
+    package_paths : sequence of path-like
+        Directories holding ROS packages, for ``$(find pkg)`` and ``package://`` in xacro
+        files (:mod:`derive.xacro_loader`).
 
     Raises
     ------
@@ -353,7 +399,7 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     """
     source = source or str(path)
     options_source = options_source or source
-    tree = _Tree(*parse_urdf(Path(path), source), source)
+    tree = _Tree(*parse_urdf(Path(path), source, package_paths), source)
     base = base_link or tree.root
     for key, link in (("base_link", base), ("tip_link", tip_link)):
         if link is not None and link not in tree.links:
@@ -361,10 +407,11 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
                                    f"found; links: {', '.join(tree.subtree(tree.root))}")
     tip = tip_link or tree.automatic_tip(base)
     chain = tree.chain(base, tip, options_source)
-    convert = _Converter(tree, {j.name for j in chain}, inertia_check == "physical")
+    snap = AngleSnapper(keep=keep_angles)
+    convert = _Converter(tree, {j.name for j in chain}, inertia_check == "physical", snap)
     bodies, X = [], sp.eye(4)  # X: current body frame (or base) -> current link frame
     for j in chain:
-        T = X * _origin(j.origin)
+        T = X * convert.origin(j.origin)
         if j.type == "fixed":
             X = T
             if bodies:
@@ -385,15 +432,30 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     names = [j.name for j, _, _ in bodies]
     counts = _per_joint(actuators, names, "actuators", options_source, 1)
     extras = _per_joint(friction or None, names, "friction", options_source, {})
+    if urdf_friction:
+        extras = [{**_dynamics(j, tree), **extra} for (j, _, _), extra in zip(bodies, extras)]
     joints = tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
                          post=sp.eye(4), inertial=tuple(float(v) for v in params),
-                         extras=dict(extra), actuators=int(count), limits=_limits(j, tree),
-                         link_name=j.child)
+                         extras={k: extra[k] for k in EXTRA_PARAM_KINDS if k in extra},
+                         actuators=int(count), limits=_limits(j, tree), link_name=j.child)
                    for (j, params, pre), count, extra in zip(bodies, counts, extras))
     g = tuple(float(v) for v in (gravity if gravity is not None else (0.0, 0.0, -9.81)))
     if not all(math.isfinite(v) for v in g):
         raise DescriptionError(options_source, "gravity", f"gravity must be finite, got {g}")
-    robot_name = check_identifier(name, options_source, "name") if name \
-        else sanitize_identifier(tree.root_element.get("name", "robot"))
+    notices = []
+    if name:
+        robot_name = check_identifier(name, options_source, "name")
+    else:
+        written = tree.root_element.get("name", "")
+        robot_name = sanitize(written)
+        if robot_name != written:
+            notices.append(f"robot name {written!r} is not usable as an identifier; using "
+                           f"{robot_name!r} (--name NAME chooses another)")
+    if convert.locked:
+        notices.append(f"joints off the chain {base} -> {tip} locked at 0 and merged into "
+                       f"their bodies: {', '.join(convert.locked)}")
+    if snap.report():
+        notices.append(snap.report())
     return RobotDescription(name=robot_name, joints=joints, gravity=g, base=sp.eye(4), tool=X,
-                            convention="urdf", source=source, notes=notes)
+                            convention="urdf", source=source, notes=notes,
+                            notices=tuple(notices))
