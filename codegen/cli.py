@@ -1,22 +1,25 @@
-"""Command line: ``python -m codegen gen ROBOT [--out DIR] [--no-compile]``.
+"""Command line: ``python -m codegen gen ROBOT [--out DIR] [--no-compile] [URDF options]``.
 
-``ROBOT`` is a robot name under ``robots/`` or a description file, whatever ``derive.load``
-accepts. Stages and their timings go to stderr. A bad description (``DescriptionError``, any
-``ValueError`` or a missing file while loading) prints one paragraph and exits with status 2;
-anything else is a bug and keeps its traceback.
+``ROBOT`` is a robot name under ``robots/`` or a description file (``.yaml``, ``.urdf``,
+``.xacro``), whatever ``derive.load`` accepts. Options for URDF input (docs/urdf.md):
+``--name NAME``, ``--base LINK``, ``--tip LINK``, ``--no-urdf-friction``, ``--keep-angles``,
+``--package-path DIR`` (repeatable). Stages, their timings and the loader's notices go to
+stderr. Any failure, at any stage, prints one paragraph (:mod:`codegen.errors`) and exits with
+status 2; the previous output is left as it was.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-import textwrap
 import time
 from pathlib import Path
 
+from . import errors
+
 __all__ = ["main"]
 
-EXIT_BAD_INPUT = 2
+EXIT_BAD_INPUT = errors.EXIT_FAILURE
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -29,6 +32,18 @@ def _parser() -> argparse.ArgumentParser:
                    help="output package directory (default: generated/<name>)")
     g.add_argument("--no-compile", action="store_true",
                    help="skip the compile check (building the shared library)")
+    g.add_argument("--name", default=None,
+                   help="robot name to use instead of the file's (letters, digits, single "
+                        "underscores, a letter first)")
+    g.add_argument("--base", default=None, metavar="LINK", help="URDF: base link of the chain")
+    g.add_argument("--tip", default=None, metavar="LINK", help="URDF: tip link of the chain")
+    g.add_argument("--no-urdf-friction", action="store_true",
+                   help="URDF: leave <dynamics damping friction> out of the model")
+    g.add_argument("--keep-angles", action="store_true",
+                   help="URDF: keep angles near a multiple of pi/2 as written")
+    g.add_argument("--package-path", action="append", default=[], metavar="DIR",
+                   help="xacro: directory holding ROS packages for $(find pkg) and "
+                        "package:// (repeatable)")
     return p
 
 
@@ -39,36 +54,48 @@ def _report(stage: str, seconds) -> None:
         print(f"codegen: {stage:<14s} {seconds:8.2f} s", file=sys.stderr)
 
 
-def _bad_input(robot: str, exc: BaseException) -> int:
-    text = (f"error: robot {robot!r} cannot be loaded ({type(exc).__name__}): {exc}. Fix the "
-            f"description, or give the name of a robot under robots/ or the path of a "
-            f"description file, and run again.")
-    print(textwrap.fill(text, 100), file=sys.stderr)
-    return EXIT_BAD_INPUT
+def _fail(robot: str, stage: str, exc: BaseException) -> int:
+    print(errors.paragraph(robot, stage, exc), file=sys.stderr)
+    return errors.EXIT_FAILURE
+
+
+def _options(args):
+    from derive.loaders import LoadOptions
+
+    return LoadOptions(name=args.name, base=args.base, tip=args.tip,
+                       urdf_friction=not args.no_urdf_friction, keep_angles=args.keep_angles,
+                       package_paths=tuple(args.package_path))
 
 
 def _gen(args) -> int:
-    import derive
-    from derive.description import DescriptionError
-
-    from . import pipeline
-
+    robot = args.robot
     t0 = time.perf_counter()
     try:
-        model = derive.load(args.robot)
-    except (ValueError, FileNotFoundError) as exc:  # DescriptionError is a ValueError
-        return _bad_input(args.robot, exc)
+        import derive
+        from . import build, pipeline
+
+        model = derive.load(args.robot, _options(args))
+    except Exception as exc:  # DescriptionError and anything else met while reading
+        return _fail(robot, "description", exc)
+    robot = model.name
+    for notice in model.desc.notices:
+        _report(f"note: {notice}", None)
+    if not args.no_compile:
+        try:
+            build.find_compiler()
+        except build.CompilerNotFound as exc:
+            return _fail(robot, "compilation", exc)
     try:
         model.function_specs()  # the derivation itself (the model caches it)
-    except DescriptionError as exc:
-        return _bad_input(args.robot, exc)
+    except Exception as exc:
+        return _fail(robot, "derivation", exc)
     _report("derive", time.perf_counter() - t0)
     out = args.out if args.out is not None else Path("generated") / model.name
     try:
         files = pipeline.generate(model, out, compile_check=not args.no_compile,
                                   progress=_report)
-    except DescriptionError as exc:  # found while deriving (the model is lazy)
-        return _bad_input(args.robot, exc)
+    except Exception as exc:
+        return _fail(robot, errors.stage_of(exc, "writing the output"), exc)
     _report(f"wrote {len(files)} files to {out}", None)
     return 0
 

@@ -28,7 +28,7 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
-from . import build, emit, render
+from . import build, emit, errors, render
 from .controllers.concurrent import CONCURRENT_TEMPLATES, concurrent_context
 
 __all__ = ["generate", "check_metadata", "package_files", "REQUIRED_METADATA", "RESERVED_NAMES"]
@@ -104,7 +104,11 @@ def _check_functions(functions, p: int) -> None:
 @contextmanager
 def _stage(progress, name: str):
     t0 = time.perf_counter()
-    yield
+    try:
+        yield
+    except BaseException as exc:
+        errors.mark_stage(exc, name)  # for the command line's error paragraph
+        raise
     if progress is not None:
         progress(name, time.perf_counter() - t0)
 

@@ -206,8 +206,8 @@ class _Tree:
                         if j.type != "fixed" or self.has_moving[j.child]]
             if len(branches) > 1:
                 raise self.error("link", link, "", f"the tree branches at link {link!r} into "
-                                 f"{', '.join(repr(j.name) for j in branches)}; name tip_link "
-                                 "in a YAML wrapper")
+                                 f"{', '.join(repr(j.name) for j in branches)}; choose the tip "
+                                 "link with --tip LINK (or tip_link in a YAML wrapper)")
             if not branches:
                 break
             link = branches[0].child

@@ -54,17 +54,24 @@ def find_package(name: str, package_paths: Sequence, source: str) -> Path:
 
 
 @contextlib.contextmanager
-def _resolver(package_paths, source: str):
+def _resolver(package_paths, source: str, failures: list):
     import xacro
     from xacro import substitution_args as subst
 
+    def locate(pkg):
+        try:
+            return find_package(pkg, package_paths, source)
+        except DescriptionError as err:  # the library wraps it; re-raised by expand()
+            failures.append(err)
+            raise
+
     def eval_find(pkg):
-        return str(find_package(pkg, package_paths, source))
+        return str(locate(pkg))
 
     def abs_filename(spec):
         m = _PACKAGE_URL.match(spec)
         if m:
-            return str(find_package(m.group(1), package_paths, source) / m.group(2))
+            return str(locate(m.group(1)) / m.group(2))
         return saved_abs(spec)
 
     saved_find, saved_dict = subst._eval_find, subst._eval_dict.get("find")
@@ -108,14 +115,15 @@ def expand(path: Path, source: str, package_paths: Sequence = (),
     """
     if not Path(path).is_file():
         raise DescriptionError(source, "", f"file {str(path)!r} not found")
-    err = io.StringIO()
-    with _LOCK, contextlib.redirect_stderr(err), _resolver(package_paths, source) as xacro:
+    err, failures = io.StringIO(), []
+    with _LOCK, contextlib.redirect_stderr(err), \
+            _resolver(package_paths, source, failures) as xacro:
         try:
             doc = xacro.process_file(str(path), mappings=dict(mappings or {}))
             text = doc.toprettyxml(indent="  ")
-        except DescriptionError:
-            raise
-        except Exception as exc:  # the library raises XacroException, ExpatError, NameError...
+        except Exception as exc:
+            if failures:
+                raise failures[0] from None  # the library raises XacroException, ExpatError, NameError...
             raise DescriptionError(source, "", f"xacro expansion failed: {_message(exc)}") \
                 from None
     for line in err.getvalue().splitlines():
