@@ -269,7 +269,23 @@ def _context(robot: str, functions, meta: dict) -> dict:
         "fallback_file": f"{robot}_functions.casadi",
         "sources": [f"{robot}.c", f"{robot}_api.c", f"{robot}_concurrent.c"],
         "cc": concurrent_context(meta),
+        "joint_limits": _joint_limits(meta),
     }
+
+
+def _joint_limits(meta: dict) -> list:
+    """Per joint ``{"name", "effort", "velocity"}`` from the metadata, 0.0 where not given.
+
+    ``meta["limits"]`` is one dict per joint (``derive.specs.build_metadata``); anything else
+    gives no limits.
+    """
+    per_joint = meta["limits"]
+    if not (isinstance(per_joint, list) and len(per_joint) == len(meta["joint_names"])
+            and all(isinstance(lim, dict) for lim in per_joint)):
+        per_joint = [{}] * len(meta["joint_names"])
+    return [{"name": nm, "effort": float(lim.get("effort", 0.0)),
+             "velocity": float(lim.get("velocity", 0.0))}
+            for nm, lim in zip(meta["joint_names"], per_joint)]
 
 
 def _py_tuple(items) -> str:

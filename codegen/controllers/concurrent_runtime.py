@@ -69,8 +69,10 @@ class ConcurrentController:
         Box projection of each actuator's estimate ``theta_hat_ij`` (off when ``None``).
     p_bounds : (lo, hi) floats, optional
         Bounds of each ``p_hat_ij`` when ``bounds`` is given (default unbounded).
-    u_max : float or (n_act,) array_like, optional
-        Per-actuator torque saturation (off when ``None``).
+    u_max : "effort", float, (n_act,) array_like or None
+        Per-actuator torque saturation: ``"effort"`` (default) saturates every actuator of a
+        joint at the joint's effort limit where the description gives one (``EFFORT_LIMITS``
+        of the package), no saturation where none does; ``None`` turns saturation off.
 
     Notes
     -----
@@ -85,10 +87,11 @@ class ConcurrentController:
     _theta_nominal = None
     _base_map = None
     _regressors: dict = {}
+    _effort_limits = None
 
     def __init__(self, lam=5.0, K=10.0, Gamma=1.0, gamma=10.0, theta0=None, dt=1e-3,
                  use_base=False, sigma=0.0, deadzone=0.0, bounds=None, p_bounds=None,
-                 u_max=None):
+                 u_max="effort"):
         n, na = self._n, self._na
         self.use_base = bool(use_base)
         self.np = self._pb if self.use_base else self._p
@@ -111,6 +114,10 @@ class ConcurrentController:
             _broadcast(bounds[0], (self.np,), "bounds[0]"),
             _broadcast(bounds[1], (self.np,), "bounds[1]"))
         self.p_bounds = (-np.inf, np.inf) if p_bounds is None else tuple(map(float, p_bounds))
+        if isinstance(u_max, str) and u_max == "effort":
+            limits = np.asarray(self._effort_limits, dtype=float)[np.repeat(
+                np.arange(n), self._actuators)] if self._effort_limits is not None else None
+            u_max = limits if limits is not None and np.isfinite(limits).any() else None
         self.u_max = None if u_max is None else _broadcast(u_max, (na,), "u_max")
         self.joint_of = np.repeat(np.arange(n), self._actuators)
         self.m_of = np.asarray(self._actuators, dtype=float)[self.joint_of]
@@ -252,11 +259,17 @@ class ConcurrentController:
 
 
 def make_controller_class(library, n, actuators, p, pb, theta_nominal, base_map, regressor,
-                          base_regressor):
-    """A :class:`ConcurrentController` subclass bound to one generated package."""
+                          base_regressor, effort_limits=None):
+    """A :class:`ConcurrentController` subclass bound to one generated package.
+
+    ``effort_limits`` (n,) are the joints' effort limits (inf where none), the default
+    ``u_max``.
+    """
     attrs = dict(_n=int(n), _na=int(sum(actuators)), _p=int(p), _pb=int(pb),
                  _actuators=tuple(int(m) for m in actuators), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
                  _base_map=np.asarray(base_map, dtype=float),
-                 _regressors={"standard": regressor, "base": base_regressor})
+                 _regressors={"standard": regressor, "base": base_regressor},
+                 _effort_limits=None if effort_limits is None
+                 else np.asarray(effort_limits, dtype=float))
     return type("ConcurrentController", (ConcurrentController,), attrs)

@@ -16,7 +16,8 @@ import numpy as _np
 from . import _runtime
 
 __all__ = [
-    "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES", "THETA",
+    "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "EFFORT_LIMITS", "VELOCITY_LIMITS",
+    "PARAM_NAMES", "THETA",
     "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend", "ConcurrentController",
     "fk",
     "jacobian",
@@ -37,6 +38,10 @@ N_JOINTS = 3
 JOINT_NAMES = ("q1", "q2", "q3")
 #: Number of actuators driving each joint.
 ACTUATORS = (2, 2, 2)
+#: Effort limit of each joint (N m | N), inf where the description gives none (read-only).
+EFFORT_LIMITS = _runtime.frozen_array([float('inf'), float('inf'), float('inf')])
+#: Velocity limit of each joint (rad/s | m/s), inf where none is given (read-only).
+VELOCITY_LIMITS = _runtime.frozen_array([float('inf'), float('inf'), float('inf')])
 #: Names of the standard dynamic parameters, in the order of ``theta``.
 PARAM_NAMES = (
     "m_1",
@@ -387,7 +392,8 @@ from ._concurrent import make_controller_class as _make_controller_class  # noqa
 
 #: Adaptive failure-compensation controller of the concurrently actuated joints (see
 #: ``planar3_concurrent.h``); ``ConcurrentController(lam=..., K=..., Gamma=..., gamma=...,
-#: theta0=None, dt=1e-3)``, ``u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref)``.
+#: theta0=None, dt=1e-3)``, ``u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref)``; ``u_max``
+#: defaults to EFFORT_LIMITS (each actuator at its joint's limit, where one is given).
 ConcurrentController = _make_controller_class(
     _LIB, N_JOINTS, ACTUATORS, len(PARAM_NAMES), len(BASE_PARAM_NAMES), THETA, BASE_MAP,
-    regressor, base_regressor)
+    regressor, base_regressor, effort_limits=EFFORT_LIMITS)

@@ -36,6 +36,9 @@ extern const char *const planar3_param_names[PLANAR3_N_PARAMS];
 extern const char *const planar3_base_param_names[PLANAR3_N_BASE_PARAMS];
 /* Base parameters from standard ones: theta_b[i] = sum_j planar3_base_map[i][j] * theta[j]. */
 extern const double planar3_base_map[PLANAR3_N_BASE_PARAMS][PLANAR3_N_PARAMS];
+/* Effort (N m | N) and velocity (rad/s | m/s) limit of each joint, 0 where none is given. */
+extern const double planar3_effort_limits[PLANAR3_N_JOINTS];
+extern const double planar3_velocity_limits[PLANAR3_N_JOINTS];
 
 /* ---------------------------------------------------------------------------------------------
  * planar3_fk

@@ -95,6 +95,18 @@ const double planar3_base_map[PLANAR3_N_BASE_PARAMS][PLANAR3_N_PARAMS] = {
   {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.36000000000000004, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}
 };
 
+const double planar3_effort_limits[PLANAR3_N_JOINTS] = {
+  0.0, /* q1 */
+  0.0, /* q2 */
+  0.0 /* q3 */
+};
+
+const double planar3_velocity_limits[PLANAR3_N_JOINTS] = {
+  0.0, /* q1 */
+  0.0, /* q2 */
+  0.0 /* q3 */
+};
+
 int planar3_fk(const double *q, double *T)
 {
   const casadi_real *arg[PLANAR3_FK_SZ_ARG];
