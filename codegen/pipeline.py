@@ -52,7 +52,7 @@ _VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"),
 #: Module-level names of the generated ``__init__.py`` that a function may not take.
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
                             "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
-                            "ConcurrentController"})
+                            "ConcurrentController", "EFFORT_LIMITS", "VELOCITY_LIMITS"})
 _THETA = "theta"
 
 
