@@ -250,7 +250,7 @@ BAD_CASES = [
     ("unknown_joint_type.urdf", "joint[j1].type", "'ball'"),
     ("floating_joint.urdf", "joint[j1].type", "'floating'"),
     ("planar_joint.urdf", "joint[j1].type", "'planar'"),
-    ("branched_no_tip.urdf", "link[link1]", "tip_link"),
+    ("branched_no_tip.urdf", "link[link1]", "--tip"),
     ("bad_syntax.yaml", "", "line 5"),
     ("bad_xml.urdf", "", "line 5"),
     ("unknown_field.yaml", "joints[0].inertial.masss", "'masss'"),
@@ -288,6 +288,9 @@ BAD_CASES = [
     ("wrapper_actuators_length.yaml", "actuators", "2 values for 1"),
     ("wrapper_unknown_field.yaml", "convention", "'convention'"),
     ("wrapper_tip_not_below_base.yaml", "tip_link", "not below"),
+    ("negative_damping.urdf", "joint[j1].dynamics.damping", "-0.3"),
+    ("undefined_property.urdf.xacro", "", "lenght"),
+    ("missing_package.xacro", "", "'no_such_description' not found"),
 ]
 
 
