@@ -19,6 +19,8 @@ from derive.model import Model
 from .c_bench import bench_c
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
+from .urdf_bench import FUNCTIONS as URDF_FUNCTIONS
+from .urdf_bench import bench_urdf
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 C_TARGETS = {"inverse_dynamics": 150, "regressor": 250, "inertia": 120, "coriolis": 400,
@@ -67,6 +69,14 @@ def main(argv=None) -> int:
     rows = [[fn] + [f"{c_results[r][1].get(fn, float('nan')):.0f}" for r in args.robots]
             for fn in fns]
     _table(rows, ["function"] + list(args.robots))
+
+    print("== UR5 from a ROS-style URDF (right angles as written, or taken as exact) beside the "
+          "same arm as a DH table")
+    print("   operations of the derived program / C ns per call (best of 5, -O3)\n")
+    u = bench_urdf(iters=iters)
+    rows = [[fn] + [f"{u[v]['ops'][fn]} / {u[v]['ns'][fn]:.0f}" for v in u]
+            for fn in URDF_FUNCTIONS]
+    _table(rows, ["function"] + list(u))
 
     print("== Python per-call cost of inverse_dynamics (us)")
     print("   target: overhead <= 3 us for a 6-joint arm\n")
