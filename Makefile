@@ -7,6 +7,13 @@ ROBOT  ?= planar3
 OUT    ?=
 SCENARIO ?=
 SAMPLES ?=
+# URDF options of `make gen` (docs/urdf.md): chain ends, robot name, ROS package directories
+# (space-separated), and further flags such as --keep-angles or --no-urdf-friction.
+BASE ?=
+TIP ?=
+NAME ?=
+PACKAGE_PATH ?=
+GENFLAGS ?=
 
 .PHONY: gen test bench sim campaign venv clean
 
@@ -19,7 +26,9 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $(STAMP)
 
 gen: $(STAMP)
-	$(PY) -m codegen gen $(ROBOT) $(if $(OUT),--out $(OUT))
+	$(PY) -m codegen gen $(ROBOT) $(if $(OUT),--out $(OUT)) $(if $(BASE),--base $(BASE)) \
+	    $(if $(TIP),--tip $(TIP)) $(if $(NAME),--name $(NAME)) \
+	    $(foreach d,$(PACKAGE_PATH),--package-path $(d)) $(GENFLAGS)
 
 test: $(STAMP)
 	$(PY) -m pytest -q
