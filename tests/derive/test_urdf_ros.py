@@ -140,3 +140,17 @@ def test_ur5_dh_table_of_the_benchmark_is_the_same_arm():
         q, qd, qdd = (rng.uniform(-2, 2, 6) for _ in range(3))
         np.testing.assert_allclose(ref.rnea(dh, q, qd, qdd), ref.rnea(urdf, q, qd, qdd),
                                    atol=1e-12)
+
+
+def test_xacro_include_by_package_url(tmp_path):
+    text = (CORPUS / "demo_arm.urdf.xacro").read_text().replace(
+        "$(find demo_description)/urdf/links.xacro", "package://demo_description/urdf/links.xacro")
+    path = tmp_path / "by_url.urdf.xacro"
+    path.write_text(text)
+    desc = load_description(path, LoadOptions(package_paths=(str(tmp_path),
+                                                             str(CORPUS / "packages"))))
+    ref_desc = load_description(CORPUS / "demo_arm.urdf.xacro",
+                                LoadOptions(package_paths=(str(CORPUS / "packages"),)))
+    np.testing.assert_array_equal(desc.standard_params(), ref_desc.standard_params())
+    with pytest.raises(DescriptionError, match="'demo_description' not found"):
+        load_description(path, LoadOptions(package_paths=(str(tmp_path),)))
