@@ -34,12 +34,20 @@ VARIANTS = {
 FUNCTIONS = ("inverse_dynamics", "inertia", "coriolis", "regressor")
 
 
-def bench_urdf(iters: int = 200_000) -> dict:
-    """``{variant: {"ops": {fn: count}, "ns": {fn: ns per call}}}`` for :data:`VARIANTS`."""
-    out = {}
-    for label, (path, options) in VARIANTS.items():
-        model = Model(load_description(path, options))
-        ops = {fn: model.program(fn).op_count() for fn in FUNCTIONS}
-        ns = bench_c(model, iters=iters, controller=False)
-        out[label] = {"ops": ops, "ns": {fn: ns[fn] for fn in FUNCTIONS}}
+def bench_urdf(iters: int = 200_000, rounds: int = 3) -> dict:
+    """``{variant: {"ops": {fn: count}, "ns": {fn: ns per call}}}`` for :data:`VARIANTS`.
+
+    The variants are timed in turn, ``rounds`` times over, and each figure is the best round
+    (on a shared machine the load changes between runs).
+    """
+    models = {label: Model(load_description(path, options))
+              for label, (path, options) in VARIANTS.items()}
+    out = {label: {"ops": {fn: m.program(fn).op_count() for fn in FUNCTIONS},
+                   "ns": {fn: float("inf") for fn in FUNCTIONS}}
+           for label, m in models.items()}
+    for _ in range(rounds):
+        for label, model in models.items():
+            ns = bench_c(model, iters=iters, controller=False)
+            for fn in FUNCTIONS:
+                out[label]["ns"][fn] = min(out[label]["ns"][fn], ns[fn])
     return out

@@ -11,6 +11,8 @@ blocks, mimic fingers, and a xacro file with macros, properties and $(find ...).
 
 from __future__ import annotations
 
+import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -107,3 +109,15 @@ def test_limits_reach_the_package_and_the_controller_default(generated):
     q = np.zeros(chain.n)
     u = ctrl.step(q, q, np.full(chain.n, 3.0), q, q)
     np.testing.assert_array_equal(np.abs(u), limit)
+
+
+def test_near_right_angles_leave_no_tiny_constants_in_the_c(generated):
+    case, pkg, chain, name = generated
+    if case not in ("ur5", "ur5_literal"):
+        pytest.skip("the UR5 pair only")
+    code = (Path(pkg.__file__).parent / f"{name}.c").read_text()
+    tiny = re.findall(r"\b\d\.\d+e-1[0-9]\b", code)  # cos(1.57079632679) = 4.9e-12
+    if case == "ur5":
+        assert tiny == []
+    else:
+        assert tiny and all(abs(float(t) - math.cos(1.57079632679)) < 1e-20 for t in tiny)
