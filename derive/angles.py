@@ -48,7 +48,8 @@ class AngleSnapper:
     Attributes
     ----------
     changed : list of (float, sympy.Expr)
-        Each angle that was not already exact and was replaced: ``(value, k pi/2)``.
+        Each angle that was replaced and differed from ``k pi/2`` in double precision:
+        ``(value, k pi/2)``.
     kept : list of float
         With ``keep``, the angles that would have been replaced.
     """
@@ -68,7 +69,8 @@ class AngleSnapper:
         if self.keep:
             self.kept.append(float(angle))
             return angle
-        self.changed.append((float(angle), exact))
+        if hit[1] > 0.0:  # the double nearest k pi/2 itself is not worth a report
+            self.changed.append((float(angle), exact))
         return exact
 
     def report(self) -> str | None:

@@ -19,8 +19,9 @@ from typing import Mapping
 import numpy as np
 import sympy as sp
 
+from derive.angles import AngleSnapper
 from derive.checks import (check_identifier, check_inertial, exact_number, parse_expression,
-                           show, snap_angle, transform_from_xyz_rpy)
+                           show, transform_from_xyz_rpy)
 from derive.description import (DescriptionError, EXTRA_PARAM_KINDS, Joint, RobotDescription,
                                 com_from_standard_params, rot_x, rot_z, trans)
 from derive.schema import DH_SCHEMA, validate
@@ -45,8 +46,9 @@ def _finite(value, source: str, field: str) -> float:
 class _Numbers:
     """Parses kinematic numbers and remembers which declared symbols were used."""
 
-    def __init__(self, declared: Mapping, source: str):
+    def __init__(self, declared: Mapping, source: str, snap: AngleSnapper):
         self.source = source
+        self.snap = snap
         self.values = {}
         self.symbols = {}
         for name, value in declared.items():
@@ -65,7 +67,7 @@ class _Numbers:
             self.used |= value.free_symbols
         else:
             value = exact_number(_finite(raw, self.source, field))
-        return snap_angle(value) if angle else value
+        return self.snap(value) if angle else value
 
     def number(self, raw, field: str) -> float:
         """Float value of a number or expression string, symbols substituted (not recorded)."""
@@ -85,7 +87,7 @@ def _pose(doc, field: str, nums: _Numbers) -> sp.Matrix:
     xyz = [nums.expr(v, f"{field}.xyz[{k}]") for k, v in enumerate(doc.get("xyz", [0, 0, 0]))]
     rpy = [nums.expr(v, f"{field}.rpy[{k}]", angle=True)
            for k, v in enumerate(doc.get("rpy", [0, 0, 0]))]
-    return transform_from_xyz_rpy(xyz, rpy)
+    return transform_from_xyz_rpy(xyz, rpy, nums.snap)
 
 
 def _inertial(doc: dict, source: str, field: str) -> tuple:
@@ -147,7 +149,8 @@ def _joint(doc: dict, i: int, convention: str, nums: _Numbers) -> Joint:
                  link_name=f"link{i + 1}")
 
 
-def description_from_dh(doc, source: str = "<memory>") -> RobotDescription:
+def description_from_dh(doc, source: str = "<memory>",
+                        keep_angles: bool = False) -> RobotDescription:
     """Build a description from a parsed DH document.
 
     Parameters
@@ -156,6 +159,8 @@ def description_from_dh(doc, source: str = "<memory>") -> RobotDescription:
         The document (validated here against :data:`derive.schema.DH_SCHEMA`).
     source : str
         File it came from, recorded in the result and named by errors.
+    keep_angles : bool
+        Keep numeric angles near a multiple of pi/2 as written (:mod:`derive.angles`).
 
     Returns
     -------
@@ -170,7 +175,8 @@ def description_from_dh(doc, source: str = "<memory>") -> RobotDescription:
     """
     validate(doc, DH_SCHEMA, source)
     name = check_identifier(doc["name"], source, "name")
-    nums = _Numbers(doc.get("symbols", {}), source)
+    snap = AngleSnapper(keep=keep_angles)
+    nums = _Numbers(doc.get("symbols", {}), source, snap)
     joints = tuple(_joint(j, i, doc["convention"], nums) for i, j in enumerate(doc["joints"]))
     first = {}
     for i, j in enumerate(joints):
@@ -185,4 +191,5 @@ def description_from_dh(doc, source: str = "<memory>") -> RobotDescription:
     return RobotDescription(name=name, joints=joints, gravity=gravity, base=base, tool=tool,
                             kinematic_symbols=nums.kinematic_symbols(),
                             convention=doc["convention"], source=source,
-                            notes=doc["notes"].strip())
+                            notes=doc["notes"].strip(),
+                            notices=(snap.report(),) if snap.report() else ())

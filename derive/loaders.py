@@ -224,7 +224,7 @@ def description_from_dict(doc, source: str = "<memory>",
         if value is not None:
             raise DescriptionError(_COMMAND_LINE, flag, f"{flag} {value!r} applies to URDF "
                                    f"descriptions only; {source} is a DH table")
-    return description_from_dh(doc, source)
+    return description_from_dh(doc, source, keep_angles=options.keep_angles)
 
 
 def _check_name(name: str) -> str:

@@ -18,7 +18,7 @@ from jsonschema import Draft202012Validator
 
 from derive.checks import parse_expression
 from derive.description import DescriptionError, rpy_matrix, standard_params_from_com
-from derive.loaders import (ROBOTS_DIR, available_robots, description_from_dict,
+from derive.loaders import (ROBOTS_DIR, LoadOptions, available_robots, description_from_dict,
                             load_description)
 from derive.schema import DH_SCHEMA, URDF_WRAPPER_SCHEMA
 from tests.shipped import SHIPPED_ROBOTS
@@ -131,6 +131,20 @@ def test_pi_over_two_snaps_to_exact_zeros():
     assert all(isinstance(v, sp.Integer) for v in post), post
     near = description_from_dict(_dh_doc(alpha=1.5707963)).joints[0].post
     assert near[1, 1] != 0 and isinstance(near[1, 1], sp.Float)
+
+
+def test_dh_angles_with_few_digits_snap_with_a_notice_unless_kept():
+    doc = _dh_doc(alpha=1.57079632679, theta=-3.14159265359)
+    desc = description_from_dict(doc)
+    assert all(isinstance(v, sp.Integer) for v in desc.joints[0].post), desc.joints[0].post
+    assert desc.notices == ("2 angle(s) within 1e-09 rad of a multiple of pi/2 taken as exact "
+                            "(largest difference 4.9e-12 rad); --keep-angles keeps them as "
+                            "written",)
+    kept = description_from_dict(doc, options=LoadOptions(keep_angles=True))
+    assert isinstance(kept.joints[0].post[1, 1], sp.Float)
+    assert abs(float(kept.joints[0].post[1, 1])) == pytest.approx(math.cos(1.57079632679),
+                                                                 rel=1e-9)
+    assert description_from_dict(_dh_doc(alpha="pi/2")).notices == ()  # exact: nothing to say
 
 
 def test_modified_dh_pre_matches_numpy():
