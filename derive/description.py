@@ -225,7 +225,8 @@ class RobotDescription:
     Attributes
     ----------
     name : str
-        Robot name, a C identifier (prefix of every generated symbol).
+        Robot name, an identifier by the rule of :mod:`derive.names` (prefix of every generated
+        symbol).
     joints : tuple of Joint
         Moving joints from base to tip.
     gravity : tuple of 3 float

@@ -8,14 +8,19 @@ chooses the serial chain and converts it:
   ``axis_i`` its normalised ``<axis>`` (default ``(1, 0, 0)``), ``post_i = 1``;
 - links hanging off moving link ``i`` by fixed joints are merged into body ``i``: each inertia
   about the COM is rotated into the body frame (``R I_c R^T``, with the ``<inertial><origin
-  rpy>`` rotation) and shifted to the body origin, and the 10-vectors are added;
+  rpy>`` rotation) and shifted to the body origin, and the 10-vectors are added; a link of
+  zero mass adds no first moment, whatever COM it states (zero-mass frames such as ``tool0``);
 - ``base`` is the identity (fixed transforms from the base link to joint 1 are folded into
-  ``pre_1``); ``tool`` is the fixed transform from the last moving link to the tip link.
+  ``pre_1``); ``tool`` is the fixed transform from the last moving link to the tip link;
+- ``<dynamics damping friction>`` become the extras ``fv`` and ``fc`` (unless turned off);
+- angles go through :class:`derive.angles.AngleSnapper` (near-right angles made exact).
 
-Without a tip link (a bare ``.urdf`` file) the moving joints must form a single chain from the
-root; the tip is the single fixed leaf after the last moving joint if there is exactly one,
-else the last moving link. With a tip link (YAML wrapper), moving joints off the chain are
-locked at zero and merged like fixed ones.
+Without a tip link the moving joints must form a single chain from the base; the tip is the
+single fixed leaf after the last moving joint if there is exactly one, else the last moving
+link. With a tip link (``--tip`` or a YAML wrapper's ``tip_link``), moving joints off the
+chain are locked at zero and merged like fixed ones. What was changed or chosen for the user
+(sanitised robot name, locked joints, snapped angles) is listed in
+``RobotDescription.notices``. Rules in docs/urdf.md and robots/README.md.
 """
 
 from __future__ import annotations
