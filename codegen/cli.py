@@ -40,7 +40,7 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--no-urdf-friction", action="store_true",
                    help="URDF: leave <dynamics damping friction> out of the model")
     g.add_argument("--keep-angles", action="store_true",
-                   help="URDF: keep angles near a multiple of pi/2 as written")
+                   help="keep angles near a multiple of pi/2 as written (default: exact)")
     g.add_argument("--package-path", action="append", default=[], metavar="DIR",
                    help="xacro: directory holding ROS packages for $(find pkg) and "
                         "package:// (repeatable)")
