@@ -154,3 +154,15 @@ def test_xacro_include_by_package_url(tmp_path):
     np.testing.assert_array_equal(desc.standard_params(), ref_desc.standard_params())
     with pytest.raises(DescriptionError, match="'demo_description' not found"):
         load_description(path, LoadOptions(package_paths=(str(tmp_path),)))
+
+
+def test_eleven_digit_right_angles_give_the_program_of_exact_ones(tmp_path):
+    exact = tmp_path / "ur5_exact.urdf"
+    exact.write_text((CORPUS / "ur5_style.urdf").read_text().replace(
+        "1.57079632679", "1.5707963267948966"))
+    few = load_description(CORPUS / "ur5_style.urdf", LoadOptions(tip="tool0"))
+    full = load_description(exact, LoadOptions(tip="tool0"))
+    assert [j.pre for j in few.joints] == [j.pre for j in full.joints]
+    assert few.tool == full.tool
+    assert not any("angle" in n for n in full.notices)  # nothing changed: nothing to report
+    assert Model(few).program("inertia").op_count() == Model(full).program("inertia").op_count()
