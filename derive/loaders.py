@@ -188,8 +188,8 @@ def _wrapper_description(doc: dict, source: str, base_dir: Path,
     friction = {joint: {kind: float(values[key]) for key, kind in EXTRA_FIELDS.items()
                         if key in values}
                 for joint, values in doc.get("friction", {}).items()}
-    desc = _urdf.description_from_urdf(
-        urdf_path, source=_display(urdf_path), name=doc["name"], notes=doc["notes"].strip(),
+    desc = _from_urdf(
+        options, urdf_path, source=_display(urdf_path), name=doc["name"], notes=doc["notes"].strip(),
         base_link=options.base or doc.get("base_link"), tip_link=options.tip or doc.get("tip_link"),
         gravity=doc.get("gravity"), actuators=doc.get("actuators"), friction=friction,
         inertia_check=doc.get("inertia_check", "physical"), options_source=source,
@@ -225,6 +225,19 @@ def description_from_dict(doc, source: str = "<memory>",
             raise DescriptionError(_COMMAND_LINE, flag, f"{flag} {value!r} applies to URDF "
                                    f"descriptions only; {source} is a DH table")
     return description_from_dh(doc, source, keep_angles=options.keep_angles)
+
+
+def _from_urdf(options: LoadOptions, *args, **kwargs) -> RobotDescription:
+    """:func:`derive.urdf.description_from_urdf`, with errors about chain ends given on the
+    command line blamed on the command line (``--base``, ``--tip``)."""
+    try:
+        return _urdf.description_from_urdf(*args, **kwargs)
+    except DescriptionError as err:
+        flag = {"base_link": ("--base", options.base), "tip_link": ("--tip", options.tip)}
+        name, given = flag.get(err.field, (None, None))
+        if given is None:
+            raise
+        raise DescriptionError(_COMMAND_LINE, name, err.message) from None
 
 
 def _check_name(name: str) -> str:
@@ -287,7 +300,7 @@ def load_description(name_or_path: Union[str, Path],
         return _load_yaml(path, options)
     if path.suffix.lower() in _URDF_SUFFIXES:
         name = _check_name(options.name) if options.name is not None else None
-        return _urdf.description_from_urdf(path, source=_display(path), name=name,
+        return _from_urdf(options, path, source=_display(path), name=name,
                                            base_link=options.base, tip_link=options.tip,
                                            options_source=_display(path),
                                            **options.urdf_kwargs())
