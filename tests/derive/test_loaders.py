@@ -375,7 +375,8 @@ def _dh_doc(**joint):
     return {"name": "t", "convention": "standard", "notes": "test", "joints": [base | joint]}
 
 
-_angle = st.one_of(st.sampled_from([0, "pi/2", "-pi/2", "pi", 1.5707963267948966]),
+_angle = st.one_of(st.sampled_from([0, "pi/2", "-pi/2", "pi", 1.5707963267948966, 1.57079632679,
+                                    -3.14159265359, 1e-10, 2e-9, 1.5707963]),
                    st.floats(-3.0, 3.0, allow_nan=False))
 _length = st.one_of(st.just(0), st.floats(-1.0, 1.0, allow_nan=False))
 
@@ -407,6 +408,13 @@ def _value(v):
     return _NAMED_ANGLES[v] if isinstance(v, str) else v
 
 
+def _angle_value(v):
+    """The angle the loader must use: within 1e-9 rad of k pi/2 it is k pi/2 (docs/urdf.md)."""
+    x = _value(v)
+    k = round(x / (math.pi / 2))
+    return k * math.pi / 2 if abs(x - k * math.pi / 2) <= 1e-9 else x
+
+
 @settings(max_examples=20)
 @given(st.sampled_from(["standard", "modified"]), st.lists(dh_joints(), min_size=1, max_size=4),
        st.floats(-2.0, 2.0))
@@ -425,7 +433,8 @@ def test_random_dh_documents_round_trip(tmp_path_factory, convention, joints, q)
                                    rtol=1e-12, atol=1e-15)
         assert desc.joints[i].actuators == j["actuators"]
         assert ("fv" in desc.joints[i].extras) == ("viscous" in j)
-        a, d, alpha, theta = (_value(j[k]) for k in ("a", "d", "alpha", "theta"))
+        a, d = _value(j["a"]), _value(j["d"])
+        alpha, theta = _angle_value(j["alpha"]), _angle_value(j["theta"])
         rev = j["type"] == "revolute"
         th, dd = theta + (q if rev else 0), d + (0 if rev else q)
         ref = (np_rz(th) @ np_t(z=dd) @ np_t(x=a) @ np_rx(alpha) if convention == "standard"
