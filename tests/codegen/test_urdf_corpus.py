@@ -20,7 +20,9 @@ import pytest
 import xacro
 
 import codegen
-from codegen import cli
+from codegen import cli, emit
+from derive.loaders import LoadOptions, load_description
+from derive.model import Model
 from reference import kinematics as ref_kin
 from reference import spatial as ref
 from tests.urdf_reference import read_urdf_chain
@@ -111,13 +113,14 @@ def test_limits_reach_the_package_and_the_controller_default(generated):
     np.testing.assert_array_equal(np.abs(u), limit)
 
 
-def test_near_right_angles_leave_no_tiny_constants_in_the_c(generated):
-    case, pkg, chain, name = generated
-    if case not in ("ur5", "ur5_literal"):
-        pytest.skip("the UR5 pair only")
-    code = (Path(pkg.__file__).parent / f"{name}.c").read_text()
+@pytest.mark.parametrize("keep", [False, True])
+def test_near_right_angles_leave_no_tiny_constants_in_the_c(keep):
+    desc = load_description(CORPUS / "ur5_style.urdf", LoadOptions(tip="tool0",
+                                                                   keep_angles=keep))
+    model = Model(desc)
+    code = emit.emit_c(desc.name, emit.casadi_functions(desc.name, model.function_specs()))
     tiny = re.findall(r"\b\d\.\d+e-1[0-9]\b", code)  # cos(1.57079632679) = 4.9e-12
-    if case == "ur5":
+    if not keep:
         assert tiny == []
     else:
         assert tiny and all(abs(float(t) - math.cos(1.57079632679)) < 1e-20 for t in tiny)
