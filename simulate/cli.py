@@ -39,16 +39,25 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
     common(run)
     run.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
-    camp = sub.add_parser("campaign", help="every admissible failure pattern")
+    camp = sub.add_parser("campaign", help="every admissible failure pattern, on Dask")
     common(camp)
     camp.add_argument("--samples", type=int, default=1, help="random draws per pattern [1]")
-    camp.add_argument("--seed", type=int, default=0, help="random seed [0]")
-    camp.add_argument("--jobs", type=int, default=1, help="worker processes [1]")
+    camp.add_argument("--seed", type=int, default=0, help="campaign seed [0]")
+    camp.add_argument("--workers", type=int,
+                      help="worker processes of the local Dask cluster [number of cores]")
+    camp.add_argument("--scheduler", help="run on an existing Dask cluster, e.g. "
+                                          "tcp://HOST:8786 (no local cluster)")
+    camp.add_argument("--resume", action="store_true",
+                      help="continue the campaign stored in the output directory")
+    camp.add_argument("--package", help="generated package directory shipped to the workers "
+                                        "[generated/<robot>]")
     camp.add_argument("--max-patterns", type=int, help="random subset of the patterns")
     camp.add_argument("--modes", default="stuck",
                       help="comma-separated failure modes to draw from [stuck]")
     camp.add_argument("--fraction", type=float, default=0.5,
                       help="stuck values within +-fraction of the peak joint torque [0.5]")
+    camp.add_argument("--parquet", action="store_true",
+                      help="also export the runs to results.parquet")
     return p
 
 
@@ -70,6 +79,34 @@ def _scenario(args):
     return sc
 
 
+def _campaign(args, sc) -> int:
+    import os
+
+    from .campaign import campaign_table, concurrent_campaign, run_campaign
+
+    modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
+    bad = [m for m in modes if m not in ("stuck", "lock", "float")]
+    if bad or not modes:
+        raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
+    if args.workers is not None and args.workers < 1:
+        raise ScenarioError("<command line>", "--workers", f"{args.workers} is not >= 1")
+    camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
+                               max_patterns=args.max_patterns, modes=modes,
+                               fraction=args.fraction, impl=args.controller,
+                               package_dir=args.package)
+    out = args.out or os.path.join("sim_out", sc.robot, "campaign")
+    doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
+                       resume=args.resume, progress=not args.no_progress)
+    print(campaign_table(doc))
+    if args.parquet:
+        from .campaign import ResultStore
+
+        with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
+            st.to_parquet(os.path.join(out, "results.parquet"))
+    print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
+    return 0 if doc["reconverged"] == doc["runs"] else 1
+
+
 def main(argv=None) -> int:
     """Entry point; returns the exit status."""
     args = build_parser().parse_args(argv)
@@ -83,19 +120,7 @@ def main(argv=None) -> int:
             print(summary_table(doc))
             print(f"wrote {', '.join(doc['files'])}")
             return 0 if doc["adaptive"].get("final_window_ok", True) else 1
-        from .campaign import campaign_table, run_campaign
-
-        modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
-        bad = [m for m in modes if m not in ("stuck", "lock", "float")]
-        if bad:
-            raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad}")
-        doc = run_campaign(sc, samples=args.samples, seed=args.seed, jobs=args.jobs,
-                           max_patterns=args.max_patterns, modes=modes,
-                           fraction=args.fraction, progress=not args.no_progress,
-                           out_dir=args.out, impl=args.controller)
-        print(campaign_table(doc))
-        print(f"wrote {doc['out_dir']}/campaign.json")
-        return 0 if doc["reconverged"] == doc["runs"] else 1
+        return _campaign(args, sc)
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

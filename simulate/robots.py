@@ -118,7 +118,8 @@ def _dynamics_factory(backend: str, desc, gen, derive_model, n: int):
         lambda q, t: spatial.crba(chain, q, t))
 
 
-def load_robot(name: str, plant: str = "auto", regressor: str = "auto") -> RobotModel:
+def load_robot(name: str, plant: str = "auto", regressor: str = "auto",
+               package=None) -> RobotModel:
     """Assemble a :class:`RobotModel` for a robot shipped in ``robots/`` (or generated).
 
     Parameters
@@ -127,6 +128,9 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto") -> Robot
         Robot name, e.g. ``"planar3"``.
     plant, regressor : {"auto", "generated", "model", "reference"}
         Backends, see the module docstring.
+    package : module, optional
+        The generated package to use as the ``generated`` backend (e.g. from
+        :func:`codegen.load`); default ``generated.<name>`` when importable.
 
     Raises
     ------
@@ -136,7 +140,7 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto") -> Robot
     for which, val in (("plant", plant), ("regressor", regressor)):
         if val not in BACKENDS:
             raise ValueError(f"{which} backend {val!r} is not one of {BACKENDS}")
-    gen = _generated(name)
+    gen = package if package is not None else _generated(name)
     desc = derive_model = None
     try:
         from derive.loaders import load_description

@@ -93,6 +93,8 @@ class RunSetup:
 def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
     """The generated package's ``ConcurrentController`` with the scenario's gain options.
 
+    ``robot`` is a robot name (package ``generated.<robot>``) or a loaded package module.
+
     Raises
     ------
     LookupError
@@ -101,7 +103,7 @@ def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
     import importlib
 
     try:
-        mod = importlib.import_module(f"generated.{robot}")
+        mod = importlib.import_module(f"generated.{robot}") if isinstance(robot, str) else robot
         cls = mod.ConcurrentController
     except (ImportError, AttributeError) as exc:
         raise LookupError(f"generated.{robot} has no ConcurrentController") from exc

@@ -1,0 +1,285 @@
+"""The concurrent-controller kind: every admissible failure pattern, random stuck values and times.
+
+A pattern picks, per joint ``i``, a subset of at most ``m_i - 1`` of its actuators (all
+combinations, the empty pattern excluded); with two actuators per joint that is ``3^n - 1``
+patterns. Each pattern is run ``samples`` times; run ``(pattern, sample)`` draws, from its own
+seed (:func:`~simulate.campaign.spec.run_seed`):
+
+- failure times uniform in ``[t_lo, t_hi]`` (s), independently per failed actuator;
+- stuck values uniform in ``+-fraction * max_t |tau_i(t)|``, the peak joint torque of the
+  failure-free model torque ``Y(q_ref, qd_ref, qd_ref, qdd_ref) theta`` along the reference;
+- the mode uniformly from ``modes`` (``stuck`` by default; ``lock``, ``float``).
+
+A run **re-converged** when its estimates stayed finite and, after its last failure, the
+tracking error fell below the scenario's threshold and stayed there: every joint's maximum
+``|e_i|`` over the final window (``metrics.final_window``, default the last 2 s) is below the
+threshold. ``reconverge_s`` is when that started, after the last failure. A run whose plant
+state becomes non-finite raises (and is stored as an error row). See ``docs/campaigns.md``.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import itertools
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Optional, Sequence
+
+import numpy as np
+
+from ..errors import ScenarioError
+from ..failures import FailureEvent
+from ..metrics import compute_metrics, to_jsonable
+from ..runner import DEFAULT_THRESHOLD, build, generated_controller, run_once
+from ..scenario import Scenario
+from .shipping import Package
+from .spec import Campaign, make_specs
+
+__all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
+           "concurrent_campaign", "default_package_dir", "ConcurrentContext"]
+
+
+def admissible_patterns(actuators: Sequence[int], include_empty: bool = False) -> list:
+    """All failure patterns with at most ``m_i - 1`` failed actuators per joint.
+
+    Returns
+    -------
+    list of tuple of (int, int)
+        Each pattern is a tuple of 1-based ``(joint, actuator)`` pairs, joint-major.
+    """
+    per_joint = []
+    for i, m in enumerate(actuators, start=1):
+        subsets = [c for k in range(m) for c in itertools.combinations(range(1, m + 1), k)]
+        per_joint.append([tuple((i, j) for j in s) for s in subsets])
+    pats = [tuple(x for part in combo for x in part) for combo in itertools.product(*per_joint)]
+    return [p for p in pats if p or include_empty]
+
+
+def pattern_label(pattern) -> str:
+    """``"J1A1+J3A2"`` (``"none"`` for the empty pattern)."""
+    return "+".join(f"J{j}A{a}" for j, a in pattern) or "none"
+
+
+def peak_joint_torque(setup, samples: int = 400) -> np.ndarray:
+    """``max_t |Y(q_ref, qd_ref, qd_ref, qdd_ref) theta_true|`` per joint (N m or N), ``(n,)``."""
+    peak = np.zeros(setup.robot.n)
+    for t in np.linspace(0.0, setup.scenario.duration, samples):
+        q, qd, qdd = setup.trajectory(t)
+        tau = setup.robot.regressor(q, qd, qd, qdd) @ setup.theta_true
+        peak = np.maximum(peak, np.abs(tau))
+    return peak
+
+
+def draw_events(pattern, rng, peak, t_range, fraction: float = 0.5,
+                modes: Sequence[str] = ("stuck",)) -> list:
+    """Random :class:`FailureEvent` list for one pattern, sorted by time (module docstring)."""
+    events = []
+    for joint, act in pattern:
+        mode = str(rng.choice(list(modes)))
+        value = float(rng.uniform(-1, 1) * fraction * peak[joint - 1]) if mode == "stuck" \
+            else None
+        events.append(FailureEvent(joint, act, float(rng.uniform(*t_range)), mode, value))
+    return sorted(events, key=lambda e: e.time)
+
+
+@dataclass(frozen=True)
+class ConcurrentContext:
+    """What every run of a concurrent campaign shares (shipped once to each worker).
+
+    Attributes
+    ----------
+    scenario : Scenario
+        Base scenario (its failures are replaced by each run's).
+    package : str or None
+        Name of the shipped generated package (``None``: none used).
+    impl : {"generated", "numpy"}
+        Adaptive controller implementation (resolved on the client).
+    peak : tuple of float
+        Peak joint torques (N m or N), see :func:`peak_joint_torque`.
+    t_range : (float, float)
+        Failure-time window (s).
+    fraction : float
+    modes : tuple of str
+    """
+
+    scenario: Scenario
+    package: Optional[str]
+    impl: str
+    peak: tuple
+    t_range: tuple
+    fraction: float
+    modes: tuple
+
+
+def default_package_dir(robot: str) -> Path:
+    """``generated/<robot>`` of the importable ``generated`` package (else of the cwd)."""
+    spec = importlib.util.find_spec("generated")
+    if spec is not None and spec.submodule_search_locations:
+        return Path(list(spec.submodule_search_locations)[0]) / robot
+    return Path("generated") / robot
+
+
+_LOADED: dict = {}
+
+
+def _robot_and_package(sc: Scenario, package_dir: Optional[str]):
+    """``(RobotModel, package module or None)`` loaded once per process and package directory."""
+    from ..robots import load_robot
+
+    key = (sc.robot, package_dir, tuple(sorted(sc.backends.items())))
+    if key not in _LOADED:
+        import codegen
+
+        mod = codegen.load(package_dir) if package_dir else None
+        try:
+            robot = load_robot(sc.robot, package=mod, **sc.backends)
+        except LookupError as exc:
+            raise ScenarioError(sc.source, "robot", str(exc)) from exc
+        _LOADED[key] = (robot, mod)
+    return _LOADED[key]
+
+
+def _controller(setup, mod, impl: str):
+    if impl == "generated":
+        sc = setup.scenario
+        return generated_controller(mod, setup.robot.actuators, setup.theta0, sc.dt,
+                                    sc.controller)
+    return setup.adaptive("numpy")
+
+
+def prepare(ctx: ConcurrentContext, packages: dict) -> None:
+    """Load the robot and the package (compiling its C library) once in this worker process."""
+    _robot_and_package(ctx.scenario, packages.get(ctx.package) if ctx.package else None)
+
+
+def draw_failures(ctx: ConcurrentContext, spec) -> list:
+    """The run's failures as plain dicts (joint, actuator, time, mode, value)."""
+    rng = np.random.default_rng(spec.seed)
+    events = draw_events(spec.pattern, rng, np.asarray(ctx.peak), ctx.t_range, ctx.fraction,
+                         ctx.modes)
+    return [e.as_dict() for e in events]
+
+
+def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) -> dict:
+    """Simulate one run; the result fields of :data:`~simulate.campaign.spec.RESULT_FIELDS`.
+
+    Raises
+    ------
+    FloatingPointError
+        The plant state became non-finite.
+    """
+    sc = ctx.scenario
+    robot, mod = _robot_and_package(sc, packages.get(ctx.package) if ctx.package else None)
+    events = [FailureEvent(**f) for f in failures]
+    setup = build(sc, robot, events)
+    res = run_once(setup, _controller(setup, mod, ctx.impl), lyapunov=False)
+    bad = ~(np.all(np.isfinite(res.q), axis=1) & np.all(np.isfinite(res.qd), axis=1))
+    if np.any(bad):
+        t_bad = float(res.t[np.flatnonzero(bad)[0]])
+        raise FloatingPointError(f"plant state not finite from t = {t_bad:.4g} s")
+    thr = float(sc.metrics.get("threshold", DEFAULT_THRESHOLD))
+    m = compute_metrics(res, thr, float(sc.metrics.get("final_window", 2.0)))
+    last = m["segments"][-1]["reconverge_s"]
+    fw = m["final_window"]["max_all"]
+    ok = last is not None and m["estimates"]["finite"] and fw is not None and fw < thr
+    return {"reconverged": bool(ok), "reconverge_s": last, "final_window_max": fw,
+            "error_max": list(m["final_window"]["max"]),
+            "failed_coordinates": sorted({f["joint"] for f in failures}),
+            "metrics": to_jsonable(m)}
+
+
+def _definition(sc: Scenario) -> dict:
+    keys = ("name", "robot", "duration", "dt", "substeps", "controller", "true_parameters",
+            "initial_estimate", "trajectory", "initial_error", "metrics", "backends")
+    return to_jsonable({k: getattr(sc, k) for k in keys})
+
+
+def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
+                        duration: Optional[float] = None, t_range=None, fraction: float = 0.5,
+                        modes: Sequence[str] = ("stuck",), max_patterns: Optional[int] = None,
+                        impl: str = "auto", package_dir=None) -> Campaign:
+    """The campaign of the concurrent controller on a scenario (built on the client).
+
+    Parameters
+    ----------
+    sc : Scenario
+        Base scenario (gains, trajectory, estimates); its failures are replaced.
+    samples : int
+        Runs per pattern.
+    seed : int
+        Campaign seed (each run's seed derives from it, its pattern and its sample).
+    duration : float, optional
+        Overrides the scenario's duration (s).
+    t_range : (float, float), optional
+        Failure-time window (s); default ``[0.1, 0.45] * duration``.
+    fraction : float
+        Stuck values within ``+-fraction`` of each joint's peak torque.
+    modes : sequence of str
+        Failure modes drawn from.
+    max_patterns : int, optional
+        A subset of the patterns drawn with ``seed`` (all when ``None``).
+    impl : {"auto", "generated", "numpy"}
+        Adaptive controller: generated C (``auto``: when the package has one and the gains fit)
+        or the numpy reference.
+    package_dir : path-like, optional
+        The generated package (default :func:`default_package_dir`); shipped to the workers.
+
+    Raises
+    ------
+    ScenarioError
+        Unknown robot, controller unavailable, or bad campaign options.
+    """
+    if duration is not None:
+        sc = replace(sc, duration=float(duration))
+    sc = replace(sc, failures_spec=[])
+    if samples < 1:
+        raise ScenarioError("<command line>", "--samples", f"{samples} is not >= 1")
+    pdir = Path(package_dir) if package_dir is not None else default_package_dir(sc.robot)
+    package = None
+    if (pdir / "__init__.py").is_file():
+        package = Package.from_dir(pdir)
+    elif package_dir is not None:
+        raise ScenarioError(str(pdir), "--package", "is not a generated package")
+    robot, mod = _robot_and_package(sc, str(pdir.resolve()) if package else None)
+    setup = build(sc, robot)
+    if impl in ("auto", "generated"):
+        try:
+            _controller(setup, mod, "generated")
+            impl = "generated"
+        except (LookupError, ValueError, AttributeError, TypeError) as exc:
+            if impl == "generated":
+                raise ScenarioError(sc.source, "controller",
+                                    f"no generated controller usable ({exc})") from exc
+            impl = "numpy"
+    elif impl != "numpy":
+        raise ScenarioError("<command line>", "--controller", f"{impl!r} is not auto, "
+                                                              "generated or numpy")
+    if impl == "numpy":
+        setup.adaptive("numpy")  # bad gains: ScenarioError now, not on every worker
+    peak = peak_joint_torque(setup)
+    t_range = tuple(float(x) for x in t_range) if t_range else (0.1 * sc.duration,
+                                                                 0.45 * sc.duration)
+    patterns = admissible_patterns(robot.actuators)
+    if max_patterns is not None and max_patterns < len(patterns):
+        keep = sorted(np.random.default_rng(seed).choice(len(patterns), size=max_patterns,
+                                                         replace=False))
+        patterns = [patterns[k] for k in keep]
+    labels = [pattern_label(p) for p in patterns]
+    ctx = ConcurrentContext(sc, package.name if package else None, impl,
+                            tuple(float(x) for x in peak), t_range, float(fraction),
+                            tuple(modes))
+    definition = {"kind": "concurrent", "robot": sc.robot, "scenario": _definition(sc),
+                  "actuators": list(robot.actuators), "samples": int(samples),
+                  "seed": int(seed), "failure_time_range_s": list(t_range),
+                  "stuck_fraction_of_peak": float(fraction), "modes": list(modes),
+                  "max_patterns": max_patterns, "patterns": len(patterns),
+                  "controller_impl": impl, "plant": robot.plant_backend,
+                  "regressor": robot.regressor_backend,
+                  "package_digest": package.digest if package else None,
+                  "peak_joint_torque": list(ctx.peak),
+                  "threshold": float(sc.metrics.get("threshold", DEFAULT_THRESHOLD))}
+    return Campaign("concurrent", definition, make_specs(patterns, labels, samples, seed),
+                    draw_failures, run_pattern, ctx,
+                    packages=(package,) if package else (),
+                    coordinates=tuple(f"joint {i + 1}" for i in range(robot.n)),
+                    prepare=prepare)

@@ -1,0 +1,232 @@
+"""The campaign report: ``report.md``, its figures and ``summary.json``, from the results store.
+
+Figures (PNG, next to ``report.md``)
+------------------------------------
+``share_by_failures.png``
+    share of runs re-converged against the number of failed actuators;
+``share_by_joint.png``
+    per tracked coordinate, the share re-converged among the runs with a failure on it;
+``reconvergence_times.png``
+    histogram of the re-convergence time after the last failure (re-converged runs);
+``heatmap.png``
+    pattern x coordinate, the largest final-window ``max |e_i|`` over the pattern's samples
+    (log scale; error rows left blank).
+
+Works from the stored rows alone, so it serves every controller kind. See
+``docs/campaigns.md``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections import defaultdict
+
+import numpy as np
+
+__all__ = ["summarize", "write_report", "campaign_table"]
+
+
+def _share(rows) -> float:
+    return sum(r["reconverged"] for r in rows) / len(rows) if rows else float("nan")
+
+
+def summarize(rows: list, coordinates=()) -> dict:
+    """Aggregates of the stored rows (plain data).
+
+    Returns
+    -------
+    dict
+        ``runs``, ``reconverged``, ``errors``, ``share``; ``by_failures``
+        (``{n_failed: [runs, re-converged]}``), ``by_coordinate`` (list of ``[runs,
+        re-converged]`` per coordinate, runs with a failure on it), ``reconverge_s``
+        (min/median/max over re-converged runs), ``worst`` (up to 10 rows: errors first, then
+        by decreasing ``final_window_max``).
+    """
+    n_coord = len(coordinates) or max((len(r["error_max"]) for r in rows), default=0)
+    by_n = defaultdict(lambda: [0, 0])
+    by_c = [[0, 0] for _ in range(n_coord)]
+    for r in rows:
+        by_n[r["n_failed"]][0] += 1
+        by_n[r["n_failed"]][1] += int(r["reconverged"])
+        for c in r["failed_coordinates"] or sorted({f.get("joint") for f in r["failures"]
+                                                   if f.get("joint")}):
+            if 1 <= c <= n_coord:
+                by_c[c - 1][0] += 1
+                by_c[c - 1][1] += int(r["reconverged"])
+    times = [r["reconverge_s"] for r in rows if r["reconverged"] and r["reconverge_s"] is not None]
+
+    def badness(r):
+        return (r["status"] != "error", -(r["final_window_max"]
+                                          if r["final_window_max"] is not None else math.inf))
+
+    worst = sorted(rows, key=badness)[:10]
+    ok = sum(r["reconverged"] for r in rows)
+    return {"runs": len(rows), "reconverged": ok,
+            "errors": sum(r["status"] == "error" for r in rows),
+            "share": ok / len(rows) if rows else None,
+            "by_failures": {int(k): v for k, v in sorted(by_n.items())},
+            "by_coordinate": by_c,
+            "reconverge_s": ({"min": min(times), "median": float(np.median(times)),
+                              "max": max(times)} if times else None),
+            "worst": [{k: r[k] for k in ("pattern", "sample", "seed", "status", "error",
+                                         "final_window_max", "reconverge_s", "failures")}
+                      for r in worst]}
+
+
+def _bar(ax, labels, counts, title, xlabel):
+    shares = [100.0 * ok / n if n else 0.0 for n, ok in counts]
+    x = np.arange(len(labels))
+    ax.bar(x, shares, color="tab:blue")
+    ax.set_xticks(x, labels)
+    for xi, (n, ok), s in zip(x, counts, shares):
+        ax.text(xi, s + 1, f"{ok}/{n}", ha="center", va="bottom", fontsize=8)
+    ax.set_ylim(0, 110)
+    ax.set_ylabel("re-converged (%)")
+    ax.set_xlabel(xlabel)
+    ax.set_title(title)
+
+
+def _figures(rows, summary, coordinates, out_dir) -> list:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+
+    def save(fig, name):
+        path = os.path.join(out_dir, name)
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        files.append(path)
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    bf = summary["by_failures"]
+    _bar(ax, [str(k) for k in bf], list(bf.values()), "Share re-converged by failed actuators",
+         "failed actuators in the pattern")
+    save(fig, "share_by_failures.png")
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    _bar(ax, list(coordinates), summary["by_coordinate"],
+         "Share re-converged, runs with a failure on the joint", "")
+    save(fig, "share_by_joint.png")
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    times = [r["reconverge_s"] for r in rows if r["reconverged"] and r["reconverge_s"] is not None]
+    if times:
+        ax.hist(times, bins=min(40, max(5, len(times) // 5)), color="tab:green")
+    ax.set_xlabel("re-convergence time after the last failure (s)")
+    ax.set_ylabel("runs")
+    ax.set_title(f"Re-convergence times ({len(times)} re-converged runs)")
+    save(fig, "reconvergence_times.png")
+
+    pats = sorted({(r["pattern_id"], r["pattern"]) for r in rows})
+    index = {p: k for k, p in enumerate(pats)}
+    heat = np.full((len(pats), len(coordinates)), np.nan)
+    for r in rows:
+        if r["status"] != "ok" or not r["error_max"]:
+            continue
+        k = index[(r["pattern_id"], r["pattern"])]
+        e = np.array([np.nan if v is None else v for v in r["error_max"]], dtype=float)
+        heat[k] = np.fmax(heat[k], e)
+    fig, ax = plt.subplots(figsize=(6, min(12.0, 2.0 + 0.18 * len(pats))))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        img = ax.imshow(np.log10(np.maximum(heat, 1e-16)), aspect="auto", cmap="viridis",
+                        interpolation="nearest")
+    fig.colorbar(img, ax=ax, label="log10 max |e| over the final window")
+    ax.set_xticks(range(len(coordinates)), coordinates)
+    if len(pats) <= 60:
+        ax.set_yticks(range(len(pats)), [p[1] for p in pats], fontsize=6)
+    else:
+        ax.set_ylabel(f"pattern ({len(pats)}, in campaign order)")
+    ax.set_title("Pattern x joint: max final-window error")
+    save(fig, "heatmap.png")
+    return files
+
+
+def _fmt(x, spec=".2e") -> str:
+    return "-" if x is None else format(x, spec)
+
+
+def write_report(store, out_dir: str, extra: dict = None) -> dict:
+    """Write ``report.md``, the figures and ``summary.json`` for the runs in ``store``.
+
+    Parameters
+    ----------
+    store : ResultStore
+    out_dir : str
+    extra : dict, optional
+        Added to ``summary.json`` (e.g. the engine's timing).
+
+    Returns
+    -------
+    dict
+        The summary, with ``files`` (paths written).
+    """
+    rows = store.rows()
+    coords = store.coordinates
+    summary = summarize(rows, coords)
+    d = store.definition
+    files = _figures(rows, summary, coords, out_dir)
+    lines = [f"# Failure campaign: {d.get('robot', store.kind)} ({store.kind} controller)", "",
+             f"{summary['reconverged']} of {summary['runs']} runs re-converged "
+             f"({_fmt(100 * summary['share'] if summary['share'] is not None else None, '.1f')}"
+             f" %); {summary['errors']} run(s) raised. {d.get('patterns', '?')} patterns x "
+             f"{d.get('samples', '?')} sample(s), seed {d.get('seed')}, threshold "
+             f"{d.get('threshold')} rad; controller {d.get('controller_impl')}, plant "
+             f"{d.get('plant')}.", "",
+             "## Share re-converged", "",
+             "| failed actuators | runs | re-converged | share |", "|---:|---:|---:|---:|"]
+    for k, (n, ok) in summary["by_failures"].items():
+        lines.append(f"| {k} | {n} | {ok} | {100 * ok / n:.1f} % |")
+    lines += ["", "![share by failed actuators](share_by_failures.png)", "",
+              "| joint with a failure | runs | re-converged | share |", "|---|---:|---:|---:|"]
+    for c, (n, ok) in zip(coords, summary["by_coordinate"]):
+        lines.append(f"| {c} | {n} | {ok} | {_fmt(100 * ok / n if n else None, '.1f')} % |")
+    rc = summary["reconverge_s"]
+    lines += ["", "![share by joint](share_by_joint.png)", "",
+              "## Re-convergence time after the last failure", "",
+              (f"min {rc['min']:.3f} s, median {rc['median']:.3f} s, max {rc['max']:.3f} s."
+               if rc else "No run re-converged."), "",
+              "![re-convergence times](reconvergence_times.png)", "",
+              "## Worst runs", "",
+              "| pattern | sample | status | max \\|e\\| final window (rad) | re-converged after "
+              "(s) | failures (time s, mode, value N m) |", "|---|---:|---|---:|---:|---|"]
+    for w in summary["worst"]:
+        fl = "; ".join(f"J{f['joint']}A{f['actuator']} {f['time']:.2f} {f['mode']}"
+                       + (f" {f['value']:+.3g}" if f.get("value") is not None else "")
+                       for f in w["failures"] if "joint" in f)
+        status = w["status"] if w["status"] == "ok" else f"error: {w['error']}"
+        lines.append(f"| {w['pattern']} | {w['sample']} | {status.replace('|', '/')} | "
+                     f"{_fmt(w['final_window_max'])} | {_fmt(w['reconverge_s'], '.3f')} | "
+                     f"{fl} |")
+    lines += ["", "## Pattern x joint maximum error", "", "![heat map](heatmap.png)", "",
+              "Rows and columns of the raw data: `results.sqlite`, table `runs` (one row per "
+              "run); `docs/campaigns.md` describes the columns.", ""]
+    path = os.path.join(out_dir, "report.md")
+    with open(path, "w") as fh:
+        fh.write("\n".join(lines))
+    files.insert(0, path)
+    doc = {**summary, "definition": d, **(extra or {})}
+    spath = os.path.join(out_dir, "summary.json")
+    with open(spath, "w") as fh:
+        json.dump(doc, fh, indent=2, sort_keys=True, default=str)
+        fh.write("\n")
+    files.insert(1, spath)
+    return {**doc, "files": files}
+
+
+def campaign_table(summary: dict) -> str:
+    """A few lines for the terminal: the worst runs and the share."""
+    lines = [f"{'pattern':<28} {'status':<6} {'max|e| final (rad)':>18} {'re-conv (s)':>11}"]
+    for w in summary["worst"]:
+        lines.append(f"{w['pattern']:<28} {w['status']:<6} {_fmt(w['final_window_max']):>18} "
+                     f"{_fmt(w['reconverge_s'], '.3f'):>11}")
+    d = summary["definition"]
+    lines.append(f"{d.get('robot')}: {summary['reconverged']}/{summary['runs']} runs "
+                 f"re-converged ({100 * (summary['share'] or 0):.1f} %), {summary['errors']} "
+                 f"error(s), {d.get('patterns')} patterns x {d.get('samples')} sample(s)")
+    return "\n".join(lines)
