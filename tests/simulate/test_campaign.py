@@ -1,12 +1,27 @@
-"""Failure campaign: pattern enumeration and a small run."""
+"""Campaign pieces without a cluster: patterns, seeds, draws, the results store, shipping, report."""
 
-from dataclasses import replace
+import hashlib
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import zipfile
+import io
 
 import numpy as np
 import pytest
 
-from simulate.campaign import admissible_patterns, draw_events
+from simulate.campaign import (Package, ResultStore, admissible_patterns, draw_events,
+                               make_specs, pattern_label, run_seed, summarize)
+from simulate.campaign.shipping import tree_digest
+from simulate.errors import ScenarioError
 from simulate.failures import check_admissible
+
+from . import campaign_toy
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def test_pattern_counts():
@@ -16,6 +31,8 @@ def test_pattern_counts():
     pats = admissible_patterns((3, 1), include_empty=True)
     assert len(pats) == 7 and () in pats
     assert all(j == 1 for p in pats for j, _ in p)
+    labels = [pattern_label(p) for p in admissible_patterns((2, 3))]
+    assert len(set(labels)) == len(labels) and "J1A1+J2A3" in labels
 
 
 def test_drawn_events_are_admissible():
@@ -28,13 +45,150 @@ def test_drawn_events_are_admissible():
         assert all(abs(e.value) <= [5.0, 2.5][e.joint - 1] for e in ev if e.mode == "stuck")
 
 
-def test_small_campaign_reconverges(tmp_path):
-    pytest.importorskip("generated.planar3")
-    from simulate.campaign import run_campaign
-    from simulate.scenario import default_scenario_path, load_scenario
+def test_run_seeds_depend_on_campaign_seed_pattern_and_sample_only():
+    pats = admissible_patterns((2, 2, 2))
+    labels = [pattern_label(p) for p in pats]
+    full = {s.key: s.seed for s in make_specs(pats, labels, 3, 11)}
+    assert len(set(full.values())) == len(full) == 26 * 3
+    # a reversed subset keeps every run's seed
+    sub = make_specs(pats[::-3], labels[::-3], 3, 11)
+    assert all(full[s.key] == s.seed for s in sub)
+    assert all(0 <= s.seed < 2 ** 63 for s in sub)
+    assert run_seed(12, labels[0], 0) != full[f"{labels[0]}#0"]
+    # the documented rule, written out independently
+    h = hashlib.sha256(f"11/{labels[4]}/2".encode()).digest()
+    assert full[f"{labels[4]}#2"] == int.from_bytes(h[:8], "big") // 2
+    with pytest.raises(ValueError):
+        make_specs(pats[:2], ["a", "a"], 1, 0)
 
-    sc = load_scenario(default_scenario_path("planar3"))
-    doc = run_campaign(replace(sc), samples=1, seed=3, duration=8.0, max_patterns=3,
-                       progress=False, out_dir=str(tmp_path))
-    assert doc["runs"] == 3 and doc["share"] == 1.0
-    assert (tmp_path / "campaign.json").exists()
+
+def _row(v):
+    return {"status": "ok", "error": None, "reconverged": v > 0, "reconverge_s": 0.5,
+            "final_window_max": float("inf") if v == 99 else abs(v), "error_max": [v, 1.0],
+            "failed_coordinates": [1], "metrics": {"x": [v, float("nan")]},
+            "failures": [{"joint": 1, "actuator": 1, "time": 0.2, "mode": "stuck", "value": v}],
+            "wall_s": 0.1, "worker": "w"}
+
+
+def test_store_one_row_per_run_and_resume_rules(tmp_path):
+    camp = campaign_toy.toy_campaign(samples=1)
+    path = str(tmp_path / "r.sqlite")
+    with ResultStore(path, camp.kind, camp.definition, camp.coordinates) as st:
+        assert st.add(camp.specs[0], _row(1.5)) and st.add(camp.specs[1], _row(99))
+        assert not st.add(camp.specs[0], _row(-3.0))          # a duplicate keeps the first
+        rows = st.rows()
+    assert [r["run_key"] for r in rows] == [camp.specs[0].key, camp.specs[1].key]
+    assert rows[0]["failures"][0]["value"] == 1.5 and rows[0]["reconverged"] is True
+    assert rows[1]["final_window_max"] is None                # non-finite stored as NULL
+    assert rows[0]["metrics"] == {"x": [1.5, None]}
+    with pytest.raises(ScenarioError, match="--resume"):
+        ResultStore(path, camp.kind, camp.definition)
+    other = campaign_toy.toy_campaign(samples=1, seed=8)
+    with pytest.raises(ScenarioError) as err:
+        ResultStore(path, other.kind, other.definition, resume=True)
+    assert err.value.field == "definition.seed" and path in str(err.value)
+    with ResultStore(path, camp.kind, camp.definition, resume=True) as st:
+        assert st.keys() == {camp.specs[0].key, camp.specs[1].key}
+        assert st.coordinates == ("joint 1", "joint 2")
+        out = st.to_parquet(str(tmp_path / "r.parquet"))
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(out)
+    assert table.num_rows == 2 and table.column("run_key").to_pylist()[1] == camp.specs[1].key
+
+
+def test_not_a_store_is_a_located_error(tmp_path):
+    bad = tmp_path / "junk.sqlite"
+    bad.write_bytes(b"this is not a database" * 100)
+    camp = campaign_toy.toy_campaign(samples=1)
+    with pytest.raises(ScenarioError) as err:
+        ResultStore(str(bad), camp.kind, camp.definition)
+    assert str(bad) in str(err.value)
+
+
+WRITER = """
+import sys
+from simulate.campaign import ResultStore
+from tests.simulate import campaign_toy
+from tests.simulate.test_campaign import _row
+camp = campaign_toy.toy_campaign(samples=5000)
+st = ResultStore(sys.argv[1], camp.kind, camp.definition, camp.coordinates)
+for k, spec in enumerate(camp.specs):
+    st.add(spec, _row(float(k)))
+    if k == 30:
+        print("go", flush=True)
+"""
+
+
+def test_store_survives_sigkill_mid_write(tmp_path):
+    path = str(tmp_path / "r.sqlite")
+    env = {**os.environ, "PYTHONPATH": ROOT}
+    proc = subprocess.Popen([sys.executable, "-c", WRITER, path], stdout=subprocess.PIPE,
+                            env=env, cwd=ROOT)
+    try:
+        assert proc.stdout.readline().strip() == b"go"
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    db = sqlite3.connect(path)
+    assert db.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
+    rows = db.execute("SELECT idx, failures, metrics FROM runs ORDER BY idx").fetchall()
+    db.close()
+    assert 31 <= len(rows) < 30000                          # killed mid-way
+    assert [r[0] for r in rows] == list(range(len(rows)))   # a prefix, no holes, no duplicates
+    for idx, failures, metrics in rows:                     # every stored row complete
+        assert json.loads(failures)[0]["value"] == float(idx)
+        assert json.loads(metrics) == {"x": [float(idx), None]}
+
+
+def test_package_ships_as_bytes_checked_by_digest(tmp_path):
+    src = os.path.join(ROOT, "generated", "planar3")
+    pkg = Package.from_dir(src)
+    assert pkg.name == "planar3" and pkg.digest == tree_digest(src)
+    names = zipfile.ZipFile(io.BytesIO(pkg.blob)).namelist()
+    assert "__init__.py" in names and "planar3.c" in names
+    assert not any(n.startswith("build/") or "__pycache__" in n for n in names)
+    assert Package.from_dir(src).blob == pkg.blob             # deterministic bytes
+    where = pkg.unpack(tmp_path / "cache")
+    assert where == tmp_path / "cache" / pkg.digest / "planar3"
+    assert tree_digest(where) == pkg.digest
+    for rel in ("planar3.c", "planar3.h", "__init__.py"):
+        assert (where / rel).read_bytes() == open(os.path.join(src, rel), "rb").read()
+    assert pkg.unpack(tmp_path / "cache") == where            # reused
+    # a corrupted blob is refused, and so is a tampered cache
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as zf:
+        for n in names:
+            data = zipfile.ZipFile(io.BytesIO(pkg.blob)).read(n)
+            zf.writestr(n, data + b"\n" if n == "planar3.c" else data)
+    bad = Package(pkg.name, pkg.digest, buf.getvalue())
+    with pytest.raises(ValueError, match="digest"):
+        bad.unpack(tmp_path / "other")
+    assert not (tmp_path / "other" / pkg.digest / "planar3").exists()
+    (where / "planar3.c").write_text("int x;\n")
+    with pytest.raises(ValueError, match="digest"):
+        pkg.unpack(tmp_path / "cache")
+
+
+def test_summary_counts_by_failures_and_joint():
+    camp = campaign_toy.toy_campaign(samples=2)
+    rows = []
+    for spec in camp.specs:
+        f = campaign_toy.draw(camp.context, spec)
+        res = campaign_toy.run(camp.context, spec, f, {})
+        rows.append({**res, "status": "ok", "error": None, "failures": f,
+                     "n_failed": len(f), "pattern": spec.label, "pattern_id": spec.pattern_id,
+                     "sample": spec.sample, "seed": spec.seed})
+    s = summarize(rows, camp.coordinates)
+    for n in (1, 2):
+        sel = [r for r in rows if len(r["failures"]) == n]
+        assert s["by_failures"][n] == [len(sel), sum(r["metrics"]["total"] > 0 for r in sel)]
+    for j in (1, 2):
+        sel = [r for r in rows if any(f["joint"] == j for f in r["failures"])]
+        assert s["by_coordinate"][j - 1] == [len(sel),
+                                             sum(r["metrics"]["total"] > 0 for r in sel)]
+    worst = max(rows, key=lambda r: abs(r["metrics"]["total"]))
+    assert s["worst"][0]["pattern"] == worst["pattern"]
+    assert s["runs"] == 12 and s["share"] == sum(r["metrics"]["total"] > 0 for r in rows) / 12
