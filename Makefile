@@ -7,6 +7,9 @@ ROBOT  ?= planar3
 OUT    ?=
 SCENARIO ?=
 SAMPLES ?=
+WORKERS ?=
+SCHEDULER ?=
+RESUME ?=
 
 .PHONY: gen test bench sim campaign venv clean
 
@@ -33,8 +36,10 @@ sim: $(STAMP)
 
 campaign: $(STAMP)
 	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)
-	$(PY) -m simulate campaign $(ROBOT) --jobs 2 $(if $(SCENARIO),--scenario $(SCENARIO)) \
-	    $(if $(SAMPLES),--samples $(SAMPLES)) $(if $(OUT),--out $(OUT))
+	$(PY) -m simulate campaign $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) \
+	    $(if $(SAMPLES),--samples $(SAMPLES)) $(if $(OUT),--out $(OUT)) \
+	    $(if $(WORKERS),--workers $(WORKERS)) $(if $(SCHEDULER),--scheduler $(SCHEDULER)) \
+	    $(if $(RESUME),--resume)
 
 clean:
 	rm -rf generated/*/build .pytest_cache

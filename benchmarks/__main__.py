@@ -1,4 +1,4 @@
-"""``make bench``: derivation times, C ns per call, Python overhead and ``make gen`` time.
+"""``make bench``: derivation times, C ns per call, Python overhead, ``make gen`` time, campaigns.
 
 Figures only, never pass/fail: the targets are printed beside them for reading.
 Run ``python -m benchmarks [--robots planar3 puma560 ...] [--quick]``.
@@ -17,6 +17,7 @@ from derive.loaders import load_description
 from derive.model import Model
 
 from .c_bench import bench_c
+from .campaign_bench import bench_campaign
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
 
@@ -39,7 +40,12 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     ap.add_argument("--robots", nargs="*", default=list(ROBOTS))
     ap.add_argument("--quick", action="store_true", help="fewer iterations")
+    ap.add_argument("--campaign-only", action="store_true",
+                    help="only the campaign figures (Dask engine, PUMA 560 subset)")
     args = ap.parse_args(argv)
+    if args.campaign_only:
+        bench_campaign(quick=args.quick)
+        return 0
     iters = 20_000 if args.quick else 200_000
 
     print("== Derivation (s): full model D, C, g, tau, forward dynamics, Y, base parameters")
@@ -88,6 +94,7 @@ def main(argv=None) -> int:
                             os.path.join(tmp, name)], check=True, capture_output=True)
             rows.append([name, f"{time.perf_counter() - t0:.1f}"])
     _table(rows, ["robot", "seconds"])
+    bench_campaign(quick=args.quick)
     return 0
 
 
