@@ -158,9 +158,7 @@ def execute(campaign: Campaign, store: ResultStore, client, progress: bool = Tru
     token = campaign.token
     name = f"failsafe-campaign-{token}"
     client.register_plugin(CampaignPlugin(token, campaign), name=name)
-    prior = store.rows() if progress else []
-    ok = sum(r["reconverged"] for r in prior)
-    seen = len(prior)
+    ok, seen = store.reconverged(), store.count()
     bar = None
     if progress:
         from tqdm import tqdm

@@ -140,6 +140,11 @@ class ResultStore:
         """Number of stored runs."""
         return int(self._db.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
 
+    def reconverged(self) -> int:
+        """Number of stored runs that re-converged."""
+        return int(self._db.execute("SELECT COUNT(*) FROM runs WHERE reconverged = 1")
+                   .fetchone()[0])
+
     def keys(self) -> set:
         """Run keys already stored."""
         return {r[0] for r in self._db.execute("SELECT run_key FROM runs")}
