@@ -19,8 +19,10 @@ state becomes non-finite raises (and is stored as an error row). See ``docs/camp
 
 from __future__ import annotations
 
+import hashlib
 import importlib.util
 import itertools
+import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Optional, Sequence
@@ -32,7 +34,7 @@ from ..failures import FailureEvent
 from ..metrics import compute_metrics, to_jsonable
 from ..runner import DEFAULT_THRESHOLD, build, generated_controller, run_once
 from ..scenario import Scenario
-from .shipping import Package
+from .shipping import Package, package_cache_root
 from .spec import Campaign, make_specs
 
 __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
@@ -100,6 +102,8 @@ class ConcurrentContext:
         Failure-time window (s).
     fraction : float
     modes : tuple of str
+    trajectory_csv : bytes or None
+        Content of a CSV trajectory file, shipped so that workers need not see the file.
     """
 
     scenario: Scenario
@@ -109,6 +113,7 @@ class ConcurrentContext:
     t_range: tuple
     fraction: float
     modes: tuple
+    trajectory_csv: Optional[bytes] = None
 
 
 def default_package_dir(robot: str) -> Path:
@@ -147,6 +152,27 @@ def _controller(setup, mod, impl: str):
     return setup.adaptive("numpy")
 
 
+def _csv_path(sc: Scenario) -> Optional[Path]:
+    if sc.trajectory.get("type") != "csv" or not sc.trajectory.get("file"):
+        return None
+    path = Path(sc.trajectory["file"])
+    return path if path.is_absolute() else Path(sc.base_dir) / path
+
+
+def _worker_scenario(ctx: ConcurrentContext) -> Scenario:
+    """The scenario with a shipped CSV trajectory written locally (once, named by digest)."""
+    if ctx.trajectory_csv is None:
+        return ctx.scenario
+    digest = hashlib.sha256(ctx.trajectory_csv).hexdigest()
+    path = package_cache_root() / "files" / f"{digest}.csv"
+    if not path.is_file():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(ctx.trajectory_csv)
+        os.replace(tmp, path)
+    return replace(ctx.scenario, trajectory={**ctx.scenario.trajectory, "file": str(path)})
+
+
 def prepare(ctx: ConcurrentContext, packages: dict) -> None:
     """Load the robot and the package (compiling its C library) once in this worker process."""
     _robot_and_package(ctx.scenario, packages.get(ctx.package) if ctx.package else None)
@@ -168,7 +194,7 @@ def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) ->
     FloatingPointError
         The plant state became non-finite.
     """
-    sc = ctx.scenario
+    sc = _worker_scenario(ctx)
     robot, mod = _robot_and_package(sc, packages.get(ctx.package) if ctx.package else None)
     events = [FailureEvent(**f) for f in failures]
     setup = build(sc, robot, events)
@@ -265,9 +291,11 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                                                          replace=False))
         patterns = [patterns[k] for k in keep]
     labels = [pattern_label(p) for p in patterns]
+    csv = _csv_path(sc)
+    csv_bytes = csv.read_bytes() if csv is not None else None   # build() has read it already
     ctx = ConcurrentContext(sc, package.name if package else None, impl,
                             tuple(float(x) for x in peak), t_range, float(fraction),
-                            tuple(modes))
+                            tuple(modes), csv_bytes)
     definition = {"kind": "concurrent", "robot": sc.robot, "scenario": _definition(sc),
                   "actuators": list(robot.actuators), "samples": int(samples),
                   "seed": int(seed), "failure_time_range_s": list(t_range),
@@ -276,6 +304,8 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                   "controller_impl": impl, "plant": robot.plant_backend,
                   "regressor": robot.regressor_backend,
                   "package_digest": package.digest if package else None,
+                  "trajectory_csv_digest": (hashlib.sha256(csv_bytes).hexdigest()
+                                            if csv_bytes is not None else None),
                   "peak_joint_torque": list(ctx.peak),
                   "threshold": float(sc.metrics.get("threshold", DEFAULT_THRESHOLD))}
     return Campaign("concurrent", definition, make_specs(patterns, labels, samples, seed),

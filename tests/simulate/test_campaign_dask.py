@@ -249,3 +249,39 @@ def test_command_line_refuses_to_overwrite_and_bad_workers(tmp_path, capsys):
     assert main(["campaign", "planar3", "--scenario", scen, "--max-patterns", "2",
                  "--out", str(out), "--no-progress", "--resume"]) == 2
     assert "max_patterns" in capsys.readouterr().err
+
+
+def test_csv_trajectory_travels_with_the_job(tmp_path, client1):
+    from simulate.trajectories import make_trajectory
+
+    doc = yaml.safe_load(open(default_scenario_path("planar3")))
+    sines = make_trajectory(doc["trajectory"], 3)
+    t = [-0.1 + k * 0.002 for k in range(1001)]       # t = 0 inside: the ends hold still
+    rows = [",".join(repr(float(x)) for x in [tk, *sines(tk)[0], *sines(tk)[1], *sines(tk)[2]])
+            for tk in t]
+    scen_dir = tmp_path / "scen"
+    scen_dir.mkdir()
+    (scen_dir / "ref.csv").write_text("\n".join(rows) + "\n")
+    doc.update(duration=1.5, trajectory={"type": "csv", "file": "ref.csv"})
+    doc["metrics"]["final_window"] = 0.5
+    (scen_dir / "csv.yaml").write_text(yaml.safe_dump(doc))
+    camp = concurrent_campaign(load_scenario(str(scen_dir / "csv.yaml")), max_patterns=2)
+    shutil.rmtree(scen_dir)                              # workers cannot read it any more
+    out = run_campaign(camp, str(tmp_path / "out"), client=client1, progress=False,
+                       report=False)
+    assert out["runs"] == 2 and out["errors"] == 0, _rows(out["store"])[0]["error"]
+    assert camp.definition["trajectory_csv_digest"]
+
+
+def test_command_line_on_an_existing_scheduler_with_progress(tmp_path, client2, capsys):
+    scen, out = _scenario_file(tmp_path), tmp_path / "out"
+    address = client2.scheduler.address
+    code = main(["campaign", "planar3", "--scenario", scen, "--max-patterns", "3",
+                 "--out", str(out), "--scheduler", address])
+    err = capsys.readouterr().err
+    rows = _rows(str(out / "results.sqlite"))
+    assert len(rows) == 3
+    assert {r["worker"] for r in rows} <= set(client2.scheduler_info()["workers"])
+    assert code == (0 if all(r["reconverged"] for r in rows) else 1)
+    ok = sum(r["reconverged"] for r in rows)
+    assert "3/3" in err and f"re-converged {100 * ok / 3:.1f} %" in err
