@@ -95,8 +95,12 @@ def _campaign(args, sc) -> int:
                                fraction=args.fraction, impl=args.controller,
                                package_dir=args.package)
     out = args.out or os.path.join("sim_out", sc.robot, "campaign")
-    doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
-                       resume=args.resume, progress=not args.no_progress)
+    try:
+        doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
+                           resume=args.resume, progress=not args.no_progress)
+    except (RuntimeError, OSError) as exc:   # cluster or worker set-up, not a run
+        print(f"error: campaign in {out}: {exc}", file=sys.stderr)
+        return 2
     print(campaign_table(doc))
     if args.parquet:
         from .campaign import ResultStore
@@ -104,7 +108,11 @@ def _campaign(args, sc) -> int:
         with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
             st.to_parquet(os.path.join(out, "results.parquet"))
     print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
-    return 0 if doc["reconverged"] == doc["runs"] else 1
+    lost = doc.get("engine", {}).get("not_stored", 0)
+    if lost:
+        print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
+              f"--resume to run them", file=sys.stderr)
+    return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1
 
 
 def main(argv=None) -> int:

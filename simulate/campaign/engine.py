@@ -144,20 +144,31 @@ def execute(campaign: Campaign, store: ResultStore, client, progress: bool = Tru
     -------
     dict
         ``submitted`` (runs sent), ``stored`` (new rows), ``skipped`` (already in the store),
-        ``elapsed_s`` (first submission to last result), ``task_s`` (sum of the runs' own wall
-        times).
+        ``not_stored`` (tasks that failed outside the run, e.g. a worker without the campaign;
+        ``--resume`` runs them again) with ``first_problem``, ``elapsed_s`` (first submission
+        to last result), ``task_s`` (sum of the runs' own wall times).
+
+    Raises
+    ------
+    RuntimeError
+        A worker could not set the campaign up (e.g. the package does not compile there).
     """
     from distributed import as_completed
+    from distributed.scheduler import KilledWorker
 
     done = store.keys()
     todo = [s for s in campaign.specs if s.key not in done]
     stats = {"submitted": len(todo), "stored": 0, "skipped": len(campaign.specs) - len(todo),
-             "elapsed_s": 0.0, "task_s": 0.0}
+             "not_stored": 0, "first_problem": None, "elapsed_s": 0.0, "task_s": 0.0}
     if not todo:
         return stats
     token = campaign.token
     name = f"failsafe-campaign-{token}"
-    client.register_plugin(CampaignPlugin(token, campaign), name=name)
+    try:
+        client.register_plugin(CampaignPlugin(token, campaign), name=name)
+    except Exception as exc:  # noqa: BLE001 - any worker-side failure of the setup
+        raise RuntimeError(f"a worker could not set up the campaign: {_error_text(exc)}") \
+            from exc
     ok, seen = store.reconverged(), store.count()
     bar = None
     if progress:
@@ -177,7 +188,12 @@ def execute(campaign: Campaign, store: ResultStore, client, progress: bool = Tru
             futures.append(fut)
         for fut, row in as_completed(futures, with_results=True, raise_errors=False):
             spec = by_key.pop(fut.key)
-            if fut.status == "error":  # the task itself failed (e.g. it killed its workers)
+            if fut.status == "error":  # the task itself failed, not the run
+                if not isinstance(row[1], KilledWorker):   # infrastructure: not a result
+                    stats["not_stored"] += 1
+                    stats["first_problem"] = stats["first_problem"] or _error_text(row[1])
+                    fut.release()
+                    continue
                 row = {"status": "error", "error": _error_text(row[1]), "reconverged": False,
                        "failures": _draw_here(campaign, spec), "wall_s": 0.0, "worker": ""}
             stats["stored"] += store.add(spec, row)

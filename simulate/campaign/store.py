@@ -40,6 +40,8 @@ COLUMNS = ("run_key", "idx", "pattern_id", "pattern", "n_failed", "sample", "see
            "error", "reconverged", "reconverge_s", "final_window_max", "failures",
            "failed_coordinates", "error_max", "metrics", "wall_s", "worker", "finished_at")
 _JSON = ("failures", "failed_coordinates", "error_max", "metrics")
+#: Rows of runs lost with their workers (rerun by --resume).
+_LOST = "status = 'error' AND error LIKE 'KilledWorker%'"
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -146,11 +148,17 @@ class ResultStore:
                    .fetchone()[0])
 
     def keys(self) -> set:
-        """Run keys already stored."""
-        return {r[0] for r in self._db.execute("SELECT run_key FROM runs")}
+        """Keys of the runs that are done: every stored run but those lost with their worker.
+
+        A row whose error is ``KilledWorker`` (the run's workers died, see
+        ``docs/campaigns.md``) is not a property of the run alone (a run queued on a dying
+        worker is charged too), so ``--resume`` runs it again and :meth:`add` replaces it.
+        """
+        return {r[0] for r in self._db.execute(
+            f"SELECT run_key FROM runs WHERE NOT ({_LOST})")}
 
     def add(self, spec: RunSpec, row: dict) -> bool:
-        """Store one finished run (its own transaction); ``False`` if the key was there already.
+        """Store one finished run (its own transaction); ``False`` if the key was done already.
 
         Parameters
         ----------
@@ -167,8 +175,11 @@ class ResultStore:
                   json.dumps(_clean(row.get("error_max") or [])),
                   json.dumps(_clean(row.get("metrics") or {}), sort_keys=True),
                   float(row.get("wall_s", 0.0)), str(row.get("worker", "")), time.time())
-        cur = self._db.execute(f"INSERT OR IGNORE INTO runs ({', '.join(COLUMNS)}) VALUES "
-                               f"({', '.join('?' * len(COLUMNS))})", values)
+        update = ", ".join(f"{c} = excluded.{c}" for c in COLUMNS[1:])
+        cur = self._db.execute(f"INSERT INTO runs ({', '.join(COLUMNS)}) VALUES "
+                               f"({', '.join('?' * len(COLUMNS))}) ON CONFLICT(run_key) DO "
+                               f"UPDATE SET {update} WHERE runs.status = 'error' AND "
+                               f"runs.error LIKE 'KilledWorker%'", values)
         return cur.rowcount == 1
 
     def rows(self) -> list:

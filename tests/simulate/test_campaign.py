@@ -1,6 +1,7 @@
-"""Campaign pieces without a cluster: patterns, seeds, draws, the results store, shipping, report."""
+"""Campaign pieces without a cluster: patterns, seeds, draws, results store, shipping, report."""
 
 import hashlib
+import io
 import json
 import os
 import signal
@@ -8,7 +9,6 @@ import sqlite3
 import subprocess
 import sys
 import zipfile
-import io
 
 import numpy as np
 import pytest
@@ -89,12 +89,19 @@ def test_store_one_row_per_run_and_resume_rules(tmp_path):
     assert err.value.field == "definition.seed" and path in str(err.value)
     with ResultStore(path, camp.kind, camp.definition, resume=True) as st:
         assert st.keys() == {camp.specs[0].key, camp.specs[1].key}
+        lost = {**_row(2.0), "status": "error", "error": "KilledWorker: died"}
+        assert st.add(camp.specs[2], lost) and camp.specs[2].key not in st.keys()
+        assert st.add(camp.specs[2], _row(4.0))               # a lost run's row is replaced
+        assert camp.specs[2].key in st.keys() and st.count() == 3
+        assert st.rows()[2]["status"] == "ok" and st.rows()[2]["failures"][0]["value"] == 4.0
+        st.add(camp.specs[3], {**_row(2.0), "status": "error", "error": "ValueError: x"})
+        assert not st.add(camp.specs[3], _row(5.0))           # a run's own error stays
         assert st.coordinates == ("joint 1", "joint 2")
         out = st.to_parquet(str(tmp_path / "r.parquet"))
     import pyarrow.parquet as pq
 
     table = pq.read_table(out)
-    assert table.num_rows == 2 and table.column("run_key").to_pylist()[1] == camp.specs[1].key
+    assert table.num_rows == 4 and table.column("run_key").to_pylist()[1] == camp.specs[1].key
 
 
 def test_not_a_store_is_a_located_error(tmp_path):

@@ -158,18 +158,29 @@ def test_killed_worker_is_retried_elsewhere_and_raising_run_is_recorded(tmp_path
 
 def test_a_run_that_keeps_killing_workers_is_an_error_row(tmp_path, cache):
     cluster, client = _cluster(1, **{"distributed.scheduler.allowed-failures": 0})
+    victim = campaign_toy.label(campaign_toy.PATTERNS[0])
+    out = str(tmp_path / "out")
     try:
-        victim = campaign_toy.label(campaign_toy.PATTERNS[0])
         camp = campaign_toy.toy_campaign({victim: "die_always"}, tmp_path, samples=1)
-        doc = run_campaign(camp, str(tmp_path / "out"), client=client, progress=False,
-                           report=False)
+        doc = run_campaign(camp, out, client=client, progress=False, report=False)
+        rows = {r["pattern"]: r for r in _rows(doc["store"])}
+        # every run has its row; the victim, and any run queued on the dying worker with it,
+        # is a KilledWorker error; the others ran
+        assert len(rows) == 6 and rows[victim]["status"] == "error"
+        assert "KilledWorker" in rows[victim]["error"]
+        assert all(r["status"] == "ok" or r["error"].startswith("KilledWorker")
+                   for r in rows.values())
+        # --resume runs the lost ones again (here the worker survives) and replaces their rows
+        healed = campaign_toy.toy_campaign({}, tmp_path, samples=1)
+        doc = run_campaign(healed, out, client=client, progress=False, report=False,
+                           resume=True)
+        assert doc["engine"]["submitted"] == sum(r["status"] == "error" for r in rows.values())
     finally:
         client.close()
         cluster.close()
-    rows = {r["pattern"]: r for r in _rows(doc["store"])}
-    assert len(rows) == 6 and rows[victim]["status"] == "error"
-    assert "KilledWorker" in rows[victim]["error"]
-    assert all(r["status"] == "ok" for k, r in rows.items() if k != victim)
+    after = {r["pattern"]: r for r in _rows(doc["store"])}
+    assert len(after) == 6 and all(r["status"] == "ok" for r in after.values())
+    assert all(after[k] == r for k, r in rows.items() if r["status"] == "ok")
 
 
 def _scenario_file(tmp_path):
