@@ -13,7 +13,7 @@ metrics       figures of merit (``metrics.json``)
 plots         PNG figures
 scenario      scenario YAML schema and checks
 runner        one scenario end to end
-campaign      every admissible failure pattern
+campaign      failure campaigns on Dask: every admissible pattern, results store, report
 cli           ``python -m simulate run|campaign ROBOT``
 """
 
