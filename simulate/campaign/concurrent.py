@@ -20,7 +20,6 @@ state becomes non-finite raises (and is stored as an error row). See ``docs/camp
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import itertools
 import os
 from dataclasses import dataclass, replace
@@ -117,11 +116,8 @@ class ConcurrentContext:
 
 
 def default_package_dir(robot: str) -> Path:
-    """``generated/<robot>`` of the importable ``generated`` package (else of the cwd)."""
-    spec = importlib.util.find_spec("generated")
-    if spec is not None and spec.submodule_search_locations:
-        return Path(list(spec.submodule_search_locations)[0]) / robot
-    return Path("generated") / robot
+    """``generated/<robot>`` of the project (beside ``simulate/``), as ``make gen`` writes it."""
+    return Path(__file__).resolve().parents[2] / "generated" / robot
 
 
 _LOADED: dict = {}
