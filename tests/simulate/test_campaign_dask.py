@@ -288,7 +288,7 @@ def test_command_line_on_an_existing_scheduler_with_progress(tmp_path, client2, 
     scen, out = _scenario_file(tmp_path), tmp_path / "out"
     address = client2.scheduler.address
     code = main(["campaign", "planar3", "--scenario", scen, "--max-patterns", "3",
-                 "--out", str(out), "--scheduler", address])
+                 "--out", str(out), "--scheduler", address, "--parquet"])
     err = capsys.readouterr().err
     rows = _rows(str(out / "results.sqlite"))
     assert len(rows) == 3
@@ -296,3 +296,7 @@ def test_command_line_on_an_existing_scheduler_with_progress(tmp_path, client2, 
     assert code == (0 if all(r["reconverged"] for r in rows) else 1)
     ok = sum(r["reconverged"] for r in rows)
     assert "3/3" in err and f"re-converged {100 * ok / 3:.1f} %" in err
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(str(out / "results.parquet"))
+    assert sorted(table.column("run_key").to_pylist()) == sorted(r["run_key"] for r in rows)
