@@ -38,7 +38,7 @@ class CampaignPlugin(WorkerPlugin):
         Its specs are not shipped (each task carries its own).
     """
 
-    idempotent = True
+    idempotent = False  # a re-registration (resume after a crash) replaces a stale copy
 
     def __init__(self, token: str, campaign: Campaign):
         self.token = token
