@@ -13,7 +13,8 @@ import tempfile
 from pathlib import Path
 
 from codegen import build
-from codegen.pipeline import generate
+from codegen.controllers import controller_spec
+from codegen.pipeline import c_sources, generate
 
 __all__ = ["bench_c"]
 
@@ -78,7 +79,8 @@ def bench_c(model, iters: int = 200_000, controller: bool = True) -> dict:
         src += "    return 0;\n}\n"
         (pkg / "bench.c").write_text(src)
         cc = build.find_compiler()
-        sources = [str(p) for p in build.sources(pkg, robot)]  # controller included
+        names = c_sources(robot, [controller_spec(law.name) for law in model.controller_laws()])
+        sources = [str(p) for p in build.sources(pkg, names)]  # controllers included
         exe = pkg / "bench"
         subprocess.run([*cc, *[f for f in build.CFLAGS if f != "-fPIC"], "-o", str(exe),
                         str(pkg / "bench.c"), *sources, "-lm"], check=True,
@@ -100,7 +102,7 @@ def _controller_code(robot: str, model, iters: int) -> str:
             "        g.use_base = base; g.dt = 1e-3;",
             f"        for (j = 0; j < {model.n}; ++j) g.lam[j] = 5.0;",
             f"        for (a = 0; a < {na}; ++a) {{ g.K[a] = 10.0; g.gamma[a] = 1.0; "
-            f"for (j = 0; j < {max(p, pb)}; ++j) g.Gamma[a][j] = 0.1; }}",
+            f"for (j = 0; j < {max(p, pb)}; ++j) g.Gamma[a * {max(p, pb)} + j] = 0.1; }}",
             f"        for (j = 0; j < {max(p, pb)}; ++j) th0[j] = 0.1 * (j + 1);",
             f"        if ({robot}_concurrent_init(&s, &g, th0) != 0) return 1;"]
     code.append(_TIME_ONE.format(

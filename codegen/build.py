@@ -3,8 +3,9 @@
 Standard library only: this module is also copied verbatim into every generated package (as
 ``_build.py``) so that a package builds itself on first use without the repository.
 
-The library of robot ``r`` is ``build/lib<r>.so`` inside the package, made from ``<r>.c`` (the
-CasADi functions) and ``<r>_api.c`` (the flat wrappers) in one compiler call. Next to it,
+The library of robot ``r`` is ``build/lib<r>.so`` inside the package, made in one compiler call
+from the C sources the package lists (``<r>.c`` with the CasADi functions, ``<r>_api.c`` with
+the flat wrappers, and the glue of each generated controller). Next to it,
 ``lib<r>.so.digest`` holds the SHA-256 of the sources and the compiler flags it was built
 from; a library whose digest does not match is stale. The compiler runs through
 :func:`subprocess.run` with an argument list (never a shell string); it is ``$CC`` when set,
@@ -70,14 +71,10 @@ def find_compiler(cc=None) -> list:
     return [exe] + words[1:]
 
 
-def sources(package_dir, robot: str) -> list:
-    """The C sources of a package, in compile order: ``<robot>.c``, ``<robot>_api.c`` and,
-    when present, the concurrent controller ``<robot>_concurrent.c``."""
+def sources(package_dir, names) -> list:
+    """Paths of the package's C sources ``names`` (file names, in compile order)."""
     d = Path(package_dir)
-    out = [d / f"{robot}.c", d / f"{robot}_api.c"]
-    if (d / f"{robot}_concurrent.c").exists():
-        out.append(d / f"{robot}_concurrent.c")
-    return out
+    return [d / name for name in names]
 
 
 def library_name(robot: str) -> str:
@@ -85,11 +82,12 @@ def library_name(robot: str) -> str:
     return f"lib{robot}.so"
 
 
-def source_digest(package_dir, robot: str, flags=CFLAGS) -> str:
-    """SHA-256 over the header, the sources and the flags (independent of the directory)."""
+def source_digest(package_dir, robot: str, names, flags=CFLAGS) -> str:
+    """SHA-256 over the header, the sources ``names`` and the flags (independent of the
+    directory)."""
     h = hashlib.sha256()
     d = Path(package_dir)
-    for f in [d / f"{robot}.h"] + sources(d, robot):
+    for f in [d / f"{robot}.h"] + sources(d, names):
         h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
     h.update("\0".join(list(flags) + list(LDFLAGS) + list(LIBS)).encode())
     return h.hexdigest()
@@ -104,16 +102,18 @@ def is_current(library: Path, digest: str) -> bool:
         return False
 
 
-def build_shared(package_dir, robot: str, out_dir=None, cc=None, flags=CFLAGS,
+def build_shared(package_dir, robot: str, names, out_dir=None, cc=None, flags=CFLAGS,
                  digest=None) -> Path:
     """Compile ``lib<robot>.so`` (atomically replacing an older one) and stamp its digest.
 
     Parameters
     ----------
     package_dir : path-like
-        Directory holding ``<robot>.h``, ``<robot>.c`` and ``<robot>_api.c``.
+        Directory holding ``<robot>.h`` and the sources.
     robot : str
         Robot name.
+    names : sequence of str
+        File names of the C sources, in compile order.
     out_dir : path-like, optional
         Where the library goes; default ``<package_dir>/build``.
     cc : str or sequence of str, optional
@@ -135,13 +135,13 @@ def build_shared(package_dir, robot: str, out_dir=None, cc=None, flags=CFLAGS,
     package_dir = Path(package_dir)
     out_dir = Path(out_dir) if out_dir is not None else package_dir / "build"
     compiler = find_compiler(cc)
-    digest = digest or source_digest(package_dir, robot, flags)
+    digest = digest or source_digest(package_dir, robot, names, flags)
     out_dir.mkdir(parents=True, exist_ok=True)
     target = out_dir / library_name(robot)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=out_dir)
     os.close(fd)
     cmd = (compiler + list(flags) + list(LDFLAGS) + ["-I", str(package_dir)]
-           + [str(s) for s in sources(package_dir, robot)] + ["-o", tmp] + list(LIBS))
+           + [str(s) for s in sources(package_dir, names)] + ["-o", tmp] + list(LIBS))
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
         if proc.returncode != 0:

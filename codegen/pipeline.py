@@ -11,16 +11,20 @@ leaves the previous output untouched.
 Files of a package for robot ``r``::
 
     r.h  r.c  r_api.c  Makefile  CMakeLists.txt  example.c      C library and build files
-    r_concurrent.h  r_concurrent.c                              concurrent-actuation controller
-    __init__.py  _runtime.py  _build.py  _concurrent.py         Python package
+    __init__.py  _runtime.py  _build.py                         Python package
     r_functions.casadi                                          CasADi fallback (no compiler)
     params.json  model.tex  model.md  README.md                 data and documentation
+
+plus, for each controller the model lists (``model.controller_laws()``), the files of its
+:class:`codegen.controllers.ControllerSpec` (C controller with the law's kernels printed into
+it, Python runtime). The model is anything satisfying :class:`codegen.model.GeneratableModel`.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import pprint
 import shutil
 import tempfile
 import textwrap
@@ -29,14 +33,10 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from . import build, emit, render
-from .controllers.concurrent import CONCURRENT_TEMPLATES, concurrent_context
+from .controllers import controller_spec
+from .model import check_metadata
 
-__all__ = ["generate", "check_metadata", "package_files", "REQUIRED_METADATA", "RESERVED_NAMES"]
-
-#: Keys every model's metadata must have.
-REQUIRED_METADATA = ("robot", "n", "convention", "source", "joint_names", "joint_types",
-                     "actuators", "gravity", "param_names", "param_latex", "theta",
-                     "base_param_names", "base_map", "base_param_expressions", "limits")
+__all__ = ["generate", "check_metadata", "package_files", "c_sources", "RESERVED_NAMES"]
 
 _TEMPLATES = (  # (template, output name pattern)
     ("c/robot.h.j2", "{robot}.h"),
@@ -46,54 +46,31 @@ _TEMPLATES = (  # (template, output name pattern)
     ("c/CMakeLists.txt.j2", "CMakeLists.txt"),
     ("python/__init__.py.j2", "__init__.py"),
     ("docs/README.md.j2", "README.md"),
-) + CONCURRENT_TEMPLATES
-_VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"),
-             ("controllers/concurrent_runtime.py", "_concurrent.py"))
-#: Module-level names of the generated ``__init__.py`` that a function may not take.
+)
+_VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"))
+#: Module-level names of the generated ``__init__.py`` that a function may not take (the
+#: controllers' class names are reserved as well).
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
-                            "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
-                            "ConcurrentController"})
+                            "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend"})
 _THETA = "theta"
 
 
-def check_metadata(meta: dict, robot: str) -> dict:
-    """Check a model's metadata early; return it normalised through JSON.
+def c_sources(robot: str, controllers=()) -> list:
+    """File names of a package's C sources, in compile order.
 
-    Raises
-    ------
-    ValueError
-        Naming the offending key and value.
+    Parameters
+    ----------
+    robot : str
+    controllers : sequence of ControllerSpec
+        The package's controllers, in the model's order.
     """
-    if not isinstance(meta, dict):
-        raise ValueError(f"metadata of {robot!r} is a {type(meta).__name__}, not a dict")
-    missing = [k for k in REQUIRED_METADATA if k not in meta]
-    if missing:
-        raise ValueError(f"metadata of {robot!r} lacks keys {missing}")
-    try:
-        meta = json.loads(json.dumps(meta, sort_keys=True, allow_nan=False))
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"metadata of {robot!r} is not JSON-able: {exc}") from None
-    if meta["robot"] != robot:
-        raise ValueError(f"metadata robot {meta['robot']!r} differs from model name {robot!r}")
-    n, p, pb = meta["n"], len(meta["param_names"]), len(meta["base_param_names"])
-    for key, size in (("joint_names", n), ("joint_types", n), ("actuators", n),
-                      ("theta", p), ("param_latex", p), ("base_param_expressions", pb),
-                      ("base_map", pb)):
-        if len(meta[key]) != size:
-            raise ValueError(f"metadata of {robot!r}: {key} has {len(meta[key])} entries, "
-                             f"expected {size}")
-    if p < 1 or pb < 1:
-        raise ValueError(f"metadata of {robot!r}: needs at least one parameter and one base "
-                         f"parameter, got p={p}, pb={pb}")
-    bad = [i for i, row in enumerate(meta["base_map"]) if len(row) != p]
-    if bad:
-        raise ValueError(f"metadata of {robot!r}: base_map rows {bad} do not have {p} entries")
-    return meta
+    return [f"{robot}.c", f"{robot}_api.c"] + [
+        pattern.format(robot=robot) for c in controllers for pattern in c.c_sources]
 
 
-def _check_functions(functions, p: int) -> None:
+def _check_functions(functions, p: int, reserved) -> None:
     for ef in functions:
-        if ef.name in RESERVED_NAMES:
+        if ef.name in reserved:
             raise ValueError(f"function name {ef.name!r} is reserved in the generated package")
         for a in ef.inputs:
             if a.name == _THETA and a.shape[0] != p:
@@ -135,17 +112,20 @@ def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> li
     _check_replaceable(out_dir)
     with _stage(progress, "specs"):
         specs = list(model.function_specs())
+        laws = list(model.controller_laws())
+        controllers = [controller_spec(law.name) for law in laws]
         meta = check_metadata(model.metadata(), robot)
     with _stage(progress, "casadi"):
         functions = emit.casadi_functions(robot, specs)
-        _check_functions(functions, len(meta["param_names"]))
+        reserved = RESERVED_NAMES | {c.class_name for c in controllers}
+        _check_functions(functions, len(meta["param_names"]), reserved)
     with _stage(progress, "C"):
         files = {f"{robot}.c": emit.emit_c(robot, functions).encode(),
                  f"{robot}_functions.casadi": emit.serialize_functions(functions)}
     with _stage(progress, "latex"):
         latex = {"model.tex": model.latex_tex(), "model.md": model.latex_markdown()}
     with _stage(progress, "render"):
-        files.update(package_files(robot, functions, meta, latex))
+        files.update(package_files(robot, functions, meta, latex, laws))
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.tmp-", dir=out_dir.parent))
     try:
@@ -154,7 +134,7 @@ def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> li
             (tmp / name).write_bytes(files[name])
         if compile_check:
             with _stage(progress, "compile check"):
-                skipped = _compile_check(tmp, robot, functions)
+                skipped = _compile_check(tmp, robot, functions, c_sources(robot, controllers))
             if skipped and progress is not None:
                 progress(f"compile check skipped: {skipped}", None)
         _swap_in(tmp, out_dir)
@@ -164,18 +144,25 @@ def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> li
     return [out_dir / name for name in sorted(files)]
 
 
-def package_files(robot: str, functions, meta: dict, latex: dict) -> dict:
+def package_files(robot: str, functions, meta: dict, latex: dict, laws=()) -> dict:
     """Rendered files of the package, ``{file name: bytes}`` (everything except the CasADi C).
 
-    ``latex`` maps ``model.tex`` and ``model.md`` to the model's equations.
+    ``latex`` maps ``model.tex`` and ``model.md`` to the model's equations; ``laws`` are the
+    model's :class:`~derive.contract.ControllerLaw` records.
     """
-    ctx = _context(robot, functions, meta)
+    controllers = [(controller_spec(law.name), law) for law in laws]
+    ctx = _context(robot, functions, meta, controllers)
     out = {}
     for template, pattern in _TEMPLATES:
         name = pattern.format(robot=robot)
         out[name] = render.render(template, name, **ctx).encode()
+    for (spec, _), ctl in zip(controllers, ctx["controllers"]):
+        for template, pattern in spec.templates:
+            name = pattern.format(robot=robot)
+            out[name] = render.render(template, name, **ctx, ctl=ctl["ctl"]).encode()
     here = Path(__file__).resolve().parent
-    for src, name in _VERBATIM:
+    verbatim = list(_VERBATIM) + [(spec.runtime, f"{spec.module}.py") for spec, _ in controllers]
+    for src, name in verbatim:
         text = (here / src).read_text(encoding="utf-8")
         out[name] = (render.header_comment(name, f"codegen/{src}") + text).encode()
     out["params.json"] = (json.dumps(meta, sort_keys=True, indent=2) + "\n").encode()
@@ -247,8 +234,18 @@ def _example(robot: str, functions) -> dict:
             "call_args": ", ".join(call), "nominal": len(arrays) < len(f["inputs"])}
 
 
-def _context(robot: str, functions, meta: dict) -> dict:
+def _context(robot: str, functions, meta: dict, controllers=()) -> dict:
     fns = [_function(ef) for ef in functions]
+    ctls = []
+    for spec, law in controllers:
+        ctl = spec.context(law, robot)
+        ctls.append({"name": spec.name, "module": spec.module, "class_name": spec.class_name,
+                     "doc_lines": textwrap.wrap(spec.doc.format(robot=robot), 86),
+                     "readme": spec.readme, "ctl": ctl,
+                     "config": pprint.pformat(ctl["py_config"], width=92, sort_dicts=False),
+                     "summary": spec.summary,
+                     "c_files": ", ".join(f"`{pattern.format(robot=robot)}`"
+                                          for _, pattern in spec.templates)})
     return {
         "robot": robot, "ROBOT": robot.upper(), "meta": meta, "functions": fns,
         "n": meta["n"], "p": len(meta["param_names"]), "pb": len(meta["base_param_names"]),
@@ -263,8 +260,8 @@ def _context(robot: str, functions, meta: dict) -> dict:
         "cflags": " ".join(build.CFLAGS), "ldflags": " ".join(build.LDFLAGS),
         "libs": " ".join(build.LIBS),
         "fallback_file": f"{robot}_functions.casadi",
-        "sources": [f"{robot}.c", f"{robot}_api.c", f"{robot}_concurrent.c"],
-        "cc": concurrent_context(meta),
+        "sources": c_sources(robot, [spec for spec, _ in controllers]),
+        "controllers": ctls,
     }
 
 
@@ -287,13 +284,13 @@ def _check_replaceable(out_dir: Path) -> None:
                          f"package (no params.json); refusing to replace it")
 
 
-def _compile_check(pkg: Path, robot: str, functions):
+def _compile_check(pkg: Path, robot: str, functions, sources):
     """Build the library in ``pkg/build`` and check its symbols; a reason string if skipped."""
     try:
         build.find_compiler()
     except build.CompilerNotFound as exc:
         return str(exc)
-    lib = build.build_shared(pkg, robot)
+    lib = build.build_shared(pkg, robot, sources)
     import ctypes
 
     cdll = ctypes.CDLL(str(lib))

@@ -78,11 +78,14 @@ class Library:
         Robot name, the C prefix.
     signatures : dict
         ``{fn: (((in_name, size), ...), ((out_name, rows, cols), ...))}`` in C argument order.
+    sources : sequence of str
+        File names of the package's C sources, in compile order.
     """
 
-    def __init__(self, package_file, robot: str, signatures: dict):
+    def __init__(self, package_file, robot: str, signatures: dict, sources):
         self.package_dir = Path(package_file).resolve().parent
         self.robot = robot
+        self.sources = tuple(sources)
         self.signatures = dict(signatures)
         self._lock = threading.Lock()
         self._backend = None
@@ -125,7 +128,7 @@ class Library:
             self._backend = "c"
 
     def _library_path(self) -> Path:
-        digest = build.source_digest(self.package_dir, self.robot)
+        digest = build.source_digest(self.package_dir, self.robot, self.sources)
         name = build.library_name(self.robot)
         local = self.package_dir / "build"
         cached = cache_dir(self.robot, digest)
@@ -133,9 +136,11 @@ class Library:
             if build.is_current(d / name, digest):
                 return d / name
         try:
-            return build.build_shared(self.package_dir, self.robot, local, digest=digest)
+            return build.build_shared(self.package_dir, self.robot, self.sources, local,
+                                      digest=digest)
         except OSError:  # read-only package (permissions or file system): per-user cache
-            return build.build_shared(self.package_dir, self.robot, cached, digest=digest)
+            return build.build_shared(self.package_dir, self.robot, self.sources, cached,
+                                      digest=digest)
 
     def _load_casadi(self) -> dict:
         import casadi

@@ -175,6 +175,25 @@ def com_from_standard_params(theta: Sequence[float]):
 # The description
 # ---------------------------------------------------------------------------------------------
 
+def actuator_table(actuators: Sequence[int]) -> tuple:
+    """The one actuator table: ``(joint_of, m_of)``, one entry per actuator.
+
+    Actuators are numbered joint-major (all actuators of joint 1, then joint 2, ...);
+    ``joint_of[a]`` is the joint (0-based) actuator ``a`` drives and ``m_of[a]`` the number of
+    actuators of that joint.
+
+    Raises
+    ------
+    ValueError
+        Unless every count is an integer >= 1.
+    """
+    acts = tuple(actuators)
+    if not acts or any(int(m) != m or m < 1 for m in acts):
+        raise ValueError(f"actuators must be one integer count >= 1 per joint, got {acts}")
+    joint_of = tuple(i for i, m in enumerate(acts) for _ in range(int(m)))
+    return joint_of, tuple(int(acts[i]) for i in joint_of)
+
+
 @dataclass(frozen=True)
 class Joint:
     """One moving joint and the link it drives.

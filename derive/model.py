@@ -272,8 +272,18 @@ class Model:
 
         return build_specs(self)
 
-    def metadata(self) -> dict:
-        """JSON-able facts about the model for generated files (``params.json``)."""
+    def controller_laws(self) -> list:
+        """The generated controllers of the model: the concurrent-actuation law."""
+        return [self._concurrent_law]
+
+    @cached_property
+    def _concurrent_law(self):
+        from .concurrent import concurrent_law
+
+        return concurrent_law(self.desc.actuators, len(self.params), self.base.count)
+
+    def metadata(self):
+        """Facts about the model for generated files (:class:`derive.contract.PackageMetadata`)."""
         from .specs import build_metadata
 
         return build_metadata(self)

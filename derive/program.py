@@ -310,3 +310,4 @@ class FunctionSpec:
     inputs: list
     outputs: list
     program: Program = field(repr=False, default=None)
+

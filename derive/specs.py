@@ -7,6 +7,7 @@ N. Matrices are stored column-major in the generated C (CasADi convention).
 from __future__ import annotations
 
 
+from .contract import PackageMetadata
 from .program import Arg, FunctionSpec
 
 __all__ = ["build_specs", "build_metadata", "SPEC_ORDER"]
@@ -59,30 +60,30 @@ def build_specs(model) -> list:
     return specs
 
 
-def build_metadata(model) -> dict:
-    """JSON-able description of the model (names, nominal values, base parameters)."""
+def build_metadata(model) -> PackageMetadata:
+    """The package metadata of the model (names, nominal values, base parameters)."""
     from .symbols import param_latex
 
     desc = model.desc
     base = model.base
-    return {
-        "robot": desc.name,
-        "n": desc.n,
-        "convention": desc.convention,
-        "source": desc.source.replace("\\", "/").rsplit("/", 1)[-1],
-        "notes": desc.notes,
-        "joint_names": [j.name for j in desc.joints],
-        "joint_types": [j.type for j in desc.joints],
-        "actuators": list(desc.actuators),
-        "gravity": [float(x) for x in desc.gravity],
-        "param_names": model.param_names,
-        "param_latex": [param_latex(nm) for nm in model.param_names],
-        "theta": [float(x) for x in model.theta_nominal],
-        "base_param_names": list(base.names),
-        "base_map": [[float(x) for x in row] for row in base.K],
-        "base_param_expressions": base.expression_strings(),
-        "theta_base": [float(x) for x in base.K @ model.theta_nominal],
-        "limits": [{k: float(v) for k, v in sorted(j.limits.items())} for j in desc.joints],
-    }
+    return PackageMetadata(
+        robot=desc.name,
+        n=desc.n,
+        convention=desc.convention,
+        source=desc.source.replace("\\", "/").rsplit("/", 1)[-1],
+        notes=desc.notes,
+        joint_names=[j.name for j in desc.joints],
+        joint_types=[j.type for j in desc.joints],
+        actuators=list(desc.actuators),
+        gravity=[float(x) for x in desc.gravity],
+        param_names=model.param_names,
+        param_latex=[param_latex(nm) for nm in model.param_names],
+        theta=[float(x) for x in model.theta_nominal],
+        base_param_names=list(base.names),
+        base_map=[[float(x) for x in row] for row in base.K],
+        base_param_expressions=base.expression_strings(),
+        theta_base=[float(x) for x in base.K @ model.theta_nominal],
+        limits=[{k: float(v) for k, v in sorted(j.limits.items())} for j in desc.joints],
+    )
 
 

@@ -5,8 +5,9 @@ parameters, a regressor for the controller and a factory for the plant dynamics 
 parameters. Three backends provide them; each can serve the plant or the regressor:
 
 ``generated``
-    the generated package ``generated.<robot>`` (``forward_dynamics(q, qd, tau, theta)``,
-    ``regressor(q, qd, v, vd)``, ``THETA``, ``PARAM_NAMES``, ``ACTUATORS``).
+    the generated package ``generated/<robot>`` of the project, loaded with
+    :func:`codegen.load` (``forward_dynamics(q, qd, tau, theta)``, ``regressor(q, qd, v, vd)``,
+    ``THETA``, ``PARAM_NAMES``, ``ACTUATORS``).
 ``model``
     the symbolic model of :mod:`derive` compiled to numpy (``Program.lambdify``).
 ``reference``
@@ -20,17 +21,20 @@ functions are compiled C (microseconds per call); ``reference`` is the independe
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
 from .plant import ParametricDynamics, numeric_regressor
 
-__all__ = ["RobotModel", "load_robot", "BACKENDS"]
+__all__ = ["RobotModel", "load_robot", "load_generated", "BACKENDS", "GENERATED_DIR"]
 
 BACKENDS = ("auto", "generated", "model", "reference")
+#: Where the generated packages of the project live (``generated/<robot>``).
+GENERATED_DIR = Path(__file__).resolve().parents[1] / "generated"
+_LOADED: dict = {}
 
 
 @dataclass
@@ -66,13 +70,26 @@ class RobotModel:
     regressor_backend: str = ""
 
 
+def load_generated(name: str):
+    """The generated package ``GENERATED_DIR/<name>`` (loaded once), or ``None`` if absent.
+
+    Loaded with :func:`codegen.load`, never imported as ``generated.<name>``.
+    """
+    path = GENERATED_DIR / name
+    key = str(path)
+    if key not in _LOADED:
+        if not (path / "__init__.py").is_file():
+            return None
+        import codegen
+
+        _LOADED[key] = codegen.load(path)
+    return _LOADED[key]
+
+
 def _generated(name: str):
-    try:
-        mod = importlib.import_module(f"generated.{name}")
-    except ImportError:
-        return None
+    mod = load_generated(name)
     needed = ("forward_dynamics", "regressor", "THETA", "ACTUATORS")
-    return mod if all(hasattr(mod, a) for a in needed) else None
+    return mod if mod is not None and all(hasattr(mod, a) for a in needed) else None
 
 
 class _Lazy:
@@ -154,7 +171,7 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto") -> Robot
         plant = "generated" if gen is not None else "model"
     for which, val in (("plant", plant), ("regressor", regressor)):
         if val == "generated" and gen is None:
-            raise LookupError(f"{which} backend 'generated': no package generated.{name}")
+            raise LookupError(f"{which} backend 'generated': no package {GENERATED_DIR / name}")
         if val in ("model", "reference") and desc is None:
             raise LookupError(f"{which} backend {val!r}: no description for {name!r}")
     if desc is not None:

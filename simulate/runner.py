@@ -19,7 +19,7 @@ from .errors import ScenarioError
 from .integrate import SimResult, simulate
 from .metrics import compute_metrics, to_jsonable
 from .plant import Plant
-from .robots import RobotModel, load_robot
+from .robots import RobotModel, load_generated, load_robot
 from .scenario import Scenario, resolve_parameters
 from .trajectories import make_trajectory
 
@@ -85,40 +85,36 @@ class RunSetup:
     def fixed(self) -> FixedController:
         """The non-adaptive comparison controller (same ``theta0``, ``lam``, ``K``)."""
         c = self.scenario.controller
-        return FixedController(self.robot.regressor, self.robot.actuators, self.theta0,
-                               lam=c.get("lam", 5.0), K=c.get("K", 10.0),
-                               saturation=c.get("saturation"))
+        kw = {k: c[k] for k in ("lam", "K", "u_max") if c.get(k) is not None}
+        return FixedController(self.robot.regressor, self.robot.actuators, self.theta0, **kw)
 
 
 def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
-    """The generated package's ``ConcurrentController`` with the scenario's gain options.
+    """The generated package's ``ConcurrentController`` with the scenario's gains and options.
+
+    The scenario's controller keys are the package's keywords (``lam``, ``K``, ``Gamma``,
+    ``gamma``, ``sigma``, ``deadzone``, ``theta_bounds``, ``p_bounds``, ``u_max``); those it
+    does not give take the package's defaults, which are the oracle's.
 
     Raises
     ------
     LookupError
         No generated package (or no controller in it) for ``robot``.
+    ValueError
+        Gains the generated controller cannot take (a full ``Gamma`` matrix).
     """
-    import importlib
-
-    try:
-        mod = importlib.import_module(f"generated.{robot}")
-        cls = mod.ConcurrentController
-    except (ImportError, AttributeError) as exc:
-        raise LookupError(f"generated.{robot} has no ConcurrentController") from exc
+    mod = load_generated(robot)
+    cls = getattr(mod, "ConcurrentController", None) if mod is not None else None
+    if cls is None:
+        raise LookupError(f"no generated package with a ConcurrentController for {robot!r}")
     M, p = sum(actuators), np.asarray(theta0).size
-    G = gain_matrix(gains.get("Gamma", 1.0), M, p)
-    if G.ndim != 2:
-        raise ValueError("the generated controller takes diagonal Gamma only")
-    kw = dict(lam=gains.get("lam", 5.0), K=gains.get("K", 10.0), Gamma=G,
-              gamma=gains.get("gamma", 1.0), theta0=theta0, dt=dt,
-              sigma=gains.get("sigma", 0.0), deadzone=gains.get("deadzone", 0.0),
-              u_max=gains.get("saturation"))
-    if gains.get("theta_bounds") is not None:
-        lo, hi = gains["theta_bounds"]
-        kw["bounds"] = (np.broadcast_to(lo, (p,)), np.broadcast_to(hi, (p,)))
-        if gains.get("p_bounds") is not None:
-            kw["p_bounds"] = tuple(float(b) for b in gains["p_bounds"])
-    return cls(**kw)
+    kw = {k: v for k, v in gains.items() if v is not None}
+    if "Gamma" in kw:
+        G = gain_matrix(kw["Gamma"], M, p)
+        if G.ndim != 2:
+            raise ValueError("the generated controller takes diagonal Gamma only")
+        kw["Gamma"] = G
+    return cls(theta0=theta0, dt=dt, **kw)
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:

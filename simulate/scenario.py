@@ -7,16 +7,16 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     duration: 15.0               # s [10]
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
-    controller:                  # NumpyConcurrentController keyword arguments
+    controller:                  # gains and options (docs/algorithms.md)
       lam: 20                    # 1/s, scalar or one per joint
       K: 100                     # scalar or one per actuator (joint-major)
       Gamma: 300                 # scalar, per parameter (p), or one per actuator
       gamma: 3000                # scalar or one per actuator
       theta_bounds: null         # [lo, hi] projection box (scalars or per parameter)
-      p_bounds: null             # [lo, hi]
+      p_bounds: null             # [lo, hi], independent of theta_bounds
       sigma: 0.0
       deadzone: 0.0              # rad/s on r
-      saturation: null           # N m, scalar or one per actuator
+      u_max: null                # N m, torque saturation, scalar or one per actuator
     true_parameters:             # the plant's theta [nominal]
       scale: 1.0                 # theta_true = scale * nominal, or
       values: [...]              # explicit vector (p)
@@ -52,7 +52,7 @@ _TOP = {"name", "robot", "duration", "control_rate", "substeps", "controller",
         "true_parameters", "initial_estimate", "trajectory", "initial_error", "failures",
         "metrics", "comparison", "backends", "description"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
-               "saturation"}
+               "u_max"}
 
 SCENARIO_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
 

@@ -1,47 +1,154 @@
-"""Files of the concurrent-actuation failure-compensation controller (docs/conventions.md).
+"""Template context of the concurrent-actuation controller (docs/algorithms.md §4-5).
 
-The C controller is two thin templates (``c/concurrent.h.j2``, ``c/concurrent.c.j2``) rendered
-with the sizes computed here; it calls the generated ``<robot>_regressor`` and
-``<robot>_base_regressor``. The Python class lives in ``concurrent_runtime.py`` and is copied
-verbatim into the package as ``_concurrent.py``.
+The law is defined once, in :mod:`derive.concurrent`, as kernels (scalar formulas per joint,
+per actuator, per estimate entry). Here they are printed twice by
+:mod:`codegen.controllers.kernels`: as the loop bodies of the C controller
+(``c/concurrent.c.j2``; the template holds the state struct, validation and the loops over the
+index ranges, no formulas) and as numpy code for the package's fallback (the ``py_config``
+rendered into ``__init__.py`` and run by ``concurrent_runtime.py``, copied into the package as
+``_concurrent.py``).
 """
 
 from __future__ import annotations
 
-from pathlib import Path
+import math
+import re
+import textwrap
 
-__all__ = ["concurrent_context", "CONCURRENT_TEMPLATES", "RUNTIME_SOURCE"]
+from .kernels import c_kernel, numpy_kernel, symbols_used
 
-#: ``(template, output file pattern)`` pairs rendered per robot.
-CONCURRENT_TEMPLATES = (("c/concurrent.h.j2", "{robot}_concurrent.h"),
-                        ("c/concurrent.c.j2", "{robot}_concurrent.c"))
+__all__ = ["concurrent_context"]
 
-#: Python runtime copied into the package as ``_concurrent.py``.
-RUNTIME_SOURCE = Path(__file__).with_name("concurrent_runtime.py")
+_C_SIZE = {"joint": "NJ", "actuator": "NA", "estimate": "NA * NP", "param": "NP",
+           "scalar": ""}
+# (count, stride, used) of the validation loop per size kind; "np" = parameters in use
+_CHECK_LOOP = {"joint": ("NJ", "1", "1"), "actuator": ("NA", "1", "1"),
+               "estimate": ("NA", "NP", "np"), "param": ("1", "NP", "np"),
+               "scalar": ("1", "1", "1")}
 
 
-def concurrent_context(meta: dict) -> dict:
-    """Template context from a model's metadata (see ``derive.specs.build_metadata``).
+def _c_number(x: float) -> str:
+    if math.isinf(x):
+        return "INFINITY" if x > 0 else "-INFINITY"
+    r = repr(float(x))
+    return r if ("." in r or "e" in r) else r + ".0"
+
+
+def _symbol_sizes(law) -> dict:
+    sizes = {name: "joint" for name, _, _ in law.signals}
+    sizes.update({name: size for name, size, _ in law.state})
+    sizes.update({p.name: p.size for p in law.parameters})
+    sizes.update({name: size for name, size, _ in law.outputs})
+    sizes.update(dict(law.intermediate))
+    return sizes
+
+
+def _read_later(law) -> set:
+    """Outputs of a kernel that a later kernel reads."""
+    out, later = set(), set()
+    for k in reversed(law.kernels):
+        out |= {name for name, _ in k.outputs} & later
+        later |= {x.name for _, e in k.outputs for x in e.free_symbols}
+    return out
+
+
+def _stores(law, mode: str) -> dict:
+    """``{output: C array}`` a mode stores to: its results (into the state for a step) and,
+    in local arrays, the intermediates and every output a later kernel reads."""
+    state = {name for name, _, _ in law.state} | {"r"}
+    if mode == "step":
+        stores = {o: (f"s->{t}" if t in state else t) for o, t in law.step.items()}
+    else:
+        stores = {o: o for o in law.rhs}
+    stores.update({name: name for name, _ in law.intermediate})
+    for name in _read_later(law):
+        stores.setdefault(name, name)
+    return stores
+
+
+def _c_base(law, stores: dict) -> dict:
+    """C expression of every symbol's array (or scalar field) inside the law's body."""
+    base = {name: name for name, _, _ in law.signals}
+    base.update({name: f"s->{name}" for name, _, _ in law.state})
+    for p in law.parameters:
+        if p.switch:  # a local pointer: the field, or the "off" values
+            base[p.name] = p.name + ("[0]" if p.size == "scalar" else "")
+        else:
+            base[p.name] = f"g->{p.name}"
+    base.update(stores)
+    return base
+
+
+def _locals(law, mode: str, stores: dict, count: dict) -> list:
+    """``(name, length)`` of the local arrays a mode's body declares (what it stores to that
+    is neither the state nor one of its C function's output arguments)."""
+    sizes = _symbol_sizes(law)
+    args = {"u"} if mode == "step" else set(law.rhs)
+    return [(name, count[sizes[name]]) for name, target in stores.items()
+            if target == name and name not in args]
+
+
+def concurrent_context(law, robot: str) -> dict:
+    """Template context from a :class:`derive.contract.ControllerLaw`.
 
     Returns
     -------
     dict
-        ``robot``, ``n``, ``n_act`` (sum of m_i), ``p``, ``pb``, ``p_max``, ``actuators``,
-        ``joint_of`` and ``m_of`` (per actuator, joint-major), ``guard``.
+        Sizes (``n``, ``n_act``, ``p``, ``pb``, ``n_max``), ``actuators``, ``joint_of``,
+        ``m_of``, ``guard``, the parameter rows ``params`` (C declaration, field expression,
+        validation loop), the ``switches`` (C ``int`` fields), the printed ``kernels`` by
+        domain, the regressor functions and ``py_config``, the plain data the Python class
+        is built from (including the numpy kernels).
     """
-    acts = [int(m) for m in meta["actuators"]]
-    if any(m < 1 for m in acts):
-        raise ValueError(f"{meta['robot']}: every joint needs at least one actuator, got {acts}")
-    p, pb = len(meta["param_names"]), len(meta["base_param_names"])
+    from derive.description import actuator_table  # the one actuator table
+
+    sz = law.sizes
+    joint_of, m_of = actuator_table(law.actuators)
+    count = {"joint": sz["n"], "actuator": sz["n_act"], "estimate": sz["n_act"] * sz["n_max"],
+             "param": sz["n_max"], "scalar": 1}
+    switches, params = [], []
+    for prm in law.parameters:
+        size = _C_SIZE[prm.size]
+        params.append({
+            "name": prm.name, "doc": prm.doc, "units": prm.units, "size": size,
+            "header_decl": f"double {prm.name}" + (
+                "[" + re.sub(r"\b(NJ|NA|NP)\b", rf"{robot.upper()}_CC_\1", size) + "]"
+                if size else ""),
+            "ref": f"g->{prm.name}" if size else f"&g->{prm.name}",
+            "count": count[prm.size], "check": prm.check, "switch": prm.switch,
+            "off": _c_number(prm.off) if prm.off is not None else None,
+            "loop": _CHECK_LOOP[prm.size]})
+        if prm.switch and prm.switch not in [s["name"] for s in switches]:
+            switches.append({"name": prm.switch,
+                             "params": [p.name for p in law.parameters
+                                        if p.switch == prm.switch]})
+    sizes = _symbol_sizes(law)
+    count["row"] = sz["n_max"]
+    modes = {}
+    for mode in ("step", "rhs"):
+        stores = _stores(law, mode)
+        base = _c_base(law, stores)
+        modes[mode] = {k.domain: c_kernel(k, sizes, base, stores) for k in law.kernels}
+        modes[mode]["locals"] = _locals(law, mode, stores, count)
+        used = symbols_used(law.kernels, stores)
+        modes[mode]["switched"] = [p_ for p_ in params if p_["switch"] and p_["name"] in used]
+    (std, p), (basefn, pb) = law.regressors
+    py_params = [{"name": p_.name, "size": p_.size, "default": repr(float(p_.default)),
+                  "check": p_.check, "switch": p_.switch,
+                  "off": None if p_.off is None else repr(float(p_.off))}
+                 for p_ in law.parameters]
     return {
-        "robot": meta["robot"],
-        "n": int(meta["n"]),
-        "n_act": sum(acts),
-        "p": p,
-        "pb": pb,
-        "p_max": max(p, pb),
-        "actuators": acts,
-        "joint_of": [i for i, m in enumerate(acts) for _ in range(m)],
-        "m_of": [m for m in acts for _ in range(m)],
-        "guard": f"{meta['robot'].upper()}_CONCURRENT_H",
+        "robot": robot, **{k: int(v) for k, v in sz.items()},
+        "actuators": list(law.actuators), "joint_of": list(joint_of), "m_of": list(m_of),
+        "guard": f"{robot.upper()}_CONCURRENT_H",
+        "params": params, "switches": switches, "modes": modes,
+        "regressor": f"{robot}_{std}", "base_regressor": f"{robot}_{basefn}",
+        "py_config": {
+            "n": int(sz["n"]), "n_act": int(sz["n_act"]), "p": int(sz["p"]),
+            "pb": int(sz["pb"]), "n_max": int(sz["n_max"]), "actuators": list(law.actuators),
+            "joint_of": list(joint_of), "m_of": list(m_of),
+            "regressors": [std, basefn], "switches": [s["name"] for s in switches],
+            "parameters": py_params,
+            "kernels": [{"domain": k.domain, "outputs": numpy_kernel(k, sizes)}
+                        for k in law.kernels]},
     }

@@ -17,7 +17,8 @@ from . import _runtime
 
 __all__ = [
     "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES", "THETA",
-    "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend", "ConcurrentController",
+    "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
+    "ConcurrentController",
     "fk",
     "jacobian",
     "inertia",
@@ -167,7 +168,9 @@ _SIGNATURES = {
         (("Yb", 3, 9), ),
     ),
 }
-_LIB = _runtime.Library(__file__, ROBOT, _SIGNATURES)
+#: C sources of the library, in compile order.
+_C_SOURCES = ['planar3.c', 'planar3_api.c', 'planar3_concurrent.c']
+_LIB = _runtime.Library(__file__, ROBOT, _SIGNATURES, _C_SOURCES)
 
 
 def base_params(theta=THETA):
@@ -383,11 +386,125 @@ def base_regressor(q, qd, v, vd):
     return _base_regressor(q, qd, v, vd)
 
 
-from ._concurrent import make_controller_class as _make_controller_class  # noqa: E402
+
+from ._concurrent import make_controller_class as _make_concurrent  # noqa: E402
 
 #: Adaptive failure-compensation controller of the concurrently actuated joints (see
-#: ``planar3_concurrent.h``); ``ConcurrentController(lam=..., K=..., Gamma=..., gamma=...,
-#: theta0=None, dt=1e-3)``, ``u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref)``.
-ConcurrentController = _make_controller_class(
-    _LIB, N_JOINTS, ACTUATORS, len(PARAM_NAMES), len(BASE_PARAM_NAMES), THETA, BASE_MAP,
-    regressor, base_regressor)
+#: planar3_concurrent.h); u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref).
+_CONCURRENT_CONFIG = {'n': 3,
+     'n_act': 6,
+     'p': 30,
+     'pb': 9,
+     'n_max': 30,
+     'actuators': [2, 2, 2],
+     'joint_of': [0, 0, 1, 1, 2, 2],
+     'm_of': [2, 2, 2, 2, 2, 2],
+     'regressors': ['regressor', 'base_regressor'],
+     'switches': ['project_theta', 'project_p', 'saturate'],
+     'parameters': [{'name': 'lam',
+                     'size': 'joint',
+                     'default': '5.0',
+                     'check': 'positive',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'K',
+                     'size': 'actuator',
+                     'default': '10.0',
+                     'check': 'positive',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'Gamma',
+                     'size': 'estimate',
+                     'default': '1.0',
+                     'check': 'positive',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'gamma',
+                     'size': 'actuator',
+                     'default': '1.0',
+                     'check': 'positive',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'sigma',
+                     'size': 'scalar',
+                     'default': '0.0',
+                     'check': 'nonnegative',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'deadzone',
+                     'size': 'scalar',
+                     'default': '0.0',
+                     'check': 'nonnegative',
+                     'switch': None,
+                     'off': None},
+                    {'name': 'theta_min',
+                     'size': 'param',
+                     'default': '-inf',
+                     'check': '',
+                     'switch': 'project_theta',
+                     'off': '-inf'},
+                    {'name': 'theta_max',
+                     'size': 'param',
+                     'default': 'inf',
+                     'check': '',
+                     'switch': 'project_theta',
+                     'off': 'inf'},
+                    {'name': 'p_min',
+                     'size': 'scalar',
+                     'default': '-inf',
+                     'check': '',
+                     'switch': 'project_p',
+                     'off': '-inf'},
+                    {'name': 'p_max',
+                     'size': 'scalar',
+                     'default': 'inf',
+                     'check': '',
+                     'switch': 'project_p',
+                     'off': 'inf'},
+                    {'name': 'u_max',
+                     'size': 'actuator',
+                     'default': 'inf',
+                     'check': 'positive',
+                     'switch': 'saturate',
+                     'off': 'inf'},
+                    {'name': 'dt',
+                     'size': 'scalar',
+                     'default': '0.001',
+                     'check': 'positive',
+                     'switch': None,
+                     'off': None}],
+     'kernels': [{'domain': 'joint',
+                  'outputs': [('r', 'lam*(q - q_ref) + qd - qd_ref'),
+                              ('v', '-lam*(q - q_ref) + qd_ref'),
+                              ('vd', '-lam*(qd - qd_ref) + qdd_ref'),
+                              ('rho',
+                               'numpy.select([numpy.less_equal(abs(r), deadzone),True], [0,r], '
+                               'default=numpy.nan)')]},
+                 {'domain': 'actuator_sum',
+                  'outputs': [('Y_theta', 'numpy.sum(theta_hat*Y[J], axis=1)')]},
+                 {'domain': 'actuator',
+                  'outputs': [('u_raw', '-K*r[J] + Y_theta + p_hat'),
+                              ('u_lo',
+                               'numpy.select([numpy.less(u_raw, -u_max),True], [-u_max,u_raw], '
+                               'default=numpy.nan)'),
+                              ('u',
+                               'numpy.select([numpy.greater(u_lo, u_max),True], [u_max,u_lo], '
+                               'default=numpy.nan)'),
+                              ('dp', '-gamma*(p_hat*sigma + rho[J])'),
+                              ('p_next_raw', 'dp*dt + p_hat'),
+                              ('p_next_lo',
+                               'numpy.select([numpy.less(p_next_raw, p_min),True], '
+                               '[p_min,p_next_raw], default=numpy.nan)'),
+                              ('p_next',
+                               'numpy.select([numpy.greater(p_next_lo, p_max),True], '
+                               '[p_max,p_next_lo], default=numpy.nan)')]},
+                 {'domain': 'estimate',
+                  'outputs': [('dtheta', '-Gamma*(rho[J][:, None]*Y[J] + sigma*theta_hat)'),
+                              ('theta_next_raw', 'dt*dtheta + theta_hat'),
+                              ('theta_next_lo',
+                               'numpy.select([numpy.less(theta_next_raw, theta_min),True], '
+                               '[theta_min,theta_next_raw], default=numpy.nan)'),
+                              ('theta_next',
+                               'numpy.select([numpy.greater(theta_next_lo, theta_max),True], '
+                               '[theta_max,theta_next_lo], default=numpy.nan)')]}]}
+ConcurrentController = _make_concurrent(_LIB, _CONCURRENT_CONFIG, THETA, BASE_MAP)

@@ -1,10 +1,15 @@
 # generated from codegen/controllers/concurrent_runtime.py, do not edit
-"""Python side of the generated concurrent-actuation controller (docs/conventions.md).
+"""Python side of the generated concurrent-actuation controller.
 
 Copied verbatim into every generated package as ``_concurrent.py``; it depends on numpy and the
-package's ``_runtime`` only. :class:`ConcurrentController` owns a C state struct (laid out here
-from the same sizes the header was rendered with) and calls ``<robot>_concurrent_step`` of the
-compiled library; without a C compiler it runs the same update laws in numpy.
+package's ``_runtime`` only. :class:`ConcurrentController` owns a state struct laid out, like the
+C header, from the law's parameter table (``config["parameters"]``). With the compiled library
+it calls ``<robot>_concurrent_step`` / ``_rhs`` of the C controller. Without a C compiler it
+evaluates the law's kernels printed as numpy code (``config["kernels"]``, from the same
+definition the C loops were printed from) around the package's regressor, which then comes
+from the CasADi fallback (so the fallback needs casadi for the regressor, numpy for the law).
+No formula of the law is written here: see docs/algorithms.md of failsafe-dyn and
+``derive/concurrent.py``, where it is defined.
 """
 
 from __future__ import annotations
@@ -15,20 +20,28 @@ import numpy as np
 
 __all__ = ["ConcurrentController", "make_controller_class"]
 
+_SIGNALS = ("q", "qd", "q_ref", "qd_ref", "qdd_ref")
 
-def _struct_types(n: int, na: int, npmax: int):
+
+def _sizes(cfg: dict) -> dict:
+    n, na, nmax = cfg["n"], cfg["n_act"], cfg["n_max"]
+    return {"joint": n, "actuator": na, "estimate": na * nmax, "param": nmax, "scalar": 1}
+
+
+def _struct_types(cfg: dict):
+    """``(Gains, State)`` ctypes structures, field for field as in ``<robot>_concurrent.h``."""
     d = ctypes.c_double
+    size = _sizes(cfg)
+    fields = [("use_base", ctypes.c_int)] + [(s, ctypes.c_int) for s in cfg["switches"]]
+    for prm in cfg["parameters"]:
+        fields.append((prm["name"], d if prm["size"] == "scalar" else d * size[prm["size"]]))
 
     class Gains(ctypes.Structure):
-        _fields_ = [("use_base", ctypes.c_int), ("dt", d), ("lam", d * n), ("K", d * na),
-                    ("Gamma", (d * npmax) * na), ("gamma", d * na), ("sigma", d),
-                    ("deadzone", d), ("projection", ctypes.c_int), ("theta_min", d * npmax),
-                    ("theta_max", d * npmax), ("p_min", d), ("p_max", d),
-                    ("saturate", ctypes.c_int), ("u_max", d * na)]
+        _fields_ = fields
 
     class State(ctypes.Structure):
-        _fields_ = [("g", Gains), ("theta_hat", (d * npmax) * na), ("p_hat", d * na),
-                    ("r", d * n)]
+        _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
+                    ("p_hat", d * size["actuator"]), ("r", d * size["joint"])]
 
     return Gains, State
 
@@ -47,78 +60,104 @@ class ConcurrentController:
 
     Parameters
     ----------
-    lam : float or (n,) array_like
-        ``lambda`` of ``r = de/dt + lambda e`` (1/s), > 0.
-    K : float or (n_act,) array_like
-        Feedback gains ``K_ij`` > 0, per actuator (joint-major order).
-    Gamma : float, (np,) or (n_act, np) array_like
-        Diagonal adaptation gains ``Gamma_ij`` > 0 of the parameter estimates.
-    gamma : float or (n_act,) array_like
-        Adaptation gains ``gamma_ij`` > 0 of the offset estimates ``p_hat``.
     theta0 : (np,) array_like, optional
         Initial estimate of the whole parameter vector (default the nominal ``THETA``, or its
         base parameters when ``use_base``); each actuator starts with ``theta0 / m_i``.
-    dt : float
-        Control period (s): one :meth:`step` advances the estimates by forward Euler over it.
     use_base : bool
         Estimate the base parameters (``np = pb``) instead of the standard ones (``np = p``).
-    sigma : float
-        sigma-modification gain (0: off).
-    deadzone : float
-        No adaptation while ``|r_i| <= deadzone`` (0: off).
-    bounds : (lo, hi) of (np,) arrays, optional
-        Box projection of each actuator's estimate ``theta_hat_ij`` (off when ``None``).
+    theta_bounds : (lo, hi) of scalars or (np,) arrays, optional
+        Box projection of each actuator's estimate (sets ``theta_min``, ``theta_max``).
     p_bounds : (lo, hi) floats, optional
-        Bounds of each ``p_hat_ij`` when ``bounds`` is given (default unbounded).
+        Bounds of each ``p_hat_ij`` (sets ``p_min``, ``p_max``), independent of
+        ``theta_bounds``.
     u_max : float or (n_act,) array_like, optional
         Per-actuator torque saturation (off when ``None``).
+    **gains
+        The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
+        (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``deadzone``,
+        ``dt``); each a scalar or an array of its size.
 
     Notes
     -----
     ``step`` returns the commands ``u`` (n_act,) ordered joint-major. Every actuator keeps
-    integrating its estimates whether it failed or not.
+    integrating its estimates whether it failed or not. Each law parameter is also a read-only
+    attribute (``ctrl.lam`` (n,), ``ctrl.Gamma`` (n_act, np), ``ctrl.sigma`` float, ...).
     """
 
     # filled in by make_controller_class for one robot
-    _n = _na = _p = _pb = 0
-    _actuators: tuple = ()
+    _cfg: dict = {}
     _library = None
     _theta_nominal = None
     _base_map = None
-    _regressors: dict = {}
+    #: ``{name: (size, default, check, switch)}`` of the law's parameters.
+    PARAMETERS: dict = {}
 
-    def __init__(self, lam=5.0, K=10.0, Gamma=1.0, gamma=10.0, theta0=None, dt=1e-3,
-                 use_base=False, sigma=0.0, deadzone=0.0, bounds=None, p_bounds=None,
-                 u_max=None):
-        n, na = self._n, self._na
+    def __init__(self, theta0=None, use_base=False, theta_bounds=None, p_bounds=None,
+                 u_max=None, **gains):
+        cfg = self._cfg
         self.use_base = bool(use_base)
-        self.np = self._pb if self.use_base else self._p
-        npmax = max(self._p, self._pb)
-        self._Gains, self._State = _struct_types(n, na, npmax)
-        if dt <= 0:
-            raise ValueError(f"dt must be positive, got {dt}")
-        self.dt = float(dt)
-        self.lam = _broadcast(lam, (n,), "lam")
-        self.K = _broadcast(K, (na,), "K")
-        self.Gamma = _broadcast(Gamma, (na, self.np), "Gamma")
-        self.gamma = _broadcast(gamma, (na,), "gamma")
-        for name in ("lam", "K", "Gamma", "gamma"):
-            if not np.all(getattr(self, name) > 0):
-                raise ValueError(f"{name} must be positive")
-        if sigma < 0 or deadzone < 0:
-            raise ValueError("sigma and deadzone must be non-negative")
-        self.sigma, self.deadzone = float(sigma), float(deadzone)
-        self.bounds = None if bounds is None else (
-            _broadcast(bounds[0], (self.np,), "bounds[0]"),
-            _broadcast(bounds[1], (self.np,), "bounds[1]"))
-        self.p_bounds = (-np.inf, np.inf) if p_bounds is None else tuple(map(float, p_bounds))
-        self.u_max = None if u_max is None else _broadcast(u_max, (na,), "u_max")
-        self.joint_of = np.repeat(np.arange(n), self._actuators)
-        self.m_of = np.asarray(self._actuators, dtype=float)[self.joint_of]
+        self.np = cfg["pb"] if self.use_base else cfg["p"]
+        self._Gains, self._State = _struct_types(cfg)
+        unknown = sorted(set(gains) - set(self.PARAMETERS))
+        if unknown:
+            raise TypeError(f"unknown controller parameters {unknown}; known: "
+                            f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds")
+        explicit = {"theta_min": None, "theta_max": None, "p_min": None, "p_max": None}
+        if theta_bounds is not None:
+            explicit["theta_min"], explicit["theta_max"] = theta_bounds
+        if p_bounds is not None:
+            explicit["p_min"], explicit["p_max"] = p_bounds
+        explicit["u_max"] = u_max
+        clash = sorted(k for k in explicit if k in gains)
+        if clash:
+            raise TypeError(f"give {clash} through theta_bounds, p_bounds or u_max")
+        size = _sizes(cfg)
+        self._values = {}
+        self._on = {s: False for s in cfg["switches"]}
+        for prm in cfg["parameters"]:
+            name = prm["name"]
+            value = explicit.get(name) if name in explicit else gains.get(name)
+            if value is None:
+                value = float(prm["default"])
+            elif prm["switch"]:
+                self._on[prm["switch"]] = True
+            self._values[name] = self._shaped(name, prm["size"], value, size)
+        for prm in cfg["parameters"]:
+            in_use = prm["switch"] is None or self._on[prm["switch"]]
+            if in_use and prm["check"]:
+                used = self._used(prm["size"], self._values[prm["name"]])
+                ok = used > 0 if prm["check"] == "positive" else used >= 0
+                if not np.all(ok):
+                    word = "positive" if prm["check"] == "positive" else "non-negative"
+                    raise ValueError(f"{prm['name']} must be {word}")
+        for prm in cfg["parameters"]:  # read-only attributes in the caller's shapes
+            value = self._used(prm["size"], self._values[prm["name"]]).copy()
+            value.flags.writeable = False
+            setattr(self, prm["name"], float(value[0]) if prm["size"] == "scalar" else value)
         self._state = self._State()
-        self._u = np.zeros(na)
         self._c = None
         self.reset(theta0)
+
+    def _shaped(self, name, kind, value, size):
+        """The full-size float64 array of one parameter (``(n_act, NP)`` for estimates)."""
+        nmax = self._cfg["n_max"]
+        if kind == "estimate":
+            a = np.zeros((self._cfg["n_act"], nmax))
+            a[:, :self.np] = _broadcast(value, (self._cfg["n_act"], self.np), name)
+            a[:, self.np:] = 1.0  # unused padding, any valid value
+            return a
+        if kind == "param":
+            a = np.zeros(nmax)
+            a[:self.np] = _broadcast(value, (self.np,), name)
+            return a
+        return _broadcast(value, (size[kind],), name)
+
+    def _used(self, kind, a):
+        if kind == "estimate":
+            return a[:, :self.np]
+        if kind == "param":
+            return a[:self.np]
+        return a
 
     # -- state -----------------------------------------------------------------------------
     def reset(self, theta0=None):
@@ -131,23 +170,19 @@ class ConcurrentController:
         if theta0.shape != (self.np,):
             raise ValueError(f"theta0 must have shape ({self.np},), got {theta0.shape}")
         g = self._state.g
-        g.use_base, g.dt, g.sigma, g.deadzone = int(self.use_base), self.dt, self.sigma, \
-            self.deadzone
-        self._view(g.lam)[:] = self.lam
-        self._view(g.K)[:] = self.K
-        self._view(g.Gamma)[:, :self.np] = self.Gamma
-        self._view(g.gamma)[:] = self.gamma
-        g.projection = int(self.bounds is not None)
-        if self.bounds is not None:
-            self._view(g.theta_min)[:self.np] = self.bounds[0]
-            self._view(g.theta_max)[:self.np] = self.bounds[1]
-        g.p_min, g.p_max = self.p_bounds
-        g.saturate = int(self.u_max is not None)
-        if self.u_max is not None:
-            self._view(g.u_max)[:] = self.u_max
-        th = self._view(self._state.theta_hat)
+        g.use_base = int(self.use_base)
+        for s, on in self._on.items():
+            setattr(g, s, int(on))
+        for name, value in self._values.items():
+            field = getattr(g, name)
+            if isinstance(field, float):
+                setattr(g, name, float(value.reshape(-1)[0]))
+            else:
+                self._view(field)[:] = value.reshape(-1)
+        m_of = np.asarray(self._cfg["m_of"], dtype=float)
+        th = self._theta_block()
         th[:] = 0.0
-        th[:, :self.np] = theta0[None, :] / self.m_of[:, None]
+        th[:, :self.np] = theta0[None, :] / m_of[:, None]
         self._view(self._state.p_hat)[:] = 0.0
         self._view(self._state.r)[:] = 0.0
 
@@ -155,10 +190,13 @@ class ConcurrentController:
     def _view(carray) -> np.ndarray:
         return np.ctypeslib.as_array(carray)
 
+    def _theta_block(self) -> np.ndarray:
+        return self._view(self._state.theta_hat).reshape(self._cfg["n_act"], self._cfg["n_max"])
+
     @property
     def theta_hat(self) -> np.ndarray:
         """Estimates (n_act, np), one row per actuator (a copy)."""
-        return self._view(self._state.theta_hat)[:, :self.np].copy()
+        return self._theta_block()[:, :self.np].copy()
 
     @property
     def p_hat(self) -> np.ndarray:
@@ -170,11 +208,25 @@ class ConcurrentController:
         """Filtered tracking error ``r`` (n,) of the last step."""
         return self._view(self._state.r).copy()
 
+    @property
+    def backend(self) -> str:
+        """``"c"`` (compiled glue and law) or ``"casadi"`` (serialized law functions)."""
+        if self._c is None:
+            self._bind()
+        return "c" if self._c else "casadi"
+
     # -- stepping --------------------------------------------------------------------------
-    def _bind_c(self):
+    def _bind(self):
         lib = self._library
         lib.load()
+        n = self._cfg["n"]
+        self._in = np.zeros((5, n))
         if lib.backend != "c":
+            name = self._cfg["regressors"][1 if self.use_base else 0]
+            self._regressor = lib.function(name)
+            self._kernels = [(k["domain"], [(o, compile(code, f"<{o}>", "eval"))
+                                            for o, code in k["outputs"]])
+                             for k in self._cfg["kernels"]]
             self._c = False
             return
         cd = lib._cdll
@@ -189,32 +241,64 @@ class ConcurrentController:
         size.restype = ctypes.c_long
         if size() != ctypes.sizeof(self._State):
             raise RuntimeError(f"{robot}: controller state layout differs from the library")
-        self._in = np.zeros((5, self._n))
         self._addr = [self._in[k].ctypes.data for k in range(5)]
         self._c = (step, rhs)
 
-    def _inputs_to_c(self, *signals) -> bool:
-        """Copy the five input signals into the C buffers; False on the numpy fallback."""
+    def _law_outputs(self, signals):
+        """The law's outputs at the current state, by the numpy kernels (fallback).
+
+        Returns ``u, theta_next (n_act * NP), p_next, dtheta (n_act * NP), dp, r``.
+        """
+        cfg, npu = self._cfg, self.np
+        ns = {"numpy": np, "J": np.asarray(cfg["joint_of"])}
+        for name, x in zip(_SIGNALS, signals):
+            ns[name] = np.asarray(x, dtype=float).reshape(cfg["n"])
+        th = self._theta_block()
+        ns["theta_hat"] = th[:, :npu].copy()
+        ns["p_hat"] = self._view(self._state.p_hat).copy()
+        for prm in cfg["parameters"]:
+            value = self._used(prm["size"], self._values[prm["name"]])
+            if prm["switch"] and not self._on[prm["switch"]]:
+                value = np.full(value.shape, float(prm["off"]))
+            ns[prm["name"]] = float(value[0]) if prm["size"] == "scalar" else value
+        for domain, outputs in self._kernels:
+            for name, code in outputs:
+                ns[name] = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
+            if domain == "joint":
+                ns["Y"] = np.asarray(self._regressor(ns["q"], ns["qd"], ns["v"], ns["vd"]),
+                                     dtype=float).reshape(cfg["n"], npu)
+        full = []
+        for name, fill in (("theta_next", th), ("dtheta", np.zeros_like(th))):
+            block = fill.copy()
+            block[:, :npu] = ns[name]
+            full.append(block.reshape(-1))
+        u = np.broadcast_to(ns["u"], (cfg["n_act"],)).copy()
+        p_next = np.broadcast_to(ns["p_next"], (cfg["n_act"],)).copy()
+        dp = np.broadcast_to(ns["dp"], (cfg["n_act"],)).copy()
+        return u, full[0], p_next, full[1], dp, ns["r"].copy()
+
+    def _call(self, which, signals, outputs):
         if self._c is None:
-            self._bind_c()
-        if self._c:
-            for k, x in enumerate(signals):
-                self._in[k] = x
-        return bool(self._c)
+            self._bind()
+        if not self._c:
+            return False
+        for k, x in enumerate(signals):
+            self._in[k] = x
+        status = self._c[which](ctypes.addressof(self._state), *self._addr,
+                                *[o.ctypes.data for o in outputs])
+        if status != 0:
+            raise RuntimeError(f"{self._library.robot}: controller returned status {status}")
+        return True
 
     def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
         """Commands ``u`` (n_act,) at the current estimates, then advance them over ``dt``."""
-        if self._inputs_to_c(q, qd, q_ref, qd_ref, qdd_ref):
-            self._c[0](ctypes.addressof(self._state), *self._addr, self._u.ctypes.data)
-            return self._u.copy()
-        u, dth, dp = self._rhs_numpy(q, qd, q_ref, qd_ref, qdd_ref)
-        th = self._view(self._state.theta_hat)
-        th[:, :self.np] += self.dt * dth
-        ph = self._view(self._state.p_hat)
-        ph += self.dt * dp
-        if self.bounds is not None:
-            np.clip(th[:, :self.np], self.bounds[0], self.bounds[1], out=th[:, :self.np])
-            np.clip(ph, self.p_bounds[0], self.p_bounds[1], out=ph)
+        u = np.empty(self._cfg["n_act"])
+        if self._call(0, (q, qd, q_ref, qd_ref, qdd_ref), [u]):
+            return u
+        u, th, ph, _, _, r = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+        self._view(self._state.theta_hat)[:] = th
+        self._view(self._state.p_hat)[:] = ph
+        self._view(self._state.r)[:] = r
         return u
 
     def rhs(self, q, qd, q_ref, qd_ref, qdd_ref):
@@ -222,42 +306,22 @@ class ConcurrentController:
 
         The estimates are not changed.
         """
-        if self._inputs_to_c(q, qd, q_ref, qd_ref, qdd_ref):
-            u = np.zeros(self._na)
-            dth = np.zeros((self._na, self._view(self._state.theta_hat).shape[1]))
-            dp = np.zeros(self._na)
-            self._c[1](ctypes.addressof(self._state), *self._addr, u.ctypes.data,
-                       dth.ctypes.data, dp.ctypes.data)
-            return u, dth[:, :self.np], dp
-        return self._rhs_numpy(q, qd, q_ref, qd_ref, qdd_ref)
-
-    def _rhs_numpy(self, q, qd, q_ref, qd_ref, qdd_ref):
-        q, qd, qr, qdr, qddr = (np.asarray(x, dtype=float) for x in
-                                (q, qd, q_ref, qd_ref, qdd_ref))
-        e, ed = q - qr, qd - qdr
-        r = ed + self.lam * e
-        v, vd = qdr - self.lam * e, qddr - self.lam * ed
-        Y = self._regressors["base" if self.use_base else "standard"](q, qd, v, vd)
-        self._view(self._state.r)[:] = r
-        th = self._view(self._state.theta_hat)[:, :self.np]
-        ph = self._view(self._state.p_hat)
-        Yi = Y[self.joint_of]
-        ri = r[self.joint_of]
-        ra = np.where((self.deadzone > 0) & (np.abs(ri) <= self.deadzone), 0.0, ri)
-        u = np.einsum("ak,ak->a", Yi, th) + ph - self.K * ri
-        if self.u_max is not None:
-            u = np.clip(u, -self.u_max, self.u_max)
-        dth = -self.Gamma * (Yi * ra[:, None] + self.sigma * th)
-        dp = -self.gamma * (ra + self.sigma * ph)
-        return u, dth, dp
+        na, nmax = self._cfg["n_act"], self._cfg["n_max"]
+        u, dth, dp = np.empty(na), np.empty(na * nmax), np.empty(na)
+        if not self._call(1, (q, qd, q_ref, qd_ref, qdd_ref), [u, dth, dp]):
+            u, _, _, dth, dp, _ = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+        return u, dth.reshape(na, nmax)[:, :self.np].copy(), dp
 
 
-def make_controller_class(library, n, actuators, p, pb, theta_nominal, base_map, regressor,
-                          base_regressor):
-    """A :class:`ConcurrentController` subclass bound to one generated package."""
-    attrs = dict(_n=int(n), _na=int(sum(actuators)), _p=int(p), _pb=int(pb),
-                 _actuators=tuple(int(m) for m in actuators), _library=library,
+def make_controller_class(library, config: dict, theta_nominal, base_map):
+    """A :class:`ConcurrentController` subclass bound to one generated package.
+
+    ``config`` is the plain-data description rendered into the package's ``__init__.py``:
+    sizes, actuators, law function names, switches and the parameter table.
+    """
+    params = {p["name"]: (p["size"], float(p["default"]), p["check"], p["switch"])
+              for p in config["parameters"]}
+    attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 _base_map=np.asarray(base_map, dtype=float),
-                 _regressors={"standard": regressor, "base": base_regressor})
+                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params)
     return type("ConcurrentController", (ConcurrentController,), attrs)

@@ -7,110 +7,146 @@
 #define NA 6
 #define NP 30
 
-/* joint of each actuator (0-based) and actuator count of that joint */
+/* the actuator table: joint of each actuator (0-based) and actuator count of that joint */
 static const int joint_of[NA] = { 0, 0, 1, 1, 2, 2 };
 static const int m_of[NA] = { 2, 2, 2, 2, 2, 2 };
+static const double off_theta_min[30] = { -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY };
+static const double off_theta_max[30] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
+static const double off_p_min[1] = { -INFINITY };
+static const double off_p_max[1] = { INFINITY };
+static const double off_u_max[6] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
 
 long planar3_concurrent_state_size(void) { return (long)sizeof(planar3_concurrent_state); }
+
+/* 1 when a value x[i * stride + k], i < count, k < used, violates the condition */
+static int violates(const double *x, int count, int stride, int used, int positive) {
+    int i, k;
+    for (i = 0; i < count; ++i)
+        for (k = 0; k < used; ++k) {
+            double v = x[i * stride + k];
+            if (positive ? !(v > 0.0) : !(v >= 0.0)) return 1;
+        }
+    return 0;
+}
 
 int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0) {
     int a, k, np = g->use_base ? 9 : 30;
-    if (g->dt <= 0.0 || g->sigma < 0.0 || g->deadzone < 0.0) return -1;
-    for (k = 0; k < NJ; ++k) if (!(g->lam[k] > 0.0)) return -1;
-    for (a = 0; a < NA; ++a) {
-        if (!(g->K[a] > 0.0) || !(g->gamma[a] > 0.0)) return -1;
-        for (k = 0; k < np; ++k) if (!(g->Gamma[a][k] > 0.0)) return -1;
-    }
+    if (violates(g->lam, NJ, 1, 1, 1)) return -1;
+    if (violates(g->K, NA, 1, 1, 1)) return -1;
+    if (violates(g->Gamma, NA, NP, np, 1)) return -1;
+    if (violates(g->gamma, NA, 1, 1, 1)) return -1;
+    if (violates(&g->sigma, 1, 1, 1, 0)) return -1;
+    if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
+    if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
+    if (violates(&g->dt, 1, 1, 1, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
-        for (k = 0; k < NP; ++k) s->theta_hat[a][k] = k < np ? theta0[k] / m_of[a] : 0.0;
+        for (k = 0; k < NP; ++k) s->theta_hat[a * NP + k] = k < np ? theta0[k] / m_of[a] : 0.0;
         s->p_hat[a] = 0.0;
     }
     for (k = 0; k < NJ; ++k) s->r[k] = 0.0;
     return 0;
 }
 
-/* errors and regressor: r (NJ) and Y (NJ x np, column-major) */
-static int np_and_regressor(const planar3_concurrent_gains *g, const double *q,
-    const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
-    double *r, double *Y) {
-    double v[NJ], vd[NJ];
-    int i;
-    for (i = 0; i < NJ; ++i) {
-        double e = q[i] - q_ref[i], ed = qd[i] - qd_ref[i];
-        r[i] = ed + g->lam[i] * e;
-        v[i] = qd_ref[i] - g->lam[i] * e;
-        vd[i] = qdd_ref[i] - g->lam[i] * ed;
-    }
-    if (g->use_base) {
-        planar3_base_regressor(q, qd, v, vd, Y);
-        return 9;
-    }
-    planar3_regressor(q, qd, v, vd, Y);
-    return 30;
-}
-
-static double command(const planar3_concurrent_gains *g, int a, const double *y, int np,
-    const double *th, double p, double ri) {
-    double u = p - g->K[a] * ri;
-    int k;
-    for (k = 0; k < np; ++k) u += y[k] * th[k];
-    if (g->saturate) {
-        if (u > g->u_max[a]) u = g->u_max[a];
-        if (u < -g->u_max[a]) u = -g->u_max[a];
-    }
-    return u;
-}
-
-int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
-    const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
-    double *u, double *dtheta, double *dp) {
-    const planar3_concurrent_gains *g = &s->g;
-    double r[NJ], Y[NJ * NP], y[NP];
-    int a, k, np = np_and_regressor(g, q, qd, q_ref, qd_ref, qdd_ref, r, Y), last = -1;
-    for (a = 0; a < NA; ++a) {
-        int i = joint_of[a];
-        double ra = (g->deadzone > 0.0 && fabs(r[i]) <= g->deadzone) ? 0.0 : r[i];
-        if (i != last) { for (k = 0; k < np; ++k) y[k] = Y[i + NJ * k]; last = i; }
-        u[a] = command(g, a, y, np, s->theta_hat[a], s->p_hat[a], r[i]);
-        for (k = 0; k < NP; ++k)
-            dtheta[a * NP + k] = k < np
-                ? -g->Gamma[a][k] * (y[k] * ra + g->sigma * s->theta_hat[a][k]) : 0.0;
-        dp[a] = -g->gamma[a] * (ra + g->sigma * s->p_hat[a]);
-    }
-    return 0;
-}
-
+/* One discrete step: the law's kernels (derive/concurrent.py) with their results stored into
+ * the state; the commands use the estimates before the step. */
 int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double Y[NJ * NP], y[NP];
-    const double dt = g->dt, sg = g->sigma;
-    int a, k, np = np_and_regressor(g, q, qd, q_ref, qd_ref, qdd_ref, s->r, Y), last = -1;
-    for (a = 0; a < NA; ++a) {
-        int i = joint_of[a];
-        double ri = s->r[i];
-        double ra = (g->deadzone > 0.0 && fabs(ri) <= g->deadzone) ? 0.0 : ri;
-        double *th = s->theta_hat[a];
-        const double *G = g->Gamma[a];
-        if (i != last) { for (k = 0; k < np; ++k) y[k] = Y[i + NJ * k]; last = i; }
-        u[a] = command(g, a, y, np, th, s->p_hat[a], ri);
-        if (sg > 0.0) {
-            for (k = 0; k < np; ++k) th[k] -= dt * G[k] * (y[k] * ra + sg * th[k]);
-        } else {
-            for (k = 0; k < np; ++k) th[k] -= dt * G[k] * y[k] * ra;
-        }
-        s->p_hat[a] -= dt * g->gamma[a] * (ra + sg * s->p_hat[a]);
-        if (g->projection) {
-            for (k = 0; k < np; ++k) {
-                if (th[k] < g->theta_min[k]) th[k] = g->theta_min[k];
-                if (th[k] > g->theta_max[k]) th[k] = g->theta_max[k];
-            }
-            if (s->p_hat[a] < g->p_min) s->p_hat[a] = g->p_min;
-            if (s->p_hat[a] > g->p_max) s->p_hat[a] = g->p_max;
-        }
+    const double *theta_min = g->project_theta ? g->theta_min : off_theta_min;
+    const double *theta_max = g->project_theta ? g->theta_max : off_theta_max;
+    const double *p_min = g->project_p ? &g->p_min : off_p_min;
+    const double *p_max = g->project_p ? &g->p_max : off_p_max;
+    const double *u_max = g->saturate ? g->u_max : off_u_max;
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], Y[NJ * NP];
+    const int np = g->use_base ? 9 : 30;
+    int i, a, k, status, last = -1;
+    for (i = 0; i < NJ; ++i) {
+        const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+        const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+        const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+        const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+        s->r[i] = r_;
+        v[i] = v_;
+        vd[i] = vd_;
+        rho[i] = rho_;
     }
+    status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
+    if (status != 0) return status;
+    for (a = 0; a < NA; ++a) {
+        i = joint_of[a];
+        if (i != last) { for (k = 0; k < np; ++k) y[k] = Y[i + NJ * k]; last = i; }
+        {
+            double Y_theta_ = 0.0;
+            for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
+            Y_theta[a] = Y_theta_;
+        }
+        {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = ((p_next_raw_ < p_min[0]) ? (p_min[0]) : (p_next_raw_));
+            const double p_next_ = ((p_next_lo_ > p_max[0]) ? (p_max[0]) : (p_next_lo_));
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = ((theta_next_raw_ < theta_min[k]) ? (theta_min[k]) : (theta_next_raw_));
+                const double theta_next_ = ((theta_next_lo_ > theta_max[k]) ? (theta_max[k]) : (theta_next_lo_));
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        }
+}
+    return 0;
+}
+
+/* The continuous-time right-hand side: the same kernels, results stored to the outputs. */
+int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
+    const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
+    double *u, double *dtheta, double *dp) {
+    const planar3_concurrent_gains *g = &s->g;
+    const double *u_max = g->saturate ? g->u_max : off_u_max;
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
+    const int np = g->use_base ? 9 : 30;
+    int i, a, k, status, last = -1;
+    for (i = 0; i < NJ; ++i) {
+        const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+        const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+        const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+        const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+        r[i] = r_;
+        v[i] = v_;
+        vd[i] = vd_;
+        rho[i] = rho_;
+    }
+    status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
+    if (status != 0) return status;
+    for (a = 0; a < NA; ++a) {
+        i = joint_of[a];
+        if (i != last) { for (k = 0; k < np; ++k) y[k] = Y[i + NJ * k]; last = i; }
+        {
+            double Y_theta_ = 0.0;
+            for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
+            Y_theta[a] = Y_theta_;
+        }
+        {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                dtheta[a * NP + k] = dtheta_;
+            }
+            u[a] = u_;
+            dp[a] = dp_;
+        }
+        for (k = np; k < NP; ++k) dtheta[a * NP + k] = 0.0;  /* entries not estimated */
+}
     return 0;
 }

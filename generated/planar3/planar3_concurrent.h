@@ -3,24 +3,19 @@
  * Adaptive actuator-failure compensation for the concurrently actuated joints of planar3.
  *
  * Joint i is driven by m_i actuators in parallel (m = [2, 2, 2], 6 in all),
- * numbered joint-major: actuator index a = (all actuators of joint 1, then joint 2, ...).
- * Per actuator (i, j), with e = q - q_d, r = de/dt + lam e, v = qd_d - lam e,
- * vd = qdd_d - lam de/dt and Y_i the i-th row of the regressor Y(q, qd, v, vd):
+ * numbered joint-major: actuator a = (all actuators of joint 1, then joint 2, ...). Every
+ * actuator, failed or not, commands u_ij = Y_i theta_hat_ij + p_hat_ij - K_ij r_i and adapts
+ * its estimates theta_hat_ij, p_hat_ij; the law, its options and its discrete step are
+ * specified in docs/algorithms.md of failsafe-dyn (its formulas are printed from the one
+ * definition in derive/concurrent.py). It evaluates planar3_regressor (standard
+ * parameters) or planar3_base_regressor (base parameters) of planar3.h.
  *
- *     u_ij          = Y_i theta_hat_ij + p_hat_ij - K_ij r_i
- *     d theta_hat_ij/dt = -Gamma_ij (Y_i^T r_i + sigma theta_hat_ij)
- *     d p_hat_ij/dt     = -gamma_ij (r_i + sigma p_hat_ij)
- *
- * Gamma_ij is diagonal (its diagonal is stored). Every actuator keeps integrating its
- * estimates whether it has failed or not: the controller does not know which failed.
- * Options, each off when zero: sigma-modification (sigma), a dead-zone on r (|r_i| <= deadzone
- * stops adaptation), box projection of the estimates (projection != 0: theta_min/theta_max
- * bound each actuator's own estimate theta_hat_ij component-wise, p_min/p_max bound p_hat_ij),
- * and torque saturation (saturate != 0: |u_ij| <= u_max[a]).
- *
- * Estimates are the standard parameters (30, order of PARAM_NAMES) when use_base == 0,
- * or the base parameters (9, order of BASE_PARAM_NAMES) when use_base == 1; the first
- * 30 or 9 entries of each row are used (PLANAR3_CC_NP = 30).
+ * Estimates: row a of theta_hat (row-major, PLANAR3_CC_NP = 30 per row) is
+ * actuator a's estimate of the standard parameters (30, order of PARAM_NAMES) when
+ * use_base == 0, or of the base parameters (9, order of BASE_PARAM_NAMES) when
+ * use_base == 1; only the first 30 or 9 entries of a row are used. Gamma and
+ * theta_min/theta_max follow the same layout. An option with a switch is off while its
+ * switch is 0 (its fields are then ignored).
  * Units: q in rad | m, torques in N m | N, dt in s. No allocation; reentrant (all state is in
  * the struct the caller owns).
  */
@@ -37,44 +32,48 @@ extern "C" {
 
 /** Gains and options (set by the caller before init). */
 typedef struct {
-    int use_base;                                   /* 0: standard, 1: base parameters */
-    double dt;                                      /* control period, s */
-    double lam[3];                              /* lambda per joint, 1/s, > 0 */
-    double K[6];                             /* K_ij > 0 */
-    double Gamma[6][30];                  /* diagonal of Gamma_ij, > 0 */
-    double gamma[6];                         /* gamma_ij > 0 */
-    double sigma;                                   /* sigma-modification, 0 = off */
-    double deadzone;                                /* dead-zone on |r_i|, 0 = off */
-    int projection;                                 /* box projection, 0 = off */
-    double theta_min[30], theta_max[30];  /* bounds of each theta_hat_ij */
-    double p_min, p_max;                            /* bounds of each p_hat_ij */
-    int saturate;                                   /* torque saturation, 0 = off */
-    double u_max[6];                         /* |u_ij| <= u_max, N m | N */
+    int use_base;      /* 0: standard, 1: base parameters */
+    int project_theta;  /* 0: off; on: uses theta_min, theta_max */
+    int project_p;  /* 0: off; on: uses p_min, p_max */
+    int saturate;  /* 0: off; on: uses u_max */
+    double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda e, 1/s, > 0 */
+    double K[PLANAR3_CC_NA];  /* feedback gain K_ij, N m s/rad | N s/m, > 0 */
+    double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
+    double gamma[PLANAR3_CC_NA];  /* adaptation gain gamma_ij of p_hat_ij, mixed, > 0 */
+    double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
+    double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
+    double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
+    double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
+    double p_min;  /* lower bound of every p_hat_ij, N m | N */
+    double p_max;  /* upper bound of every p_hat_ij, N m | N */
+    double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, N m | N, > 0 */
+    double dt;  /* control period (forward-Euler step), s, > 0 */
 } planar3_concurrent_gains;
 
 /** Controller state: gains plus the estimates of every actuator. */
 typedef struct {
     planar3_concurrent_gains g;
-    double theta_hat[6][30];             /* one row per actuator */
-    double p_hat[6];
-    double r[3];                                /* last filtered error r */
+    double theta_hat[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* row a: actuator a */
+    double p_hat[PLANAR3_CC_NA];
+    double r[PLANAR3_CC_NJ];                    /* filtered error r of the last step */
 } planar3_concurrent_state;
 
 /** Copy the gains, set theta_hat_ij = theta0 / m_i and p_hat_ij = 0.
  *  theta0: initial estimate of the whole theta (30 or 9 values per use_base).
- *  Returns 0, or -1 when a gain is not positive or dt <= 0. */
+ *  Returns 0, or -1 when a gain in use violates its condition (see the struct). */
 int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0);
 
 /** Commands u (6, joint-major) at the current estimates, then one forward-Euler step
- *  of the update laws over g.dt (projection applied after the step). Returns 0. */
+ *  of the update laws over g.dt (projection applied after the step). Returns 0 or the
+ *  status of the regressor. */
 int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u);
 
 /** Continuous-time right-hand side, for users with their own integrators: commands u
  *  (6), dtheta (6 x PLANAR3_CC_NP, row per actuator) and dp (6);
- *  the state is not changed. Returns 0. */
+ *  the state is not changed. Returns 0 or the status of the regressor. */
 int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp);

@@ -1,20 +1,24 @@
-"""The generated concurrent-actuation controller against an independent numpy implementation.
+"""The generated concurrent-actuation controller against the independent numpy oracle.
 
-The C controller of ``generated/planar3`` (through its Python class) and
-``simulate.controllers.NumpyConcurrentController`` fed with a regressor built from the numeric
-reference (columns ``Y e_k`` by the reference's Slotine-Li torques, no generated code) must
-agree step for step: commands, estimates and offsets.
+Three implementations must agree step for step (commands, estimates, offsets) and in the
+continuous-time right-hand side, with every option on: the compiled C glue around the
+generated law, the package's fallback (the same law evaluated from the serialized CasADi
+functions, no compiler) and ``reference.concurrent.NumpyConcurrentController`` fed with a
+regressor built from the numeric reference (columns ``Y e_k`` by the reference's Slotine-Li
+torques, no generated code).
 """
 
 from __future__ import annotations
+
+import shutil
 
 import numpy as np
 import pytest
 
 import codegen
 from derive.loaders import load_description
-from simulate.controllers import NumpyConcurrentController
 from reference import spatial as ref
+from reference.concurrent import NumpyConcurrentController, tracking_errors
 
 GEN = "generated/planar3"
 
@@ -22,6 +26,19 @@ GEN = "generated/planar3"
 @pytest.fixture(scope="module")
 def pkg():
     return codegen.load(GEN)
+
+
+@pytest.fixture
+def fallback_pkg(tmp_path, monkeypatch):
+    """A copy of the package without a library and without a compiler: CasADi fallback."""
+    dst = tmp_path / "planar3"
+    shutil.copytree(GEN, dst, ignore=shutil.ignore_patterns("build", "__pycache__"))
+    monkeypatch.setenv("CC", "no-such-compiler-for-this-test")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    mod = codegen.load(dst)
+    with pytest.warns(RuntimeWarning, match="CasADi"):
+        assert mod.backend() == "casadi"
+    return mod
 
 
 @pytest.fixture(scope="module")
@@ -38,12 +55,12 @@ def ref_regressor():
     return Y
 
 
-def _trajectory(n, steps, seed):
+def _trajectory(n, steps, seed, scale=1.0):
     rng = np.random.default_rng(seed)
     for k in range(steps):
         t = 1e-3 * k
-        q = rng.uniform(-1, 1, n)
-        qd = rng.uniform(-1, 1, n)
+        q = np.sin(t + np.arange(n)) + scale * rng.uniform(-1, 1, n)
+        qd = np.cos(t + np.arange(n)) + scale * rng.uniform(-1, 1, n)
         qr = np.sin(t + np.arange(n))
         qdr = np.cos(t + np.arange(n))
         qddr = -np.sin(t + np.arange(n))
@@ -53,43 +70,117 @@ def _trajectory(n, steps, seed):
 GAINS = dict(lam=4.0, K=15.0, Gamma=0.3, gamma=2.0)
 
 
+def _every_option(theta0):
+    lo = -np.abs(theta0) - 0.02
+    hi = np.abs(theta0) + 0.02
+    return {"sigma": 0.05, "deadzone": 0.4, "theta_bounds": (lo, hi), "p_bounds": (-0.5, 0.4),
+            "u_max": 6.0}
+
+
+def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
+    gains = {**GAINS, **gains}
+    if use_base:
+        # independent columns of the base regressor: each base parameter's leading standard one
+        leaders = [nm[:-1] if nm not in pkg.PARAM_NAMES else nm for nm in pkg.BASE_PARAM_NAMES]
+        cols = [pkg.PARAM_NAMES.index(nm) for nm in leaders]
+        theta0 = 0.7 * pkg.base_params(pkg.THETA)
+
+        def Y(q, qd, v, vd):
+            return ref_regressor(q, qd, v, vd)[:, cols]
+    else:
+        theta0, Y = 0.7 * pkg.THETA, ref_regressor
+    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, use_base=use_base, **gains, **options)
+    r = NumpyConcurrentController(Y, pkg.ACTUATORS, theta0, 1e-3, **gains, **options)
+    return c, r
+
+
+def _agree(c, r, steps, seed):
+    """Step both along a trajectory; return how often each option was active."""
+    active = {"deadzone": 0, "saturation": 0}
+    for state in _trajectory(len(r.actuators), steps, seed):
+        u_c, dth_c, dp_c = c.rhs(*state)
+        u_r, dth_r, dp_r = r.rhs(*state)
+        np.testing.assert_allclose(u_c, u_r, rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(dth_c, dth_r, rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(dp_c, dp_r, rtol=1e-10, atol=1e-10)
+        r_i = tracking_errors(r.lam, *state)[2]
+        active["deadzone"] += int(np.any(np.abs(r_i) <= r.deadzone))
+        if r.u_max is not None:
+            active["saturation"] += int(np.any(np.abs(u_r) == r.u_max))
+        np.testing.assert_allclose(c.step(*state), u_r, rtol=1e-10, atol=1e-10)
+        r.step(*state)
+        np.testing.assert_allclose(c.theta_hat, r.theta_hat, rtol=1e-10, atol=1e-13)
+        np.testing.assert_allclose(c.p_hat, r.p_hat, rtol=1e-10, atol=1e-13)
+    return active
+
+
 @pytest.mark.parametrize("options", [
     {},
     {"sigma": 0.05},
-    {"deadzone": 0.5},
-    {"u_max": 20.0},
+    {"deadzone": 0.4},
+    {"u_max": 6.0},
+    "every",
 ])
-def test_c_controller_matches_numpy_reference(pkg, ref_regressor, options):
-    theta0 = 0.7 * pkg.THETA
-    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, **GAINS, **options)
-    assert pkg.backend() == "c"
-    kw = {"sigma": options.get("sigma", 0.0), "deadzone": options.get("deadzone", 0.0),
-          "saturation": options.get("u_max")}
-    r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3, **GAINS, **kw)
-    for state in _trajectory(pkg.N_JOINTS, 60, seed=1):
-        u_c = c.step(*state)
-        u_r = r.step(*state)
-        np.testing.assert_allclose(u_c, u_r, rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(c.theta_hat, r.theta_hat, rtol=1e-9, atol=1e-12)
-    np.testing.assert_allclose(c.p_hat, r.p_hat, rtol=1e-9, atol=1e-12)
+def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
+    if options == "every":
+        options = _every_option(0.7 * pkg.THETA)
+    c, r = _controllers(pkg, ref_regressor, options)
+    assert c.backend == "c"
+    active = _agree(c, r, 30, seed=1)
+    if "deadzone" in options:
+        assert active["deadzone"] > 0
+    if "u_max" in options:
+        assert active["saturation"] > 0
+
+
+def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_regressor):
+    options = _every_option(0.7 * fallback_pkg.THETA)
+    c, r = _controllers(fallback_pkg, ref_regressor, options)
+    assert c.backend == "casadi"
+    active = _agree(c, r, 30, seed=5)
+    assert active["deadzone"] > 0 and active["saturation"] > 0
+
+
+@pytest.mark.parametrize("use_base", [False, True])
+def test_c_and_fallback_agree_bit_for_bit_in_spirit(pkg, fallback_pkg, ref_regressor,
+                                                    use_base):
+    """C and the fallback evaluate the same law: agreement far below the oracle tolerance."""
+    options = {"sigma": 0.02, "deadzone": 0.3, "p_bounds": (-0.5, 0.5), "u_max": 8.0}
+    c, _ = _controllers(pkg, ref_regressor, options, use_base=use_base)
+    f, _ = _controllers(fallback_pkg, ref_regressor, options, use_base=use_base)
+    for state in _trajectory(pkg.N_JOINTS, 30, seed=6):
+        np.testing.assert_allclose(c.step(*state), f.step(*state), rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(c.theta_hat, f.theta_hat, rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(c.p_hat, f.p_hat, rtol=1e-13, atol=1e-15)
 
 
 def test_projection_keeps_estimates_in_bounds(pkg, ref_regressor):
     theta0 = pkg.THETA
-    m = np.repeat(pkg.ACTUATORS, pkg.ACTUATORS)[:, None]
-    lo = np.minimum(0.9, 1.1) * np.abs(theta0) / 2 * 0 - 0.05
-    hi = np.abs(theta0) + 0.05
-    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, bounds=(lo, hi), p_bounds=(-1, 1),
-                                 lam=4.0, K=15.0, Gamma=50.0, gamma=50.0)
-    r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3, lam=4.0, K=15.0,
-                                  Gamma=50.0, gamma=50.0, theta_bounds=(lo, hi),
-                                  p_bounds=(-1.0, 1.0))
+    lo = theta0 - 0.05 * np.abs(theta0) - 1e-3
+    hi = theta0 + 0.05 * np.abs(theta0) + 1e-3
+    gains = dict(lam=4.0, K=15.0, Gamma=50.0, gamma=50.0)
+    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, theta_bounds=(lo, hi),
+                                 p_bounds=(-1, 1), **gains)
+    r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3,
+                                  theta_bounds=(lo, hi), p_bounds=(-1.0, 1.0), **gains)
+    hits = 0
     for state in _trajectory(pkg.N_JOINTS, 40, seed=2):
         np.testing.assert_allclose(c.step(*state), r.step(*state), rtol=1e-9, atol=1e-9)
-    th = c.theta_hat
-    assert np.all(th >= lo - 1e-15) and np.all(th <= hi + 1e-15)
-    assert np.all(np.abs(c.p_hat) <= 1.0)
-    assert m.shape[0] == th.shape[0]
+        th = c.theta_hat
+        hits += int(np.any(th == lo) or np.any(th == hi))
+        assert np.all(th >= lo) and np.all(th <= hi)
+        assert np.all(np.abs(c.p_hat) <= 1.0)
+    assert hits > 0  # the bounds were reached, so the projection was exercised
+
+
+def test_p_bounds_apply_without_theta_bounds(pkg, ref_regressor):
+    """Drifted copy fixed: p_hat is projected whether or not theta_bounds is given."""
+    c, r = _controllers(pkg, ref_regressor, {"p_bounds": (-0.01, 0.01)}, gamma=500.0)
+    for state in _trajectory(pkg.N_JOINTS, 20, seed=7):
+        c.step(*state)
+        r.step(*state)
+    assert np.max(np.abs(c.p_hat)) == pytest.approx(0.01)
+    np.testing.assert_allclose(c.p_hat, r.p_hat, rtol=1e-12)
 
 
 def test_initial_shares_and_rhs_consistent_with_step(pkg):
@@ -110,26 +201,46 @@ def test_initial_shares_and_rhs_consistent_with_step(pkg):
         assert u[i] == pytest.approx(u[j])
 
 
-def test_base_parameter_variant_matches_numpy(pkg, ref_regressor):
-    # independent columns of the base regressor: each base parameter's leading standard one
-    leaders = [nm[:-1] if nm not in pkg.PARAM_NAMES else nm for nm in pkg.BASE_PARAM_NAMES]
-    cols = [pkg.PARAM_NAMES.index(nm) for nm in leaders]
+def test_base_parameter_variant_matches_the_oracle(pkg, ref_regressor):
+    c, r = _controllers(pkg, ref_regressor, _every_option(0.7 * pkg.base_params(pkg.THETA)),
+                        use_base=True)
+    _agree(c, r, 30, seed=4)
 
-    def Yb(q, qd, v, vd):
-        return ref_regressor(q, qd, v, vd)[:, cols]
 
-    theta_b0 = 0.7 * pkg.base_params(pkg.THETA)
-    c = pkg.ConcurrentController(theta0=theta_b0, dt=1e-3, use_base=True, **GAINS)
-    r = NumpyConcurrentController(Yb, pkg.ACTUATORS, theta_b0, 1e-3, **GAINS)
-    for state in _trajectory(pkg.N_JOINTS, 40, seed=4):
-        np.testing.assert_allclose(c.step(*state), r.step(*state), rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(c.theta_hat, r.theta_hat, rtol=1e-9, atol=1e-12)
+def test_defaults_are_the_oracles(pkg, ref_regressor):
+    """Drifted copy fixed: the package and the oracle share their defaults (gamma = 1)."""
+    theta0 = 0.7 * pkg.THETA
+    c = pkg.ConcurrentController(theta0=theta0)
+    r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3)
+    _agree(c, r, 10, seed=8)
+
+
+def test_deadzone_boundary_is_inclusive(pkg, ref_regressor):
+    """Drifted copy fixed: no adaptation at |r_i| == deadzone exactly (``<=``)."""
+    q = np.array([0.1, 0.2, 0.3])
+    zero = np.zeros(3)
+    c = pkg.ConcurrentController(lam=2.0, deadzone=0.25)
+    r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, pkg.THETA, 1e-3, lam=2.0,
+                                  deadzone=0.25)
+    # r = qd - qd_ref + lam (q - q_ref) = 2 * 0.125 = 0.25 on joint 1, larger elsewhere
+    q_ref = q - np.array([0.125, 0.5, 0.5])
+    _, dth, dp = c.rhs(q, zero, q_ref, zero, zero)
+    _, dth_r, dp_r = r.rhs(q, zero, q_ref, zero, zero)
+    assert np.all(dp[:2] == 0.0) and np.all(dth[:2] == 0.0)
+    assert np.all(dp[2:] != 0.0)
+    np.testing.assert_allclose(dp, dp_r, rtol=1e-12)
 
 
 @pytest.mark.parametrize("bad", [{"K": -1.0}, {"gamma": 0.0}, {"lam": -2.0}, {"Gamma": 0.0},
-                                 {"dt": 0.0}, {"Gamma": np.ones(7)}])
+                                 {"dt": 0.0}, {"Gamma": np.ones(7)}, {"sigma": -1.0},
+                                 {"u_max": 0.0}])
 def test_invalid_gains_are_refused(pkg, bad):
     kw = dict(GAINS)
     kw.update(bad)
     with pytest.raises(ValueError):
         pkg.ConcurrentController(**kw)
+
+
+def test_unknown_option_is_refused(pkg):
+    with pytest.raises(TypeError, match="saturation"):
+        pkg.ConcurrentController(saturation=3.0)

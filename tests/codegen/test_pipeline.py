@@ -59,7 +59,7 @@ def test_generate_writes_the_package(toy, tmp_path):
         first = f.read_text().splitlines()[0]
         assert "generated from" in first and "do not edit" in first, f.name
     meta = json.loads((tmp_path / "toy2" / "params.json").read_text())
-    assert meta == json.loads(json.dumps(toy.metadata()))
+    assert meta == json.loads(json.dumps(toy.metadata().as_dict()))
 
 
 def test_generated_files_have_no_absolute_paths(toy, tmp_path):
@@ -156,22 +156,29 @@ def test_committed_package_is_up_to_date(robot, tmp_path):
 
 
 # -- early checks -----------------------------------------------------------------------------
-@pytest.mark.parametrize("key", ["theta", "base_map", "robot"])
+@pytest.mark.parametrize("key", ["theta", "base_map", "robot", "actuators"])
 def test_bad_metadata_is_rejected_early(toy, key):
     meta = toy.metadata()
     if key == "theta":
-        meta["theta"] = meta["theta"][:-1]
+        meta.theta = meta.theta[:-1]
     elif key == "base_map":
-        meta["base_map"][0] = meta["base_map"][0][:3]
+        meta.base_map[0] = meta.base_map[0][:3]
+    elif key == "actuators":
+        meta.actuators = [2, 0]
     else:
-        del meta["robot"]
-    with pytest.raises(ValueError, match=key if key != "robot" else "lacks keys"):
+        meta.robot = "other"
+    with pytest.raises(ValueError, match=key):
         pipeline.check_metadata(meta, "toy2")
+
+
+def test_metadata_must_be_a_record(toy):
+    with pytest.raises(ValueError, match="PackageMetadata"):
+        pipeline.check_metadata(toy.metadata().as_dict(), "toy2")
 
 
 def test_metadata_must_be_json(toy):
     meta = toy.metadata()
-    meta["gravity"] = [float("nan"), 0.0, 0.0]
+    meta.gravity = [float("nan"), 0.0, 0.0]
     with pytest.raises(ValueError, match="JSON"):
         pipeline.check_metadata(meta, "toy2")
 

@@ -12,6 +12,8 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from derive.concurrent import concurrent_law
+from derive.contract import PackageMetadata
 from derive.program import Arg, FunctionSpec, ProgramBuilder
 
 __all__ = ["ToyModel", "toy_model"]
@@ -19,6 +21,8 @@ __all__ = ["ToyModel", "toy_model"]
 _KINDS = ("m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz")
 _LENGTHS = (sp.Rational(1), sp.Rational(7, 10))
 _GRAVITY = (0.0, -9.81, 0.0)
+#: Actuators per joint.
+ACTUATORS = (2, 1)
 
 
 def _nominal_theta() -> list:
@@ -181,25 +185,29 @@ class ToyModel:
                  [(Arg("Yb", (n, pb), "base regressor", "mixed"), self.Yb)]),
         ]
 
-    def metadata(self) -> dict:
-        """JSON-able description of the model (names, nominal values, base parameters)."""
-        return {
-            "robot": self.name,
-            "n": self.n,
-            "convention": "standard DH",
-            "source": "tests/codegen/toy_model.py",
-            "joint_names": [f"joint{i + 1}" for i in range(self.n)],
-            "joint_types": ["revolute"] * self.n,
-            "actuators": [2, 1],
-            "gravity": list(_GRAVITY),
-            "param_names": list(self.param_names),
-            "param_latex": [sp.latex(s) for s in self.theta],
-            "theta": _nominal_theta(),
-            "base_param_names": list(self.base_param_names),
-            "base_map": self.K.tolist(),
-            "base_param_expressions": list(self.base_param_expressions),
-            "limits": {"q": [[-3.0, 3.0]] * self.n, "qd": [[-5.0, 5.0]] * self.n},
-        }
+    def controller_laws(self) -> list:
+        """The concurrent-actuation controller over the toy's regressors."""
+        return [concurrent_law(ACTUATORS, len(self.theta), len(self.base_cols))]
+
+    def metadata(self) -> PackageMetadata:
+        """Names, nominal values and base parameters of the toy."""
+        return PackageMetadata(
+            robot=self.name,
+            n=self.n,
+            convention="standard DH",
+            source="tests/codegen/toy_model.py",
+            joint_names=[f"joint{i + 1}" for i in range(self.n)],
+            joint_types=["revolute"] * self.n,
+            actuators=list(ACTUATORS),
+            gravity=list(_GRAVITY),
+            param_names=list(self.param_names),
+            param_latex=[sp.latex(s) for s in self.theta],
+            theta=_nominal_theta(),
+            base_param_names=list(self.base_param_names),
+            base_map=self.K.tolist(),
+            base_param_expressions=list(self.base_param_expressions),
+            limits={"q": [[-3.0, 3.0]] * self.n, "qd": [[-5.0, 5.0]] * self.n},
+        )
 
     def latex_tex(self) -> str:
         """A small LaTeX document with the inertia matrix."""

@@ -29,7 +29,6 @@ def test_drawn_events_are_admissible():
 
 
 def test_small_campaign_reconverges(tmp_path):
-    pytest.importorskip("generated.planar3")
     from simulate.campaign import run_campaign
     from simulate.scenario import default_scenario_path, load_scenario
 

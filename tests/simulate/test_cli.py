@@ -64,7 +64,6 @@ def test_robot_mismatch_is_an_error(tmp_path, capsys):
 
 
 def test_short_run_writes_metrics_and_figures(tmp_path, capsys):
-    pytest.importorskip("generated.planar3")
     out = tmp_path / "run"
     code = main(["run", "planar3", "--duration", "3", "--no-progress", "--out", str(out)])
     text = capsys.readouterr().out

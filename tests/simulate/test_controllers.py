@@ -12,7 +12,7 @@ from .conftest import GAINS2, final_max
 
 ACT = standin.ACTUATORS
 RNG = np.random.default_rng(7)
-STATE = [RNG.normal(size=2) for _ in range(5)]  # q, qd, q_des, qd_des, qdd_des
+STATE = [RNG.normal(size=2) for _ in range(5)]  # q, qd, q_ref, qd_ref, qdd_ref
 
 
 def make(**kw):
@@ -29,17 +29,17 @@ def test_initial_estimates_are_shares_and_layout_is_joint_major():
 
 
 def test_command_then_euler_update_match_the_formulas():
-    q, qd, qdes, qddes, qdddes = STATE
+    q, qd, q_ref, qd_ref, qdd_ref = STATE
     K = np.array([10.0, 20.0, 30.0, 40.0])
     gamma = np.array([1.0, 2.0, 3.0, 4.0])
     c = make(K=K, gamma=gamma, Gamma=[0.5, 1.0, 1.5, 2.0], lam=[3.0, 4.0])
     lam = np.array([3.0, 4.0])
-    e, ed = q - qdes, qd - qddes
-    r, v, vd = ed + lam * e, qddes - lam * e, qdddes - lam * ed
+    e, ed = q - q_ref, qd - qd_ref
+    r, v, vd = ed + lam * e, qd_ref - lam * e, qdd_ref - lam * ed
     Y = standin.regressor(q, qd, v, vd)
     th0, p0 = c.theta_hat, c.p_hat
     c._p = np.array([0.1, -0.2, 0.3, -0.4])
-    u = c.step(q, qd, qdes, qddes, qdddes)
+    u = c.step(q, qd, q_ref, qd_ref, qdd_ref)
     joint = [0, 0, 1, 1]
     for k, i in enumerate(joint):
         assert u[k] == pytest.approx(Y[i] @ th0[k] + [0.1, -0.2, 0.3, -0.4][k] - K[k] * r[i])
@@ -56,10 +56,10 @@ def test_gamma_forms_agree():
     assert np.allclose(gain_matrix(d, M, p), np.tile(d, (M, 1)))
     full = gain_matrix(np.diag(d), M, p)
     assert full.shape == (M, p, p)
-    q, qd, qdes, qddes, qdddes = STATE
+    q, qd, q_ref, qd_ref, qdd_ref = STATE
     a, b = make(Gamma=d), make(Gamma=np.diag(d))
     for c in (a, b):
-        c.step(q, qd, qdes, qddes, qdddes)
+        c.step(q, qd, q_ref, qd_ref, qdd_ref)
     assert np.allclose(a.theta_hat, b.theta_hat)
     with pytest.raises(ValueError):
         gain_matrix(np.ones((3, 3)), M, p)
@@ -67,41 +67,41 @@ def test_gamma_forms_agree():
         gain_matrix(-1.0, M, p)
 
 
-def test_continuous_rates_are_the_update_laws():
-    q, qd, qdes, qddes, qdddes = STATE
+def test_continuous_rhs_is_the_update_laws():
+    q, qd, q_ref, qd_ref, qdd_ref = STATE
     c = make()
-    th_dot, p_dot = c.rates(q, qd, qdes, qddes, qdddes)
+    _, th_dot, p_dot = c.rhs(q, qd, q_ref, qd_ref, qdd_ref)
     before = c.theta_hat
-    c.step(q, qd, qdes, qddes, qdddes)
+    c.step(q, qd, q_ref, qd_ref, qdd_ref)
     assert np.allclose(c.theta_hat, before + 1e-3 * th_dot)
     assert np.allclose(c.p_hat, 1e-3 * p_dot)
 
 
 def test_options_projection_deadzone_sigma_saturation():
-    q, qd, qdes, qddes, qdddes = STATE
+    q, qd, q_ref, qd_ref, qdd_ref = STATE
     big = dict(Gamma=1e6, gamma=1e6)
     c = make(theta_bounds=(-1.0, 1.0), p_bounds=(-0.5, 0.5), **big)
-    c.step(q, qd, qdes, qddes, qdddes)
+    c.step(q, qd, q_ref, qd_ref, qdd_ref)
     assert np.all(np.abs(c.theta_hat) <= 1.0) and np.all(np.abs(c.p_hat) <= 0.5)
     dz = make(deadzone=1e9)
     before = dz.theta_hat
-    dz.step(q, qd, qdes, qddes, qdddes)
+    dz.step(q, qd, q_ref, qd_ref, qdd_ref)
     assert np.array_equal(dz.theta_hat, before) and np.all(dz.p_hat == 0)
     # sigma-modification alone (no error): estimates leak towards zero
     s = make(sigma=2.0, Gamma=0.5)
-    s.step(qdes, qddes, qdes, qddes, qdddes)
+    s.step(q_ref, qd_ref, q_ref, qd_ref, qdd_ref)
     assert np.allclose(s.theta_hat, 0.7 * standin.THETA / 2 * (1 - 1e-3 * 2.0 * 0.5))
-    sat = make(saturation=0.25)
-    assert np.all(np.abs(sat.step(q, qd, qdes, qddes, qdddes)) <= 0.25)
+    sat = make(u_max=0.25)
+    assert np.all(np.abs(sat.step(q, qd, q_ref, qd_ref, qdd_ref)) <= 0.25)
 
 
 def test_fixed_controller_shares_the_model_torque():
-    q, qd, qdes, qddes, qdddes = STATE
+    q, qd, q_ref, qd_ref, qdd_ref = STATE
     f = FixedController(standin.regressor, ACT, standin.THETA, lam=5.0, K=3.0)
-    e = q - qdes
-    r = qd - qddes + 5.0 * e
-    tau = standin.regressor(q, qd, qddes - 5 * e, qdddes - 5 * (qd - qddes)) @ standin.THETA
-    u = f.step(q, qd, qdes, qddes, qdddes)
+    e = q - q_ref
+    r = qd - qd_ref + 5.0 * e
+    tau = standin.regressor(q, qd, qd_ref - 5 * e, qdd_ref - 5 * (qd - qd_ref)) @ standin.THETA
+    u = f.step(q, qd, q_ref, qd_ref, qdd_ref)
     assert np.allclose(u, np.repeat(tau / 2, 2) - 3.0 * np.repeat(r, 2))
 
 
@@ -129,16 +129,14 @@ def test_adaptive_compensates_lock_and_float(plant2, traj2, mode):
     assert np.all(final_max(res) < 1e-3)
 
 
-def test_on_the_generated_planar3_if_available():
-    """The default planar3 scenario with the generated robot (skipped until it exists)."""
-    pytest.importorskip("generated.planar3")
+def test_on_the_generated_planar3():
+    """The default planar3 scenario with the committed generated package."""
     from simulate.runner import build, run_once
     from simulate.scenario import default_scenario_path, load_scenario
 
     sc = load_scenario(default_scenario_path("planar3"))
     setup = build(sc)
-    if setup.robot.plant_backend != "generated":
-        pytest.skip("generated planar3 has no compiled backend here")
+    assert setup.robot.plant_backend == "generated"
     res = run_once(setup, setup.adaptive(), lyapunov=False)
     assert np.all(final_max(res) < 1e-3)
     assert np.all(np.isfinite(res.theta_hat_final))
@@ -146,7 +144,6 @@ def test_on_the_generated_planar3_if_available():
 
 def test_generated_controller_matches_the_numpy_reference():
     """Same closed loop (planar3, two failures) with both implementations, 1 s at 1 kHz."""
-    pytest.importorskip("generated.planar3")
     from dataclasses import replace
 
     from simulate.runner import build, run_once
@@ -156,10 +153,7 @@ def test_generated_controller_matches_the_numpy_reference():
                  failures_spec=[{"joint": 1, "actuator": 1, "time": 0.3, "value": 20.0},
                                 {"joint": 3, "actuator": 2, "time": 0.6, "mode": "lock"}])
     setup = build(sc)
-    try:
-        gen = setup.adaptive("generated")
-    except LookupError:
-        pytest.skip("no generated ConcurrentController")
+    gen = setup.adaptive("generated")
     a = run_once(setup, setup.adaptive("numpy"))
     b = run_once(setup, gen)
     assert np.allclose(a.u_cmd, b.u_cmd, rtol=1e-9, atol=1e-8)

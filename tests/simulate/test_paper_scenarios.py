@@ -2,7 +2,7 @@
 
 The default planar3 scenario (two actuators per joint, gravity on, estimates 30 % off, joint 1
 actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
-1 kHz) is run with the numeric reference of tests/reference as the plant (no generated
+1 kHz) is run with the numeric reference (reference/) as the plant (no generated
 dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
 every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
 error above the target. The PUMA 560 default scenario (three failures on different joints) is
@@ -21,7 +21,6 @@ from .conftest import final_max
 
 @pytest.fixture(scope="module")
 def planar3_reference_setup():
-    pytest.importorskip("generated.planar3")
     sc = load_scenario(default_scenario_path("planar3"))
     robot = load_robot("planar3", plant="reference", regressor="generated")
     assert robot.plant_backend == "reference"
@@ -40,7 +39,6 @@ def test_planar3_default_scenario_on_the_reference_plant(planar3_reference_setup
 
 
 def test_planar3_fixed_controller_keeps_a_persistent_error():
-    pytest.importorskip("generated.planar3")
     sc = load_scenario(default_scenario_path("planar3"))
     setup = build(sc, load_robot("planar3", plant="generated", regressor="generated"))
     fin_fixed = final_max(run_once(setup, setup.fixed(), lyapunov=False))
@@ -52,15 +50,13 @@ def test_planar3_fixed_controller_keeps_a_persistent_error():
 def test_puma560_default_scenario(tmp_path_factory, monkeypatch):
     """PUMA 560, two actuators per joint, three failures on different joints, 15 s at 1 kHz:
     the generated controller meets the target on every joint, the fixed one does not."""
-    import sys
-
-    import codegen
     import derive
     from codegen.pipeline import generate
+    from simulate import robots
 
     out = tmp_path_factory.mktemp("puma") / "puma560"
     generate(derive.load("puma560"), out, compile_check=True)
-    monkeypatch.setitem(sys.modules, "generated.puma560", codegen.load(out))
+    monkeypatch.setattr(robots, "GENERATED_DIR", out.parent)
     sc = load_scenario(default_scenario_path("puma560"))
     assert len({ev["joint"] for ev in sc.failures_spec}) >= 3
     setup = build(sc, load_robot("puma560", plant="generated", regressor="generated"))

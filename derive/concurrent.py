@@ -1,0 +1,251 @@
+"""The concurrent-actuation failure-compensation law, defined once (docs/algorithms.md §4-5).
+
+This module is the only definition of the controller (4.3), the update laws (4.4), (4.5),
+their options (§5) and the discrete step (§6). Code generation prints its kernels into the
+generated C controller (loops over joints, actuators and estimate entries) and into the
+package's numpy fallback (the same kernels vectorised over those index ranges); the regressor
+between the stages is the model's generated ``regressor`` or ``base_regressor``. The
+independent numpy implementation used as test oracle is
+:class:`reference.concurrent.NumpyConcurrentController`.
+
+Why kernels and not one straight-line program: the law is element-wise over ``n_act x np``
+estimates (720 for a 6-joint arm with two actuators per joint). As straight-line code it
+would be tens of thousands of instructions (about 10 us per step); as a loop body it is a
+handful, and the step stays well under a microsecond.
+
+Layout (shared by the generated C struct, the Python class and the kernels)
+-------------------------------------------------------------------------
+Actuators are numbered joint-major, ``a = 0 .. n_act - 1``; actuator ``a`` drives joint
+``joint_of[a]`` (:func:`derive.description.actuator_table`). The estimates of actuator ``a``
+are row ``a`` of an ``(n_act, NP)`` row-major block, ``NP = max(p, pb)``; a law estimating
+``np <= NP`` parameters (the standard ``p`` or the base ``pb``) uses the first ``np`` columns
+of each row and leaves the others unchanged (zero rates).
+
+Kernels
+-------
+:data:`KERNELS` is an ordered tuple of :class:`Kernel`; each computes named outputs from
+scalar symbols, for every index of its domain:
+
+``joint`` (``i``)
+    the errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
+    ``y = Y(q, qd, v, vd)`` is evaluated (glue);
+``actuator_sum`` (``a``, summed over ``k < np``)
+    the regressor-estimate product ``Y_theta``;
+``actuator`` (``a``, with ``i = joint_of[a]``)
+    the command ``u`` and the offset estimate's rate ``dp`` and step ``p_next``;
+``estimate`` (``a``, ``k < np``)
+    the parameter estimates' rate ``dtheta`` and step ``theta_next``.
+
+A symbol in a kernel is a signal (:data:`SIGNALS`), a state (:data:`STATE`), a parameter
+(:data:`PARAMETERS`) or an output of an earlier kernel, indexed by its own size: ``rho`` in
+the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``.
+
+Adding an option
+----------------
+1. Append a :class:`LawParameter` to :data:`PARAMETERS` (name, size, meaning, units, default,
+   check, and ``switch``/``off`` if it can be turned off in the C struct).
+2. Use its symbol (:func:`sym`) in the kernels.
+3. Give the oracle (``reference/concurrent.py``) the same option and describe it in
+   docs/algorithms.md. The C struct, its validation, the Python class's keywords and both
+   evaluations are rendered or derived from :data:`PARAMETERS` and :data:`KERNELS`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import sympy as sp
+
+from .contract import ControllerLaw
+
+__all__ = ["LawParameter", "Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "KERNELS",
+           "INTERMEDIATE", "STEP", "RHS", "SIZES", "sym", "concurrent_law"]
+
+
+@dataclass(frozen=True)
+class LawParameter:
+    """One gain or option of the law: a C struct field and a Python keyword.
+
+    Attributes
+    ----------
+    name : str
+        Symbol, C struct field and Python keyword name.
+    size : {"joint", "actuator", "estimate", "param", "scalar"}
+        ``n``, ``n_act``, ``n_act * NP`` (row-major, one row per actuator), ``NP`` or 1 values.
+    doc, units : str
+        Meaning and units, for the C header and the docs.
+    default : float
+        Default of the Python class (the C caller sets every field it uses).
+    check : {"positive", "nonnegative", ""}
+        Validity condition of the values in use (checked by the C ``init`` and in Python).
+    switch : str, optional
+        Name of the C ``int`` field that turns the option on; while it is 0 the glue uses
+        ``off`` instead of the field.
+    off : float, optional
+        The value that makes the law behave as without the option (``inf`` for bounds).
+    """
+
+    name: str
+    size: str
+    doc: str
+    units: str
+    default: float
+    check: str = ""
+    switch: Optional[str] = None
+    off: Optional[float] = None
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """Scalar formulas evaluated for every index of a domain (see the module docstring).
+
+    Attributes
+    ----------
+    domain : {"joint", "actuator_sum", "actuator", "estimate"}
+    outputs : tuple of (str, sympy.Expr)
+        In evaluation order; a later formula may use an earlier output of the same kernel.
+        Outputs that are not among the law's quantities (``OUTPUTS``, ``INTERMEDIATE``) are
+        temporaries local to the kernel.
+    """
+
+    domain: str
+    outputs: tuple
+
+
+_INF = float("inf")
+
+#: Named sizes of the law's quantities (see :class:`LawParameter`).
+SIZES = ("joint", "actuator", "estimate", "param", "scalar")
+
+#: Gains and options of the law, in the order of the C struct.
+PARAMETERS = (
+    LawParameter("lam", "joint", "lambda of r = de/dt + lambda e", "1/s", 5.0, "positive"),
+    LawParameter("K", "actuator", "feedback gain K_ij", "N m s/rad | N s/m", 10.0, "positive"),
+    LawParameter("Gamma", "estimate", "diagonal of the adaptation gain Gamma_ij", "mixed", 1.0,
+                 "positive"),
+    LawParameter("gamma", "actuator", "adaptation gain gamma_ij of p_hat_ij", "mixed", 1.0,
+                 "positive"),
+    LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
+                 "nonnegative"),
+    LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
+                 "rad/s | m/s", 0.0, "nonnegative"),
+    LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
+                 "", "project_theta", -_INF),
+    LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,
+                 "", "project_theta", _INF),
+    LawParameter("p_min", "scalar", "lower bound of every p_hat_ij", "N m | N", -_INF,
+                 "", "project_p", -_INF),
+    LawParameter("p_max", "scalar", "upper bound of every p_hat_ij", "N m | N", _INF,
+                 "", "project_p", _INF),
+    LawParameter("u_max", "actuator", "torque saturation |u_ij| <= u_max", "N m | N", _INF,
+                 "positive", "saturate", _INF),
+    LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
+)
+
+#: Measured and reference signals, each ``(n,)``: ``(name, meaning, units)``.
+SIGNALS = (("q", "joint positions", "rad | m"),
+           ("qd", "joint velocities", "rad/s | m/s"),
+           ("q_ref", "reference positions", "rad | m"),
+           ("qd_ref", "reference velocities", "rad/s | m/s"),
+           ("qdd_ref", "reference accelerations", "rad/s^2 | m/s^2"))
+#: Estimates: ``(name, size, meaning)``.
+STATE = (("theta_hat", "estimate", "parameter estimates, one row of NP per actuator"),
+         ("p_hat", "actuator", "failure-compensation estimates"))
+#: Results of one evaluation: ``(name, size, meaning)``.
+OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | N)"),
+           ("theta_next", "estimate", "theta_hat after one forward-Euler step, projected"),
+           ("p_next", "actuator", "p_hat after one forward-Euler step, projected"),
+           ("dtheta", "estimate", "continuous-time rate of theta_hat (rhs)"),
+           ("dp", "actuator", "continuous-time rate of p_hat (rhs)"),
+           ("r", "joint", "filtered tracking error r (rad/s | m/s)"))
+#: Intermediate quantities of the kernels: ``(name, size)``; ``y`` is row ``joint_of[a]`` of
+#: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
+INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
+                ("Y_theta", "actuator"))
+
+
+#: What one discrete step keeps: ``{output: where it goes}`` (a state, or the ``r`` and ``u``
+#: the caller reads); the estimates are replaced by their projected Euler step.
+STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r"}
+#: What the continuous-time right-hand side returns (the state is not changed).
+RHS = ("u", "dtheta", "dp")
+
+
+def sym(name: str) -> sp.Symbol:
+    """The scalar symbol of a signal, state, parameter or kernel output."""
+    return sp.Symbol(name, real=True)
+
+
+def _clip(name: str, x, lo, hi) -> tuple:
+    """Kernel outputs for ``name = min(max(x, lo), hi)``, as two selections.
+
+    ``name_raw = x``, ``name_lo = lo if name_raw < lo else name_raw``, ``name = hi if name_lo >
+    hi else name_lo``: the temporaries ``_raw`` and ``_lo`` are local to the kernel. Written as
+    comparisons, which compile to branch-free selections in the C loops (``fmin``/``fmax``
+    are library calls), and built unevaluated (sympy would try to decide them).
+    """
+    raw, low = sym(f"{name}_raw"), sym(f"{name}_lo")
+    return ((f"{name}_raw", x),
+            (f"{name}_lo", sp.Piecewise((lo, sp.StrictLessThan(raw, lo, evaluate=False)),
+                                        (raw, True), evaluate=False)),
+            (name, sp.Piecewise((hi, sp.StrictGreaterThan(low, hi, evaluate=False)),
+                                (low, True), evaluate=False)))
+
+
+def _kernels() -> tuple:
+    s = {name: sym(name) for name in
+         [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
+         + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
+    e = s["q"] - s["q_ref"]
+    ed = s["qd"] - s["qd_ref"]
+    joint = Kernel("joint", (
+        ("r", ed + s["lam"] * e),
+        ("v", s["qd_ref"] - s["lam"] * e),
+        ("vd", s["qdd_ref"] - s["lam"] * ed),
+        # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
+        # (at r_i = 0 both branches are 0), so 0 is exactly "off"
+        ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],
+                                                         evaluate=False)),
+                             (s["r"], True), evaluate=False)),
+    ))
+    dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),))
+    actuator = Kernel("actuator", (
+        *_clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
+        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"])),
+        *_clip("p_next", s["p_hat"] + s["dt"] * s["dp"], s["p_min"], s["p_max"]),
+    ))
+    estimate = Kernel("estimate", (
+        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])),
+        *_clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"], s["theta_min"],
+               s["theta_max"]),
+    ))
+    return joint, dot, actuator, estimate
+
+
+#: The law, kernel by kernel, in evaluation order.
+KERNELS = _kernels()
+
+
+def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
+    """The concurrent-actuation controller of a model.
+
+    Parameters
+    ----------
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``, each >= 1.
+    p, pb : int
+        Columns of the model's ``regressor`` and ``base_regressor``.
+    """
+    from .description import actuator_table
+
+    acts = tuple(int(m) for m in actuators)
+    joint_of, _ = actuator_table(acts)
+    return ControllerLaw(
+        name="concurrent", parameters=PARAMETERS, kernels=KERNELS,
+        signals=SIGNALS, state=STATE, outputs=OUTPUTS, intermediate=INTERMEDIATE,
+        regressors=(("regressor", int(p)), ("base_regressor", int(pb))),
+        step=dict(STEP), rhs=RHS,
+        sizes={"n": len(acts), "n_act": len(joint_of), "p": int(p), "pb": int(pb),
+               "n_max": max(int(p), int(pb))},
+        actuators=acts)

@@ -1,0 +1,245 @@
+"""Independent numpy implementation of the concurrent-actuation controller (docs/algorithms.md §4-5).
+
+This is the test oracle of the generated controller (whose law is defined once, in
+:mod:`derive.concurrent`) and the simulator's "numpy" controller. It shares no code with the
+symbolic path: plain numpy on any regressor callable ``Y(q, qd, v, vd) -> (n, np)``.
+
+Joint ``i`` has ``m_i`` actuators, ``M = sum m_i`` in all, numbered joint-major. With the errors
+of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, every actuator
+``(i, j)``, failed or not, computes
+
+``u_ij = sat(Y_i theta_hat_ij + p_hat_ij - K_ij r_i)``
+``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij)``
+``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij)``
+
+with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
+``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. :meth:`~NumpyConcurrentController.step`
+returns the command at the current estimates, then advances them by one forward-Euler step
+of ``dt`` and clips them to the projection boxes; :meth:`~NumpyConcurrentController.rhs` gives
+the continuous-time right-hand side without changing them.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Sequence
+
+import numpy as np
+
+__all__ = ["NumpyConcurrentController", "tracking_errors", "gain_matrix", "joint_of_actuator"]
+
+
+def joint_of_actuator(actuators: Sequence[int]) -> np.ndarray:
+    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array."""
+    acts = np.asarray(actuators, dtype=int)
+    if acts.ndim != 1 or np.any(acts < 1):
+        raise ValueError(f"actuators must be one count >= 1 per joint, got {list(acts)}")
+    return np.repeat(np.arange(acts.size), acts)
+
+
+def tracking_errors(lam, q, qd, q_ref, qd_ref, qdd_ref):
+    """Errors: ``(e, e_dot, r, v, vd)``, each ``(n,)``.
+
+    ``e = q - q_ref``, ``r = e_dot + lam e``, ``v = qd_ref - lam e``, ``vd = qdd_ref - lam e_dot``.
+
+    Parameters
+    ----------
+    lam : float or (n,) array_like
+        ``lambda > 0`` (1/s).
+    q, qd : (n,) array_like
+        Measured positions and velocities.
+    q_ref, qd_ref, qdd_ref : (n,) array_like
+        Reference and its derivatives.
+    """
+    e = np.asarray(q, dtype=float) - q_ref
+    ed = np.asarray(qd, dtype=float) - qd_ref
+    return e, ed, ed + lam * e, qd_ref - lam * e, qdd_ref - lam * ed
+
+
+def _per_actuator(value, M: int, name: str) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim == 0:
+        arr = np.full(M, float(arr))
+    if arr.shape != (M,):
+        raise ValueError(f"{name} must be a scalar or have {M} entries, got shape {arr.shape}")
+    return arr
+
+
+def gain_matrix(Gamma, M: int, p: int):
+    """Normalise an adaptation gain to per-actuator form.
+
+    Parameters
+    ----------
+    Gamma : float or array_like
+        Scalar; ``(p,)`` diagonal or ``(p, p)`` matrix shared by all actuators; ``(M,)``
+        per-actuator scalar; ``(M, p)`` per-actuator diagonal; ``(M, p, p)`` per-actuator
+        matrix. Where shapes are ambiguous (``M == p``) the shared reading wins.
+
+    Returns
+    -------
+    (M, p) or (M, p, p) ndarray
+        Diagonals, or full symmetric positive definite matrices.
+    """
+    G = np.asarray(Gamma, dtype=float)
+    if G.ndim == 0:
+        out = np.full((M, p), float(G))
+    elif G.shape == (p,):
+        out = np.tile(G, (M, 1))
+    elif G.shape == (p, p):
+        out = np.tile(G, (M, 1, 1))
+    elif G.shape == (M,):
+        out = np.repeat(G[:, None], p, axis=1)
+    elif G.shape in ((M, p), (M, p, p)):
+        out = G.copy()
+    else:
+        raise ValueError(f"Gamma of shape {G.shape} fits neither p = {p} nor M = {M}")
+    if out.ndim == 2:
+        if np.any(out <= 0):
+            raise ValueError("Gamma must be positive definite (positive diagonal)")
+    else:
+        if not np.allclose(out, np.swapaxes(out, 1, 2)):
+            raise ValueError("Gamma must be symmetric")
+        if np.any(np.linalg.eigvalsh(out) <= 0):
+            raise ValueError("Gamma must be positive definite")
+    return out
+
+
+class NumpyConcurrentController:
+    """Adaptive failure-compensation controller, plain numpy.
+
+    Parameters
+    ----------
+    regressor : callable
+        ``Y(q, qd, v, vd) -> (n, p)``.
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+    theta0 : (p,) array_like
+        Initial estimate of the whole parameter vector; actuator ``(i, j)`` starts at
+        ``theta0 / m_i``.
+    dt : float
+        Control period (s), the forward-Euler step of the update laws.
+    lam : float or (n,) array_like
+        ``lambda`` (1/s).
+    K : float or (M,) array_like
+        ``K_ij > 0`` (N m s/rad).
+    Gamma : float or array_like
+        ``Gamma_ij``, see :func:`gain_matrix`.
+    gamma : float or (M,) array_like
+        ``gamma_ij > 0``.
+    theta_bounds : (lo, hi), optional
+        Box for every ``theta_hat_ij``; ``lo``/``hi`` scalars, ``(p,)`` or ``(M, p)``.
+    p_bounds : (lo, hi), optional
+        Box for ``p_hat_ij``; scalars or ``(M,)``; independent of ``theta_bounds``.
+    sigma : float
+        Sigma-modification leakage (1/s per unit gain), 0 disables it.
+    deadzone : float
+        No adaptation on joint ``i`` while ``|r_i| <= deadzone``; 0 disables it.
+    u_max : float or (M,) array_like, optional
+        Per-actuator command limit ``|u_ij| <= u_max``.
+    """
+
+    def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
+                 lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
+                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+        self.regressor = regressor
+        self.actuators = tuple(int(m) for m in actuators)
+        self.n = len(self.actuators)
+        self.joint_of = joint_of_actuator(self.actuators)
+        self.n_act = M = self.joint_of.size
+        self.theta0 = np.asarray(theta0, dtype=float).reshape(-1)
+        self.p = p = self.theta0.size
+        if not dt > 0:
+            raise ValueError(f"dt must be positive, got {dt}")
+        self.dt = float(dt)
+        self.lam = np.broadcast_to(np.asarray(lam, dtype=float), (self.n,)).copy()
+        self.K = _per_actuator(K, M, "K")
+        self.gamma = _per_actuator(gamma, M, "gamma")
+        if np.any(self.lam <= 0) or np.any(self.K <= 0) or np.any(self.gamma <= 0):
+            raise ValueError("lam, K and gamma must be positive")
+        self.Gamma = gain_matrix(Gamma, M, p)
+        self.theta_bounds = None if theta_bounds is None else tuple(
+            np.broadcast_to(np.asarray(b, dtype=float), (M, p)) for b in theta_bounds)
+        self.p_bounds = None if p_bounds is None else tuple(
+            np.broadcast_to(np.asarray(b, dtype=float), (M,)) for b in p_bounds)
+        if sigma < 0 or deadzone < 0:
+            raise ValueError("sigma and deadzone must be non-negative")
+        self.sigma = float(sigma)
+        self.deadzone = float(deadzone)
+        self.u_max = None if u_max is None else _per_actuator(u_max, M, "u_max")
+        self.reset()
+
+    # -- state ---------------------------------------------------------------------------------
+    def reset(self) -> None:
+        """Estimates back to their initial values."""
+        m = np.asarray(self.actuators, dtype=float)[self.joint_of]
+        self._theta = self.theta0[None, :] / m[:, None]
+        self._p = np.zeros(self.n_act)
+
+    @property
+    def theta_hat(self) -> np.ndarray:
+        """``(M, p)`` copy of the estimates, one row per actuator (joint-major)."""
+        return self._theta.copy()
+
+    @property
+    def p_hat(self) -> np.ndarray:
+        """``(M,)`` copy of the failure-compensation estimates."""
+        return self._p.copy()
+
+    # -- evaluation -----------------------------------------------------------------------------
+    def _evaluate(self, q, qd, q_ref, qd_ref, qdd_ref):
+        e, ed, r, v, vd = tracking_errors(self.lam, q, qd, q_ref, qd_ref, qdd_ref)
+        Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
+        return Y, r
+
+    def _command(self, Y, r):
+        Yj = Y[self.joint_of]
+        u = np.einsum("mp,mp->m", Yj, self._theta) + self._p - self.K * r[self.joint_of]
+        if self.u_max is not None:
+            u = np.clip(u, -self.u_max, self.u_max)
+        return u
+
+    def _rates(self, Y, r):
+        ra = r[self.joint_of].copy()
+        if self.deadzone > 0:
+            ra[np.abs(ra) <= self.deadzone] = 0.0
+        Yj = Y[self.joint_of]
+        if self.Gamma.ndim == 2:
+            th_dot = -self.Gamma * (Yj * ra[:, None])
+            if self.sigma:
+                th_dot -= self.sigma * self.Gamma * self._theta
+        else:
+            th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * ra[:, None])
+            if self.sigma:
+                th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
+        p_dot = -self.gamma * ra
+        if self.sigma:
+            p_dot -= self.sigma * self.gamma * self._p
+        return th_dot, p_dot
+
+    def command(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
+        """Actuator commands ``(M,)`` from the current estimates; the state is not changed."""
+        Y, r = self._evaluate(q, qd, q_ref, qd_ref, qdd_ref)
+        return self._command(Y, r)
+
+    def rhs(self, q, qd, q_ref, qd_ref, qdd_ref):
+        """Continuous-time right-hand side ``(u (M,), dtheta (M, p), dp (M,))``; no state change."""
+        Y, r = self._evaluate(q, qd, q_ref, qd_ref, qdd_ref)
+        return (self._command(Y, r),) + self._rates(Y, r)
+
+    def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
+        """One control tick: command from the current estimates, then one Euler update.
+
+        Returns
+        -------
+        (M,) ndarray
+            Commanded actuator torques, joint-major.
+        """
+        Y, r = self._evaluate(q, qd, q_ref, qd_ref, qdd_ref)
+        u = self._command(Y, r)
+        th_dot, p_dot = self._rates(Y, r)
+        self._theta = self._theta + self.dt * th_dot
+        self._p = self._p + self.dt * p_dot
+        if self.theta_bounds is not None:
+            self._theta = np.clip(self._theta, *self.theta_bounds)
+        if self.p_bounds is not None:
+            self._p = np.clip(self._p, *self.p_bounds)
+        return u
