@@ -39,6 +39,9 @@ scalar symbols, for every index of its domain:
 A symbol in a kernel is a signal (:data:`SIGNALS`), a state (:data:`STATE`), a parameter
 (:data:`PARAMETERS`) or an output of an earlier kernel, indexed by its own size: ``rho`` in
 the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``.
+The C step replaces the estimates as it goes (:data:`STEP`: ``p_hat`` in the ``actuator``
+kernel, ``theta_hat`` entry by entry in the ``estimate`` kernel), so a kernel reads a state
+only up to the kernel that replaces it; the commands see the estimates before the step.
 
 Adding an option
 ----------------
@@ -80,10 +83,12 @@ class LawParameter:
     check : {"positive", "nonnegative", ""}
         Validity condition of the values in use (checked by the C ``init`` and in Python).
     switch : str, optional
-        Name of the C ``int`` field that turns the option on; while it is 0 the glue uses
+        Name of the C ``int`` field that turns the option on; while it is 0 the law uses
         ``off`` instead of the field.
     off : float, optional
-        The value that makes the law behave as without the option (``inf`` for bounds).
+        The value that makes the law behave as without the option (``inf`` for bounds, 0 for
+        a leakage). The generated C specialises its loops on it: on the switch, or, for a
+        scalar without switch, on the value being ``off``.
     """
 
     name: str
@@ -127,9 +132,9 @@ PARAMETERS = (
     LawParameter("gamma", "actuator", "adaptation gain gamma_ij of p_hat_ij", "mixed", 1.0,
                  "positive"),
     LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
-                 "nonnegative"),
+                 "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
-                 "rad/s | m/s", 0.0, "nonnegative"),
+                 "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
                  "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,

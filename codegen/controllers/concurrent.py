@@ -11,9 +11,11 @@ rendered into ``__init__.py`` and run by ``concurrent_runtime.py``, copied into 
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
-import textwrap
+
+import sympy as sp
 
 from .kernels import c_kernel, numpy_kernel, symbols_used
 
@@ -70,13 +72,50 @@ def _c_base(law, stores: dict) -> dict:
     """C expression of every symbol's array (or scalar field) inside the law's body."""
     base = {name: name for name, _, _ in law.signals}
     base.update({name: f"s->{name}" for name, _, _ in law.state})
-    for p in law.parameters:
-        if p.switch:  # a local pointer: the field, or the "off" values
-            base[p.name] = p.name + ("[0]" if p.size == "scalar" else "")
-        else:
-            base[p.name] = f"g->{p.name}"
+    base.update({p.name: f"g->{p.name}" for p in law.parameters})
     base.update(stores)
     return base
+
+
+def _variants(law, kernel, sizes, base, stores) -> list:
+    """The kernel printed once per on/off combination of the options it reads.
+
+    An option is a C switch (its parameters are off while the ``int`` field is 0) or a scalar
+    parameter with an ``off`` value and no switch (off while it equals that value, e.g.
+    ``sigma == 0``). Returns ``[(C condition or "", rows)]``, the all-off variant last with
+    condition "". With an option off its parameters take their ``off`` values and sympy
+    simplifies them away (a bound at infinity drops its comparison, a zero gain its term), so
+    the loop does only the work in use.
+    """
+    used = symbols_used([kernel], stores)
+    options = []  # (C condition when on, parameters)
+    for p in law.parameters:
+        if p.name not in used or p.off is None:
+            continue
+        if p.switch:
+            cond = f"g->{p.switch}"
+            if cond not in [c for c, _ in options]:
+                options.append((cond, [q for q in law.parameters if q.switch == p.switch]))
+        elif p.size == "scalar":
+            options.append((f"g->{p.name} != {_c_number(p.off)}", [p]))
+    out = []
+    for states in itertools.product((True, False), repeat=len(options)):
+        off = {}
+        for (_, prms), on in zip(options, states):
+            if not on:
+                off.update({sp.Symbol(q.name, real=True): _sympy_number(q.off) for q in prms})
+        k = type(kernel)(kernel.domain, tuple((n, e.subs(off) if off else e)
+                                              for n, e in kernel.outputs))
+        cond = " && ".join(c if on else f"!({c})" for (c, _), on in zip(options, states))
+        out.append((cond, c_kernel(k, sizes, base, stores)))
+    out[-1] = ("", out[-1][1])
+    return out
+
+
+def _sympy_number(x: float):
+    if math.isinf(x):
+        return sp.oo if x > 0 else -sp.oo
+    return sp.Integer(0) if x == 0 else sp.Float(x)
 
 
 def _locals(law, mode: str, stores: dict, count: dict) -> list:
@@ -128,10 +167,8 @@ def concurrent_context(law, robot: str) -> dict:
     for mode in ("step", "rhs"):
         stores = _stores(law, mode)
         base = _c_base(law, stores)
-        modes[mode] = {k.domain: c_kernel(k, sizes, base, stores) for k in law.kernels}
+        modes[mode] = {k.domain: _variants(law, k, sizes, base, stores) for k in law.kernels}
         modes[mode]["locals"] = _locals(law, mode, stores, count)
-        used = symbols_used(law.kernels, stores)
-        modes[mode]["switched"] = [p_ for p_ in params if p_["switch"] and p_["name"] in used]
     (std, p), (basefn, pb) = law.regressors
     py_params = [{"name": p_.name, "size": p_.size, "default": repr(float(p_.default)),
                   "check": p_.check, "switch": p_.switch,

@@ -10,11 +10,6 @@
 /* the actuator table: joint of each actuator (0-based) and actuator count of that joint */
 static const int joint_of[NA] = { 0, 0, 1, 1, 2, 2 };
 static const int m_of[NA] = { 2, 2, 2, 2, 2, 2 };
-static const double off_theta_min[30] = { -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY };
-static const double off_theta_max[30] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
-static const double off_p_min[1] = { -INFINITY };
-static const double off_p_max[1] = { INFINITY };
-static const double off_u_max[6] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
 
 long planar3_concurrent_state_size(void) { return (long)sizeof(planar3_concurrent_state); }
 
@@ -55,23 +50,30 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    const double *theta_min = g->project_theta ? g->theta_min : off_theta_min;
-    const double *theta_max = g->project_theta ? g->theta_max : off_theta_max;
-    const double *p_min = g->project_p ? &g->p_min : off_p_min;
-    const double *p_max = g->project_p ? &g->p_max : off_p_max;
-    const double *u_max = g->saturate ? g->u_max : off_u_max;
     double v[3], vd[3], rho[3], y[30], Y_theta[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
-        const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-        const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
-        const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
-        s->r[i] = r_;
-        v[i] = v_;
-        vd[i] = vd_;
-        rho[i] = rho_;
+        if (g->deadzone != 0.0) {
+            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        {
+            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
     if (status != 0) return status;
@@ -83,23 +85,129 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
             Y_theta[a] = Y_theta_;
         }
-        {
+        if (g->sigma != 0.0 && g->project_p && g->saturate) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
+            const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
             const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((p_next_raw_ < p_min[0]) ? (p_min[0]) : (p_next_raw_));
-            const double p_next_ = ((p_next_lo_ > p_max[0]) ? (p_max[0]) : (p_next_lo_));
+            const double p_next_lo_ = ((p_next_raw_ < g->p_min) ? (g->p_min) : (p_next_raw_));
+            const double p_next_ = ((p_next_lo_ > g->p_max) ? (g->p_max) : (p_next_lo_));
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->project_p && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
+            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_p) && g->saturate) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->project_p && g->saturate) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
+            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
+            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        } else
+        {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            s->p_hat[a] = p_next_;
+        }
+        if (g->sigma != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
-                const double theta_next_lo_ = ((theta_next_raw_ < theta_min[k]) ? (theta_min[k]) : (theta_next_raw_));
-                const double theta_next_ = ((theta_next_lo_ > theta_max[k]) ? (theta_max[k]) : (theta_next_lo_));
+                const double theta_next_lo_ = ((theta_next_raw_ < g->theta_min[k]) ? (g->theta_min[k]) : (theta_next_raw_));
+                const double theta_next_ = ((theta_next_lo_ > g->theta_max[k]) ? (g->theta_max[k]) : (theta_next_lo_));
                 s->theta_hat[a * NP + k] = theta_next_;
             }
-            u[a] = u_;
-            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_theta)) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = theta_next_raw_;
+                const double theta_next_ = theta_next_lo_;
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->project_theta) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
+                const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = theta_next_raw_;
+                const double theta_next_ = theta_next_lo_;
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
         }
 }
     return 0;
@@ -110,19 +218,30 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    const double *u_max = g->saturate ? g->u_max : off_u_max;
     double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
-        const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-        const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
-        const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
-        r[i] = r_;
-        v[i] = v_;
-        vd[i] = vd_;
-        rho[i] = rho_;
+        if (g->deadzone != 0.0) {
+            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        {
+            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
     if (status != 0) return status;
@@ -134,17 +253,49 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
             Y_theta[a] = Y_theta_;
         }
+        if (g->sigma != 0.0 && g->saturate) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (g->sigma != 0.0 && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (!(g->sigma != 0.0) && g->saturate) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i];
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
         {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i];
+            u[a] = u_;
+            dp[a] = dp_;
+        }
+        if (g->sigma != 0.0) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
-            u[a] = u_;
-            dp[a] = dp_;
+        } else
+        {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                dtheta[a * NP + k] = dtheta_;
+            }
         }
         for (k = np; k < NP; ++k) dtheta[a * NP + k] = 0.0;  /* entries not estimated */
 }
