@@ -1,9 +1,11 @@
 """Code generation: function specs -> CasADi -> C library + Python package.
 
-Modules: :mod:`~codegen.emit` (CasADi C), :mod:`~codegen.render` (Jinja),
-:mod:`~codegen.build` (compiler), :mod:`~codegen.runtime` (ctypes loading),
+Modules: :mod:`~codegen.model` (what a model kind provides), :mod:`~codegen.emit` (CasADi C),
+:mod:`~codegen.controllers` (one spec per generated controller), :mod:`~codegen.render`
+(Jinja), :mod:`~codegen.build` (compiler), :mod:`~codegen.runtime` (ctypes loading),
 :mod:`~codegen.pipeline` (``generate(model, out_dir)``), :mod:`~codegen.cli`
-(``python -m codegen gen ROBOT``).
+(``python -m codegen gen ROBOT``). How to add a model kind or a controller:
+docs/algorithms.md, section "Adding a model kind or a controller".
 """
 
 from __future__ import annotations

@@ -34,7 +34,7 @@ from pathlib import Path
 
 from . import build, emit, render
 from .controllers import controller_spec
-from .model import check_metadata
+from .model import GeneratableModel, check_metadata
 
 __all__ = ["generate", "check_metadata", "package_files", "c_sources", "RESERVED_NAMES"]
 
@@ -86,14 +86,15 @@ def _stage(progress, name: str):
         progress(name, time.perf_counter() - t0)
 
 
-def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> list:
+def generate(model: GeneratableModel, out_dir, *, compile_check: bool = True,
+             progress=None) -> list:
     """Generate the package of ``model`` into ``out_dir``.
 
     Parameters
     ----------
-    model : object
-        ``name``, ``function_specs()``, ``metadata()``, ``latex_tex()``, ``latex_markdown()``
-        (what ``derive.load`` returns).
+    model : codegen.model.GeneratableModel
+        ``name``, ``function_specs()``, ``controller_laws()``, ``metadata()``,
+        ``latex_tex()``, ``latex_markdown()`` (e.g. what ``derive.load`` returns).
     out_dir : path-like
         Package directory; replaced as a whole if it exists and holds a generated package.
     compile_check : bool
@@ -117,7 +118,7 @@ def generate(model, out_dir, *, compile_check: bool = True, progress=None) -> li
         meta = check_metadata(model.metadata(), robot)
     with _stage(progress, "casadi"):
         functions = emit.casadi_functions(robot, specs)
-        reserved = RESERVED_NAMES | {c.class_name for c in controllers}
+        reserved = RESERVED_NAMES | {c.class_name for c in controllers if c.runtime}
         _check_functions(functions, len(meta["param_names"]), reserved)
     with _stage(progress, "C"):
         files = {f"{robot}.c": emit.emit_c(robot, functions).encode(),
@@ -161,7 +162,8 @@ def package_files(robot: str, functions, meta: dict, latex: dict, laws=()) -> di
             name = pattern.format(robot=robot)
             out[name] = render.render(template, name, **ctx, ctl=ctl["ctl"]).encode()
     here = Path(__file__).resolve().parent
-    verbatim = list(_VERBATIM) + [(spec.runtime, f"{spec.module}.py") for spec, _ in controllers]
+    verbatim = list(_VERBATIM) + [(spec.runtime, f"{spec.module}.py")
+                                  for spec, _ in controllers if spec.runtime]
     for src, name in verbatim:
         text = (here / src).read_text(encoding="utf-8")
         out[name] = (render.header_comment(name, f"codegen/{src}") + text).encode()
@@ -240,9 +242,11 @@ def _context(robot: str, functions, meta: dict, controllers=()) -> dict:
     for spec, law in controllers:
         ctl = spec.context(law, robot)
         ctls.append({"name": spec.name, "module": spec.module, "class_name": spec.class_name,
+                     "python": bool(spec.runtime),
                      "doc_lines": textwrap.wrap(spec.doc.format(robot=robot), 86),
                      "readme": spec.readme, "ctl": ctl,
-                     "config": pprint.pformat(ctl["py_config"], width=92, sort_dicts=False),
+                     "config": pprint.pformat(ctl.get("py_config"), width=92,
+                                              sort_dicts=False),
                      "summary": spec.summary,
                      "c_files": ", ".join(f"`{pattern.format(robot=robot)}`"
                                           for _, pattern in spec.templates)})

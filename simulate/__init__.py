@@ -6,8 +6,8 @@ plant         ``Dynamics``/``Regressor`` protocols, the plant, backend adapters
 robots        where a robot's plant and regressor come from (generated, model, reference)
 failures      failure events (stuck, lock, float), admissibility, injection
 trajectories  sums of sines, CSV splines
-controllers   ``NumpyConcurrentController`` (section 3 of ALGORITHMS.md), ``FixedController``
-lyapunov      ``V(t)`` (3.16) and the ideal estimates after failures
+controllers   ``NumpyConcurrentController`` (docs/algorithms.md §4-6), ``FixedController``
+lyapunov      ``V(t)`` (4.7) and the ideal estimates after failures
 integrate     RK4 plant, sampled controller with zero-order hold
 metrics       figures of merit (``metrics.json``)
 plots         PNG figures

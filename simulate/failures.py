@@ -1,11 +1,11 @@
 """Actuator failure injection.
 
 An actuator ``(i, j)`` (joint ``i``, actuator ``j``, both 1-based as in the scenario files and in
-ALGORITHMS.md) is healthy until its failure time ``t_ij``; from then on it applies a constant
+docs/algorithms.md) is healthy until its failure time ``t_ij``; from then on it applies a constant
 torque regardless of its command:
 
 ``stuck``
-    a given constant ``value`` (N m or N), the failure model (3.5) of the paper;
+    a given constant ``value`` (N m or N), the failure model (4.2) of docs/algorithms.md;
 ``lock``
     lock-in-place: the torque it was applying immediately before the failure instant,
     ``tau_ij(t_ij^-)`` (with a zero-order hold, the command of the last control tick before
@@ -13,7 +13,8 @@ torque regardless of its command:
 ``float``
     zero torque (the actuator comes loose).
 
-All three are constant after the failure, so the compensation theory of section 3 covers them.
+All three are constant after the failure, so the compensation theory (docs/algorithms.md §4)
+covers them.
 
 Actuators are numbered joint-major in arrays: index ``k = sum(m_1..m_{i-1}) + (j - 1)``.
 At most ``m_i - 1`` actuators of joint ``i`` may fail (assumption (A.1)); :func:`parse_failures`

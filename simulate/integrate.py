@@ -66,7 +66,7 @@ class SimResult:
         ``||theta_hat_ij||`` per actuator.
     p_hat : (N, M) ndarray
     V : (N,) ndarray or None
-        Lyapunov function (3.16), when requested.
+        Lyapunov function (4.7) of docs/algorithms.md, when requested.
     theta_hat_final, p_hat_final : ndarray
         Estimates at the end of the run.
     actuators : tuple of int

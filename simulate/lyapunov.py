@@ -1,9 +1,9 @@
-"""The Lyapunov function (3.16) of the concurrent-actuation controller and its ideal estimates.
+"""The Lyapunov function (4.7) of the concurrent-actuation controller and its ideal estimates.
 
 Between failure instants the failure pattern is fixed: on joint ``i`` the failed set ``F_i``
 (actuators stuck at constants ``tau_bar_ik``) and the healthy set ``H_i`` (never empty). The
 ideal estimates ``theta*_ij``, ``p*_ij`` of the healthy actuators must satisfy the matching
-conditions (3.12), (3.13)::
+conditions (docs/algorithms.md §4.5)::
 
     sum_{j in H_i} theta*_ij = theta,        sum_{j in H_i} p*_ij + sum_{k in F_i} tau_bar_ik = 0
 
@@ -90,7 +90,7 @@ def ideal_estimates(theta_true, actuators: Sequence[int], failed, stuck, Gamma, 
 
 
 def lyapunov(r, D, theta_hat, p_hat, theta_star, p_star, Gamma, gamma) -> float:
-    """Value of (3.16) for the healthy actuators (those with finite ideal estimates).
+    """Value of (4.7) for the healthy actuators (those with finite ideal estimates).
 
     Parameters
     ----------

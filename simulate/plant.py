@@ -8,7 +8,7 @@ Interfaces (structural, :class:`typing.Protocol`)
     ``n + 1`` forward-dynamics calls).
 :class:`Regressor`
     ``regressor(q, qd, v, vd) -> (n, p)`` with ``Y theta = D(q) vd + C(q, qd) v + g(q)``
-    (Slotine-Li form, Christoffel ``C``), ALGORITHMS.md section 2.
+    (Slotine-Li form, Christoffel ``C``), docs/algorithms.md (3.1).
 
 Adapters turn what the rest of the project provides into these: :class:`ParametricDynamics`
 (a ``forward_dynamics(q, qd, tau, theta)`` callable such as the generated package's),
@@ -17,7 +17,7 @@ Adapters turn what the rest of the project provides into these: :class:`Parametr
 ``theta``).
 
 The :class:`Plant` maps the per-actuator torques to joint torques,
-``tau_i = sum_j tau_ij`` (3.3), and gives the state derivative for the integrator.
+``tau_i = sum_j tau_ij`` (4.1), and gives the state derivative for the integrator.
 """
 
 from __future__ import annotations
@@ -193,7 +193,7 @@ class Plant:
         self.joint_of = joint_of_actuator(self.actuators)
 
     def joint_torque(self, u: np.ndarray) -> np.ndarray:
-        """Joint torques ``(n,)``: per joint, the sum of its actuators' torques (3.3)."""
+        """Joint torques ``(n,)``: per joint, the sum of its actuators' torques (4.1)."""
         return np.bincount(self.joint_of, weights=np.asarray(u, dtype=float),
                            minlength=self.n)
 

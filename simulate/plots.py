@@ -118,7 +118,7 @@ def plot_estimates(res, path: str, title: str = "") -> str:
 
 
 def plot_lyapunov(res, path: str, title: str = "") -> str:
-    """``V(t)`` of (3.16), and its decrease since the last failure instant.
+    """``V(t)`` of (4.7), and its decrease since the last failure instant.
 
     ``V`` jumps at failures (the ideal estimates change) and decreases in between; the lower
     panel shows ``V(t_k^+) - V(t)`` on a log scale, which grows monotonically within a segment
@@ -127,7 +127,7 @@ def plot_lyapunov(res, path: str, title: str = "") -> str:
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
     a1.plot(res.t, res.V, lw=1.2, color="tab:purple", label="V(t)")
     a1.set_ylabel("V (J)")
-    a1.set_title(title or "Lyapunov function V(t) (3.16)")
+    a1.set_title(title or "Lyapunov function V(t) (4.7)")
     starts = sorted({0.0} | {ev.time for ev in res.events})
     drop = np.full_like(res.V, np.nan)
     for a, b in zip(starts, starts[1:] + [np.inf]):

@@ -33,14 +33,15 @@ class ControllerSpec:
         ``py_config`` (plain data the Python class is built from).
     c_sources : tuple of str
         Output patterns of the C files to compile into the library.
-    runtime : str
-        Python source under ``codegen/`` copied verbatim into the package as ``module``.
+    runtime : str or None
+        Python source under ``codegen/`` copied verbatim into the package as ``module``
+        (``None``: a C-only controller, no Python class).
     module : str
         Package module name of the runtime (``"_concurrent"``); it defines
         ``make_controller_class(library, config, theta_nominal, base_map)``.
     class_name : str
         Name of the class in the package namespace.
-    readme : str
+    readme : str or None
         Template of the controller's README section (included by the package README).
     doc : str
         One line for the package's ``__init__.py``.

@@ -239,9 +239,13 @@ import sys
 for blocked in ("sympy", "derive", "codegen", "casadi", "jinja2"):
     sys.modules[blocked] = None  # importing any of them now fails
 sys.path.insert(0, sys.argv[1])
+import json
 import {robot} as pkg
 n = pkg.N_JOINTS
-print(pkg.backend(), pkg.inverse_dynamics([0.1] * n, [0.0] * n, [0.0] * n).tolist())
+ctrl = pkg.ConcurrentController(sigma=0.1, u_max=50.0, p_bounds=(-1.0, 1.0))
+u = ctrl.step([0.1] * n, [0.0] * n, [0.0] * n, [0.0] * n, [0.0] * n)
+print(pkg.backend(), json.dumps([pkg.inverse_dynamics([0.1] * n, [0.0] * n, [0.0] * n).tolist(),
+                                 u.tolist(), ctrl.theta_hat.tolist()]))
 """
 
 
@@ -252,11 +256,14 @@ def test_package_works_standalone_without_the_repository(small, tmp_path):
                            str(tmp_path)], cwd=tmp_path, capture_output=True, text=True,
                           env=dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache")))
     assert proc.returncode == 0, proc.stderr
-    backend, tau = proc.stdout.split(" ", 1)
+    backend, data = proc.stdout.split(" ", 1)
+    tau, u, theta_hat = json.loads(data)
     n = pkg.N_JOINTS
     assert backend == "c"
-    np.testing.assert_array_equal(json.loads(tau), pkg.inverse_dynamics([0.1] * n, [0.0] * n,
-                                                                  [0.0] * n))
+    np.testing.assert_array_equal(tau, pkg.inverse_dynamics([0.1] * n, [0.0] * n, [0.0] * n))
+    ctrl = pkg.ConcurrentController(sigma=0.1, u_max=50.0, p_bounds=(-1.0, 1.0))
+    np.testing.assert_array_equal(u, ctrl.step(*[[0.1] * n] + [[0.0] * n] * 4))
+    np.testing.assert_array_equal(theta_hat, ctrl.theta_hat)
 
 
 def test_python_single_and_batched_match_sympy(generated):

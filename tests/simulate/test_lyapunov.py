@@ -1,4 +1,4 @@
-"""V (3.16): ideal estimates satisfy the matching conditions; V decreases between failures."""
+"""V (4.7) of docs/algorithms.md: ideal estimates satisfy the matching conditions; V decreases between failures."""
 
 import numpy as np
 import pytest
@@ -34,7 +34,7 @@ def test_ideal_estimates_match():
 
 def test_v_decreases_between_failures_in_continuous_time(plant2, traj2):
     """Small control period (0.1 ms, 2 RK4 sub-steps): V is non-increasing on each segment
-    and its decrease matches the integral of sum_{healthy} K_ij r_i^2 (3.21)."""
+    and its decrease matches the integral of sum_{healthy} K_ij r_i^2."""
     dt = 1e-4
     K = np.array([20.0, 30.0, 10.0, 15.0])
     c = NumpyConcurrentController(standin.regressor, standin.ACTUATORS, 0.7 * standin.THETA,
