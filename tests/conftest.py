@@ -1,4 +1,8 @@
-"""Shared pytest configuration: hypothesis profiles.
+"""Shared pytest configuration: hypothesis profiles and the golden-update switch.
+
+``--update-golden`` regenerates the committed golden packages (``generated/<robot>``) in place
+instead of comparing them with a fresh generation (tests/codegen/test_pipeline.py); review and
+commit the result.
 
 Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``; default ``"ci"`` when
 ``CI`` is set, as in the CI job, else ``"default"``):
@@ -20,3 +24,9 @@ settings.register_profile("thorough", max_examples=300, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 _DEFAULT_PROFILE = "ci" if os.environ.get("CI") else "default"
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", _DEFAULT_PROFILE))
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-golden", action="store_true", default=False,
+                     help="regenerate the committed generated/<robot> packages instead of "
+                          "comparing them with a fresh generation")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import difflib
 import hashlib
 import json
 import os
@@ -138,19 +139,46 @@ def test_regenerating_replaces_the_package(toy, tmp_path):
     assert not (out / "stale.txt").exists()
 
 
-@pytest.mark.parametrize("robot", GOLDEN)
-def test_committed_package_is_up_to_date(robot, tmp_path):
-    """generated/<robot> is the golden copy; `make gen ROBOT=<robot>` is the update switch."""
-    import importlib
+def first_difference(fresh_dir: Path, golden_dir: Path, names) -> str:
+    """A unified diff (at most 60 lines) of the first file in ``names`` that differs."""
+    name = names[0]
+    a, b = golden_dir / name, fresh_dir / name
+    old = a.read_text(errors="replace").splitlines(keepends=True) if a.exists() else []
+    new = b.read_text(errors="replace").splitlines(keepends=True) if b.exists() else []
+    diff = list(difflib.unified_diff(old, new, f"{golden_dir.name}/{name} (committed)",
+                                     f"{name} (fresh)", n=2))
+    if len(diff) > 60:
+        diff = diff[:60] + [f"... {len(diff) - 60} more diff lines\n"]
+    return "".join(diff) or f"{name}: contents differ (no line difference)\n"
 
+
+def test_first_difference_shows_a_unified_diff(tmp_path):
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    (tmp_path / "a" / "x.c").write_text("int a;\nint b;\n")
+    (tmp_path / "b" / "x.c").write_text("int a;\nint c;\n")
+    text = first_difference(tmp_path / "b", tmp_path / "a", ["x.c"])
+    assert "-int b;" in text and "+int c;" in text and "@@" in text
+
+
+@pytest.mark.parametrize("robot", GOLDEN)
+def test_committed_package_is_up_to_date(robot, tmp_path, request):
+    """generated/<robot> is the golden copy; `pytest --update-golden` (or `make gen
+    ROBOT=<robot>`) regenerates it."""
+    import codegen
     import derive
 
+    golden_dir = ROOT / "generated" / robot
+    if request.config.getoption("--update-golden"):
+        pipeline.generate(derive.load(robot), golden_dir, compile_check=False)
     pipeline.generate(derive.load(robot), tmp_path / robot, compile_check=False)
-    fresh, golden = _tree(tmp_path / robot), _tree(ROOT / "generated" / robot)
+    fresh, golden = _tree(tmp_path / robot), _tree(golden_dir)
     stale = sorted(k for k in fresh.keys() | golden.keys() if fresh.get(k) != golden.get(k))
-    assert not stale, (f"generated/{robot} differs from a fresh generation in {stale}: run "
-                       f"`make gen ROBOT={robot}` and commit the result")
-    pkg = importlib.import_module(f"generated.{robot}")
+    assert not stale, (f"generated/{robot} differs from a fresh generation in {stale}; first "
+                       f"difference:\n{first_difference(tmp_path / robot, golden_dir, stale)}"
+                       f"run `pytest --update-golden` (or `make gen ROBOT={robot}`) and "
+                       f"commit the result")
+    pkg = codegen.load(golden_dir)
     assert pkg.ROBOT == robot and pkg.inverse_dynamics(*[[0.0] * pkg.N_JOINTS] * 3).shape == (
         pkg.N_JOINTS,)
 

@@ -73,4 +73,21 @@ def test_short_run_writes_metrics_and_figures(tmp_path, capsys):
     assert len(m["adaptive"]["final_window"]["max"]) == 3
     for png in ("tracking_error", "torques", "estimates", "lyapunov", "comparison"):
         assert (out / f"{png}.png").stat().st_size > 10_000
-    assert code in (0, 1)
+    # 3 s: the failure at 2 s is compensated within the final 2 s window, the fixed
+    # controller is not; exit 0 means "target met" and must agree with metrics.json
+    fin = m["adaptive"]["final_window"]
+    assert m["adaptive"]["final_window_ok"] and max(fin["max"]) < fin["target"]
+    assert max(m["fixed"]["final_window"]["max"]) > fin["target"]
+    assert code == 0
+
+
+def test_missed_target_exits_1(tmp_path, capsys):
+    doc = yaml.safe_load(open(default_scenario_path("planar3")))
+    doc.update(duration=1.0, comparison=False, metrics={"target": 1e-12, "final_window": 0.5})
+    out = tmp_path / "run"
+    code = main(["run", "planar3", "--scenario", write(tmp_path, doc), "--no-progress",
+                 "--no-plots", "--out", str(out)])
+    m = json.load(open(out / "metrics.json"))
+    assert not m["adaptive"]["final_window_ok"]
+    assert code == 1
+    assert "NOT met" in capsys.readouterr().out
