@@ -25,15 +25,18 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from derive.description import actuator_table
+
 __all__ = ["NumpyConcurrentController", "tracking_errors", "gain_matrix", "joint_of_actuator"]
 
 
 def joint_of_actuator(actuators: Sequence[int]) -> np.ndarray:
-    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array."""
-    acts = np.asarray(actuators, dtype=int)
-    if acts.ndim != 1 or np.any(acts < 1):
-        raise ValueError(f"actuators must be one count >= 1 per joint, got {list(acts)}")
-    return np.repeat(np.arange(acts.size), acts)
+    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array.
+
+    The array form of the one actuator table, :func:`derive.description.actuator_table`
+    (bookkeeping of the description, not part of the law this module checks).
+    """
+    return np.asarray(actuator_table(tuple(int(m) for m in actuators))[0], dtype=int)
 
 
 def tracking_errors(lam, q, qd, q_ref, qd_ref, qdd_ref):
@@ -170,7 +173,7 @@ class NumpyConcurrentController:
     # -- state ---------------------------------------------------------------------------------
     def reset(self) -> None:
         """Estimates back to their initial values."""
-        m = np.asarray(self.actuators, dtype=float)[self.joint_of]
+        m = np.asarray(actuator_table(self.actuators)[1], dtype=float)
         self._theta = self.theta0[None, :] / m[:, None]
         self._p = np.zeros(self.n_act)
 

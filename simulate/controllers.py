@@ -13,6 +13,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from derive.description import actuator_table
 from reference.concurrent import (NumpyConcurrentController, _per_actuator, gain_matrix,
                                   joint_of_actuator, tracking_errors)
 
@@ -49,8 +50,8 @@ class FixedController:
         self.lam = np.broadcast_to(np.asarray(lam, dtype=float), (self.n,)).copy()
         self.K = _per_actuator(K, self.n_act, "K")
         self.u_max = None if u_max is None else _per_actuator(u_max, self.n_act, "u_max")
-        m = np.asarray(self.actuators, dtype=float)[self.joint_of]
-        self._theta = self.theta[None, :] / m[:, None]
+        self._m = np.asarray(actuator_table(self.actuators)[1], dtype=float)
+        self._theta = self.theta[None, :] / self._m[:, None]
 
     def reset(self) -> None:
         """Nothing to reset (no state)."""
@@ -69,8 +70,7 @@ class FixedController:
         """Actuator commands ``(M,)``."""
         e, ed, r, v, vd = tracking_errors(self.lam, q, qd, q_ref, qd_ref, qdd_ref)
         tau_model = np.asarray(self.regressor(q, qd, v, vd), dtype=float) @ self.theta
-        m = np.asarray(self.actuators, dtype=float)[self.joint_of]
-        u = tau_model[self.joint_of] / m - self.K * r[self.joint_of]
+        u = tau_model[self.joint_of] / self._m - self.K * r[self.joint_of]
         if self.u_max is not None:
             u = np.clip(u, -self.u_max, self.u_max)
         return u

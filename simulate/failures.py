@@ -28,6 +28,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from derive.description import actuator_table
+
 from .errors import ScenarioError
 
 __all__ = ["FAILURE_MODES", "FailureEvent", "FailureInjector", "parse_failures",
@@ -65,8 +67,10 @@ class FailureEvent:
 
 
 def actuator_index(actuators: Sequence[int], joint: int, actuator: int) -> int:
-    """Joint-major array index of the 1-based actuator ``(joint, actuator)``."""
-    return int(sum(actuators[: joint - 1]) + actuator - 1)
+    """Joint-major array index of the 1-based actuator ``(joint, actuator)`` (its row in
+    :func:`derive.description.actuator_table`)."""
+    joint_of, _ = actuator_table(tuple(int(m) for m in actuators))
+    return joint_of.index(joint - 1) + actuator - 1
 
 
 def check_admissible(events: Sequence[FailureEvent], actuators: Sequence[int],

@@ -20,6 +20,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from .plant import joint_of_actuator
+
 __all__ = ["suggest_gains", "loop_speed"]
 
 
@@ -39,7 +41,7 @@ def suggest_gains(mass_matrix: Callable, regressor: Callable, trajectory: Callab
     regressor : callable
         ``Y(q, qd, v, vd) -> (n, p)``.
     trajectory : callable
-        ``traj(t) -> (q_d, qd_d, qdd_d)``.
+        ``traj(t) -> (q_ref, qd_ref, qdd_ref)``.
     actuators : sequence of int
         ``(m_1, ..., m_n)``.
     duration : float
@@ -70,9 +72,9 @@ def suggest_gains(mass_matrix: Callable, regressor: Callable, trajectory: Callab
 
 def loop_speed(mass_matrix: Callable, trajectory: Callable, actuators: Sequence[int], K,
                duration: float, samples: int = 300) -> float:
-    """``max_t max |eig(D(q_d)^-1 diag(sum_j K_ij))|`` (1/s); times ``dt`` it should stay < ~0.5."""
+    """``max_t max |eig(D(q_ref)^-1 diag(sum_j K_ij))|`` (1/s); times ``dt`` it should stay < ~0.5."""
     K = np.asarray(K, dtype=float)
-    joint_of = np.repeat(np.arange(len(actuators)), actuators)
+    joint_of = joint_of_actuator(actuators)
     ksum = np.bincount(joint_of, weights=K, minlength=len(actuators))
     worst = 0.0
     for q, _, _ in _samples(trajectory, duration, samples):

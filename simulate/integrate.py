@@ -56,8 +56,8 @@ class SimResult:
     ----------
     t : (N,) ndarray
         Sample times (s).
-    q, qd, q_des, qd_des, e, r : (N, n) ndarray
-        State, reference, tracking error ``q - q_d`` and filtered error.
+    q, qd, q_ref, qd_ref, e, r : (N, n) ndarray
+        State, reference, tracking error ``q - q_ref`` and filtered error.
     u_cmd, u_act : (N, M) ndarray
         Commanded and applied actuator torques (joint-major).
     failed : (N, M) ndarray of bool
@@ -78,8 +78,8 @@ class SimResult:
     t: np.ndarray
     q: np.ndarray
     qd: np.ndarray
-    q_des: np.ndarray
-    qd_des: np.ndarray
+    q_ref: np.ndarray
+    qd_ref: np.ndarray
     e: np.ndarray
     r: np.ndarray
     u_cmd: np.ndarray
@@ -107,10 +107,10 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     plant : Plant
         Robot with its true parameters.
     controller : object
-        Has ``step(q, qd, q_des, qd_des, qdd_des) -> (M,)``, ``theta_hat`` (M, p), ``p_hat``
+        Has ``step(q, qd, q_ref, qd_ref, qdd_ref) -> (M,)``, ``theta_hat`` (M, p), ``p_hat``
         (M,) and ``lam``.
     trajectory : callable
-        ``traj(t) -> (q_d, qd_d, qdd_d)``.
+        ``traj(t) -> (q_ref, qd_ref, qdd_ref)``.
     events : sequence of FailureEvent
     duration : float
         Simulated time (s).
@@ -141,7 +141,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         x0 = np.concatenate([q_start, qd_start])
     x = np.asarray(x0, dtype=float).copy()
     want_V = theta_true is not None and hasattr(controller, "Gamma")
-    logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_des", "qd_des", "e", "r")}
+    logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_ref", "qd_ref", "e", "r")}
     u_cmd_log, u_act_log = np.empty((N, M)), np.empty((N, M))
     failed_log = np.zeros((N, M), dtype=bool)
     th_norm, p_log = np.empty((N, M)), np.empty((N, M))
@@ -157,12 +157,12 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     for k in range(N):
         t = k * dt
         q, qd = x[:n], x[n:]
-        qdes, qddes, qdddes = trajectory(t)
+        q_ref, qd_ref, qdd_ref = trajectory(t)
         theta_before, p_before = controller.theta_hat, controller.p_hat
-        u = np.asarray(controller.step(q, qd, qdes, qddes, qdddes), dtype=float)
+        u = np.asarray(controller.step(q, qd, q_ref, qd_ref, qdd_ref), dtype=float)
         injector.activate(t, prev_applied, u)
-        e = q - qdes
-        r = (qd - qddes) + lam * e
+        e = q - q_ref
+        r = (qd - qd_ref) + lam * e
         if want_V:
             key = (injector.failed.tobytes(), injector.stuck.tobytes())
             if key != ideal_key:  # the ideal estimates change only with the failure pattern
@@ -171,7 +171,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
                 ideal_key = key
             V[k] = lyapunov(r, plant.mass_matrix(q), theta_before, p_before, ts, ps,
                             controller.Gamma, controller.gamma)
-        for name, val in (("q", q), ("qd", qd), ("q_des", qdes), ("qd_des", qddes), ("e", e),
+        for name, val in (("q", q), ("qd", qd), ("q_ref", q_ref), ("qd_ref", qd_ref), ("e", e),
                           ("r", r)):
             logs[name][k] = val
         u_cmd_log[k] = u

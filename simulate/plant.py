@@ -26,6 +26,8 @@ from typing import Callable, Optional, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
+from derive.description import actuator_table
+
 __all__ = ["Dynamics", "Regressor", "Plant", "ParametricDynamics", "RegressorDynamics",
            "numeric_regressor", "mass_matrix_from_forward", "joint_of_actuator"]
 
@@ -50,8 +52,11 @@ class Regressor(Protocol):
 
 
 def joint_of_actuator(actuators: Sequence[int]) -> np.ndarray:
-    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array."""
-    return np.repeat(np.arange(len(actuators)), np.asarray(actuators, dtype=int))
+    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array.
+
+    The array form of the one actuator table, :func:`derive.description.actuator_table`.
+    """
+    return np.asarray(actuator_table(tuple(int(m) for m in actuators))[0], dtype=int)
 
 
 def mass_matrix_from_forward(forward: Callable, q: np.ndarray, n: int) -> np.ndarray:

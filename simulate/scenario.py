@@ -25,7 +25,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       random: 0.3                # theta0 = theta_true * (1 + U(-0.3, 0.3)) ...
       seed: 1                    # ... with this seed
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases} | {type: csv, file}
-    initial_error: [0.0, ...]    # rad, added to q_d(0) [zero]
+    initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]
     failures:                    # see simulate.failures.parse_failures
       - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 8.0}
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}

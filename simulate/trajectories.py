@@ -1,13 +1,13 @@
 """Reference joint trajectories with analytic first and second derivatives.
 
-Two kinds, both callables ``traj(t) -> (q_d, qd_d, qdd_d)`` with ``(n,)`` arrays:
+Two kinds, both callables ``traj(t) -> (q_ref, qd_ref, qdd_ref)`` with ``(n,)`` arrays:
 
-- :class:`SumOfSines`: per joint ``q_d,i(t) = c_i + sum_k a_ik sin(2 pi f_ik t + phi_ik)``.
+- :class:`SumOfSines`: per joint ``q_ref,i(t) = c_i + sum_k a_ik sin(2 pi f_ik t + phi_ik)``.
   Several incommensurate frequencies per joint make the reference persistently exciting for
   the regressor, which helps the estimates settle (tracking convergence does not need it).
 - :class:`SplineTrajectory`: samples from a CSV file (columns ``t, q1..qn`` and optionally
   ``qd1..qdn, qdd1..qddn``). Without derivative columns a natural cubic spline through the
-  samples gives ``q_d`` (C2), ``qd_d`` and ``qdd_d`` (continuous, piecewise linear). Outside the
+  samples gives ``q_ref`` (C2), ``qd_ref`` and ``qdd_ref`` (continuous, piecewise linear). Outside the
   sampled range the end values are held with zero velocity and acceleration.
 
 :func:`make_trajectory` builds either from a scenario's ``trajectory`` mapping.
@@ -52,7 +52,7 @@ class SumOfSines:
         self.n = n
 
     def __call__(self, t: float):
-        """``(q_d, qd_d, qdd_d)`` at time ``t`` (s), each ``(n,)``."""
+        """``(q_ref, qd_ref, qdd_ref)`` at time ``t`` (s), each ``(n,)``."""
         arg = self.omega * t + self.phases
         s, c = np.sin(arg), np.cos(arg)
         a, w = self.amplitudes, self.omega
@@ -128,7 +128,7 @@ class SplineTrajectory:
             self.M = natural_cubic_spline(self.t, self.q)
 
     def __call__(self, t: float):
-        """``(q_d, qd_d, qdd_d)`` at time ``t`` (s)."""
+        """``(q_ref, qd_ref, qdd_ref)`` at time ``t`` (s)."""
         if t <= self.t[0] or t >= self.t[-1]:
             end = 0 if t <= self.t[0] else -1
             z = np.zeros(self.n)

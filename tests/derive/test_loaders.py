@@ -438,3 +438,12 @@ def test_corrupted_documents_raise_only_description_errors(key, value):
         description_from_dict(doc)
     except DescriptionError as err:
         assert err.message and "\n" not in err.message
+
+
+def test_actuator_table_is_joint_major():
+    from derive.description import actuator_table
+
+    assert actuator_table((2, 1, 3)) == ((0, 0, 1, 2, 2, 2), (2, 2, 1, 3, 3, 3))
+    for bad in ((), (2, 0), (1.5,)):
+        with pytest.raises(ValueError):
+            actuator_table(bad)

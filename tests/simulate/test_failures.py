@@ -28,7 +28,7 @@ class ConstantCommand:
         self.u = np.asarray(u, dtype=float)
         self.lam = 1.0
 
-    def step(self, q, qd, q_des, qd_des, qdd_des):
+    def step(self, q, qd, q_ref, qd_ref, qdd_ref):
         return self.u.copy()
 
     @property

@@ -28,7 +28,7 @@ def synthetic():
     u_act[t >= 4 - 1e-9, 0] = 1.25
     th = np.ones((1000, 2))
     th[500, 1] = 9.0
-    return SimResult(t=t, q=z, qd=z, q_des=z, qd_des=z, e=e, r=z, u_cmd=u_cmd, u_act=u_act,
+    return SimResult(t=t, q=z, qd=z, q_ref=z, qd_ref=z, e=e, r=z, u_cmd=u_cmd, u_act=u_act,
                      failed=np.zeros((1000, 2), bool), theta_norm=th,
                      p_hat=np.full((1000, 2), 0.5), V=None,
                      theta_hat_final=np.array([[3.0, 4.0], [0.0, 1.0]]),
