@@ -42,14 +42,11 @@ class BaseParameters:
         Base-parameter names: the leader's name, suffixed ``R`` when others are regrouped in.
     K : ndarray (pb, p)
         ``theta_b = K theta``.
-    unidentifiable : tuple of int
-        Standard parameters with an identically zero regressor column.
     """
 
     independent: tuple
     names: tuple
     K: np.ndarray
-    unidentifiable: tuple
     param_names: tuple
 
     @property
@@ -183,5 +180,4 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
     for r, c in enumerate(kept):
         regrouped = np.count_nonzero(Kmat[r]) > 1
         names.append(param_names[c] + ("R" if regrouped else ""))
-    return BaseParameters(tuple(kept), tuple(names), Kmat,
-                          tuple(int(c) for c in np.flatnonzero(zero_cols)), tuple(param_names))
+    return BaseParameters(tuple(kept), tuple(names), Kmat, tuple(param_names))

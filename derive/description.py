@@ -217,8 +217,6 @@ class Joint:
     limits : dict
         Optional ``lower``, ``upper`` (rad or m), ``velocity`` (rad/s or m/s), ``effort``
         (N m or N).
-    link_name : str
-        Name of the driven link (URDF child link, or ``"link<i>"``).
     """
 
     name: str
@@ -230,7 +228,6 @@ class Joint:
     extras: dict = field(default_factory=dict)
     actuators: int = 1
     limits: dict = field(default_factory=dict)
-    link_name: str = ""
 
     @property
     def is_revolute(self) -> bool:

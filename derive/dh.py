@@ -143,8 +143,7 @@ def _joint(doc: dict, i: int, convention: str, nums: _Numbers) -> Joint:
     return Joint(name=doc.get("name", f"q{i + 1}"), type=doc["type"], pre=pre, axis=(0, 0, 1),
                  post=post, inertial=_inertial(doc, source, f), extras=extras,
                  actuators=int(doc.get("actuators", 1)),
-                 limits=_limits(doc.get("limits"), nums, f"{f}.limits"),
-                 link_name=f"link{i + 1}")
+                 limits=_limits(doc.get("limits"), nums, f"{f}.limits"))
 
 
 def description_from_dh(doc, source: str = "<memory>") -> RobotDescription:

@@ -242,7 +242,7 @@ class Recursion:
         return Y
 
 
-def joint_extras(sym: RobotSymbols, qd, v, vd, include_inertia=True, include_friction=True):
+def joint_extras(sym: RobotSymbols, qd, v, vd):
     """Per-joint extra terms: ``(torque contributions (n), regressor columns)``.
 
     Returns
@@ -258,10 +258,7 @@ def joint_extras(sym: RobotSymbols, qd, v, vd, include_inertia=True, include_fri
     cols = []
     for i, ex in enumerate(sym.extras):
         for kind, s in ex.items():
-            entry = {"Ia": vd[i] if include_inertia else 0,
-                     "fv": v[i] if include_friction else 0,
-                     "fc": sp.sign(qd[i]) if include_friction else 0,
-                     "off": sp.Integer(1) if include_friction else 0}[kind]
+            entry = {"Ia": vd[i], "fv": v[i], "fc": sp.sign(qd[i]), "off": sp.Integer(1)}[kind]
             cols.append((i, sp.sympify(entry)))
             tau[i] = tau[i] + s * entry
     return tau, cols

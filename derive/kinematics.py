@@ -144,13 +144,9 @@ class Chain:
         """Geometric Jacobian (6, n) of the origin of the world pose ``T`` (depends on all q).
 
         Columns of joints beyond the frame's link must be zero; pass only ``T`` of the tool or
-        of the last link (use :meth:`link_jacobian` for intermediate links).
+        of the last link.
         """
         return self._jacobian(T, len(self.desc.joints))
-
-    def link_jacobian(self, k: int) -> sp.Matrix:
-        """Geometric Jacobian (6, n) of link ``k`` (1-based) frame origin."""
-        return self._jacobian(self.world_poses()[k], k)
 
     def _jacobian(self, T, upto: int) -> sp.Matrix:
         n = len(self.desc.joints)
@@ -170,8 +166,3 @@ class Chain:
                 for k in range(3):
                     J[k, i] = z[k]
         return J
-
-    @staticmethod
-    def transform(T) -> Transform:
-        """Motion transform of a 4x4 pose (convenience re-export)."""
-        return transform_from_homogeneous(T)

@@ -387,8 +387,7 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     extras = _per_joint(friction or None, names, "friction", options_source, {})
     joints = tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
                          post=sp.eye(4), inertial=tuple(float(v) for v in params),
-                         extras=dict(extra), actuators=int(count), limits=_limits(j, tree),
-                         link_name=j.child)
+                         extras=dict(extra), actuators=int(count), limits=_limits(j, tree))
                    for (j, params, pre), count, extra in zip(bodies, counts, extras))
     g = tuple(float(v) for v in (gravity if gravity is not None else (0.0, 0.0, -9.81)))
     if not all(math.isfinite(v) for v in g):

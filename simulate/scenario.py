@@ -36,7 +36,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
@@ -64,7 +64,7 @@ def default_scenario_path(robot: str) -> str:
 
 @dataclass
 class Scenario:
-    """A checked scenario (raw mapping kept for the fields parsed later).
+    """A checked scenario.
 
     Attributes
     ----------
@@ -99,7 +99,6 @@ class Scenario:
     comparison: bool
     backends: dict
     base_dir: str = "."
-    raw: dict = field(default_factory=dict)
 
     def failures(self, actuators) -> list:
         """Failure events checked against the robot's ``(m_1, ..., m_n)``."""
@@ -185,7 +184,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
                     initial_error=None if ie is None else list(np.atleast_1d(ie)),
                     failures_spec=failures, metrics=metrics,
                     comparison=bool(doc.get("comparison", True)), backends=backends,
-                    base_dir=base_dir, raw=dict(doc))
+                    base_dir=base_dir)
 
 
 def load_scenario(path: str) -> Scenario:

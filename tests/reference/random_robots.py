@@ -166,7 +166,7 @@ def robots(draw, min_joints: int = 1, max_joints: int = 7,
             name=f"q{i + 1}", type=jtype, pre=pre, axis=(0.0, 0.0, 1.0), post=post,
             inertial=tuple(float(x) for x in draw(inertial_params())),
             extras=draw(_extras()) if extras and draw(st.booleans()) else {},
-            actuators=draw(st.integers(1, 3)), link_name=f"link{i + 1}"))
+            actuators=draw(st.integers(1, 3))))
     gravity = tuple(draw(_uniform(-15.0, 15.0).map(_snap_length)) / np.sqrt(3.0)
                     for _ in range(3))
     base = draw(_rigid_transform()) if draw(st.booleans()) else sp.eye(4)
