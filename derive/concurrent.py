@@ -245,7 +245,7 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
     from .description import actuator_table
 
     acts = tuple(int(m) for m in actuators)
-    joint_of, _ = actuator_table(acts)
+    joint_of, m_of = actuator_table(acts)
     return ControllerLaw(
         name="concurrent", parameters=PARAMETERS, kernels=KERNELS,
         signals=SIGNALS, state=STATE, outputs=OUTPUTS, intermediate=INTERMEDIATE,
@@ -253,4 +253,4 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
         step=dict(STEP), rhs=RHS,
         sizes={"n": len(acts), "n_act": len(joint_of), "p": int(p), "pb": int(pb),
                "n_max": max(int(p), int(pb))},
-        actuators=acts)
+        actuators=acts, joint_of=joint_of, m_of=m_of)

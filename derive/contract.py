@@ -44,6 +44,9 @@ class ControllerLaw:
         ``n``, ``n_act``, ``p``, ``pb``, ``n_max``.
     actuators : tuple of int
         Actuators per joint.
+    joint_of, m_of : tuple of int
+        The actuator table (:func:`derive.description.actuator_table`): joint of each
+        actuator and the actuator count of that joint, joint-major.
     """
 
     name: str
@@ -58,6 +61,8 @@ class ControllerLaw:
     rhs: tuple
     sizes: dict
     actuators: tuple
+    joint_of: tuple
+    m_of: tuple
 
 
 @dataclass

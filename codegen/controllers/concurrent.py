@@ -139,10 +139,8 @@ def concurrent_context(law, robot: str) -> dict:
         domain, the regressor functions and ``py_config``, the plain data the Python class
         is built from (including the numpy kernels).
     """
-    from derive.description import actuator_table  # the one actuator table
-
     sz = law.sizes
-    joint_of, m_of = actuator_table(law.actuators)
+    joint_of, m_of = law.joint_of, law.m_of
     count = {"joint": sz["n"], "actuator": sz["n_act"], "estimate": sz["n_act"] * sz["n_max"],
              "param": sz["n_max"], "scalar": 1}
     switches, params = [], []
