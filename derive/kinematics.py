@@ -14,7 +14,7 @@ import sympy as sp
 
 from .description import RobotDescription, rotation_about_axis
 from .program import ProgramBuilder
-from .spatial import Transform, transform_from_homogeneous
+from .spatial import transform_from_homogeneous
 
 __all__ = ["Chain", "joint_motion", "motion_subspace"]
 

@@ -17,7 +17,6 @@ indexed (``r[J]``) or broadcast (``[:, None]``).
 
 from __future__ import annotations
 
-import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.numpy import NumPyPrinter
 

@@ -3,7 +3,6 @@
 from dataclasses import replace
 
 import numpy as np
-import pytest
 
 from simulate.campaign import admissible_patterns, draw_events
 from simulate.failures import check_admissible
