@@ -47,7 +47,11 @@ Adding an option
 ----------------
 1. Append a :class:`LawParameter` to :data:`PARAMETERS` (name, size, meaning, units, default,
    check, and ``switch``/``off`` if it can be turned off in the C struct).
-2. Use its symbol (:func:`sym`) in the kernels.
+2. Use its symbol (:func:`sym`) in the kernels. A new quantity that a later kernel reads
+   (a second per-actuator sum such as ``Y_i Gamma_ij Y_i^T`` for a normalisation, or the
+   unsaturated command for an anti-windup rule in the ``estimate`` kernel) is an output of
+   its kernel listed in :data:`INTERMEDIATE` with its size; any other output is a temporary
+   of its kernel.
 3. Give the oracle (``reference/concurrent.py``) the same option and describe it in
    docs/algorithms.md. The C struct, its validation, the Python class's keywords and both
    evaluations are rendered or derived from :data:`PARAMETERS` and :data:`KERNELS`.
