@@ -368,10 +368,10 @@ def test_read_only_package_builds_into_the_user_cache(fresh_copy, tmp_path):
     build = pkg._runtime.build
     original = build.build_shared
 
-    def no_write(package_dir, robot, out_dir=None, **kw):
+    def no_write(package_dir, robot, names, out_dir=None, **kw):
         if Path(out_dir) == work / "build":
             raise PermissionError(f"read-only: {out_dir}")
-        return original(package_dir, robot, out_dir, **kw)
+        return original(package_dir, robot, names, out_dir, **kw)
 
     build.build_shared = no_write
     assert pkg.backend() == "c"
