@@ -1,4 +1,4 @@
-"""The concurrent-actuation failure-compensation law, defined once (docs/algorithms.md §4-5).
+"""The concurrent-actuation failure-compensation law, defined once (docs/algorithms.md §4-6).
 
 This module is the only definition of the errors (4.3), the controller (4.4), the update laws
 (4.5), their options (5.1)-(5.4) and the discrete step (6.1). Code generation prints its kernels into the

@@ -2,7 +2,7 @@
 
 The adaptive controller in numpy is :class:`reference.concurrent.NumpyConcurrentController`,
 the independent implementation that also serves as the generated controller's test oracle
-(docs/algorithms.md §4-5); it is re-exported here. :class:`FixedController` is the
+(docs/algorithms.md §4-6); it is re-exported here. :class:`FixedController` is the
 non-adaptive comparison. The Lyapunov function and the ideal estimates it is measured against
 live in :mod:`simulate.lyapunov`.
 """

@@ -1,4 +1,4 @@
-"""Template context of the concurrent-actuation controller (docs/algorithms.md §4-5).
+"""Template context of the concurrent-actuation controller (docs/algorithms.md §4-6).
 
 The law is defined once, in :mod:`derive.concurrent`, as kernels (scalar formulas per joint,
 per actuator, per estimate entry). Here they are printed twice by
