@@ -1,4 +1,4 @@
-"""Independent numpy implementation of the concurrent-actuation controller (docs/algorithms.md §4-6).
+"""Independent numpy implementation of the concurrent-actuation controller (docs/algorithms.md).
 
 This is the test oracle of the generated controller (whose law is defined once, in
 :mod:`derive.concurrent`) and the simulator's "numpy" controller. It shares no code with the

@@ -72,7 +72,8 @@ def suggest_gains(mass_matrix: Callable, regressor: Callable, trajectory: Callab
 
 def loop_speed(mass_matrix: Callable, trajectory: Callable, actuators: Sequence[int], K,
                duration: float, samples: int = 300) -> float:
-    """``max_t max |eig(D(q_ref)^-1 diag(sum_j K_ij))|`` (1/s); times ``dt`` it should stay < ~0.5."""
+    """``max_t max |eig(D(q_ref)^-1 diag(sum_j K_ij))|`` (1/s); times ``dt`` it should stay
+    below about 0.5."""
     K = np.asarray(K, dtype=float)
     joint_of = joint_of_actuator(actuators)
     ksum = np.bincount(joint_of, weights=K, minlength=len(actuators))

@@ -7,8 +7,8 @@ Two kinds, both callables ``traj(t) -> (q_ref, qd_ref, qdd_ref)`` with ``(n,)`` 
   the regressor, which helps the estimates settle (tracking convergence does not need it).
 - :class:`SplineTrajectory`: samples from a CSV file (columns ``t, q1..qn`` and optionally
   ``qd1..qdn, qdd1..qddn``). Without derivative columns a natural cubic spline through the
-  samples gives ``q_ref`` (C2), ``qd_ref`` and ``qdd_ref`` (continuous, piecewise linear). Outside the
-  sampled range the end values are held with zero velocity and acceleration.
+  samples gives ``q_ref`` (C2), ``qd_ref`` and ``qdd_ref`` (continuous, piecewise linear).
+  Outside the sampled range the end values are held with zero velocity and acceleration.
 
 :func:`make_trajectory` builds either from a scenario's ``trajectory`` mapping.
 """

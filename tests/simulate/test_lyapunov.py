@@ -1,4 +1,5 @@
-"""V (4.7) of docs/algorithms.md: ideal estimates satisfy the matching conditions; V decreases between failures."""
+"""V (4.7) of docs/algorithms.md: ideal estimates satisfy the matching conditions; V decreases
+between failures."""
 
 import numpy as np
 import pytest
