@@ -2,10 +2,10 @@
 
 This module is the only definition of the errors (4.3), the controller (4.4), the update laws
 (4.5), their options (5.1)-(5.4) and the discrete step (6.1). Code generation prints its
-kernels into the generated C controller (loops over joints, actuators and estimate entries) and into the
-package's numpy fallback (the same kernels vectorised over those index ranges); the regressor
-between the stages is the model's generated ``regressor`` or ``base_regressor``. The
-independent numpy implementation used as test oracle is
+kernels into the generated C controller (loops over joints, actuators and estimate entries)
+and into the package's numpy fallback (the same kernels vectorised over those index ranges);
+the regressor between the stages is the model's generated ``regressor`` or
+``base_regressor``. The independent numpy implementation used as test oracle is
 :class:`reference.concurrent.NumpyConcurrentController`.
 
 Why kernels and not one straight-line program: the law is element-wise over ``n_act x np``
