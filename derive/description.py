@@ -175,6 +175,25 @@ def com_from_standard_params(theta: Sequence[float]):
 # The description
 # ---------------------------------------------------------------------------------------------
 
+def actuator_table(actuators: Sequence[int]) -> tuple:
+    """The one actuator table: ``(joint_of, m_of)``, one entry per actuator.
+
+    Actuators are numbered joint-major (all actuators of joint 1, then joint 2, ...);
+    ``joint_of[a]`` is the joint (0-based) actuator ``a`` drives and ``m_of[a]`` the number of
+    actuators of that joint.
+
+    Raises
+    ------
+    ValueError
+        Unless every count is an integer >= 1.
+    """
+    acts = tuple(actuators)
+    if not acts or any(int(m) != m or m < 1 for m in acts):
+        raise ValueError(f"actuators must be one integer count >= 1 per joint, got {acts}")
+    joint_of = tuple(i for i, m in enumerate(acts) for _ in range(int(m)))
+    return joint_of, tuple(int(acts[i]) for i in joint_of)
+
+
 @dataclass(frozen=True)
 class Joint:
     """One moving joint and the link it drives.
@@ -198,8 +217,6 @@ class Joint:
     limits : dict
         Optional ``lower``, ``upper`` (rad or m), ``velocity`` (rad/s or m/s), ``effort``
         (N m or N).
-    link_name : str
-        Name of the driven link (URDF child link, or ``"link<i>"``).
     """
 
     name: str
@@ -211,7 +228,6 @@ class Joint:
     extras: dict = field(default_factory=dict)
     actuators: int = 1
     limits: dict = field(default_factory=dict)
-    link_name: str = ""
 
     @property
     def is_revolute(self) -> bool:

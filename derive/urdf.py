@@ -442,7 +442,7 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     joints = tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
                          post=sp.eye(4), inertial=tuple(float(v) for v in params),
                          extras={k: extra[k] for k in EXTRA_PARAM_KINDS if k in extra},
-                         actuators=int(count), limits=_limits(j, tree), link_name=j.child)
+                         actuators=int(count), limits=_limits(j, tree))
                    for (j, params, pre), count, extra in zip(bodies, counts, extras))
     g = tuple(float(v) for v in (gravity if gravity is not None else (0.0, 0.0, -9.81)))
     if not all(math.isfinite(v) for v in g):

@@ -8,7 +8,7 @@ Interfaces (structural, :class:`typing.Protocol`)
     ``n + 1`` forward-dynamics calls).
 :class:`Regressor`
     ``regressor(q, qd, v, vd) -> (n, p)`` with ``Y theta = D(q) vd + C(q, qd) v + g(q)``
-    (Slotine-Li form, Christoffel ``C``), ALGORITHMS.md section 2.
+    (Slotine-Li form, Christoffel ``C``), docs/algorithms.md (3.1).
 
 Adapters turn what the rest of the project provides into these: :class:`ParametricDynamics`
 (a ``forward_dynamics(q, qd, tau, theta)`` callable such as the generated package's),
@@ -17,7 +17,7 @@ Adapters turn what the rest of the project provides into these: :class:`Parametr
 ``theta``).
 
 The :class:`Plant` maps the per-actuator torques to joint torques,
-``tau_i = sum_j tau_ij`` (3.3), and gives the state derivative for the integrator.
+``tau_i = sum_j tau_ij`` (4.1), and gives the state derivative for the integrator.
 """
 
 from __future__ import annotations
@@ -25,6 +25,8 @@ from __future__ import annotations
 from typing import Callable, Optional, Protocol, Sequence, runtime_checkable
 
 import numpy as np
+
+from derive.description import actuator_table
 
 __all__ = ["Dynamics", "Regressor", "Plant", "ParametricDynamics", "RegressorDynamics",
            "numeric_regressor", "mass_matrix_from_forward", "joint_of_actuator"]
@@ -50,8 +52,11 @@ class Regressor(Protocol):
 
 
 def joint_of_actuator(actuators: Sequence[int]) -> np.ndarray:
-    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array."""
-    return np.repeat(np.arange(len(actuators)), np.asarray(actuators, dtype=int))
+    """Joint index (0-based) of every actuator, joint-major: ``(sum m_i,)`` int array.
+
+    The array form of the one actuator table, :func:`derive.description.actuator_table`.
+    """
+    return np.asarray(actuator_table(tuple(int(m) for m in actuators))[0], dtype=int)
 
 
 def mass_matrix_from_forward(forward: Callable, q: np.ndarray, n: int) -> np.ndarray:
@@ -193,7 +198,7 @@ class Plant:
         self.joint_of = joint_of_actuator(self.actuators)
 
     def joint_torque(self, u: np.ndarray) -> np.ndarray:
-        """Joint torques ``(n,)``: per joint, the sum of its actuators' torques (3.3)."""
+        """Joint torques ``(n,)``: per joint, the sum of its actuators' torques (4.1)."""
         return np.bincount(self.joint_of, weights=np.asarray(u, dtype=float),
                            minlength=self.n)
 
