@@ -129,11 +129,12 @@ class SplineTrajectory:
 
     def __call__(self, t: float):
         """``(q_ref, qd_ref, qdd_ref)`` at time ``t`` (s)."""
-        if t <= self.t[0] or t >= self.t[-1]:
-            end = 0 if t <= self.t[0] else -1
+        if t < self.t[0] or t > self.t[-1]:  # outside the samples: hold the end, at rest
+            end = 0 if t < self.t[0] else -1
             z = np.zeros(self.n)
             return self.q[end].copy(), z, z.copy()
-        k = int(np.searchsorted(self.t, t, side="right")) - 1
+        # the sample times themselves (first and last included) lie on the curve
+        k = min(int(np.searchsorted(self.t, t, side="right")) - 1, self.t.size - 2)
         t0, t1 = self.t[k], self.t[k + 1]
         h = t1 - t0
         a, b = (t1 - t) / h, (t - t0) / h

@@ -40,6 +40,18 @@ def test_spline_interpolates_and_is_c2():
     assert np.all(sp(5.0)[1] == 0) and np.allclose(sp(5.0)[0], q[-1])
 
 
+def test_spline_end_samples_lie_on_the_curve():
+    """At the first and last sample the velocity is the spline's, not a held zero."""
+    t = np.linspace(0.0, 2.0, 21)
+    q = np.stack([t, -0.5 * t], axis=1)  # a straight line: the natural spline is exact
+    sp = SplineTrajectory(t, q)
+    for tk in (t[0], t[-1]):
+        qk, qdk, qddk = sp(tk)
+        assert np.allclose(qk, [tk, -0.5 * tk]) and np.allclose(qdk, [1.0, -0.5])
+        assert np.allclose(qddk, 0.0)
+    assert np.all(sp(-1e-9)[1] == 0) and np.all(sp(2.0 + 1e-9)[1] == 0)
+
+
 def test_csv_with_and_without_derivative_columns(tmp_path):
     t = np.linspace(0, 1, 11)
     q = np.stack([t ** 2, t], axis=1)
