@@ -6,6 +6,7 @@ Quick start::
     model = derive.load("planar3")     # a robot shipped in robots/, or a path to .yaml/.urdf
     model.D, model.C, model.g, model.Y  # sympy matrices
     model.base.names                    # base parameters
+    system = derive.load("dual_planar3")  # a cooperating system (robots/README.md)
 """
 
 from .description import DescriptionError, Joint, RobotDescription
@@ -21,6 +22,21 @@ def load_description(name_or_path) -> RobotDescription:
     return _load(name_or_path)
 
 
-def load(name_or_path) -> Model:
-    """Load a robot and return its (lazily derived) :class:`Model`."""
-    return Model(load_description(name_or_path))
+def load(name_or_path):
+    """Load a robot or a cooperating system and return its (lazily derived) model.
+
+    Returns
+    -------
+    Model or SystemModel
+        :class:`Model` for a robot description, :class:`~derive.taskspace.SystemModel` for a
+        file with an ``arms`` list (:func:`derive.system.is_system_file`).
+    """
+    from .loaders import resolve_path
+    from .system import is_system_file, load_system
+
+    path = resolve_path(name_or_path)
+    if is_system_file(path):
+        from .taskspace import SystemModel
+
+        return SystemModel(load_system(path))
+    return Model(load_description(path))

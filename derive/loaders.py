@@ -25,8 +25,8 @@ from derive.dh import EXTRA_FIELDS, description_from_dh
 from derive.schema import URDF_WRAPPER_SCHEMA, field_path, validate
 from derive import urdf as _urdf
 
-__all__ = ["ROBOTS_DIR", "available_robots", "load_description", "description_from_dict",
-           "read_yaml"]
+__all__ = ["ROBOTS_DIR", "available_robots", "available_systems", "resolve_path",
+           "load_description", "description_from_dict", "read_yaml"]
 
 #: Directory of the shipped robot descriptions.
 ROBOTS_DIR = Path(__file__).resolve().parents[1] / "robots"
@@ -53,9 +53,23 @@ def _display(path: Path) -> str:
 
 
 def available_robots() -> list:
-    """Names accepted by :func:`load_description` (stems of the files in ``robots/``)."""
+    """Names accepted by :func:`load_description` (stems of the robot files in ``robots/``).
+
+    Cooperating-system files (:func:`derive.system.is_system_file`) are listed by
+    :func:`available_systems` instead.
+    """
+    from derive.system import is_system_file
+
     suffixes = _YAML_SUFFIXES + (".urdf",)
-    return sorted({p.stem for p in ROBOTS_DIR.iterdir() if p.suffix in suffixes})
+    return sorted({p.stem for p in ROBOTS_DIR.iterdir()
+                   if p.suffix in suffixes and not is_system_file(p)})
+
+
+def available_systems() -> list:
+    """Names of the cooperating systems shipped in ``robots/``."""
+    from derive.system import is_system_file
+
+    return sorted({p.stem for p in ROBOTS_DIR.iterdir() if is_system_file(p)})
 
 
 _MAX_NODES = 100_000
@@ -184,6 +198,33 @@ def _load_yaml(path: Path) -> RobotDescription:
                                f"{err.message} (line {_line_of(node, err.field)})") from None
 
 
+def resolve_path(name_or_path: Union[str, Path]) -> Path:
+    """The file a robot or system name, or a path, stands for.
+
+    A bare name is looked up in :data:`ROBOTS_DIR` as ``<name>.yaml``, ``<name>.yml``, then
+    ``<name>.urdf``.
+
+    Raises
+    ------
+    DescriptionError
+        For unknown names (listing the available robots and systems) and missing files.
+    """
+    text = str(name_or_path)
+    path = Path(text)
+    if not isinstance(name_or_path, Path) and path.suffix == "" and "/" not in text \
+            and "\\" not in text:
+        for suffix in _YAML_SUFFIXES + (".urdf",):
+            candidate = ROBOTS_DIR / f"{text}{suffix}"
+            if candidate.is_file():
+                return candidate
+        known = available_robots() + available_systems()
+        raise DescriptionError(_display(ROBOTS_DIR), "", f"unknown robot {text!r}; "
+                               f"available: {', '.join(known) or 'none'}")
+    if not path.is_file():
+        raise DescriptionError(text, "", f"file {text!r} not found")
+    return path
+
+
 def load_description(name_or_path: Union[str, Path]) -> RobotDescription:
     """Load a robot description by robot name or file path.
 
@@ -204,19 +245,13 @@ def load_description(name_or_path: Union[str, Path]) -> RobotDescription:
         For unknown names (listing the available robots) and for any malformed input.
     """
     text = str(name_or_path)
-    path = Path(text)
-    if not isinstance(name_or_path, Path) and path.suffix == "" and "/" not in text \
-            and "\\" not in text:
-        for suffix in _YAML_SUFFIXES + (".urdf",):
-            candidate = ROBOTS_DIR / f"{text}{suffix}"
-            if candidate.is_file():
-                path = candidate
-                break
-        else:
-            raise DescriptionError(_display(ROBOTS_DIR), "", f"unknown robot {text!r}; "
-                                   f"available: {', '.join(available_robots()) or 'none'}")
-    if not path.is_file():
-        raise DescriptionError(text, "", f"file {text!r} not found")
+    path = resolve_path(name_or_path)
+    from derive.system import is_system_file
+
+    if is_system_file(path):
+        raise DescriptionError(_display(path), "arms", "this file describes a cooperating "
+                               "system, not one robot; load it with derive.system.load_system "
+                               "or derive.load")
     if path.suffix.lower() in _YAML_SUFFIXES:
         return _load_yaml(path)
     if path.suffix.lower() == ".urdf":

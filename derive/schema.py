@@ -4,7 +4,9 @@ Two document kinds share this module (robots/README.md documents them field by f
 
 - :data:`DH_SCHEMA`: a Denavit-Hartenberg table with inertial data per link;
 - :data:`URDF_WRAPPER_SCHEMA`: a URDF file plus what URDF cannot say (provenance notes, actuator
-  counts, friction, the chain's base and tip).
+  counts, friction, the chain's base and tip);
+- :data:`SYSTEM_SCHEMA`: several arms holding one rigid object (a cooperating system, recognised
+  by its ``arms`` field; see :mod:`derive.system`).
 
 Every object sets ``additionalProperties: false``, so a misspelt field is an error rather than a
 silently ignored default. :func:`validate` turns the most relevant jsonschema error into a
@@ -22,7 +24,7 @@ from jsonschema.exceptions import ValidationError, best_match
 from derive.checks import C_IDENTIFIER, show
 from derive.description import DescriptionError
 
-__all__ = ["DH_SCHEMA", "URDF_WRAPPER_SCHEMA", "validate", "field_path"]
+__all__ = ["DH_SCHEMA", "URDF_WRAPPER_SCHEMA", "SYSTEM_SCHEMA", "validate", "field_path"]
 
 _IDENT = {"type": "string", "pattern": C_IDENTIFIER.pattern}
 _NUMBER = {"type": "number"}
@@ -99,6 +101,34 @@ URDF_WRAPPER_SCHEMA = {
                                 {"type": "object", "additionalProperties": _COUNT}]},
         "friction": {"type": "object", "additionalProperties": _record(_EXTRAS)},
     }, required=("name", "notes", "urdf")),
+}
+
+_NUMBERS = {"type": "array", "items": _NUMBER, "minItems": 1}
+_OBJECT = _record({
+    "inertial": _INERTIAL,
+    "params": _PARAMS,
+    "inertia_check": _INERTIA_CHECK,
+    "pose": {"type": "array", "items": _NUMBER, "minItems": 3, "maxItems": 6},
+})
+_ARM = _record({
+    "robot": {"type": "string", "minLength": 1},
+    "base": _POSE,
+    "grasp": _POSE,
+    "q0": _NUMBERS,
+}, required=("robot", "grasp"))
+
+#: Schema of a cooperating-system file (arms holding one object).
+SYSTEM_SCHEMA = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    **_record({
+        "name": _IDENT,
+        "notes": _NOTES,
+        "task": {"enum": ["planar", "spatial"]},
+        "gravity": _GRAVITY,
+        "object": _OBJECT,
+        "arms": {"type": "array", "minItems": 2, "items": _ARM},
+        "max_failures": {"type": "integer", "minimum": 0},
+    }, required=("name", "notes", "task", "object", "arms")),
 }
 
 _TYPE_WORDS = {"number": "a number", "string": "an expression string", "integer": "an integer",

@@ -292,7 +292,7 @@ BAD_CASES = [
 
 
 def test_bad_corpus_is_fully_covered():
-    assert sorted(p.name for p in BAD.iterdir()) == sorted(c[0] for c in BAD_CASES)
+    assert sorted(p.name for p in BAD.iterdir() if p.is_file()) == sorted(c[0] for c in BAD_CASES)
 
 
 @pytest.mark.parametrize("name, field, fragment", BAD_CASES, ids=[c[0] for c in BAD_CASES])
