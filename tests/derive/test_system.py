@@ -145,3 +145,15 @@ def test_derive_load_dispatches_on_system_files():
     model = derive.load("dual_planar3")
     assert model.name == "dual_planar3" and model.n_c == 3
     assert type(derive.load("planar3")).__name__ == "Model"
+@pytest.mark.parametrize("name", SHIPPED_SYSTEMS)
+def test_shipped_grasps_are_reached_from_the_seeds(name):
+    """The loader's reachability check is real: a seed-started solve closes every grasp."""
+    from reference.cooperative import grasp_poses, ik
+
+    s = load_system(name)
+    q = ik(s, s.object_pose)
+    targets = grasp_poses(s, s.object_pose)
+    k = 0
+    for mount, target in zip(s.arms, targets):
+        np.testing.assert_allclose(_tool_world(mount, q[k:k + mount.n]), target, atol=1e-10)
+        k += mount.n
