@@ -1,14 +1,43 @@
 """Symbolic task-space model of a cooperating system (docs/cooperative.md).
 
 >>> import derive
->>> model = derive.load("dual_planar3")   # a system file: SystemModel
+>>> model = derive.load("dual_planar3")   # a system file gives a SystemModel
+>>> model.A(1), model.J(1)                # sympy matrices of arm 1's closure
+
+The model is built from straight-line programs (:mod:`derive.program`):
+
+- each arm's own :class:`~derive.model.Model`, with the mount folded into its base and the
+  system's gravity, gives ``J_i, Jdot_i`` (rows of the task), ``D_i, C_i, g_i`` and the
+  Slotine-Li regressor ``Y_i``;
+- the object is the last link of a virtual chain (planar: slide x, slide y, turn z; spatial:
+  slide x, y, z, turn z, y, x) whose :class:`Model` gives ``D_o, C_o, g_o, Y_o`` in the task
+  coordinates (after the fixed permutation of the spatial angles);
+- ``A_i(x_c)`` and ``Adot_i(x_c, xcd)`` are one small program over the task coordinates.
+
+``E_i = J_i^-1 A_i`` is never inverted symbolically: :meth:`SystemModel.evaluate` solves the
+linear systems numerically on the programs' outputs (code generation maps the same step to a
+linear-solve operation), and every total ``D, C, g, Y_x`` is composed from these pieces.
 """
 
 from __future__ import annotations
 
+from dataclasses import replace
+from functools import cached_property
+
+import numpy as np
+import sympy as sp
+
+from .description import Joint, RobotDescription, rot_x, rot_z
+from .checks import rot_y
+from .model import Model
+from .program import ProgramBuilder
 from .system import SystemDescription
 
 __all__ = ["SystemModel"]
+
+
+def _skew(r) -> sp.Matrix:
+    return sp.Matrix([[0, -r[2], r[1]], [r[2], 0, -r[0]], [-r[1], r[0], 0]])
 
 
 class SystemModel:
@@ -18,6 +47,12 @@ class SystemModel:
     ----------
     desc : SystemDescription
         As loaded by :func:`derive.system.load_system`.
+
+    Attributes
+    ----------
+    desc : SystemDescription
+    xc, xcd : list of sympy.Symbol
+        Task coordinates and rates (``x, y, phi`` or ``x, y, z, roll, pitch, yaw``).
     """
 
     kind = "system"
@@ -25,7 +60,15 @@ class SystemModel:
     def __init__(self, desc: SystemDescription):
         self.desc = desc
         self.timings: dict = {}
+        names = ["x", "y", "phi"] if desc.task == "planar" else \
+            ["x", "y", "z", "roll", "pitch", "yaw"]
+        self.xc = [sp.Symbol(f"xc_{nm}", real=True) for nm in names]
+        self.xcd = [sp.Symbol(f"xcd_{nm}", real=True) for nm in names]
+        self.rows = [0, 1, 5] if desc.task == "planar" else list(range(6))
+        # object chain coordinates q_o = xc[perm]
+        self.perm = [0, 1, 2] if desc.task == "planar" else [0, 1, 2, 5, 4, 3]
 
+    # -- facts ------------------------------------------------------------------------------------
     @property
     def name(self) -> str:
         return self.desc.name
@@ -34,3 +77,161 @@ class SystemModel:
     def n_c(self) -> int:
         """Task-space dimension."""
         return self.desc.n_c
+
+    @property
+    def param_names(self) -> list:
+        return self.desc.param_names
+
+    @property
+    def theta_nominal(self) -> np.ndarray:
+        return self.desc.theta
+
+    # -- the pieces -------------------------------------------------------------------------------
+    @cached_property
+    def arm_models(self) -> list:
+        """Each arm's :class:`Model`, its mount folded into the base, the system's gravity."""
+        out = []
+        for i, mount in enumerate(self.desc.arms):
+            d = mount.description
+            base = sp.Matrix(mount.base.tolist()) * d.base
+            out.append(Model(replace(d, base=base, gravity=tuple(float(g) for g in
+                                                                 self.desc.gravity),
+                                     name=f"{self.name}_arm{i + 1}")))
+        return out
+
+    @cached_property
+    def object_model(self) -> Model:
+        """The virtual chain whose last link is the object (coordinates ``xc[perm]``)."""
+        if self.desc.task == "planar":
+            kinds = [("prismatic", (1, 0, 0)), ("prismatic", (0, 1, 0)), ("revolute", (0, 0, 1))]
+        else:
+            kinds = [("prismatic", (1, 0, 0)), ("prismatic", (0, 1, 0)), ("prismatic", (0, 0, 1)),
+                     ("revolute", (0, 0, 1)), ("revolute", (0, 1, 0)), ("revolute", (1, 0, 0))]
+        joints = []
+        for k, (kind, axis) in enumerate(kinds):
+            inertial = tuple(float(v) for v in self.desc.object_params) if k == len(kinds) - 1 \
+                else (0.0,) * 10
+            joints.append(Joint(name=f"o{k + 1}", type=kind, pre=sp.eye(4), axis=axis,
+                                post=sp.eye(4), inertial=inertial, link_name=f"o{k + 1}"))
+        return Model(RobotDescription(name=f"{self.name}_object", joints=tuple(joints),
+                                      gravity=tuple(float(g) for g in self.desc.gravity),
+                                      convention="urdf", source=self.desc.source))
+
+    @cached_property
+    def closure_program(self):
+        """Program ``(xc, xcd) -> A_1, Adot_1, ..., A_m, Adot_m`` (each ``n_c x n_c``)."""
+        b = ProgramBuilder("a")
+        xc, xcd = self.xc, self.xcd
+        if self.desc.task == "planar":
+            R = rot_z(xc[2])[:3, :3]
+            B = sp.zeros(6, 3)
+            B[0, 0] = B[1, 1] = B[5, 2] = 1
+        else:
+            R = (rot_z(xc[5]) * rot_y(xc[4]) * rot_x(xc[3]))[:3, :3]
+            B = sp.zeros(6, 6)
+            B[:3, :3] = sp.eye(3)
+            Rz, Rzy = rot_z(xc[5])[:3, :3], (rot_z(xc[5]) * rot_y(xc[4]))[:3, :3]
+            B[3:, 3] = Rzy[:, 0]
+            B[3:, 4] = Rz[:, 1]
+            B[3:, 5] = sp.Matrix([0, 0, 1])
+        R = R.applyfunc(b.bind)
+        rates = dict(zip(xc, xcd))
+        outs = []
+        for i, mount in enumerate(self.desc.arms):
+            p = sp.Matrix([sp.Float(v) if v != 0 else sp.Integer(0) for v in mount.grasp[:3, 3]])
+            r = (R * p).applyfunc(b.bind)
+            G = sp.eye(6)
+            G[:3, 3:] = -_skew(r)
+            A = (G * B)[self.rows, :].applyfunc(b.bind)
+            Ad = A.applyfunc(lambda e: b.time_derivative(e, rates))
+            outs += [(f"A{i + 1}", A), (f"Adot{i + 1}", Ad)]
+        return b.program([("xc", list(xc)), ("xcd", list(xcd))], outs)
+
+    def A(self, i: int) -> sp.Matrix:
+        """``A_i(x_c)`` (n_c, n_c), arm ``i`` 1-based: tool twist per unit ``xcd``."""
+        return self.closure_program.expand()[f"A{i}"]
+
+    def J(self, i: int) -> sp.Matrix:
+        """``J_i(q_i)`` (n_c, n): arm ``i``'s tool Jacobian rows of the task, world frame."""
+        return self.arm_models[i - 1].jacobian[self.rows, :]
+
+    def E(self, i: int) -> sp.Matrix:
+        """``E_i = J_i^-1 A_i`` for display (planar systems only: a 3x3 solve)."""
+        if self.desc.task != "planar":
+            raise ValueError("E_i is shown symbolically for planar systems only; spatial ones "
+                             "keep the solve numeric (SystemModel.evaluate)")
+        return self.J(i).LUsolve(self.A(i))
+
+    # -- numeric evaluation of the programs -------------------------------------------------------
+    @cached_property
+    def _functions(self):
+        arms = []
+        for m in self.arm_models:
+            arms.append({k: m.program(k).lambdify() for k in
+                         ("jacobian", "jacobian_dot", "inertia", "coriolis", "gravity",
+                          "regressor")})
+        om = self.object_model
+        obj = {k: om.program(k).lambdify() for k in ("inertia", "coriolis", "gravity",
+                                                     "regressor")}
+        return arms, obj, self.closure_program.lambdify()
+
+    def evaluate(self, xc, xcd, q, theta=None, vx=None, vxd=None) -> dict:
+        """All task-space terms at one state, from the programs.
+
+        Parameters
+        ----------
+        xc, xcd : (n_c,) array_like
+            Task coordinates and rates (m, rad; m/s, rad/s).
+        q : (nm,) array_like
+            Every arm's joints, arm-major, on the closure.
+        theta : (p,) array_like, optional
+            System parameters (default the description's).
+        vx, vxd : (n_c,) array_like, optional
+            Reference velocity and acceleration of the regressor (default ``xcd`` and 0).
+
+        Returns
+        -------
+        dict
+            ``E, E_dot`` (nm, n_c); ``D, C`` (n_c, n_c); ``g`` (n_c,); ``Y`` (n_c, p).
+        """
+        s = self.desc
+        xc, xcd = np.asarray(xc, dtype=float), np.asarray(xcd, dtype=float)
+        q = np.asarray(q, dtype=float)
+        theta = s.theta if theta is None else np.asarray(theta, dtype=float)
+        vx = xcd if vx is None else np.asarray(vx, dtype=float)
+        vxd = np.zeros(s.n_c) if vxd is None else np.asarray(vxd, dtype=float)
+        arms, obj, closure = self._functions
+        cl = closure(xc, xcd)
+        parts = s.split_theta(theta)
+        P = np.eye(s.n_c)[self.perm]
+        qo, qdo, vo, vdo = P @ xc, P @ xcd, P @ vx, P @ vxd
+        to = np.concatenate([np.zeros(10 * (s.n_c - 1)), parts[-1]])
+        D = P.T @ obj["inertia"](qo, to)[0] @ P
+        C = P.T @ obj["coriolis"](qo, qdo, to)[0] @ P
+        g = P.T @ obj["gravity"](qo, to)[0][:, 0]
+        Y = np.zeros((s.n_c, s.n_params))
+        Y[:, -10:] = (P.T @ obj["regressor"](qo, qdo, vo, vdo)[0])[:, -10:]
+        Es, Eds, k, c = [], [], 0, 0
+        for i, (f, mount, th) in enumerate(zip(arms, s.arms, parts)):
+            qi = q[k:k + mount.n]
+            A, Ad = cl[2 * i], cl[2 * i + 1]
+            J = f["jacobian"](qi)[0][self.rows]
+            Ei = np.linalg.solve(J, A)
+            qdi = Ei @ xcd
+            Jd = f["jacobian_dot"](qi, qdi)[0][self.rows]
+            Edi = np.linalg.solve(J, Ad - Jd @ Ei)
+            Di = f["inertia"](qi, th)[0]
+            D += Ei.T @ Di @ Ei
+            C += Ei.T @ (f["coriolis"](qi, qdi, th)[0] @ Ei + Di @ Edi)
+            g += Ei.T @ f["gravity"](qi, th)[0][:, 0]
+            Yi = f["regressor"](qi, qdi, Ei @ vx, Ei @ vxd + Edi @ vx)[0]
+            Y[:, c:c + len(th)] = Ei.T @ Yi
+            Es.append(Ei)
+            Eds.append(Edi)
+            k += mount.n
+            c += len(th)
+        return {"E": np.vstack(Es), "E_dot": np.vstack(Eds), "D": D, "C": C, "g": g, "Y": Y}
+
+    def __repr__(self) -> str:
+        return (f"<SystemModel {self.name}: {self.desc.n_arms} arms, {self.desc.task} task, "
+                f"{self.desc.n_params} parameters>")

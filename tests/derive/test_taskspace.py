@@ -1,0 +1,74 @@
+"""The symbolic task-space model, evaluated from its programs, against the numeric reference."""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+import pytest
+import yaml
+
+import derive
+import reference.cooperative as rc
+from derive.system import system_from_dict
+from derive.taskspace import SystemModel
+from tests.shipped import ROBOTS_DIR, SHIPPED_SYSTEMS
+
+logging.getLogger("derive.system").setLevel(logging.ERROR)
+
+
+def _random_planar_systems(count=3):
+    """dual_planar3 with the object pose, grasps and object inertia perturbed."""
+    base = yaml.safe_load((ROBOTS_DIR / "dual_planar3.yaml").read_text())
+    rng = np.random.default_rng(11)
+    out = []
+    for k in range(count):
+        doc = yaml.safe_load(yaml.safe_dump(base))
+        doc["object"]["pose"] = [0.9 + rng.uniform(-0.05, 0.05), 1.1 + rng.uniform(-0.05, 0.05),
+                                 float(rng.uniform(-0.1, 0.1))]
+        doc["object"]["inertial"] = {"mass": float(rng.uniform(1, 3)),
+                                     "com": [float(rng.uniform(-0.05, 0.05)),
+                                             float(rng.uniform(-0.02, 0.02)), 0.0],
+                                     "inertia": {"ixx": 0.001, "iyy": 0.05, "izz": 0.05}}
+        for arm in doc["arms"]:
+            arm["grasp"]["xyz"][0] *= float(rng.uniform(0.8, 1.2))
+        doc["arms"][0]["grasp"]["rpy"][2] = float(-0.5 + rng.uniform(-0.1, 0.1))
+        out.append(system_from_dict(doc, f"<random {k}>", ROBOTS_DIR))
+    return out
+
+
+SYSTEMS = [derive.load(name).desc for name in SHIPPED_SYSTEMS] + _random_planar_systems()
+
+
+@pytest.mark.parametrize("s", SYSTEMS, ids=[f"{s.name}-{s.source}" for s in SYSTEMS])
+def test_symbolic_model_matches_the_reference(s):
+    model = SystemModel(s)
+    rng = np.random.default_rng(3)
+    q = None
+    for _ in range(2):
+        xc = s.object_pose + rng.uniform(-0.02, 0.02, s.n_c)
+        xcd, vx, vxd = (rng.normal(size=s.n_c) * 0.3 for _ in range(3))
+        q = rc.ik(s, xc, q)
+        theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
+        got = model.evaluate(xc, xcd, q, theta, vx, vxd)
+        want = {"E": rc.E(s, xc, q), "E_dot": rc.E_dot(s, xc, xcd, q),
+                "D": rc.task_inertia(s, xc, q, theta), "C": rc.task_coriolis(s, xc, xcd, q, theta),
+                "g": rc.task_gravity(s, xc, q, theta), "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd)}
+        for key, ref in want.items():
+            np.testing.assert_allclose(got[key], ref, rtol=0, err_msg=key,
+                                       atol=1e-9 * max(1.0, np.abs(ref).max()))
+
+
+def test_planar_display_matrices():
+    model = derive.load("dual_planar3")
+    s = model.desc
+    xc = s.object_pose + np.array([0.01, -0.02, 0.03])
+    q = rc.ik(s, xc)
+    E1 = model.E(1)
+    subs = dict(zip(model.xc, xc))
+    subs.update(zip(model.arm_models[0].symbols.q, q[:3]))
+    subs.update(dict(model.arm_models[0].desc.kinematic_symbols))  # l1, l2, l3 kept for display
+    num = np.array(E1.xreplace(subs).evalf(), dtype=float)
+    np.testing.assert_allclose(num, rc.E(s, xc, q)[:3], atol=1e-12)
+    with pytest.raises(ValueError, match="planar"):
+        derive.load("dual_puma560").E(1)
