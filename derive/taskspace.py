@@ -232,6 +232,14 @@ class SystemModel:
             c += len(th)
         return {"E": np.vstack(Es), "E_dot": np.vstack(Eds), "D": D, "C": C, "g": g, "Y": Y}
 
+    def function_specs(self) -> list:
+        """Not available yet for systems: raises a located input error (exit status 2)."""
+        from .description import DescriptionError
+
+        raise DescriptionError(self.desc.source, "arms", "code generation of cooperating "
+                               "systems is not available yet; the model is in derive.taskspace "
+                               "and reference.cooperative")
+
     def __repr__(self) -> str:
         return (f"<SystemModel {self.name}: {self.desc.n_arms} arms, {self.desc.task} task, "
                 f"{self.desc.n_params} parameters>")
