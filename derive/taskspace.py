@@ -14,9 +14,9 @@ The model is built from straight-line programs (:mod:`derive.program`):
   coordinates (after the fixed permutation of the spatial angles);
 - ``A_i(x_c)`` and ``Adot_i(x_c, xcd)`` are one small program over the task coordinates.
 
-``E_i = J_i^-1 A_i`` is never inverted symbolically: :meth:`SystemModel.evaluate` solves the
-linear systems numerically on the programs' outputs (code generation maps the same step to a
-linear-solve operation), and every total ``D, C, g, Y_x`` is composed from these pieces.
+``E_i = J_i^-1 A_i`` is never inverted symbolically: :mod:`derive.system_programs` composes
+all of them into one straight-line program whose linear solves are unrolled ``LDL^T``
+factorisations, and :meth:`SystemModel.evaluate` evaluates those programs with numpy.
 """
 
 from __future__ import annotations
@@ -64,9 +64,21 @@ class SystemModel:
             ["x", "y", "z", "roll", "pitch", "yaw"]
         self.xc = [sp.Symbol(f"xc_{nm}", real=True) for nm in names]
         self.xcd = [sp.Symbol(f"xcd_{nm}", real=True) for nm in names]
+        self.vx = [sp.Symbol(f"vx_{nm}", real=True) for nm in names]
+        self.vxd = [sp.Symbol(f"vxd_{nm}", real=True) for nm in names]
+        nm_ = desc.n_joints
+        self.q = [sp.Symbol(f"q{k + 1}", real=True) for k in range(nm_)]
+        self.tau = [sp.Symbol(f"tau{k + 1}", real=True) for k in range(nm_)]
+        self.theta = [sp.Symbol(nm, real=True) for nm in desc.param_names]
         self.rows = [0, 1, 5] if desc.task == "planar" else list(range(6))
         # object chain coordinates q_o = xc[perm]
         self.perm = [0, 1, 2] if desc.task == "planar" else [0, 1, 2, 5, 4, 3]
+
+    @property
+    def symbols(self) -> dict:
+        """Ordered input symbol lists by name: xc, xcd, vx, vxd, q, tau, theta."""
+        return {"xc": self.xc, "xcd": self.xcd, "vx": self.vx, "vxd": self.vxd, "q": self.q,
+                "tau": self.tau, "theta": self.theta}
 
     # -- facts ------------------------------------------------------------------------------------
     @property
@@ -119,7 +131,10 @@ class SystemModel:
 
     @cached_property
     def closure_program(self):
-        """Program ``(xc, xcd) -> A_1, Adot_1, ..., A_m, Adot_m`` (each ``n_c x n_c``)."""
+        """Program ``(xc, xcd) -> A_1, Adot_1, T_1, ..., A_m, Adot_m, T_m``.
+
+        ``A_i, Adot_i`` are ``n_c x n_c``; ``T_i`` (4, 4) is the world pose tool ``i`` must take.
+        """
         b = ProgramBuilder("a")
         xc, xcd = self.xc, self.xcd
         if self.desc.task == "planar":
@@ -135,6 +150,10 @@ class SystemModel:
             B[3:, 4] = Rz[:, 1]
             B[3:, 5] = sp.Matrix([0, 0, 1])
         R = R.applyfunc(b.bind)
+        To = sp.eye(4)
+        To[:3, :3] = R
+        To[:2 if self.desc.task == "planar" else 3, 3] = sp.Matrix(
+            xc[:2] if self.desc.task == "planar" else xc[:3])
         rates = dict(zip(xc, xcd))
         outs = []
         for i, mount in enumerate(self.desc.arms):
@@ -144,7 +163,10 @@ class SystemModel:
             G[:3, 3:] = -_skew(r)
             A = (G * B)[self.rows, :].applyfunc(b.bind)
             Ad = A.applyfunc(lambda e: b.time_derivative(e, rates))
-            outs += [(f"A{i + 1}", A), (f"Adot{i + 1}", Ad)]
+            grasp = sp.Matrix(4, 4, [sp.Float(v) if v not in (0, 1, -1) else sp.Integer(int(v))
+                                     for v in mount.grasp.ravel()])
+            outs += [(f"A{i + 1}", A), (f"Adot{i + 1}", Ad),
+                     (f"T{i + 1}", (To * grasp).applyfunc(b.bind))]
         return b.program([("xc", list(xc)), ("xcd", list(xcd))], outs)
 
     def A(self, i: int) -> sp.Matrix:
@@ -164,19 +186,11 @@ class SystemModel:
 
     # -- numeric evaluation of the programs -------------------------------------------------------
     @cached_property
-    def _functions(self):
-        arms = []
-        for m in self.arm_models:
-            arms.append({k: m.program(k).lambdify() for k in
-                         ("jacobian", "jacobian_dot", "inertia", "coriolis", "gravity",
-                          "regressor")})
-        om = self.object_model
-        obj = {k: om.program(k).lambdify() for k in ("inertia", "coriolis", "gravity",
-                                                     "regressor")}
-        return arms, obj, self.closure_program.lambdify()
+    def _functions(self) -> dict:
+        return {name: prog.lambdify() for name, prog in self.programs.items()}
 
-    def evaluate(self, xc, xcd, q, theta=None, vx=None, vxd=None) -> dict:
-        """All task-space terms at one state, from the programs.
+    def evaluate(self, xc, xcd, q, theta=None, vx=None, vxd=None, tau=None) -> dict:
+        """All task-space terms at one state, evaluated from :attr:`programs` with numpy.
 
         Parameters
         ----------
@@ -188,57 +202,72 @@ class SystemModel:
             System parameters (default the description's).
         vx, vxd : (n_c,) array_like, optional
             Reference velocity and acceleration of the regressor (default ``xcd`` and 0).
+        tau : (nm,) array_like, optional
+            Joint torques for ``xcdd`` (default zeros).
 
         Returns
         -------
         dict
-            ``E, E_dot`` (nm, n_c); ``D, C`` (n_c, n_c); ``g`` (n_c,); ``Y`` (n_c, p).
+            ``E, E_dot`` (nm, n_c); ``D, C`` (n_c, n_c); ``g`` (n_c,); ``Y`` (n_c, p);
+            ``xcdd`` (n_c,); ``T`` (m, 4, 4) the grasp poses.
         """
         s = self.desc
-        xc, xcd = np.asarray(xc, dtype=float), np.asarray(xcd, dtype=float)
-        q = np.asarray(q, dtype=float)
+        f = self._functions
+        xc, xcd, q = (np.asarray(a, dtype=float) for a in (xc, xcd, q))
         theta = s.theta if theta is None else np.asarray(theta, dtype=float)
         vx = xcd if vx is None else np.asarray(vx, dtype=float)
         vxd = np.zeros(s.n_c) if vxd is None else np.asarray(vxd, dtype=float)
-        arms, obj, closure = self._functions
-        cl = closure(xc, xcd)
-        parts = s.split_theta(theta)
-        P = np.eye(s.n_c)[self.perm]
-        qo, qdo, vo, vdo = P @ xc, P @ xcd, P @ vx, P @ vxd
-        to = np.concatenate([np.zeros(10 * (s.n_c - 1)), parts[-1]])
-        D = P.T @ obj["inertia"](qo, to)[0] @ P
-        C = P.T @ obj["coriolis"](qo, qdo, to)[0] @ P
-        g = P.T @ obj["gravity"](qo, to)[0][:, 0]
-        Y = np.zeros((s.n_c, s.n_params))
-        Y[:, -10:] = (P.T @ obj["regressor"](qo, qdo, vo, vdo)[0])[:, -10:]
-        Es, Eds, k, c = [], [], 0, 0
-        for i, (f, mount, th) in enumerate(zip(arms, s.arms, parts)):
-            qi = q[k:k + mount.n]
-            A, Ad = cl[2 * i], cl[2 * i + 1]
-            J = f["jacobian"](qi)[0][self.rows]
-            Ei = np.linalg.solve(J, A)
-            qdi = Ei @ xcd
-            Jd = f["jacobian_dot"](qi, qdi)[0][self.rows]
-            Edi = np.linalg.solve(J, Ad - Jd @ Ei)
-            Di = f["inertia"](qi, th)[0]
-            D += Ei.T @ Di @ Ei
-            C += Ei.T @ (f["coriolis"](qi, qdi, th)[0] @ Ei + Di @ Edi)
-            g += Ei.T @ f["gravity"](qi, th)[0][:, 0]
-            Yi = f["regressor"](qi, qdi, Ei @ vx, Ei @ vxd + Edi @ vx)[0]
-            Y[:, c:c + len(th)] = Ei.T @ Yi
-            Es.append(Ei)
-            Eds.append(Edi)
-            k += mount.n
-            c += len(th)
-        return {"E": np.vstack(Es), "E_dot": np.vstack(Eds), "D": D, "C": C, "g": g, "Y": Y}
+        tau = np.zeros(s.n_joints) if tau is None else np.asarray(tau, dtype=float)
+        return {"E": f["E"](xc, q)[0], "E_dot": f["E_dot"](xc, xcd, q)[0],
+                "D": f["task_inertia"](xc, q, theta)[0],
+                "C": f["task_coriolis"](xc, xcd, q, theta)[0],
+                "g": f["task_gravity"](xc, q, theta)[0][:, 0],
+                "Y": f["task_regressor"](xc, xcd, q, vx, vxd)[0],
+                "xcdd": f["task_forward_dynamics"](xc, xcd, q, tau, theta)[0][:, 0],
+                "T": np.array(f["grasp_poses"](xc))}
+
+    # -- straight-line programs (code generation) -------------------------------------------
+    @cached_property
+    def derivation(self):
+        """The :class:`~derive.system_programs.SystemDerivation` (built once)."""
+        from .system_programs import SystemDerivation
+
+        return SystemDerivation(self)
+
+    @cached_property
+    def programs(self) -> dict:
+        """Programs by generated-function name (signatures in :mod:`derive.system_specs`)."""
+        d, y = self.derivation, self.symbols
+        M = sp.Matrix
+        xc, xcd, q, th = ("xc", y["xc"]), ("xcd", y["xcd"]), ("q", y["q"]), ("theta", y["theta"])
+        return {
+            "E": d.program([xc, q], [("E", M.vstack(*d.E))]),
+            "E_dot": d.program([xc, xcd, q], [("E_dot", M.vstack(*d.Edot))]),
+            "task_inertia": d.program([xc, q, th], [("D", d.D)]),
+            "task_coriolis": d.program([xc, xcd, q, th], [("C", d.C)]),
+            "task_gravity": d.program([xc, q, th], [("g", d.g)]),
+            "task_regressor": d.program([xc, xcd, q, ("vx", y["vx"]), ("vxd", y["vxd"])],
+                                        [("Y", d.Y)]),
+            "task_forward_dynamics": d.program([xc, xcd, q, ("tau", y["tau"]), th],
+                                               [("xcdd", d.xcdd)]),
+            "grasp_poses": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
+        }
+
+    def program(self, name: str):
+        """One program of :attr:`programs`."""
+        return self.programs[name]
 
     def function_specs(self) -> list:
-        """Not available yet for systems: raises a located input error (exit status 2)."""
-        from .description import DescriptionError
+        """Function specs in generation order (see :mod:`derive.system_specs`)."""
+        from .system_specs import build_system_specs
 
-        raise DescriptionError(self.desc.source, "arms", "code generation of cooperating "
-                               "systems is not available yet; the model is in derive.taskspace "
-                               "and reference.cooperative")
+        return build_system_specs(self)
+
+    def metadata(self) -> dict:
+        """JSON-able facts about the system for generated files."""
+        from .system_specs import build_system_metadata
+
+        return build_system_metadata(self)
 
     def __repr__(self) -> str:
         return (f"<SystemModel {self.name}: {self.desc.n_arms} arms, {self.desc.task} task, "

@@ -6,6 +6,7 @@ import logging
 
 import numpy as np
 import pytest
+import sympy as sp
 import yaml
 
 import derive
@@ -48,15 +49,38 @@ def test_symbolic_model_matches_the_reference(s):
     for _ in range(2):
         xc = s.object_pose + rng.uniform(-0.02, 0.02, s.n_c)
         xcd, vx, vxd = (rng.normal(size=s.n_c) * 0.3 for _ in range(3))
+        tau = rng.normal(size=s.n_joints) * 5
         q = rc.ik(s, xc, q)
         theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
-        got = model.evaluate(xc, xcd, q, theta, vx, vxd)
+        got = model.evaluate(xc, xcd, q, theta, vx, vxd, tau)
         want = {"E": rc.E(s, xc, q), "E_dot": rc.E_dot(s, xc, xcd, q),
                 "D": rc.task_inertia(s, xc, q, theta), "C": rc.task_coriolis(s, xc, xcd, q, theta),
-                "g": rc.task_gravity(s, xc, q, theta), "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd)}
+                "g": rc.task_gravity(s, xc, q, theta), "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd),
+                "xcdd": rc.task_forward_dynamics(s, xc, xcd, q, tau, theta),
+                "T": rc.grasp_poses(s, xc)}
         for key, ref in want.items():
             np.testing.assert_allclose(got[key], ref, rtol=0, err_msg=key,
                                        atol=1e-9 * max(1.0, np.abs(ref).max()))
+
+
+def test_specs_name_the_programs_inputs_and_outputs():
+    from derive.system_specs import SYSTEM_SPEC_ORDER
+
+    model = derive.load("dual_planar3")
+    specs = model.function_specs()
+    assert [f.name for f in specs] == list(SYSTEM_SPEC_ORDER)
+    for f in specs:
+        assert [a.name for a in f.inputs] == [g[0] for g in f.program.inputs], f.name
+        assert [a.name for a in f.outputs] == [o[0] for o in f.program.outputs], f.name
+        for a, (_, M) in zip(f.outputs, f.program.outputs):
+            assert tuple(a.shape) == M.shape, f.name
+        for a, (_, group) in zip(f.inputs, f.program.inputs):
+            assert a.shape == (len(group), 1), f.name
+        # no symbolic inverse anywhere: only the unrolled factorisations divide
+        assert not any(e.has(sp.Inverse) for _, e in f.program.assignments)
+    meta = model.metadata()
+    assert meta["n_joints"] == 6 and meta["n_task"] == 3 and len(meta["theta"]) == 70
+    assert meta["param_names"] == model.desc.param_names
 
 
 def test_planar_display_matrices():
