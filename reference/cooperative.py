@@ -40,7 +40,7 @@ from itertools import combinations
 import numpy as np
 
 from .chain import NumericChain, as_chain, skew
-from .kinematics import tool_jacobian, tool_jacobian_dot, tool_pose
+from .kinematics import cross, tool_jacobian, tool_jacobian_dot, tool_pose
 from .spatial import crba, gravity_torque, rnea
 
 __all__ = ["object_pose", "grasp_poses", "ik", "E", "E_dot", "task_inertia", "task_coriolis",
@@ -285,7 +285,7 @@ def _arm_terms(d, xc, q, xcd=None):
             out.append((J, A, Ei))
             continue
         Gd = np.zeros((6, 6))
-        Gd[:3, 3:] = -skew(np.cross(w, r))
+        Gd[:3, 3:] = -skew(cross(w, r))
         Ad = (Gd @ B + G @ Bd)[d.rows]
         qdi = Ei @ xcd
         Jd = tool_jacobian_dot(ch, qi, qdi)[d.rows]
@@ -441,7 +441,7 @@ def object_state(system, q, qd):
     To = Tt @ np.linalg.inv(np.asarray(system.arms[0].grasp))
     Vt = tool_jacobian(ch, q[sl]) @ qd[sl]
     w = Vt[3:]
-    V = np.concatenate([Vt[:3] - np.cross(w, Tt[:3, 3] - To[:3, 3]), w])
+    V = np.concatenate([Vt[:3] - cross(w, Tt[:3, 3] - To[:3, 3]), w])
     xc = _coordinates(d, To[:3, :3], To[:3, 3])
     B = rate_map(system, xc)
     xcd = np.linalg.lstsq(B, V, rcond=None)[0] if d.task == "spatial" else V[d.rows]
@@ -479,8 +479,8 @@ def closed_chain_forward_dynamics(system, q, qd, tau, theta=None):
     g = np.asarray(system.gravity, dtype=float)
     M = np.zeros((6, 6))
     M[:3, :3], M[:3, 3:], M[3:, :3], M[3:, 3:] = m * np.eye(3), -skew(h), skew(h), Iw
-    bias = np.concatenate([np.cross(w, np.cross(w, h)), np.cross(w, Iw @ w)])
-    wg = np.concatenate([m * g, np.cross(h, g)])
+    bias = np.concatenate([cross(w, cross(w, h)), cross(w, Iw @ w)])
+    wg = np.concatenate([m * g, cross(h, g)])
     rows, nc, nm, k = d.rows, d.n_c, system.n_joints, system.n_arms
     size = nm + nc + k * nc
     K, rhs = np.zeros((size, size)), np.zeros(size)
@@ -502,7 +502,7 @@ def closed_chain_forward_dynamics(system, q, qd, tau, theta=None):
         K[ia, W] = -Gs.T
         K[W, sq] = J
         K[W, ia] = -Gs
-        rhs[W] = np.concatenate([np.cross(w, np.cross(w, r)), np.zeros(3)])[rows] - Jd @ qdi
+        rhs[W] = np.concatenate([cross(w, cross(w, r)), np.zeros(3)])[rows] - Jd @ qdi
     sol = np.linalg.solve(K, rhs)
     qdd, a, wrenches = sol[:nm], sol[ia], sol[iw:].reshape(k, nc)
     if d.task == "planar":

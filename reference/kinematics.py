@@ -14,7 +14,13 @@ import numpy as np
 from .chain import as_chain
 
 __all__ = ["link_transforms", "tool_pose", "tool_jacobian", "tool_jacobian_dot", "world_geometry",
-           "point_jacobian", "as_vector"]
+           "point_jacobian", "as_vector", "cross"]
+
+
+def cross(a, b) -> np.ndarray:
+    """Cross product of two 3-vectors (``np.cross`` without its axis handling, ~10x faster)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 def as_vector(x, n: int, name: str) -> np.ndarray:
@@ -101,7 +107,7 @@ def point_jacobian(ch, z, o, p, upto: int) -> np.ndarray:
     J = np.zeros((6, ch.n))
     for k in range(upto + 1):
         if ch.revolute[k]:
-            J[:3, k] = np.cross(z[k], p - o[k])
+            J[:3, k] = cross(z[k], p - o[k])
             J[3:, k] = z[k]
         else:
             J[:3, k] = z[k]
@@ -149,9 +155,9 @@ def tool_jacobian_dot(desc, q, qd) -> np.ndarray:
     for i in range(ch.n):
         Ji = point_jacobian(ch, z, o, o[i], i - 1) @ qd  # motion of link i-1 at o_i
         odot, w_prev = Ji[:3], Ji[3:]
-        zdot = np.cross(w_prev, z[i])
+        zdot = cross(w_prev, z[i])
         if ch.revolute[i]:
-            Jd[:3, i] = np.cross(zdot, p - o[i]) + np.cross(z[i], pdot - odot)
+            Jd[:3, i] = cross(zdot, p - o[i]) + cross(z[i], pdot - odot)
             Jd[3:, i] = zdot
         else:
             Jd[:3, i] = zdot
