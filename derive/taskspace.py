@@ -184,6 +184,46 @@ class SystemModel:
                              "keep the solve numeric (SystemModel.evaluate)")
         return self.J(i).LUsolve(self.A(i))
 
+    def _object_term(self, key: str) -> sp.Matrix:
+        """The object chain's expanded ``D``, ``C`` or ``g`` in task coordinates and symbols."""
+        om, n = self.object_model, self.n_c
+        subs = {}
+        for k, j in enumerate(self.perm):  # q_o[k] = xc[perm[k]]
+            subs[om.symbols.q[k]], subs[om.symbols.qd[k]] = self.xc[j], self.xcd[j]
+        th = om.symbols.theta
+        subs.update({t: sp.Integer(0) for t in th[:-10]})
+        subs.update(zip(th[-10:], self.theta[-10:]))
+        M = om._expanded(key).xreplace(subs)
+        P = sp.eye(n)[self.perm, :]
+        return P.T * M * P if M.cols == n else P.T * M
+
+    @property
+    def D_o(self) -> sp.Matrix:
+        """Object inertia ``D_o(x_c)`` (n_c, n_c) with the object's parameter symbols."""
+        return self._object_term("D")
+
+    @property
+    def C_o(self) -> sp.Matrix:
+        """Object Coriolis matrix ``C_o(x_c, xcd)`` (n_c, n_c), Christoffel form."""
+        return self._object_term("C")
+
+    @property
+    def g_o(self) -> sp.Matrix:
+        """Object gravity ``g_o(x_c)`` (n_c, 1)."""
+        return self._object_term("g")
+
+    def latex_markdown(self) -> str:
+        """Markdown with math blocks (see :mod:`derive.system_latex`)."""
+        from .system_latex import render_system_markdown
+
+        return render_system_markdown(self)
+
+    def latex_tex(self) -> str:
+        """Standalone LaTeX document (see :mod:`derive.system_latex`)."""
+        from .system_latex import render_system_tex
+
+        return render_system_tex(self)
+
     # -- numeric evaluation of the programs -------------------------------------------------------
     @cached_property
     def _functions(self) -> dict:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import re
 
 import numpy as np
 import pytest
@@ -96,3 +97,33 @@ def test_planar_display_matrices():
     np.testing.assert_allclose(num, rc.E(s, xc, q)[:3], atol=1e-12)
     with pytest.raises(ValueError, match="planar"):
         derive.load("dual_puma560").E(1)
+
+
+@pytest.mark.parametrize("name", SHIPPED_SYSTEMS)
+def test_object_terms_and_rendering(name):
+    """D_o, C_o, g_o as sympy matrices are the task-space terms of an arm-less system."""
+    model = derive.load(name)
+    s = model.desc
+    rng = np.random.default_rng(8)
+    xc = s.object_pose + rng.uniform(-0.02, 0.02, s.n_c)
+    xcd = rng.normal(size=s.n_c)
+    q = rc.ik(s, xc)
+    theta = np.zeros(s.n_params)
+    theta[-10:] = s.theta[-10:] * rng.uniform(0.5, 1.5, 10)
+    subs = dict(zip(model.xc, xc)) | dict(zip(model.xcd, xcd)) | dict(zip(model.theta, theta))
+
+    def num(M):
+        return np.array(M.xreplace(subs).evalf(), dtype=float)
+
+    np.testing.assert_allclose(num(model.D_o), rc.task_inertia(s, xc, q, theta), atol=1e-12)
+    np.testing.assert_allclose(num(model.C_o), rc.task_coriolis(s, xc, xcd, q, theta),
+                               atol=1e-12)
+    np.testing.assert_allclose(num(model.g_o)[:, 0], rc.task_gravity(s, xc, q, theta),
+                               atol=1e-12)
+    md, tex = model.latex_markdown(), model.latex_tex()
+    for title in ("Parameters", "Closure map of arm 1", "Closure map of arm 2", "Object inertia",
+                  "Object Coriolis matrix", "Object gravity"):
+        assert f"## {title}" in md and title in tex
+    assert md.count("$$") % 2 == 0
+    assert not re.search(r"_\{[^}]*\}_\{|_[A-Za-z]_\{", md)  # no double subscripts
+    assert tex.startswith("\\documentclass") and tex.rstrip().endswith("\\end{document}")
