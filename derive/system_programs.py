@@ -96,7 +96,7 @@ class SystemDerivation:
         C = P.T * obj["coriolis"] * P
         g = P.T * obj["gravity"]
         Ycols = []
-        self.E, self.Edot, self.poses = [], [], []
+        self.E, self.Edot, self.poses, self.tools, self.J = [], [], [], [], []
         xcd_m, vx_m, vxd_m = sp.Matrix(xcd), sp.Matrix(vx), sp.Matrix(vxd)
         k = c = 0
         for i, (m, mount) in enumerate(zip(model.arm_models, s.arms)):
@@ -120,6 +120,8 @@ class SystemDerivation:
             self.E.append(Ei)
             self.Edot.append(Edi)
             self.poses.append(cl[f"T{i + 1}"])
+            self.tools.append(inline(b, m.program("fk"), {"q": qi})["T"])
+            self.J.append(J)
             k += n
             c += p
         Ycols.append(Yo)

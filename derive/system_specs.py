@@ -13,7 +13,8 @@ __all__ = ["build_system_specs", "build_system_metadata", "SYSTEM_SPEC_ORDER"]
 
 #: Generation order of the system functions.
 SYSTEM_SPEC_ORDER = ("E", "E_dot", "task_inertia", "task_coriolis", "task_gravity",
-                     "task_regressor", "task_forward_dynamics", "grasp_poses")
+                     "task_regressor", "task_forward_dynamics", "grasp_poses", "tool_poses",
+                     "tool_jacobians")
 
 
 def build_system_specs(model) -> list:
@@ -50,6 +51,14 @@ def build_system_specs(model) -> list:
         "grasp_poses": ("World poses the arms' tool frames take at xc (homogeneous 4x4 each).",
                         [xc], [Arg(f"T{i + 1}", (4, 4), f"world <- tool frame of arm {i + 1}",
                                    "m") for i in range(s.n_arms)]),
+        "tool_poses": ("World poses of the arms' tool frames at joint positions q (forward "
+                       "kinematics of each mounted arm; inverse kinematics uses it).", [q],
+                       [Arg(f"T{i + 1}", (4, 4), f"world <- tool frame of arm {i + 1}", "m")
+                        for i in range(s.n_arms)]),
+        "tool_jacobians": ("Each arm's tool Jacobian, world frame, the task's rows (planar: "
+                           "v_x, v_y, omega_z; spatial: [v; omega]).", [q],
+                           [Arg(f"J{i + 1}", (nc, a.n), f"tool Jacobian of arm {i + 1}",
+                                "m/rad | 1") for i, a in enumerate(s.arms)]),
     }
     progs = model.programs
     return [FunctionSpec(name, *table[name], progs[name]) for name in SYSTEM_SPEC_ORDER]

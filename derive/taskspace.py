@@ -291,6 +291,8 @@ class SystemModel:
             "task_forward_dynamics": d.program([xc, xcd, q, ("tau", y["tau"]), th],
                                                [("xcdd", d.xcdd)]),
             "grasp_poses": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
+            "tool_poses": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
+            "tool_jacobians": d.program([q], [(f"J{i + 1}", J) for i, J in enumerate(d.J)]),
         }
 
     def program(self, name: str):

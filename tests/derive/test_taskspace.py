@@ -12,6 +12,7 @@ import yaml
 
 import derive
 import reference.cooperative as rc
+from reference.kinematics import tool_jacobian
 from derive.system import system_from_dict
 from derive.taskspace import SystemModel
 from tests.shipped import ROBOTS_DIR, SHIPPED_SYSTEMS
@@ -54,6 +55,12 @@ def test_symbolic_model_matches_the_reference(s):
         q = rc.ik(s, xc, q)
         theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
         got = model.evaluate(xc, xcd, q, theta, vx, vxd, tau)
+        tools = model._functions["tool_poses"](q)
+        jacs = model._functions["tool_jacobians"](q)
+        np.testing.assert_allclose(np.array(tools), rc.grasp_poses(s, xc), atol=1e-10)
+        d = rc._data(s)
+        for J, ch, sl in zip(jacs, d.chains, d.q_slices):
+            np.testing.assert_allclose(J, tool_jacobian(ch, q[sl])[d.rows], atol=1e-12)
         want = {"E": rc.E(s, xc, q), "E_dot": rc.E_dot(s, xc, xcd, q),
                 "D": rc.task_inertia(s, xc, q, theta), "C": rc.task_coriolis(s, xc, xcd, q, theta),
                 "g": rc.task_gravity(s, xc, q, theta), "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd),
