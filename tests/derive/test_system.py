@@ -157,3 +157,23 @@ def test_shipped_grasps_are_reached_from_the_seeds(name):
     for mount, target in zip(s.arms, targets):
         np.testing.assert_allclose(_tool_world(mount, q[k:k + mount.n]), target, atol=1e-10)
         k += mount.n
+
+
+def test_urdf_arms_and_arm_paths_relative_to_the_file(tmp_path):
+    """Bare URDF arms (arm6.urdf, no friction) given by a path relative to the system file."""
+    import shutil
+
+    shutil.copy(ROBOTS_DIR / "arm6.urdf", tmp_path / "arm6.urdf")
+    (tmp_path / "sys.yaml").write_text(
+        "name: urdf_pair\nnotes: test\ntask: spatial\n"
+        "object:\n  params: [1.0, 0, 0, 0, 0.01, 0, 0.01, 0, 0, 0.01]\n"
+        "  pose: [0.5, 0.0, 0.6, 0, 0, 0]\n"
+        "arms:\n"
+        "  - {robot: arm6.urdf, grasp: {xyz: [-0.1, 0, 0], rpy: [0, 1.2, 0]}}\n"
+        "  - {robot: arm6.urdf, base: {xyz: [1.0, 0, 0], rpy: [0, 0, pi]},\n"
+        "     grasp: {xyz: [0.1, 0, 0], rpy: [0, -1.2, 0]}}\n")
+    s = load_system(tmp_path / "sys.yaml")
+    assert s.task == "spatial" and s.n_joints == 12 and s.max_failures == 6
+    assert [a.description.convention for a in s.arms] == ["urdf", "urdf"]
+    assert s.notices == ()  # bare URDF: one actuator per joint
+    np.testing.assert_allclose(s.object_params, [1.0, 0, 0, 0, 0.01, 0, 0.01, 0, 0, 0.01])
