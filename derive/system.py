@@ -51,7 +51,7 @@ class SystemError(DescriptionError):
     """A cooperating-system file is malformed (fields as in :class:`InputError`)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ArmMount:
     """One arm of a cooperating system.
 
@@ -78,7 +78,7 @@ class ArmMount:
         return self.description.n
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SystemDescription:
     """Arms rigidly holding one object, as read from a system file.
 

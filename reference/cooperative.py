@@ -34,6 +34,7 @@ the Newton-Euler recursion (no finite differences).
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import replace
 from itertools import combinations
 
@@ -99,13 +100,13 @@ class _Data:
         return out
 
 
-_CACHE: dict = {}
+_CACHE = weakref.WeakKeyDictionary()  # system description -> its _Data
 
 
 def _data(system) -> _Data:
-    hit = _CACHE.get(id(system))
-    if hit is None or hit.system is not system:
-        hit = _CACHE[id(system)] = _Data(system)
+    hit = _CACHE.get(system)
+    if hit is None:
+        hit = _CACHE[system] = _Data(system)
     return hit
 
 
