@@ -19,6 +19,7 @@ from derive.model import Model
 from .c_bench import bench_c
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
+from .system_bench import SYSTEMS, bench_system
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 C_TARGETS = {"inverse_dynamics": 150, "regressor": 250, "inertia": 120, "coriolis": 400,
@@ -88,6 +89,18 @@ def main(argv=None) -> int:
                             os.path.join(tmp, name)], check=True, capture_output=True)
             rows.append([name, f"{time.perf_counter() - t0:.1f}"])
     _table(rows, ["robot", "seconds"])
+
+    print("== Cooperating systems: load (with reachability IK) and derivation of every program")
+    print("   (s), largest program (assignments), numeric reference and program evaluation (ms)\n")
+    rows = []
+    for name in SYSTEMS:
+        r = bench_system(name, repeat=10 if args.quick else 50)
+        big = max(r["assignments"], key=r["assignments"].get)
+        rows.append([name, f"{r['load_s']:.2f}", f"{r['derive_s']:.2f}",
+                     f"{big} {r['assignments'][big]}", f"{r['ref_task_fd_ms']:.2f}",
+                     f"{r['ref_closed_chain_ms']:.2f}", f"{r['programs_eval_ms']:.2f}"])
+    _table(rows, ["system", "load", "derive", "largest program", "ref task fwd dyn",
+                  "ref closed chain", "programs (numpy)"])
     return 0
 
 
