@@ -202,8 +202,8 @@ def test_task_space_and_closed_chain_accelerations_agree(system):
 
 
 def test_open_loop_runs_agree_for_five_seconds():
-    """Same state, same torque law (joint PD about the nominal pose plus the arms' gravity and
-    a sinusoid): the object trajectories of the two dynamics agree to 1e-6 over 5 s."""
+    """Same state, same torque law (joint PD about the nominal pose, the arms' gravity torques
+    there, and a sinusoid): the object trajectories of the two dynamics agree to 1e-6 over 5 s."""
     from reference.spatial import gravity_torque
 
     s = load_system("dual_planar3")
@@ -211,11 +211,11 @@ def test_open_loop_runs_agree_for_five_seconds():
     q_nom = rc.ik(s, s.object_pose)
     freq = np.arange(1, s.n_joints + 1) * 0.7
 
+    hold = np.concatenate([gravity_torque(ch, q_nom[sl]) for ch, sl in zip(d.chains,
+                                                                           d.q_slices)])
+
     def torque(t, q, qd):
-        tau = 40.0 * (q_nom - q) - 8.0 * qd + 3.0 * np.sin(freq * t)
-        for ch, sl in zip(d.chains, d.q_slices):
-            tau[sl] += gravity_torque(ch, q[sl])
-        return tau
+        return hold + 40.0 * (q_nom - q) - 8.0 * qd + 3.0 * np.sin(freq * t)
 
     dt, steps = 5e-3, 1000
     xc0 = s.object_pose + np.array([0.02, -0.01, 0.05])
