@@ -3,6 +3,7 @@
 >>> import derive
 >>> model = derive.load("dual_planar3")   # a system file gives a SystemModel
 >>> model.A(1), model.J(1)                # sympy matrices of arm 1's closure
+>>> model.D, model.g                      # planar systems: the totals, for display
 
 The model is built from straight-line programs (:mod:`derive.program`):
 
@@ -175,14 +176,49 @@ class SystemModel:
 
     def J(self, i: int) -> sp.Matrix:
         """``J_i(q_i)`` (n_c, n): arm ``i``'s tool Jacobian rows of the task, world frame."""
-        return self.arm_models[i - 1].jacobian[self.rows, :]
+        am = self.arm_models[i - 1]
+        k0 = sum(self.desc.arm_joints[:i - 1])
+        return am.jacobian[self.rows, :].xreplace(dict(zip(am.symbols.q,
+                                                           self.q[k0:k0 + am.n])))
+
+    def _display(self, i: int):
+        from .system_display import arm_display
+
+        return arm_display(self, i)
 
     def E(self, i: int) -> sp.Matrix:
         """``E_i = J_i^-1 A_i`` for display (planar systems only: a 3x3 solve)."""
-        if self.desc.task != "planar":
-            raise ValueError("E_i is shown symbolically for planar systems only; spatial ones "
-                             "keep the solve numeric (SystemModel.evaluate)")
-        return self.J(i).LUsolve(self.A(i))
+        return self._display(i).E
+
+    def h(self, i: int) -> sp.Matrix:
+        """World tool pose ``h_i(q_i)`` (4, 4) of arm ``i`` (planar display)."""
+        return self._display(i).h
+
+    def pi(self, i: int) -> sp.Matrix:
+        """World pose ``pi_i(x_c)`` (4, 4) the grasp of arm ``i`` demands."""
+        return self.closure_program.expand()[f"T{i}"]
+
+    def E_dot(self, i: int) -> sp.Matrix:
+        """``Edot_i`` (3, 3) along ``xcd`` (planar display)."""
+        return self._display(i).Edot
+
+    def D_bar(self, i: int) -> sp.Matrix:
+        """Arm ``i``'s inertia in task coordinates ``E_i^T D_i E_i`` (planar display)."""
+        return self._display(i).Dbar
+
+    def g_bar(self, i: int) -> sp.Matrix:
+        """``E_i^T g_i`` (planar display)."""
+        return self._display(i).gbar
+
+    @property
+    def D(self) -> sp.Matrix:
+        """Task-space inertia ``sum_i D_bar_i + D_o`` (planar display)."""
+        return sum((self.D_bar(i) for i in range(1, self.desc.n_arms + 1)), self.D_o)
+
+    @property
+    def g(self) -> sp.Matrix:
+        """Task-space gravity ``sum_i g_bar_i + g_o`` (planar display)."""
+        return sum((self.g_bar(i) for i in range(1, self.desc.n_arms + 1)), self.g_o)
 
     def _object_term(self, key: str) -> sp.Matrix:
         """The object chain's expanded ``D``, ``C`` or ``g`` in task coordinates and symbols."""

@@ -134,3 +134,27 @@ def test_object_terms_and_rendering(name):
     assert md.count("$$") % 2 == 0
     assert not re.search(r"_\{[^}]*\}_\{|_[A-Za-z]_\{", md)  # no double subscripts
     assert tex.startswith("\\documentclass") and tex.rstrip().endswith("\\end{document}")
+
+
+def test_planar_display_totals_match_the_reference():
+    model = derive.load("dual_planar3")
+    s = model.desc
+    rng = np.random.default_rng(9)
+    xc = s.object_pose + rng.uniform(-0.02, 0.02, 3)
+    xcd = rng.normal(size=3)
+    q = rc.ik(s, xc)
+    theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
+    subs = dict(zip(model.xc, xc)) | dict(zip(model.xcd, xcd)) | dict(zip(model.q, q)) \
+        | dict(zip(model.theta, theta))
+    for am in model.arm_models:
+        subs |= dict(am.desc.kinematic_symbols)
+    subs = {k: sp.Float(v) for k, v in subs.items()}
+
+    def num(M):
+        f = sp.lambdify(list(subs), M, "numpy", cse=True)
+        return np.array(f(*[float(v) for v in subs.values()]), dtype=float)
+
+    np.testing.assert_allclose(num(model.D), rc.task_inertia(s, xc, q, theta), atol=1e-10)
+    np.testing.assert_allclose(num(model.g)[:, 0], rc.task_gravity(s, xc, q, theta), atol=1e-9)
+    np.testing.assert_allclose(num(model.E_dot(2)), rc.E_dot(s, xc, xcd, q)[3:], atol=1e-10)
+    np.testing.assert_allclose(num(model.h(1)), num(model.pi(1)), atol=1e-10)
