@@ -7,16 +7,16 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     duration: 15.0               # s [10]
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
-    controller:                  # NumpyConcurrentController keyword arguments
+    controller:                  # gains and options (docs/algorithms.md)
       lam: 20                    # 1/s, scalar or one per joint
       K: 100                     # scalar or one per actuator (joint-major)
       Gamma: 300                 # scalar, per parameter (p), or one per actuator
       gamma: 3000                # scalar or one per actuator
       theta_bounds: null         # [lo, hi] projection box (scalars or per parameter)
-      p_bounds: null             # [lo, hi]
+      p_bounds: null             # [lo, hi], independent of theta_bounds
       sigma: 0.0
       deadzone: 0.0              # rad/s on r
-      saturation: null           # N m, scalar or one per actuator
+      u_max: null                # N m, torque saturation, scalar or one per actuator
     true_parameters:             # the plant's theta [nominal]
       scale: 1.0                 # theta_true = scale * nominal, or
       values: [...]              # explicit vector (p)
@@ -25,7 +25,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       random: 0.3                # theta0 = theta_true * (1 + U(-0.3, 0.3)) ...
       seed: 1                    # ... with this seed
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases} | {type: csv, file}
-    initial_error: [0.0, ...]    # rad, added to q_d(0) [zero]
+    initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]
     failures:                    # see simulate.failures.parse_failures
       - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 8.0}
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
@@ -36,7 +36,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
@@ -52,7 +52,7 @@ _TOP = {"name", "robot", "duration", "control_rate", "substeps", "controller",
         "true_parameters", "initial_estimate", "trajectory", "initial_error", "failures",
         "metrics", "comparison", "backends", "description"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
-               "saturation"}
+               "u_max"}
 
 SCENARIO_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
 
@@ -64,7 +64,7 @@ def default_scenario_path(robot: str) -> str:
 
 @dataclass
 class Scenario:
-    """A checked scenario (raw mapping kept for the fields parsed later).
+    """A checked scenario.
 
     Attributes
     ----------
@@ -99,7 +99,6 @@ class Scenario:
     comparison: bool
     backends: dict
     base_dir: str = "."
-    raw: dict = field(default_factory=dict)
 
     def failures(self, actuators) -> list:
         """Failure events checked against the robot's ``(m_1, ..., m_n)``."""
@@ -185,7 +184,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
                     initial_error=None if ie is None else list(np.atleast_1d(ie)),
                     failures_spec=failures, metrics=metrics,
                     comparison=bool(doc.get("comparison", True)), backends=backends,
-                    base_dir=base_dir, raw=dict(doc))
+                    base_dir=base_dir)
 
 
 def load_scenario(path: str) -> Scenario:
