@@ -18,7 +18,7 @@ import sympy as sp
 
 from .program import Program
 
-__all__ = ["BaseParameters", "find_base_parameters"]
+__all__ = ["BaseParameters", "find_base_parameters", "base_parameters_from_samples"]
 
 #: Relative tolerance on |R_kk| for unit-norm columns: numerical dependence sits near 1e-14,
 #: while small but real offsets (millimetres) leave genuine columns well above 1e-10.
@@ -140,6 +140,25 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
     rng = np.random.default_rng(seed)
     (Y,) = f(*_random_states(desc, K, rng))  # (n, p, K)
     W = np.transpose(Y, (2, 0, 1)).reshape(K * n, p)
+    return base_parameters_from_samples(W, param_names, _priority_order(p, n), desc.name)
+
+
+def base_parameters_from_samples(W: np.ndarray, param_names, order, label: str
+                                 ) -> BaseParameters:
+    """Base parameters of a regressor stacked over sampled states (see the module docstring).
+
+    Parameters
+    ----------
+    W : (rows, p) ndarray
+        Regressor rows of many states.
+    param_names : list of str
+        Names of the p standard parameters.
+    order : list of int
+        Order in which columns are offered as leaders.
+    label : str
+        Model name for the conditioning warning.
+    """
+    p = len(param_names)
     norms = np.linalg.norm(W, axis=0)
     scale_ref = max(norms.max(), 1e-300)
     zero_cols = norms <= 1e-12 * scale_ref
@@ -147,7 +166,7 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
     Ws[:, zero_cols] = 0.0
     kept: list = []
     basis = np.zeros((Ws.shape[0], 0))
-    for c in _priority_order(p, n):
+    for c in order:
         if zero_cols[c]:
             continue
         # distance of the unit column to the span of the kept ones (|R_kk| of a QR), by
@@ -163,7 +182,7 @@ def find_base_parameters(regressor: Program, desc, param_names, samples: int | N
     if kept:
         sv = np.linalg.svd(Ws[:, kept], compute_uv=False)
         if sv[-1] < COND_WARN * sv[0]:
-            warnings.warn(f"{desc.name}: the base parameters are ill-conditioned (smallest "
+            warnings.warn(f"{label}: the base parameters are ill-conditioned (smallest "
                           f"singular value {sv[-1] / sv[0]:.1e} of the largest): some "
                           f"parameters are barely identifiable, so the regrouping "
                           f"coefficients are large and inaccurate", RuntimeWarning,

@@ -99,6 +99,10 @@ class PackageMetadata:
         Nominal base parameters (pb).
     notes : str, optional
         Free text of the description.
+    system : dict, optional
+        Only for a cooperating system (docs/cooperative.md): ``task``, ``n_task``, ``n_arms``,
+        ``arm_joints``, ``arm_robots``, ``rows`` (task rows of a twist), ``object_pose``,
+        ``q0`` (IK seed, ``n`` entries), ``max_failures``.
     """
 
     robot: str
@@ -118,8 +122,10 @@ class PackageMetadata:
     limits: object
     theta_base: Optional[list] = None
     notes: Optional[str] = field(default=None)
+    system: Optional[dict] = field(default=None)
 
     def as_dict(self) -> dict:
         """The record as a JSON-able dict (optional fields left out when unset)."""
         d = dataclasses.asdict(self)
-        return {k: v for k, v in d.items() if v is not None or k not in ("theta_base", "notes")}
+        return {k: v for k, v in d.items()
+                if v is not None or k not in ("theta_base", "notes", "system")}

@@ -7,13 +7,16 @@ joints as for single robots (rad | m); torques N m | N. Matrices are column-majo
 
 from __future__ import annotations
 
+import numpy as np
+
+from .contract import PackageMetadata
 from .program import Arg, FunctionSpec
 
 __all__ = ["build_system_specs", "build_system_metadata", "SYSTEM_SPEC_ORDER"]
 
 #: Generation order of the system functions.
 SYSTEM_SPEC_ORDER = ("E", "E_dot", "task_inertia", "task_coriolis", "task_gravity",
-                     "task_regressor", "task_forward_dynamics", "grasp_poses", "tool_poses",
+                     "task_regressor", "task_forward_dynamics", "grasp_frames", "tool_frames",
                      "tool_jacobians")
 
 
@@ -48,10 +51,10 @@ def build_system_specs(model) -> list:
                                   [xc, xcd, q, tau, th],
                                   [Arg("xcdd", (nc, 1), "acceleration of xc",
                                        "m/s^2 | rad/s^2")]),
-        "grasp_poses": ("World poses the arms' tool frames take at xc (homogeneous 4x4 each).",
+        "grasp_frames": ("World poses the arms' tool frames take at xc (homogeneous 4x4 each).",
                         [xc], [Arg(f"T{i + 1}", (4, 4), f"world <- tool frame of arm {i + 1}",
                                    "m") for i in range(s.n_arms)]),
-        "tool_poses": ("World poses of the arms' tool frames at joint positions q (forward "
+        "tool_frames": ("World poses of the arms' tool frames at joint positions q (forward "
                        "kinematics of each mounted arm; inverse kinematics uses it).", [q],
                        [Arg(f"T{i + 1}", (4, 4), f"world <- tool frame of arm {i + 1}", "m")
                         for i in range(s.n_arms)]),
@@ -64,24 +67,28 @@ def build_system_specs(model) -> list:
     return [FunctionSpec(name, *table[name], progs[name]) for name in SYSTEM_SPEC_ORDER]
 
 
-def build_system_metadata(model) -> dict:
-    """JSON-able description of the system (names, sizes, nominal values, arms)."""
-    s = model.desc
-    return {
-        "system": s.name,
-        "kind": "system",
-        "task": s.task,
-        "n_task": s.n_c,
-        "n_arms": s.n_arms,
-        "n_joints": s.n_joints,
-        "arm_joints": list(s.arm_joints),
-        "arm_robots": [a.description.name for a in s.arms],
-        "source": s.source.replace("\\", "/").rsplit("/", 1)[-1],
-        "notes": s.notes,
-        "gravity": [float(x) for x in s.gravity],
-        "param_names": list(s.param_names),
-        "theta": [float(x) for x in s.theta],
-        "object_pose": [float(x) for x in s.object_pose],
-        "q0": [None if a.q0 is None else [float(x) for x in a.q0] for a in s.arms],
-        "max_failures": int(s.max_failures),
-    }
+def build_system_metadata(model) -> PackageMetadata:
+    """The package record of a system: its joints arm-major, the task-space base parameters."""
+    from .system_latex import latex_names
+
+    s, base = model.desc, model.base
+    names = latex_names(model)
+    joints = [j for a in s.arms for j in a.description.joints]
+    q0 = np.concatenate([a.q0 if a.q0 is not None else np.zeros(a.n) for a in s.arms])
+    return PackageMetadata(
+        robot=s.name, n=s.n_joints, convention=f"cooperating system, {s.task} task",
+        source=s.source.replace("\\", "/").rsplit("/", 1)[-1],
+        joint_names=[f"arm{i + 1}_{j.name}" for i, a in enumerate(s.arms)
+                     for j in a.description.joints],
+        joint_types=[j.type for j in joints], actuators=[1] * s.n_joints,
+        gravity=[float(x) for x in s.gravity], param_names=list(s.param_names),
+        param_latex=[names[t] for t in model.theta], theta=[float(x) for x in s.theta],
+        base_param_names=list(base.names), base_map=[[float(x) for x in r] for r in base.K],
+        base_param_expressions=base.expression_strings(),
+        limits=[{k: float(v) for k, v in sorted(j.limits.items())} for j in joints],
+        theta_base=[float(x) for x in base.K @ s.theta], notes=s.notes,
+        system={"task": s.task, "n_task": s.n_c, "n_arms": s.n_arms,
+                "arm_joints": list(s.arm_joints),
+                "arm_robots": [a.description.name for a in s.arms], "rows": list(model.rows),
+                "object_pose": [float(x) for x in s.object_pose],
+                "q0": [float(x) for x in q0], "max_failures": int(s.max_failures)})

@@ -125,7 +125,7 @@ class SystemModel:
             inertial = tuple(float(v) for v in self.desc.object_params) if k == len(kinds) - 1 \
                 else (0.0,) * 10
             joints.append(Joint(name=f"o{k + 1}", type=kind, pre=sp.eye(4), axis=axis,
-                                post=sp.eye(4), inertial=inertial, link_name=f"o{k + 1}"))
+                                post=sp.eye(4), inertial=inertial))
         return Model(RobotDescription(name=f"{self.name}_object", joints=tuple(joints),
                                       gravity=tuple(float(g) for g in self.desc.gravity),
                                       convention="urdf", source=self.desc.source))
@@ -300,7 +300,7 @@ class SystemModel:
                 "g": f["task_gravity"](xc, q, theta)[0][:, 0],
                 "Y": f["task_regressor"](xc, xcd, q, vx, vxd)[0],
                 "xcdd": f["task_forward_dynamics"](xc, xcd, q, tau, theta)[0][:, 0],
-                "T": np.array(f["grasp_poses"](xc))}
+                "T": np.array(f["grasp_frames"](xc))}
 
     # -- straight-line programs (code generation) -------------------------------------------
     @cached_property
@@ -326,8 +326,8 @@ class SystemModel:
                                         [("Y", d.Y)]),
             "task_forward_dynamics": d.program([xc, xcd, q, ("tau", y["tau"]), th],
                                                [("xcdd", d.xcdd)]),
-            "grasp_poses": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
-            "tool_poses": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
+            "grasp_frames": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
+            "tool_frames": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
             "tool_jacobians": d.program([q], [(f"J{i + 1}", J) for i, J in enumerate(d.J)]),
         }
 
@@ -335,14 +335,63 @@ class SystemModel:
         """One program of :attr:`programs`."""
         return self.programs[name]
 
+    @cached_property
+    def base(self):
+        """Base parameters of the task-space regressor (:class:`~derive.base_params.BaseParameters`).
+
+        The regressor is stacked over random states on the closure near the nominal pose
+        (object offsets up to 0.05 m and 0.1 rad, joints by the loader's inverse kinematics,
+        rates uniform in [-2, 2]); leaders are offered link by link as for single robots.
+        """
+        import time
+
+        from .base_params import LEADER_PRIORITY, base_parameters_from_samples
+        from .system import _ArmKinematics, _solve_ik, object_frame
+
+        t0 = time.perf_counter()
+        s = self.desc
+        f = self.program("task_regressor").lambdify()
+        rng = np.random.default_rng(0)
+        count = max(40, int(np.ceil(4 * s.n_params / s.n_c)))
+        amp = np.array([0.05] * (s.n_c // 2) + [0.1] * (s.n_c - s.n_c // 2))
+        kins = [_ArmKinematics(a.base, a.description) for a in s.arms]
+        seeds = [a.q0 if a.q0 is not None else np.zeros(a.n) for a in s.arms]
+        rows = []
+        for _ in range(count):
+            xc = s.object_pose + rng.uniform(-1, 1, s.n_c) * amp
+            To = object_frame(s.task, xc)
+            q = []
+            for k, (kin, mount) in enumerate(zip(kins, s.arms)):
+                qk, res = _solve_ik(kin, To @ mount.grasp, self.rows, [seeds[k]])
+                if res > 1e-9:
+                    raise ValueError(f"{s.name}: no closure near the nominal pose for the base "
+                                     f"parameters (residual {res:.3g})")
+                seeds[k] = qk
+                q.append(qk)
+            xcd, vx, vxd = (rng.uniform(-2, 2, s.n_c) for _ in range(3))
+            rows.append(f(xc, xcd, np.concatenate(q), vx, vxd)[0])
+        order, c = [], 0
+        for size in s.arm_param_sizes + (10,):
+            links = size // 10
+            order += [c + 10 * i + k for i in range(links) for k in LEADER_PRIORITY]
+            order += list(range(c + 10 * links, c + size))
+            c += size
+        base = base_parameters_from_samples(np.vstack(rows), s.param_names, order, s.name)
+        self.timings["base parameters"] = time.perf_counter() - t0
+        return base
+
     def function_specs(self) -> list:
         """Function specs in generation order (see :mod:`derive.system_specs`)."""
         from .system_specs import build_system_specs
 
         return build_system_specs(self)
 
-    def metadata(self) -> dict:
-        """JSON-able facts about the system for generated files."""
+    def controller_laws(self) -> list:
+        """Generated controllers of the system (none yet in derive/)."""
+        return []
+
+    def metadata(self):
+        """The :class:`~derive.contract.PackageMetadata` of the system's package."""
         from .system_specs import build_system_metadata
 
         return build_system_metadata(self)

@@ -9,7 +9,7 @@ import pytest
 
 import derive
 import reference.cooperative as rc
-from codegen.system_runtime import rotation_vector, solve_ik
+from codegen.runtime import rotation_vector, solve_ik
 from reference.kinematics import tool_pose
 
 logging.getLogger("derive.system").setLevel(logging.ERROR)
@@ -18,7 +18,7 @@ logging.getLogger("derive.system").setLevel(logging.ERROR)
 @pytest.fixture(scope="module")
 def planar():
     model = derive.load("dual_planar3")
-    f = {k: model.program(k).lambdify() for k in ("tool_poses", "tool_jacobians", "grasp_poses")}
+    f = {k: model.program(k).lambdify() for k in ("tool_frames", "tool_jacobians", "grasp_frames")}
     return model, f
 
 
@@ -35,8 +35,8 @@ def test_ik_closes_every_grasp(planar):
     d = rc._data(s)
     for dx in ([0, 0, 0], [0.05, -0.03, 0.1], [-0.08, 0.05, -0.15]):
         xc = s.object_pose + np.array(dx)
-        targets = [np.asarray(T) for T in f["grasp_poses"](xc)]
-        q = solve_ik(targets, f["tool_poses"], f["tool_jacobians"], s.arm_joints, [0, 1, 5],
+        targets = [np.asarray(T) for T in f["grasp_frames"](xc)]
+        q = solve_ik(targets, f["tool_frames"], f["tool_jacobians"], s.arm_joints, [0, 1, 5],
                      _seeds(model))
         for ch, sl, T in zip(d.chains, d.q_slices, rc.grasp_poses(s, xc)):
             np.testing.assert_allclose(tool_pose(ch, q[sl]), T, atol=1e-10)
@@ -48,9 +48,9 @@ def test_ik_out_of_reach_names_the_arm(planar):
     model, f = planar
     s = model.desc
     xc = s.object_pose + np.array([3.0, 0, 0])
-    targets = [np.asarray(T) for T in f["grasp_poses"](xc)]
+    targets = [np.asarray(T) for T in f["grasp_frames"](xc)]
     with pytest.raises(ValueError, match="arm 1 cannot reach"):
-        solve_ik(targets, f["tool_poses"], f["tool_jacobians"], s.arm_joints, [0, 1, 5],
+        solve_ik(targets, f["tool_frames"], f["tool_jacobians"], s.arm_joints, [0, 1, 5],
                  _seeds(model)[:3])
 
 

@@ -55,7 +55,7 @@ def test_symbolic_model_matches_the_reference(s):
         q = rc.ik(s, xc, q)
         theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
         got = model.evaluate(xc, xcd, q, theta, vx, vxd, tau)
-        tools = model._functions["tool_poses"](q)
+        tools = model._functions["tool_frames"](q)
         jacs = model._functions["tool_jacobians"](q)
         np.testing.assert_allclose(np.array(tools), rc.grasp_poses(s, xc), atol=1e-10)
         d = rc._data(s)
@@ -87,8 +87,27 @@ def test_specs_name_the_programs_inputs_and_outputs():
         # no symbolic inverse anywhere: only the unrolled factorisations divide
         assert not any(e.has(sp.Inverse) for _, e in f.program.assignments)
     meta = model.metadata()
-    assert meta["n_joints"] == 6 and meta["n_task"] == 3 and len(meta["theta"]) == 70
-    assert meta["param_names"] == model.desc.param_names
+    assert meta.n == 6 and meta.system["n_task"] == 3 and len(meta.theta) == 70
+    assert meta.param_names == model.desc.param_names and meta.actuators == [1] * 6
+    assert meta.joint_names[:2] == ["arm1_q1", "arm1_q2"] and meta.joint_names[3] == "arm2_q1"
+
+
+@pytest.mark.parametrize("name", SHIPPED_SYSTEMS)
+def test_base_parameters_reproduce_the_regressor(name):
+    """Y[:, independent] (K theta) = Y theta at fresh closure states (reference regressor)."""
+    model = derive.load(name)
+    s, base = model.desc, model.base
+    assert 0 < base.count < s.n_params
+    rng = np.random.default_rng(21)
+    q = None
+    for _ in range(3):
+        xc = s.object_pose + rng.uniform(-0.03, 0.03, s.n_c)
+        xcd, vx, vxd = (rng.normal(size=s.n_c) for _ in range(3))
+        q = rc.ik(s, xc, q)
+        Y = rc.task_regressor(s, xc, xcd, q, vx, vxd)
+        theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
+        np.testing.assert_allclose(Y[:, list(base.independent)] @ (base.K @ theta), Y @ theta,
+                                   atol=1e-9 * np.abs(Y @ theta).max())
 
 
 def test_planar_display_matrices():
