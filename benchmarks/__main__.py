@@ -19,7 +19,7 @@ from derive.model import Model
 from .c_bench import bench_c
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
-from .system_bench import SYSTEMS, bench_system
+from .system_bench import GEN_TARGETS, SYSTEMS, bench_generation, bench_system
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 C_TARGETS = {"inverse_dynamics": 150, "regressor": 250, "inertia": 120, "coriolis": 400,
@@ -101,6 +101,10 @@ def main(argv=None) -> int:
                      f"{r['ref_closed_chain_ms']:.2f}", f"{r['programs_eval_ms']:.2f}"])
     _table(rows, ["system", "load", "derive", "largest program", "ref task fwd dyn",
                   "ref closed chain", "programs (numpy)"])
+
+    print("== `make gen` of the cooperating systems, s; targets "
+          + ", ".join(f"{k} <= {v}" for k, v in GEN_TARGETS.items()) + "\n")
+    _table([[name, f"{bench_generation(name):.1f}"] for name in SYSTEMS], ["system", "seconds"])
     return 0
 
 

@@ -10,7 +10,10 @@ import time
 
 import numpy as np
 
-__all__ = ["bench_system", "SYSTEMS"]
+__all__ = ["bench_system", "bench_generation", "SYSTEMS", "GEN_TARGETS"]
+
+#: Targets of ``make gen`` (derivation, generation, compilation), seconds.
+GEN_TARGETS = {"dual_planar3": 15, "dual_puma560": 60}
 
 #: Shipped systems benchmarked by default.
 SYSTEMS = ("dual_planar3", "dual_puma560")
@@ -56,3 +59,17 @@ def bench_system(name: str, repeat: int = 50) -> dict:
                                                                                     tau)),
         "programs_eval_ms": per_call_ms(lambda: model.evaluate(xc, xcd, q, tau=tau)),
     }
+
+
+def bench_generation(name: str) -> float:
+    """Seconds of ``python -m codegen gen <name>`` into a temporary directory (compile included)."""
+    import os
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="bench-gen-") as tmp:
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "codegen", "gen", name, "--out",
+                        os.path.join(tmp, name)], check=True, capture_output=True)
+        return time.perf_counter() - t0
