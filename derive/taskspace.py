@@ -52,8 +52,17 @@ class SystemModel:
     Attributes
     ----------
     desc : SystemDescription
-    xc, xcd : list of sympy.Symbol
-        Task coordinates and rates (``x, y, phi`` or ``x, y, z, roll, pitch, yaw``).
+    xc, xcd, vx, vxd : list of sympy.Symbol
+        Task coordinates (``x, y, phi`` or ``x, y, z, roll, pitch, yaw``; m, rad), their
+        rates, and the regressor's reference velocity and acceleration (``n_c`` each).
+    q, tau : list of sympy.Symbol
+        Every arm's joints and torques, arm-major (``nm`` each).
+    theta : list of sympy.Symbol
+        System parameters, named as :attr:`SystemDescription.param_names`.
+    rows : list of int
+        Rows of a twist ``[v; omega]`` the task keeps (planar ``[0, 1, 5]``).
+    perm : list of int
+        Object-chain coordinates ``q_o = xc[perm]`` (spatial: angles in yaw, pitch, roll order).
     """
 
     kind = "system"
