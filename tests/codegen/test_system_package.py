@@ -88,3 +88,35 @@ def test_ik(package):
         np.testing.assert_allclose(pkg.ik(xc, q0=q), q, atol=1e-9)
     with pytest.raises(ValueError, match="cannot reach"):
         pkg.ik(s.object_pose + np.array([3.0, 0, 0]))
+
+
+def test_spatial_package_through_the_casadi_fallback(tmp_path, monkeypatch):
+    """dual_puma560 generated without the compile step, evaluated by the serialized CasADi
+    functions (the C build of this package is timed by `make bench`)."""
+    import warnings
+
+    out = tmp_path / "dual_puma560"
+    r = subprocess.run([sys.executable, "-m", "codegen", "gen", "dual_puma560", "--out",
+                        str(out), "--no-compile"], capture_output=True, text=True, timeout=900,
+                       env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+    assert r.returncode == 0, r.stderr
+    monkeypatch.setenv("CC", "/nonexistent/cc")
+    pkg = codegen.load(out)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert pkg.backend() == "casadi"
+    s = load_system("dual_puma560")
+    assert (pkg.N_ARMS, pkg.N_TASK, pkg.N_JOINTS) == (2, 6, 12)
+    rng = np.random.default_rng(2)
+    xc = s.object_pose + rng.uniform(-0.02, 0.02, 6)
+    xcd, vx, vxd = (rng.normal(size=6) * 0.3 for _ in range(3))
+    q = pkg.ik(xc)
+    np.testing.assert_allclose(q, rc.ik(s, xc), atol=1e-9)
+    tau = rng.normal(size=12)
+    pairs = [(pkg.E_dot(xc, xcd, q), rc.E_dot(s, xc, xcd, q)),
+             (pkg.task_coriolis(xc, xcd, q), rc.task_coriolis(s, xc, xcd, q)),
+             (pkg.task_regressor(xc, xcd, q, vx, vxd), rc.task_regressor(s, xc, xcd, q, vx, vxd)),
+             (pkg.task_forward_dynamics(xc, xcd, q, tau),
+              rc.task_forward_dynamics(s, xc, xcd, q, tau))]
+    for got, want in pairs:
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-10 * max(1, np.abs(want).max()))
