@@ -279,13 +279,13 @@ def is_system_file(path) -> bool:
     if p.suffix.lower() not in (".yaml", ".yml") or not p.is_file():
         return False
     try:
-        doc = yaml_load(p.read_text(encoding="utf-8"), _Loader)
+        doc = _yaml_load(p.read_text(encoding="utf-8"), _Loader)
     except Exception:  # unreadable or invalid: the robot loader reports it
         return False
     return isinstance(doc, dict) and "arms" in doc
 
 
-def yaml_load(text: str, loader):
+def _yaml_load(text: str, loader):
     import yaml
 
     return yaml.load(text, Loader=loader)  # noqa: S506 - loader is a SafeLoader subclass
@@ -324,9 +324,11 @@ def _object_params(doc: dict, source: str) -> np.ndarray:
     else:
         theta = np.array(doc["params"], dtype=float)
         if not np.all(np.isfinite(theta)):
-            raise SystemError(source, "object.params", f"params must be finite, got {show(list(theta))}")
+            raise SystemError(source, "object.params",
+                              f"params must be finite, got {show(list(theta))}")
         if theta[0] <= 0:
-            raise SystemError(source, "object.params", f"the object mass must be > 0, got {theta[0]}")
+            raise SystemError(source, "object.params",
+                              f"the object mass must be > 0, got {theta[0]}")
         mass, com, Ic = com_from_standard_params(theta)
         check_inertial(mass, com, Ic, source, "object", physical, parts=("params",) * 3,
                        scale=theta[4] + theta[6] + theta[9])

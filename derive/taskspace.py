@@ -346,7 +346,7 @@ class SystemModel:
 
     @cached_property
     def base(self):
-        """Base parameters of the task-space regressor (:class:`~derive.base_params.BaseParameters`).
+        """Base parameters of the task-space regressor (a :class:`BaseParameters`).
 
         The regressor is stacked over random states on the closure near the nominal pose
         (object offsets up to 0.05 m and 0.1 rad, joints by the loader's inverse kinematics,

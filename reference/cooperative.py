@@ -18,7 +18,8 @@ Conventions
 
 Two independent dynamics
 ------------------------
-- Task space: ``D(xc) xcdd + C(xc, xcd) xcd + g(xc) = E^T tau`` with ``D = sum E_i^T D_i E_i + D_o``,
+- Task space: ``D(xc) xcdd + C(xc, xcd) xcd + g(xc) = E^T tau`` with
+  ``D = sum E_i^T D_i E_i + D_o``,
   ``C = sum (E_i^T C_i E_i + E_i^T D_i Edot_i) + C_o``, ``g = sum E_i^T g_i + g_o``; the object's
   ``D_o, C_o, g_o`` are those of a virtual chain (planar: slide x, slide y, turn z; spatial:
   slide x, y, z, turn z, y, x) whose last link is the object.
@@ -457,7 +458,8 @@ def closed_chain_forward_dynamics(system, q, qd, tau, theta=None):
     tool origin. Equations: ``D_i qdd_i + h_i = tau_i - J_i^T W_i`` (arm ``i``, gravity in
     ``h_i``); the object's Newton-Euler equations about its origin
     ``M_o a + b_o = sum_i G_i^T W_i + w_g``; and the grasps at acceleration level
-    ``J_i qdd_i + Jdot_i qd_i = G_i a + [omega x (omega x r_i); 0]``, ``G_i = [[1, -[r_i]x], [0, 1]]``.
+    ``J_i qdd_i + Jdot_i qd_i = G_i a + [omega x (omega x r_i); 0]`` with
+    ``G_i = [[1, -[r_i]x], [0, 1]]``.
 
     Returns
     -------

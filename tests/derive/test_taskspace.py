@@ -63,7 +63,8 @@ def test_symbolic_model_matches_the_reference(s):
             np.testing.assert_allclose(J, tool_jacobian(ch, q[sl])[d.rows], atol=1e-12)
         want = {"E": rc.E(s, xc, q), "E_dot": rc.E_dot(s, xc, xcd, q),
                 "D": rc.task_inertia(s, xc, q, theta), "C": rc.task_coriolis(s, xc, xcd, q, theta),
-                "g": rc.task_gravity(s, xc, q, theta), "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd),
+                "g": rc.task_gravity(s, xc, q, theta),
+                "Y": rc.task_regressor(s, xc, xcd, q, vx, vxd),
                 "xcdd": rc.task_forward_dynamics(s, xc, xcd, q, tau, theta),
                 "T": rc.grasp_poses(s, xc)}
         for key, ref in want.items():
