@@ -22,6 +22,7 @@ from .derive_bench import bench_derivation
 from .py_bench import bench_python
 from .urdf_bench import FUNCTIONS as URDF_FUNCTIONS
 from .urdf_bench import bench_urdf
+from .system_bench import GEN_TARGETS, SYSTEMS, bench_generation, bench_system
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 C_TARGETS = {"inverse_dynamics": 150, "regressor": 250, "inertia": 120, "coriolis": 400,
@@ -105,6 +106,22 @@ def main(argv=None) -> int:
             rows.append([name, f"{time.perf_counter() - t0:.1f}"])
     _table(rows, ["robot", "seconds"])
     bench_campaign(quick=args.quick)
+
+    print("== Cooperating systems: load (with reachability IK) and derivation of every program")
+    print("   (s), largest program (assignments), numeric reference and program evaluation (ms)\n")
+    rows = []
+    for name in SYSTEMS:
+        r = bench_system(name, repeat=10 if args.quick else 50)
+        big = max(r["assignments"], key=r["assignments"].get)
+        rows.append([name, f"{r['load_s']:.2f}", f"{r['derive_s']:.2f}",
+                     f"{big} {r['assignments'][big]}", f"{r['ref_task_fd_ms']:.2f}",
+                     f"{r['ref_closed_chain_ms']:.2f}", f"{r['programs_eval_ms']:.2f}"])
+    _table(rows, ["system", "load", "derive", "largest program", "ref task fwd dyn",
+                  "ref closed chain", "programs (numpy)"])
+
+    print("== `make gen` of the cooperating systems, s; targets "
+          + ", ".join(f"{k} <= {v}" for k, v in GEN_TARGETS.items()) + "\n")
+    _table([[name, f"{bench_generation(name):.1f}"] for name in SYSTEMS], ["system", "seconds"])
     return 0
 
 
