@@ -401,7 +401,7 @@ def system_from_dict(doc, source: str = "<memory>",
         :class:`SystemError` for the system's own fields; the robot loaders' errors (naming the
         arm's file) for a malformed arm description.
     """
-    from derive.loaders import load_description
+    from derive.loaders import LoadOptions, load_description
 
     if not isinstance(doc, dict):
         raise SystemError(source, "", f"the document must be a mapping, got {show(doc)}")
@@ -430,7 +430,8 @@ def system_from_dict(doc, source: str = "<memory>",
     for i, a in enumerate(doc["arms"]):
         f = f"arms[{i}]"
         path = _resolve_robot(a["robot"], base_dir, source, f"{f}.robot")
-        desc = load_description(path)
+        # a URDF's <dynamics> damping/friction would add columns the task-space model lacks
+        desc = load_description(path, LoadOptions(urdf_friction=False))
         if desc.n != n_c:
             raise SystemError(source, f"{f}.robot", f"a {task} task needs arms with {n_c} "
                               f"joints, {desc.name} ({a['robot']}) has {desc.n}")
