@@ -1,0 +1,396 @@
+"""Numpy oracle of the cooperative failure-compensation controller (docs/cooperative.md).
+
+Notation: ``m`` arms of ``n = n_c`` joints, one actuator per joint, ``nm`` actuators numbered
+arm-major; ``N`` failure patterns (:mod:`reference.patterns`), the no-failure one first, with
+projections ``P_k`` ``(nm, n_c)``; ``E`` ``(nm, n_c)``; ``Y_x`` the ``(n_c, p)`` task-space regressor.
+With ``e = x_c - xc_ref``, ``r = ė + λ e``, ``v_x = xcd_ref - λ e``, ``v̇_x = xcdd_ref - λ ė`` and
+``s = E r`` (``s_j = E_(j) r``), actuator ``j`` commands
+
+``u_j = Σ_k P_k[j,:] (Y_x θ̂_jk - Eᵀ ρ̂_jk - K̂_jk ∘ r)``
+
+and adapts, for every pattern block ``k``,
+
+``θ̂̇_jk = -Γ_j Y_xᵀ P_k[j,:]ᵀ s_j``,  ``ρ̂̇_jk = +Γρ_j E P_k[j,:]ᵀ s_j``,
+``K̂̇_jkl = +γ_jl P_k[j,l] r_l s_j``,
+
+from ``θ̂_j1 = θ̂_0``, ``K̂_j1 = diag(K_D)``, every other block and every ``ρ̂`` zero. The sums over
+``k`` are evaluated block by block; the ``nm × N p`` matrix of stacked ``P_k Y_x`` is never formed.
+
+State shapes: ``theta_hat (nm, N, p)``, ``rho_hat (nm, N, nm)``, ``K_hat (nm, N, n_c)``.
+Options, off by default: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``rho_bounds``) onto
+boxes after each Euler step; σ-modification (``-σ Γ θ̂``, ``-σ Γρ ρ̂``, ``-σ γ (K̂ - K̂(0))``); a
+dead-zone (no adaptation while ``max |r_l| < deadzone``, the leakage still acts); saturation
+``|u_j| <= u_max``; on by default: the box ``|K̂_jkl| <= K_max K_D,l``. Discrete time (:meth:`step`): command from the current estimates, then one
+forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
+continuous-time right-hand side.
+
+The model is any object with ``E(xc, q)``, ``task_regressor(xc, xcd, q, vx, vxd)``,
+``task_inertia(xc, q, theta)``, ``ik(xc, q0=None)``, ``THETA``, ``N_TASK`` and ``N_JOINTS``:
+a generated system package, or :class:`ReferenceSystemModel` (reference/cooperative.py).
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from . import patterns as _pat
+from .cooperative_gains import default_gains, reference_samples
+
+__all__ = ["NumpyCooperativeController", "ReferenceSystemModel", "task_errors",
+           "DEFAULT_COND_MAX"]
+
+#: Default bound on ``cond(Ē_kᵀ Ē_k)`` along the reference and online.
+DEFAULT_COND_MAX = 1e3
+
+#: Default box of every ``K̂`` block, ``|K̂_jkl| <= K_max K_D,l``.
+DEFAULT_K_MAX = 4.0
+
+
+class ReferenceSystemModel:
+    """The numeric reference functions of a system bound to it (the generated package's API).
+
+    Parameters
+    ----------
+    system : SystemDescription
+    """
+
+    def __init__(self, system):
+        from . import cooperative as _coop
+        self.system = system
+        self._c = _coop
+        self.N_TASK = int(system.n_c)
+        self.N_JOINTS = int(system.n_joints)
+        self.N_ARMS = int(system.n_arms)
+        self.THETA = np.asarray(system.theta, dtype=float)
+
+    def E(self, xc, q):
+        return self._c.E(self.system, xc, q)
+
+    def E_dot(self, xc, xcd, q):
+        return self._c.E_dot(self.system, xc, xcd, q)
+
+    def task_regressor(self, xc, xcd, q, vx, vxd):
+        return self._c.task_regressor(self.system, xc, xcd, q, vx, vxd)
+
+    def task_inertia(self, xc, q, theta=None):
+        return self._c.task_inertia(self.system, xc, q, self.THETA if theta is None else theta)
+
+    def task_coriolis(self, xc, xcd, q, theta=None):
+        return self._c.task_coriolis(self.system, xc, xcd, q,
+                                     self.THETA if theta is None else theta)
+
+    def task_gravity(self, xc, q, theta=None):
+        return self._c.task_gravity(self.system, xc, q, self.THETA if theta is None else theta)
+
+    def task_forward_dynamics(self, xc, xcd, q, tau, theta=None):
+        return self._c.task_forward_dynamics(self.system, xc, xcd, q, tau,
+                                             self.THETA if theta is None else theta)
+
+    def ik(self, xc, q0=None):
+        return self._c.ik(self.system, xc, q0)
+
+
+def task_errors(lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref):
+    """Task-space errors: ``(e, e_dot, r, v_x, vd_x)``, each ``(n_c,)`` (m, rad; per s)."""
+    e = np.asarray(xc, dtype=float) - xc_ref
+    ed = np.asarray(xcd, dtype=float) - xcd_ref
+    return e, ed, ed + lam * e, xcd_ref - lam * e, xcdd_ref - lam * ed
+
+
+def _gain(value, shape, name: str) -> np.ndarray:
+    """Broadcast a positive gain: scalar, per actuator ``(nm,)``, per component, or full."""
+    a = np.asarray(value, dtype=float)
+    nm, last = shape
+    if a.ndim == 1 and a.shape[0] == nm and nm != last:
+        a = a[:, None]
+    try:
+        out = np.broadcast_to(a, shape).copy()
+    except ValueError:
+        raise ValueError(f"{name} of shape {a.shape} fits neither a scalar, ({nm},) per "
+                         f"actuator, ({last},) per component nor ({nm}, {last})")
+    if not np.all(np.isfinite(out)) or np.any(out <= 0):
+        raise ValueError(f"{name} must be finite and positive")
+    return out
+
+
+class NumpyCooperativeController:
+    """Adaptive failure compensation for arms holding one object (plain numpy oracle).
+
+    Parameters
+    ----------
+    model : object
+        See the module docstring.
+    theta0 : (p,) array_like, optional
+        Initial estimate of ``θ_x``; default the model's ``THETA``.
+    dt : float
+        Control period (s).
+    lam : float or (n_c,) array_like, optional
+        ``λ`` (1/s).
+    K : float or (n_c,) array_like, optional
+        ``K_D``, the initial feedback gain of the no-failure block (N s/m, N m s/rad).
+    Gamma : float, (p,), (nm,) or (nm, p) array_like, optional
+        Diagonal ``Γ_j`` of the ``θ̂`` laws (stored per block, ``(nm, N, p)``, times the
+        pattern weights; likewise ``Gamma_rho`` ``(nm, N, nm)`` and ``gamma`` ``(nm, N, n_c)``).
+    Gamma_rho : float, (nm,) or (nm, nm) array_like, optional
+        Diagonal ``Γρ_j`` of the ``ρ̂`` laws.
+    gamma : float, (n_c,), (nm,) or (nm, n_c) array_like, optional
+        ``γ_jl`` of the ``K̂`` laws.
+    pattern_weights : (N,) array_like, optional
+        Positive factor ``w_k`` on all three gains in the blocks of pattern ``k`` (a block-diagonal
+        ``Γ_j`` is as good for the Lyapunov argument as a uniform one). Given gains default to
+        ``w = 1``; with default gains ``w_k`` evens out the patterns' loop speeds (see
+        :func:`reference.cooperative_gains.default_gains`). Every gain left out comes from that
+        function.
+    max_failures : int, optional
+        Default the system's (``nm - n_c``).
+    patterns : sequence of tuple, optional
+        Explicit pattern list instead of the enumeration (must contain ``()``).
+    reference : (S, n_c) array_like or callable, optional
+        Samples of ``x_c`` or ``ref(t) -> xc`` or ``-> (xc, xcd, xcdd)``, sampled over
+        ``reference_duration``; default the nominal pose ``xc0``. Patterns are checked, and the
+        default gains computed, along it.
+    reference_duration : float
+        Length of a callable reference (s).
+    xc0, q0 : array_like, optional
+        Nominal pose and the inverse-kinematics start along the reference.
+    cond_max : float
+        Exclusion bound along the reference and online guard (:mod:`reference.patterns`).
+    theta_bounds, rho_bounds : (lo, hi), optional
+        Projection boxes (scalars or ``(p,)``, ``(nm,)``), applied to every block.
+    K_max : float or None
+        Projection of every ``K̂`` entry onto ``[-K_max K_D,l, K_max K_D,l]`` (the ideal values
+        ``0`` and ``K_D`` lie inside for ``K_max >= 1``); the ``K̂`` laws are quadratic in ``r``,
+        so without it a large initial error can drive the gains past what the sampled loop
+        tolerates. ``None`` disables it.
+    sigma, deadzone : float
+    u_max : float or (nm,) array_like, optional
+        Command saturation (N m).
+    """
+
+    def __init__(self, model, theta0=None, dt: float = 1e-3, lam=None, K=None, Gamma=None,
+                 Gamma_rho=None, gamma=None, max_failures: Optional[int] = None,
+                 patterns: Optional[Sequence] = None, pattern_weights=None, reference=None,
+                 reference_duration: float = 10.0, xc0=None, q0=None,
+                 cond_max: float = DEFAULT_COND_MAX, theta_bounds=None, rho_bounds=None,
+                 K_max: Optional[float] = DEFAULT_K_MAX,
+                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+        self.model = model
+        self.n_c = n_c = int(model.N_TASK)
+        self.nm = nm = int(model.N_JOINTS)
+        self.theta0 = np.asarray(model.THETA if theta0 is None else theta0,
+                                 dtype=float).reshape(-1)
+        self.p = p = self.theta0.size
+        self.dt = float(dt)
+        self.cond_max = float(cond_max)
+        if not self.cond_max > 1.0:
+            raise ValueError(f"cond_max = {cond_max!r} must exceed 1")
+        self.max_failures = nm - n_c if max_failures is None else int(max_failures)
+        xs, qs = reference_samples(model, reference, reference_duration, xc0, q0)
+        self.reference_xc = xs
+        E_s = [np.asarray(model.E(x, q), dtype=float) for x, q in zip(xs, qs)]
+        kept, excluded = _pat.select_patterns(E_s, self.max_failures, self.cond_max, patterns)
+        self.patterns = kept
+        self.excluded_patterns = excluded
+        self.masks = _pat.pattern_masks(kept, nm)
+        self.N = N = len(kept)
+        need = [lam, K, Gamma, Gamma_rho, gamma]
+        if any(g is None for g in need):
+            self.default_gains = default_gains(model, self.theta0, xs, qs, self.masks,
+                                               self.dt, self.cond_max)
+            lam, K, Gamma, Gamma_rho, gamma = (
+                self.default_gains[k] if g is None else g
+                for k, g in zip(("lam", "K", "Gamma", "Gamma_rho", "gamma"), need))
+            if pattern_weights is None:
+                pattern_weights = self.default_gains["pattern_weights"]
+        else:
+            self.default_gains = None
+        if pattern_weights is None:
+            pattern_weights = np.ones(N)
+        self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
+        self.lam = _gain(lam, (1, n_c), "lam")[0]
+        self.K = _gain(K, (1, n_c), "K")[0]
+        w = self.pattern_weights[None, :, None]
+        self.Gamma = _gain(Gamma, (nm, p), "Gamma")[:, None, :] * w           # (nm, N, p)
+        self.Gamma_rho = _gain(Gamma_rho, (nm, nm), "Gamma_rho")[:, None, :] * w
+        self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
+        self.theta_bounds = None if theta_bounds is None else tuple(
+            np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
+        self.rho_bounds = None if rho_bounds is None else tuple(
+            np.broadcast_to(np.asarray(b, dtype=float), (nm,)) for b in rho_bounds)
+        if K_max is not None and not float(K_max) >= 1.0:
+            raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
+        self.K_max = None if K_max is None else float(K_max) * self.K
+        self.sigma = float(sigma)
+        self.deadzone = float(deadzone)
+        self.u_max = None if u_max is None else np.broadcast_to(
+            np.asarray(u_max, dtype=float), (nm,)).copy()
+        self.guarded = np.zeros(N, dtype=bool)
+        self.reset()
+
+    # -- state ---------------------------------------------------------------------------------
+    def reset(self) -> None:
+        """Estimates back to their initial values (no-failure block, see the module docstring)."""
+        nm, N, p, n_c = self.nm, self.N, self.p, self.n_c
+        self._theta = np.zeros((nm, N, p))
+        self._theta[:, 0, :] = self.theta0
+        self._rho = np.zeros((nm, N, nm))
+        self._K = np.zeros((nm, N, n_c))
+        self._K[:, 0, :] = self.K
+        self._K0 = self._K.copy()
+
+    @property
+    def theta_hat(self) -> np.ndarray:
+        """``(nm, N, p)`` copy."""
+        return self._theta.copy()
+
+    @property
+    def rho_hat(self) -> np.ndarray:
+        """``(nm, N, nm)`` copy."""
+        return self._rho.copy()
+
+    @property
+    def K_hat(self) -> np.ndarray:
+        """``(nm, N, n_c)`` copy."""
+        return self._K.copy()
+
+    @property
+    def state_size(self) -> int:
+        """Number of adapted values, ``nm N (p + nm + n_c)``."""
+        return self._theta.size + self._rho.size + self._K.size
+
+    def set_state(self, theta_hat, rho_hat, K_hat) -> None:
+        """Overwrite the estimates (shapes as the properties)."""
+        self._theta = np.array(theta_hat, dtype=float).reshape(self._theta.shape)
+        self._rho = np.array(rho_hat, dtype=float).reshape(self._rho.shape)
+        self._K = np.array(K_hat, dtype=float).reshape(self._K.shape)
+
+    # -- evaluation -----------------------------------------------------------------------------
+    def _evaluate(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
+        e, ed, r, vx, vxd = task_errors(self.lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref)
+        E = np.asarray(self.model.E(xc, q), dtype=float).reshape(self.nm, self.n_c)
+        Y = np.asarray(self.model.task_regressor(xc, xcd, q, vx, vxd),
+                       dtype=float).reshape(self.n_c, self.p)
+        P, cond, guarded = _pat.projections(E, self.masks, self.cond_max)
+        self.guarded = guarded
+        self.last_cond = cond
+        return E, Y, np.swapaxes(P, 0, 1), r     # P as (nm, N, n_c): row j of every P_k
+
+    def _command(self, E, Y, Pj, r):
+        z = np.einsum("jkp,cp->jkc", self._theta, Y)          # Y_x θ̂_jk
+        z -= np.einsum("jki,ic->jkc", self._rho, E)           # Eᵀ ρ̂_jk
+        z -= self._K * r                                      # K̂_jk ∘ r
+        u = np.einsum("jkc,jkc->j", Pj, z)
+        if self.u_max is not None:
+            u = np.clip(u, -self.u_max, self.u_max)
+        return u
+
+    def _rates(self, E, Y, Pj, r):
+        s = E @ r
+        if self.deadzone > 0 and np.max(np.abs(r)) < self.deadzone:
+            s = np.zeros_like(s)
+        a = Pj * s[:, None, None]                             # P_k[j,:] s_j, (nm, N, n_c)
+        th = -self.Gamma * np.einsum("jkc,cp->jkp", a, Y)
+        rh = self.Gamma_rho * np.einsum("jkc,ic->jki", a, E)
+        kd = self.gamma * a * r
+        if self.sigma:
+            th -= self.sigma * self.Gamma * self._theta
+            rh -= self.sigma * self.Gamma_rho * self._rho
+            kd -= self.sigma * self.gamma * (self._K - self._K0)
+        return th, rh, kd
+
+    def command(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:
+        """Commands ``(nm,)`` from the current estimates; the state is not changed."""
+        E, Y, Pj, r = self._evaluate(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref)
+        return self._command(E, Y, Pj, r)
+
+    def rhs(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
+        """Continuous-time update laws ``(theta_hat_dot, rho_hat_dot, K_hat_dot)``."""
+        E, Y, Pj, r = self._evaluate(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref)
+        return self._rates(E, Y, Pj, r)
+
+    def step(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:
+        """One control tick: command from the current estimates, then one Euler update.
+
+        Parameters
+        ----------
+        xc, xcd : (n_c,) array_like
+            Measured object pose and its rate (m, rad; per s).
+        q : (nm,) array_like
+            Measured joint positions, arm-major (rad).
+        xc_ref, xcd_ref, xcdd_ref : (n_c,) array_like
+            Reference and its derivatives.
+
+        Returns
+        -------
+        (nm,) ndarray
+            Joint torque commands, arm-major (N m).
+        """
+        E, Y, Pj, r = self._evaluate(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref)
+        u = self._command(E, Y, Pj, r)
+        th, rh, kd = self._rates(E, Y, Pj, r)
+        self._theta += self.dt * th
+        self._rho += self.dt * rh
+        self._K += self.dt * kd
+        if self.theta_bounds is not None:
+            np.clip(self._theta, *self.theta_bounds, out=self._theta)
+        if self.rho_bounds is not None:
+            np.clip(self._rho, *self.rho_bounds, out=self._rho)
+        if self.K_max is not None:
+            np.clip(self._K, -self.K_max, self.K_max, out=self._K)
+        return u
+
+    # -- analysis -------------------------------------------------------------------------------
+    def pattern_index(self, failed) -> int:
+        """Index in :attr:`patterns` of a set of failed actuators (``LookupError`` if absent)."""
+        key = tuple(sorted(int(i) for i in failed))
+        try:
+            return self.patterns.index(key)
+        except ValueError:
+            raise LookupError(f"pattern {key} is not among the controller's patterns")
+
+    def ideal_estimates(self, theta_true, failed=(), stuck=None, K_D=None):
+        """Ideal estimates for the active pattern ``failed`` with stuck torques ``stuck``.
+
+        ``θ*_jk = θ`` and ``ρ*_jk = σ τ̄`` in the active block ``k``, zero elsewhere;
+        ``K*_jk = K_D`` in the active block (default the initial ``K``), zero elsewhere.
+
+        Returns
+        -------
+        theta_star (nm, N, p), rho_star (nm, N, nm), K_star (nm, N, n_c) : ndarray
+        """
+        k = self.pattern_index(failed)
+        th = np.zeros_like(self._theta)
+        th[:, k, :] = np.asarray(theta_true, dtype=float)
+        rho = np.zeros_like(self._rho)
+        tb = np.zeros(self.nm)
+        if len(failed):
+            tb[list(failed)] = np.asarray(stuck, dtype=float)[list(failed)]
+        rho[:, k, :] = tb
+        Ks = np.zeros_like(self._K)
+        Ks[:, k, :] = self.K if K_D is None else K_D
+        return th, rho, Ks
+
+    def lyapunov(self, r, D, theta_true, failed=(), stuck=None, K_D=None) -> float:
+        """``V = ½ rᵀ D r + ½ Σ_{healthy j} (θ̃ᵀΓ⁻¹θ̃ + ρ̃ᵀΓρ⁻¹ρ̃ + Σ K̃²/γ)``.
+
+        Parameters
+        ----------
+        r : (n_c,) array_like
+        D : (n_c, n_c) array_like
+            Task-space inertia at the current state.
+        theta_true : (p,) array_like
+        failed : sequence of int
+            The active pattern.
+        stuck : (nm,) array_like, optional
+            Stuck torques (read at ``failed``).
+        """
+        th, rho, Ks = self.ideal_estimates(theta_true, failed, stuck, K_D)
+        h = np.ones(self.nm, dtype=bool)
+        h[list(failed)] = False
+        r = np.asarray(r, dtype=float)
+        dth, drh, dK = self._theta - th, self._rho - rho, self._K - Ks
+        adapt = (np.sum(dth[h] ** 2 / self.Gamma[h]) + np.sum(drh[h] ** 2 / self.Gamma_rho[h])
+                 + np.sum(dK[h] ** 2 / self.gamma[h]))
+        return float(0.5 * r @ np.asarray(D, dtype=float) @ r + 0.5 * adapt)

@@ -1,0 +1,178 @@
+"""Default gains of the cooperative controller, computed from the system and its patterns.
+
+The rule (docs/cooperative.md, "Default gains"): with ``D`` the task-space inertia at the initial
+estimate and ``dt`` the control period, along the reference samples and over the no-failure
+configuration,
+
+- feedback: ``κ = 0.3 / dt`` (1/s), ``λ = κ / 5``, ``K_D,l = κ D_eff,l`` with
+  ``D_eff,l = 1 / max (D⁻¹)_ll`` (kg or kg m²), so ``dt · eig(D⁻¹ K_D) ≈ 0.3`` whatever the masses;
+- adaptation: each update law closes a loop ``D r̈ ≈ -M r`` with ``M = Σ_j c_j E_(j)ᵀ E_(j)``,
+  ``c_j = Γ Σ_k ‖P_k[j,:] Y_x‖²`` (``θ̂``), ``Γρ Σ_k ‖P_k[j,:] Eᵀ‖²`` (``ρ̂``); the scalar gains are
+  chosen so that ``max eig(D⁻¹ M) = β``, ``β = 0.1 / dt²`` (1/s²), i.e. the adaptation loops are
+  ``√0.1 ≈ 0.3`` rad per control period at their fastest;
+- ``K̂`` laws: ``γ`` such that ``max eig(K_D⁻¹ M_K) = β_K`` with ``c_j = γ Σ_k ‖P_k[j,:]‖²``,
+  ``β_K = 1`` (relative growth of the feedback gain per second at ``|r| = 1``).
+
+The three gains are multiplied in the blocks of pattern ``k`` by ``w_k = max ‖P_1‖²_F /
+max ‖P_k‖²_F`` (maxima along the reference), so that a pattern whose projection is large (poorly
+conditioned, yet within ``cond_max``) does not set the pace for all the others. Every sum runs over
+all ``N`` patterns, so the effective gains stay the same whether the
+controller carries 4 patterns or 2510; the projections ``P_k`` (and so the geometry of the
+grasps) enter through ``c_j``. ``Y_x`` is evaluated at the reference's rates and with a unit
+acceleration probe, the larger of the two norms.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from . import patterns as _pat
+
+__all__ = ["default_gains", "reference_samples", "loop_rates"]
+
+
+def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
+                      samples: int = 101):
+    """Poses along a reference and the joint positions there.
+
+    Parameters
+    ----------
+    model : object
+        Has ``ik(xc, q0)`` (and ``XC0`` when neither ``reference`` nor ``xc0`` is given).
+    reference : (S, n_c) array_like or callable, optional
+        Samples of ``x_c``, or ``ref(t)`` returning ``xc`` or ``(xc, xcd, xcdd)``.
+    duration : float
+        Time span sampled from a callable (s).
+    xc0 : (n_c,) array_like, optional
+        Single pose used when ``reference`` is None.
+    q0 : (nm,) array_like, optional
+        Start of the first inverse-kinematics solve.
+    samples : int
+        Samples of a callable reference.
+
+    Returns
+    -------
+    xs : (S, n_c, 3) ndarray
+        ``(xc, xcd, xcdd)`` per sample (rates zero for plain samples).
+    qs : (S, nm) ndarray
+    """
+    n_c = int(model.N_TASK)
+    if reference is None:
+        pose = xc0 if xc0 is not None else getattr(model, "XC0", None)
+        if pose is None:
+            raise ValueError("the controller needs a reference (samples of x_c or a callable) "
+                             "or the nominal pose xc0")
+        reference = np.asarray(pose, dtype=float).reshape(1, n_c)
+    rows = []
+    if callable(reference):
+        for t in np.linspace(0.0, float(duration), int(samples)):
+            val = reference(t)
+            if isinstance(val, tuple):
+                rows.append(np.stack([np.asarray(v, dtype=float).reshape(n_c) for v in val[:3]],
+                                     axis=1))
+            else:
+                rows.append(np.stack([np.asarray(val, dtype=float).reshape(n_c),
+                                      np.zeros(n_c), np.zeros(n_c)], axis=1))
+    else:
+        arr = np.atleast_2d(np.asarray(reference, dtype=float))
+        if arr.shape[1] != n_c:
+            raise ValueError(f"reference samples have {arr.shape[1]} columns, the task has "
+                             f"{n_c} coordinates")
+        rows = [np.stack([x, np.zeros(n_c), np.zeros(n_c)], axis=1) for x in arr]
+    xs = np.asarray(rows)
+    qs, q = [], q0
+    for x in xs[:, :, 0]:
+        q = np.asarray(model.ik(x, q), dtype=float)
+        qs.append(q)
+    return xs, np.asarray(qs)
+
+
+def loop_rates(E, P, D, Y, weights=None):
+    """``max eig(D⁻¹ M)`` for unit gains: ``(theta, rho, K)`` loops at one state.
+
+    Parameters
+    ----------
+    E : (nm, n_c) ndarray
+    P : (N, nm, n_c) ndarray
+    D : (n_c, n_c) ndarray
+        Task inertia (or ``K_D`` for the ``K̂`` loop, the caller's choice).
+    Y : (n_c, p) ndarray
+    weights : (N,) ndarray, optional
+        Pattern weights ``w_k`` (default ones).
+    """
+    if weights is not None:
+        P = P * np.sqrt(weights)[:, None, None]
+    PY = np.einsum("kjc,cp->kjp", P, Y)
+    c_th = np.sum(PY ** 2, axis=(0, 2))
+    c_rho = np.sum(np.einsum("kjc,ic->kji", P, E) ** 2, axis=(0, 2))
+    c_K = np.sum(P ** 2, axis=(0, 2))
+    out = []
+    for c in (c_th, c_rho, c_K):
+        M = np.einsum("j,jc,jd->cd", c, E, E)
+        out.append(float(np.max(np.real(np.linalg.eigvals(np.linalg.solve(D, M))))))
+    return out
+
+
+def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[float] = None,
+                  kappa_dt: float = 0.3, beta_dt2: float = 0.1, beta_rho_dt2: float = 0.3,
+                  beta_K: float = 100.0, e0: float = 0.1) -> dict:
+    """Gains from the rule of the module docstring.
+
+    Parameters
+    ----------
+    model : object
+        ``E``, ``task_regressor``, ``task_inertia``.
+    theta0 : (p,) ndarray
+        Initial estimate (the inertia used for the scaling).
+    xs, qs : ndarray
+        From :func:`reference_samples`.
+    masks : (N, nm) ndarray
+        Healthy masks of the controller's patterns.
+    dt : float
+        Control period (s).
+    cond_max : float, optional
+        Guard of the projections (as in the controller).
+    kappa_dt, beta_dt2, beta_K : float
+        ``κ dt``, ``β dt²`` and ``β_K``.
+
+    Returns
+    -------
+    dict
+        ``lam``, ``K`` (n_c,), ``Gamma``, ``Gamma_rho``, ``gamma`` (scalars), and the scalings
+        found (``D_eff``, ``rates``).
+    """
+    kappa = kappa_dt / dt
+    beta = beta_dt2 / dt ** 2
+    n_c = int(model.N_TASK)
+    Ds, dinv = [], []
+    for x, q in zip(xs, qs):
+        D = np.asarray(model.task_inertia(x[:, 0], q, theta0), dtype=float)
+        Ds.append(D)
+        dinv.append(np.diag(np.linalg.inv(D)))
+    d_eff = 1.0 / np.max(dinv, axis=0)
+    K = kappa * d_eff
+    Ps = []
+    for x, q in zip(xs, qs):
+        P, _, _ = _pat.projections(np.asarray(model.E(x[:, 0], q), dtype=float), masks, cond_max)
+        Ps.append(P)
+    pmax = np.max([np.sum(P ** 2, axis=(1, 2)) for P in Ps], axis=0)     # (N,)
+    weights = pmax[0] / pmax
+    worst = np.zeros(3)
+    lam = kappa / 5.0
+    probe = np.full(n_c, lam * lam * e0)
+    for (x, q), D in zip(zip(xs, qs), Ds):
+        xc, xcd, xcdd = x[:, 0], x[:, 1], x[:, 2]
+        E = np.asarray(model.E(xc, q), dtype=float)
+        P, _, _ = _pat.projections(E, masks, cond_max)
+        for vd in (xcdd, probe):
+            Y = np.asarray(model.task_regressor(xc, xcd + lam * e0, q, xcd + lam * e0, vd),
+                           dtype=float)
+            th, rh, _ = loop_rates(E, P, D, Y, weights)
+            worst[0], worst[1] = max(worst[0], th), max(worst[1], rh)
+        worst[2] = max(worst[2], loop_rates(E, P, np.diag(K), Y, weights)[2])
+    return {"lam": lam, "K": K, "Gamma": beta / worst[0],
+            "Gamma_rho": beta_rho_dt2 / dt ** 2 / worst[1], "gamma": beta_K / worst[2],
+            "pattern_weights": weights,
+            "D_eff": d_eff, "rates": worst}

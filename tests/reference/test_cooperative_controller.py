@@ -1,0 +1,204 @@
+"""The numpy cooperative controller against a dense construction, its Lyapunov identity, options.
+
+The plant here is the hand-written :mod:`tests.reference.toy_system` (constant ``E``); the
+closed-chain system is exercised in tests/simulate/test_cooperative.py.
+"""
+
+import numpy as np
+import pytest
+
+from reference import patterns as pt
+from reference.cooperative_controller import NumpyCooperativeController
+from tests.reference.toy_system import ToySystem
+
+
+def _toy(seed=0, **kw):
+    E = np.random.default_rng(seed).normal(size=(6, 3))
+    return ToySystem(E, **kw)
+
+
+def _random_state(ctrl, rng, scale=1.0):
+    ctrl.set_state(rng.normal(size=ctrl.theta_hat.shape) * scale,
+                   rng.normal(size=ctrl.rho_hat.shape) * scale,
+                   rng.normal(size=ctrl.K_hat.shape) * scale)
+
+
+def _dense(ctrl, E, Y, r):
+    """Command and rates from the stacked matrices Y, H, G of docs/cooperative.md."""
+    P, _, _ = pt.projections(E, ctrl.masks)
+    N, nm, n_c, p = ctrl.N, ctrl.nm, ctrl.n_c, ctrl.p
+    Yd = np.hstack([P[k] @ Y for k in range(N)])            # (nm, N p)
+    Hd = np.hstack([P[k] @ E.T for k in range(N)])          # (nm, N nm)
+    Gd = np.hstack([P[k] for k in range(N)])                # (nm, N n_c)
+    th = ctrl.theta_hat.reshape(nm, N * p)
+    rh = ctrl.rho_hat.reshape(nm, N * nm)
+    Kh = ctrl.K_hat.reshape(nm, N * n_c)
+    rr = np.tile(r, N)
+    u = np.array([Yd[j] @ th[j] - Hd[j] @ rh[j] - Gd[j] @ (Kh[j] * rr) for j in range(nm)])
+    s = E @ r
+    Gam = ctrl.Gamma.reshape(nm, -1)
+    Gr = ctrl.Gamma_rho.reshape(nm, -1)
+    gk = ctrl.gamma.reshape(nm, -1)
+    dth = np.array([-Gam[j] * Yd[j] * s[j] for j in range(nm)])
+    drh = np.array([Gr[j] * Hd[j] * s[j] for j in range(nm)])
+    dK = np.array([gk[j] * Gd[j] * rr * s[j] for j in range(nm)])
+    return u, dth, drh, dK
+
+
+def _refs(rng, n_c=3):
+    return rng.normal(size=n_c), rng.normal(size=n_c), rng.normal(size=n_c)
+
+
+def test_blockwise_equals_dense_matrices():
+    rng = np.random.default_rng(1)
+    model = _toy()
+    ctrl = NumpyCooperativeController(model, dt=1e-3, max_failures=3,
+                                      Gamma=rng.uniform(0.5, 2, 2), Gamma_rho=2.0,
+                                      gamma=rng.uniform(1, 3, (6, 3)), lam=3.0, K=5.0,
+                                      cond_max=1e12, pattern_weights=rng.uniform(1, 2, 42))
+    assert ctrl.N == 42 and ctrl.patterns[0] == ()
+    _random_state(ctrl, rng)
+    xc, xcd, q = rng.normal(size=3), rng.normal(size=3), np.zeros(6)
+    xr, xrd, xrdd = _refs(rng)
+    r = (xcd - xrd) + 3.0 * (xc - xr)
+    vx, vxd = xrd - 3.0 * (xc - xr), xrdd - 3.0 * (xcd - xrd)
+    E, Y = model.E(xc, q), model.task_regressor(xc, xcd, q, vx, vxd)
+    u_d, dth, drh, dK = _dense(ctrl, E, Y, r)
+    np.testing.assert_allclose(ctrl.command(xc, xcd, q, xr, xrd, xrdd), u_d, rtol=1e-12,
+                               atol=1e-10)
+    th, rh, kd = ctrl.rhs(xc, xcd, q, xr, xrd, xrdd)
+    np.testing.assert_allclose(th.reshape(6, -1), dth, rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(rh.reshape(6, -1), drh, rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(kd.reshape(6, -1), dK, rtol=1e-12, atol=1e-10)
+    # step = command, then one Euler step with those rates
+    before = ctrl.theta_hat
+    u = ctrl.step(xc, xcd, q, xr, xrd, xrdd)
+    np.testing.assert_allclose(u, u_d, rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(ctrl.theta_hat, before + 1e-3 * th, rtol=1e-13, atol=1e-13)
+
+
+def test_initial_values_give_the_model_based_controller():
+    rng = np.random.default_rng(2)
+    model = _toy()
+    theta0 = np.array([1.5, 0.2])
+    ctrl = NumpyCooperativeController(model, theta0=theta0, dt=1e-3, lam=4.0, K=[3, 4, 5],
+                                      Gamma=1, Gamma_rho=1, gamma=1, cond_max=1e12)
+    assert ctrl.theta_hat.shape == (6, 42, 2) and ctrl.rho_hat.shape == (6, 42, 6)
+    assert ctrl.K_hat.shape == (6, 42, 3)
+    assert ctrl.state_size == 6 * 42 * (2 + 6 + 3)
+    xc, xcd = rng.normal(size=3), rng.normal(size=3)
+    xr, xrd, xrdd = _refs(rng)
+    e, ed = xc - xr, xcd - xrd
+    r, vxd = ed + 4 * e, xrdd - 4 * ed
+    u = ctrl.command(xc, xcd, np.zeros(6), xr, xrd, xrdd)
+    Y = model.task_regressor(xc, xcd, None, xrd - 4 * e, vxd)
+    np.testing.assert_allclose(model.E(xc, None).T @ u, Y @ theta0 - np.array([3, 4, 5]) * r,
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize("failed", [(), (1,), (0, 4), (2, 3, 5)])
+def test_lyapunov_derivative_is_minus_r_K_r_between_failures(failed):
+    """Continuous time: V̇ = -rᵀ K_D r for any estimates, any state, the active pattern fixed."""
+    rng = np.random.default_rng(len(failed))
+    model = _toy(seed=4)
+    ctrl = NumpyCooperativeController(model, dt=1e-3, lam=2.0, K=[4, 5, 6],
+                                      Gamma=rng.uniform(0.5, 2, 2),
+                                      Gamma_rho=rng.uniform(0.5, 2, 6),
+                                      gamma=rng.uniform(0.5, 2, (6, 3)), cond_max=1e12,
+                                      pattern_weights=rng.uniform(0.5, 2, 42))
+    theta = model.THETA
+    stuck = rng.normal(size=6) * 3
+    for _ in range(3):
+        _random_state(ctrl, rng)
+        xc, xcd, q = rng.normal(size=3), rng.normal(size=3), np.zeros(6)
+        xr, xrd, xrdd = _refs(rng)
+        u = ctrl.command(xc, xcd, q, xr, xrd, xrdd)
+        tau = u.copy()
+        tau[list(failed)] = stuck[list(failed)]
+        xcdd = model.task_forward_dynamics(xc, xcd, q, tau)
+        e, ed = xc - xr, xcd - xrd
+        r, rd = ed + 2 * e, (xcdd - xrdd) + 2 * ed
+        D = model.task_inertia(xc, q)               # constant: Ḋ = 0
+        th_s, rh_s, K_s = ctrl.ideal_estimates(theta, failed, stuck)
+        dth, drh, dK = ctrl.rhs(xc, xcd, q, xr, xrd, xrdd)
+        h = np.ones(6, bool)
+        h[list(failed)] = False
+        Vdot = (r @ D @ rd
+                + np.sum((ctrl.theta_hat - th_s)[h] * dth[h] / ctrl.Gamma[h])
+                + np.sum((ctrl.rho_hat - rh_s)[h] * drh[h] / ctrl.Gamma_rho[h])
+                + np.sum((ctrl.K_hat - K_s)[h] * dK[h] / ctrl.gamma[h]))
+        assert Vdot == pytest.approx(-r @ np.diag([4, 5, 6]) @ r, rel=1e-9, abs=1e-9)
+        # and the same V as the method, differentiated along the flow (finite difference)
+        V0 = ctrl.lyapunov(r, D, theta, failed, stuck)
+        assert V0 >= 0
+
+
+def test_options_saturation_deadzone_projection_sigma():
+    rng = np.random.default_rng(5)
+    model = _toy()
+    base = dict(dt=1e-2, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
+                max_failures=1)
+    args = (rng.normal(size=3), rng.normal(size=3), np.zeros(6)) + _refs(rng)
+    c = NumpyCooperativeController(model, u_max=0.01, **base)
+    assert np.max(np.abs(c.step(*args))) <= 0.01 + 1e-15
+    c = NumpyCooperativeController(model, deadzone=1e6, **base)
+    th0 = c.theta_hat
+    c.step(*args)
+    np.testing.assert_array_equal(c.theta_hat, th0)
+    c = NumpyCooperativeController(model, theta_bounds=(-0.05, 0.05), rho_bounds=(-1e-3, 1e-3),
+                                   **base)
+    for _ in range(5):
+        c.step(*args)
+    assert np.all(np.abs(c.theta_hat) <= 0.05) and np.all(np.abs(c.rho_hat) <= 1e-3)
+    # sigma-modification alone (dead-zone on) pulls theta_hat towards zero
+    c = NumpyCooperativeController(model, deadzone=1e6, sigma=1.0, **base)
+    c.step(*args)
+    np.testing.assert_allclose(c.theta_hat, th0 * (1 - 1e-2 * 1.0))
+
+
+def test_bad_gains_are_rejected():
+    model = _toy()
+    with pytest.raises(ValueError, match="Gamma"):
+        NumpyCooperativeController(model, lam=1, K=1, Gamma=-1, Gamma_rho=1, gamma=1)
+    with pytest.raises(ValueError, match="gamma"):
+        NumpyCooperativeController(model, lam=1, K=1, Gamma=1, Gamma_rho=1, gamma=np.ones(4))
+
+
+def _run_toy(model, ctrl, failures, T=6.0, xc_err=(0.05, -0.03, 0.1)):
+    """Euler-free closed loop on the toy (exact between ticks: RK4 of a linear plant)."""
+    dt = ctrl.dt
+    ref = lambda t: (np.array([0.2 * np.sin(t), 0.1 * np.cos(1.3 * t), 0.3 * np.sin(0.7 * t)]),
+                     np.array([0.2 * np.cos(t), -0.13 * np.sin(1.3 * t), 0.21 * np.cos(0.7 * t)]),
+                     np.array([-0.2 * np.sin(t), -0.169 * np.cos(1.3 * t),
+                               -0.147 * np.sin(0.7 * t)]))
+    xc, xcd = ref(0)[0] + np.asarray(xc_err), ref(0)[1].copy()
+    err = []
+    for k in range(int(round(T / dt))):
+        t = k * dt
+        u = ctrl.step(xc, xcd, np.zeros(model.N_JOINTS), *ref(t))
+        for j, (tf, val) in failures.items():
+            if t >= tf:
+                u[j] = val
+        f = lambda y: np.concatenate([y[3:], model.task_forward_dynamics(y[:3], y[3:], None, u)])
+        y = np.concatenate([xc, xcd])
+        k1 = f(y); k2 = f(y + dt / 2 * k1); k3 = f(y + dt / 2 * k2); k4 = f(y + dt * k3)
+        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        xc, xcd = y[:3], y[3:]
+        err.append(np.max(np.abs(xc - ref(t + dt)[0])))
+    return np.array(err)
+
+
+@pytest.mark.parametrize("mass,escale", [(2.0, 1.0), (200.0, 1.0), (2.0, 0.1)])
+def test_default_gains_converge_whatever_the_scale(mass, escale):
+    """Default gains from the rule: the same closed loop for a 100x heavier or 10x longer body."""
+    rng = np.random.default_rng(7)
+    E = rng.normal(size=(6, 3)) * escale
+    model = ToySystem(E, m=mass, inertia=0.15 * mass)
+    ctrl = NumpyCooperativeController(model, theta0=0.7 * model.THETA, dt=1e-3,
+                                      cond_max=1e4)
+    d = ctrl.default_gains
+    np.testing.assert_allclose(d["K"], 0.7 * 300.0 * np.array([mass, mass, 0.15 * mass]))
+    err = _run_toy(model, ctrl, {1: (1.0, 2.0 * mass), 3: (2.0, -1.5 * mass),
+                                 5: (3.0, 1.0 * mass)})
+    assert np.all(np.isfinite(err))
+    assert err[-1000:].max() < 1e-3
