@@ -74,6 +74,9 @@ def main(argv=None) -> int:
     """Entry point; returns the exit status."""
     args = build_parser().parse_args(argv)
     try:
+        from .cooperative import is_system, run_cli
+        if is_system(args.robot):   # a cooperating system: its own scenario schema and loop
+            return run_cli(args)
         sc = _scenario(args)
         if args.command == "run":
             from .runner import run_scenario, summary_table

@@ -1,0 +1,216 @@
+"""Scenario files of cooperating systems, read from YAML and checked field by field.
+
+Schema (every key but ``robot`` optional; defaults in brackets)::
+
+    name: dual_planar3_default   # [file stem] output folder name
+    robot: dual_planar3          # a system under robots/ (a file with `arms`)
+    duration: 20.0               # s [10]
+    control_rate: 1000           # Hz [1000]
+    substeps: 4                  # RK4 steps per control period [4]
+    plant: closed_chain          # closed_chain | task_space [closed_chain]
+    controller:                  # NumpyCooperativeController keywords; gains left out are
+      lam: 60                    #   computed from the system (docs/cooperative.md)
+      K: [..]  Gamma: ..  Gamma_rho: ..  gamma: ..
+      max_failures: 3  cond_max: 1000  K_max: 4
+      theta_bounds: null  rho_bounds: null  sigma: 0  deadzone: 0  u_max: null
+    true_parameters: {scale: 1.0}              # or values: [...]
+    initial_estimate: {scale: 0.7}             # or random: 0.3, seed: 1, or values
+    trajectory: {type: sines, offsets, amplitudes, frequencies, phases}   # of x_c (n_c rows)
+    initial_error: [0.02, -0.01, 0.03]         # m, rad, added to xc_ref(0) [zero]
+    failures:
+      - {arm: 1, joint: 2, time: 2.0, mode: stuck, value: 8.0}   # 1-based arm and joint
+    metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
+    comparison: true             # also run the non-adaptive controller [true]
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+import yaml
+
+from .coop_plant import PLANTS, CoopFailure
+from .errors import ScenarioError
+from .failures import FAILURE_MODES
+
+__all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
+
+_TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", "plant",
+        "controller", "true_parameters", "initial_estimate", "trajectory", "initial_error",
+        "failures", "metrics", "comparison"}
+_CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
+               "theta_bounds", "rho_bounds", "sigma", "deadzone", "u_max", "pattern_weights"}
+
+
+@dataclass
+class CoopScenario:
+    """A checked cooperative scenario (field meanings in the module docstring)."""
+
+    name: str
+    robot: str
+    source: str
+    duration: float
+    dt: float
+    substeps: int
+    plant: str
+    controller: dict
+    true_parameters: dict
+    initial_estimate: dict
+    trajectory: dict
+    initial_error: Optional[list]
+    failures_spec: list
+    metrics: dict
+    comparison: bool
+    base_dir: str = "."
+    raw: dict = field(default_factory=dict)
+
+    def failures(self, arm_joints) -> list:
+        """Failure events checked against the system's joint counts per arm."""
+        return parse_coop_failures(self.failures_spec, arm_joints, self.source)
+
+
+def _positive(doc, key, default, source, prefix=""):
+    val = doc.get(key, default)
+    try:
+        val = float(val)
+    except (TypeError, ValueError):
+        raise ScenarioError(source, prefix + key, f"{val!r} is not a number")
+    if not np.isfinite(val) or val <= 0:
+        raise ScenarioError(source, prefix + key, f"{val!r} must be a finite positive number")
+    return val
+
+
+def _mapping(doc, key, source) -> dict:
+    val = doc.get(key) or {}
+    if not isinstance(val, dict):
+        raise ScenarioError(source, key, f"expected a mapping, got {val!r}")
+    return dict(val)
+
+
+def parse_coop_failures(spec, arm_joints, source: str = "<memory>",
+                        field: str = "failures") -> list:
+    """Failure entries ``{arm, joint, time, mode, value}`` as :class:`CoopFailure` (by time).
+
+    The rank condition of the resulting pattern is checked later, against ``E`` at the
+    reference's start (it needs the system's kinematics).
+    """
+    if not spec:
+        return []
+    if not isinstance(spec, list):
+        raise ScenarioError(source, field, f"expected a list of failure events, got {spec!r}")
+    events, seen = [], set()
+    for k, item in enumerate(spec):
+        f = f"{field}[{k}]"
+        if not isinstance(item, dict):
+            raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
+        unknown = set(item) - {"arm", "joint", "time", "mode", "value"}
+        if unknown:
+            raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
+        for key in ("arm", "joint", "time"):
+            if key not in item:
+                raise ScenarioError(source, f"{f}.{key}", "missing")
+        arm, joint = item["arm"], item["joint"]
+        if not isinstance(arm, int) or not 1 <= arm <= len(arm_joints):
+            raise ScenarioError(source, f"{f}.arm", f"{arm!r} is not an arm 1..{len(arm_joints)}")
+        n = arm_joints[arm - 1]
+        if not isinstance(joint, int) or not 1 <= joint <= n:
+            raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint 1..{n} of arm "
+                                                      f"{arm}")
+        try:
+            time = float(item["time"])
+        except (TypeError, ValueError):
+            raise ScenarioError(source, f"{f}.time", f"{item['time']!r} is not a number")
+        if not np.isfinite(time) or time < 0:
+            raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
+        mode = item.get("mode", "stuck")
+        if mode not in FAILURE_MODES:
+            raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
+        value = item.get("value")
+        if mode == "stuck":
+            try:
+                value = float(value)
+            except (TypeError, ValueError):
+                raise ScenarioError(source, f"{f}.value", "a 'stuck' failure needs a numeric "
+                                                          f"value, got {value!r}")
+            if not np.isfinite(value):
+                raise ScenarioError(source, f"{f}.value", f"{value!r} is not finite")
+        elif value is not None:
+            raise ScenarioError(source, f"{f}.value", f"mode {mode!r} takes no value")
+        index = sum(arm_joints[:arm - 1]) + joint - 1
+        if index in seen:
+            raise ScenarioError(source, f, f"arm {arm} joint {joint} fails twice")
+        seen.add(index)
+        events.append(CoopFailure(arm, joint, index, time, mode, value))
+    return sorted(events, key=lambda e: e.time)
+
+
+def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> CoopScenario:
+    """Check a cooperative scenario mapping (:class:`ScenarioError` naming file and field)."""
+    if not isinstance(doc, dict):
+        raise ScenarioError(source, "", "a scenario must be a YAML mapping")
+    unknown = set(doc) - _TOP
+    if unknown:
+        raise ScenarioError(source, sorted(unknown)[0], f"unknown key(s) {sorted(unknown)}")
+    robot = doc.get("robot")
+    if not isinstance(robot, str) or not robot:
+        raise ScenarioError(source, "robot", "missing or not a string")
+    name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
+                               if source != "<memory>" else f"{robot}_scenario")
+    rate = _positive(doc, "control_rate", 1000.0, source)
+    sub = doc.get("substeps", 4)
+    if not isinstance(sub, int) or sub < 1:
+        raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
+    plant = doc.get("plant", "closed_chain")
+    if plant not in PLANTS:
+        raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
+    ctrl = _mapping(doc, "controller", source)
+    bad = set(ctrl) - _CONTROLLER
+    if bad:
+        raise ScenarioError(source, f"controller.{sorted(bad)[0]}",
+                            f"unknown controller option(s) {sorted(bad)}")
+    for key in ("lam", "K", "Gamma", "Gamma_rho", "gamma", "cond_max", "K_max"):
+        if ctrl.get(key) is not None:
+            try:
+                arr = np.asarray(ctrl[key], dtype=float)
+            except (TypeError, ValueError):
+                raise ScenarioError(source, f"controller.{key}", f"{ctrl[key]!r} is not numeric")
+            if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+                raise ScenarioError(source, f"controller.{key}", "must be finite and positive")
+    mf = ctrl.get("max_failures")
+    if mf is not None and (not isinstance(mf, int) or mf < 0):
+        raise ScenarioError(source, "controller.max_failures", f"{mf!r} must be an integer >= 0")
+    metrics = _mapping(doc, "metrics", source)
+    for key in metrics:
+        if key not in ("threshold", "final_window", "target"):
+            raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
+        _positive(metrics, key, None, source, "metrics.")
+    failures = doc.get("failures") or []
+    if not isinstance(failures, list):
+        raise ScenarioError(source, "failures", "expected a list of failure events")
+    ie = doc.get("initial_error")
+    return CoopScenario(name=str(name), robot=robot, source=source,
+                        duration=_positive(doc, "duration", 10.0, source), dt=1.0 / rate,
+                        substeps=sub, plant=plant, controller=ctrl,
+                        true_parameters=_mapping(doc, "true_parameters", source),
+                        initial_estimate=_mapping(doc, "initial_estimate", source),
+                        trajectory=_mapping(doc, "trajectory", source),
+                        initial_error=None if ie is None else list(np.atleast_1d(ie)),
+                        failures_spec=failures, metrics=metrics,
+                        comparison=bool(doc.get("comparison", True)), base_dir=base_dir,
+                        raw=dict(doc))
+
+
+def load_coop_scenario(path: str) -> CoopScenario:
+    """Read and check a cooperative scenario YAML file."""
+    try:
+        with open(path) as fh:
+            doc = yaml.safe_load(fh)
+    except OSError as exc:
+        raise ScenarioError(path, "", f"cannot read the file ({exc.strerror})")
+    except yaml.YAMLError as exc:
+        raise ScenarioError(path, "", f"invalid YAML: {exc}")
+    return coop_scenario_from_dict(doc, source=path,
+                                   base_dir=os.path.dirname(os.path.abspath(path)))
