@@ -51,6 +51,9 @@ DEFAULT_K_MAX = 4.0
 class ReferenceSystemModel:
     """The numeric reference functions of a system bound to it (the generated package's API).
 
+    ``task_regressor`` is evaluated by :class:`reference.cooperative_fast.FastSystem` (equal to
+    :func:`reference.cooperative.task_regressor` to rounding, much faster).
+
     Parameters
     ----------
     system : SystemDescription
@@ -58,8 +61,10 @@ class ReferenceSystemModel:
 
     def __init__(self, system):
         from . import cooperative as _coop
+        from .cooperative_fast import FastSystem
         self.system = system
         self._c = _coop
+        self._fast = FastSystem(system)
         self.N_TASK = int(system.n_c)
         self.N_JOINTS = int(system.n_joints)
         self.N_ARMS = int(system.n_arms)
@@ -72,7 +77,8 @@ class ReferenceSystemModel:
         return self._c.E_dot(self.system, xc, xcd, q)
 
     def task_regressor(self, xc, xcd, q, vx, vxd):
-        return self._c.task_regressor(self.system, xc, xcd, q, vx, vxd)
+        # same values as reference.cooperative.task_regressor, one pass per arm
+        return self._fast.task_regressor(xc, xcd, q, vx, vxd)
 
     def task_inertia(self, xc, q, theta=None):
         return self._c.task_inertia(self.system, xc, q, self.THETA if theta is None else theta)
@@ -188,8 +194,8 @@ class NumpyCooperativeController:
             raise ValueError(f"cond_max = {cond_max!r} must exceed 1")
         self.max_failures = nm - n_c if max_failures is None else int(max_failures)
         xs, qs = reference_samples(model, reference, reference_duration, xc0, q0)
-        self.reference_xc = xs
-        E_s = [np.asarray(model.E(x, q), dtype=float) for x, q in zip(xs, qs)]
+        self.reference_xc = xs[:, :, 0]
+        E_s = [np.asarray(model.E(x, q), dtype=float) for x, q in zip(xs[:, :, 0], qs)]
         kept, excluded = _pat.select_patterns(E_s, self.max_failures, self.cond_max, patterns)
         self.patterns = kept
         self.excluded_patterns = excluded

@@ -10,9 +10,10 @@ Two plants with the same interface (state ``y``, ``rhs(y, tau)``, ``measure(y) -
 :class:`ClosedChainPlant`
     Independent of the task-space derivation: every arm's joint-space dynamics, the object's
     Newton–Euler equations and the grasp constraints with their constraint wrenches
-    (``reference.cooperative.closed_chain_forward_dynamics``), state ``(q, q̇)`` of all joints
-    arm-major. The object pose is measured through arm 1's kinematics and grasp; ``ẋ_c`` is the
-    least-squares solution of ``E ẋ_c = q̇``.
+    (``reference.cooperative.closed_chain_forward_dynamics``, evaluated by
+    ``reference.cooperative_fast.FastSystem``), state ``(q, q̇)`` of all joints
+    arm-major. The object pose and rates are measured through arm 1's kinematics and grasp
+    (``reference.cooperative.object_state``).
 
 Failures (:class:`CoopFailure`): actuator ``j`` (arm-major) applies its command until its
 failure time, then a constant: ``stuck`` at a given value, ``lock`` at the torque applied just
@@ -176,13 +177,11 @@ class ClosedChainPlant:
 
     def __init__(self, system, theta):
         from reference import cooperative as coop
-        from reference.kinematics import tool_pose
-        self.system, self.c, self._tool_pose = system, coop, tool_pose
+        from reference.cooperative_fast import FastSystem
+        self.system, self.c = system, coop
+        self._fast = FastSystem(system)
         self.theta = np.asarray(theta, dtype=float)
         self.n_c, self.nm = system.n_c, system.n_joints
-        arm = system.arms[0]
-        self._arm1 = arm
-        self._grasp_inv = np.linalg.inv(arm.grasp)
         self._last_xc = None
 
     def initial_state(self, xc, xcd) -> np.ndarray:
@@ -193,33 +192,24 @@ class ClosedChainPlant:
 
     def rhs(self, y, tau) -> np.ndarray:
         q, qd = y[:self.nm], y[self.nm:]
-        qdd = self.c.closed_chain_forward_dynamics(self.system, q, qd, tau, self.theta)[0]
+        qdd = self._fast.closed_chain_forward_dynamics(q, qd, tau, self.theta)[0]
         return np.concatenate([qd, qdd])
-
-    def object_pose(self, q) -> np.ndarray:
-        n1 = self._arm1.n
-        T_tool = self._arm1.base @ self._tool_pose(self._arm1.description, q[:n1])
-        return T_tool @ self._grasp_inv
 
     def measure(self, y):
         q, qd = y[:self.nm].copy(), y[self.nm:].copy()
-        xc = object_coordinates(self.system, self.object_pose(q), self._last_xc)
+        xc, xcd, T, _ = self.c.object_state(self.system, q, qd)
+        xc = object_coordinates(self.system, T, self._last_xc)
         self._last_xc = xc
-        E = np.asarray(self.c.E(self.system, xc, q), dtype=float)
-        xcd = np.linalg.lstsq(E, qd, rcond=None)[0]
-        return xc, xcd, q
+        return xc, np.asarray(xcd, dtype=float), q
 
     def inertia(self, xc, q):
         return self.c.task_inertia(self.system, xc, q, self.theta)
 
     def internal_force(self, y, tau):
-        """Norm of the internal (squeezing) part of the grasp wrenches (N, N m)."""
+        """Squeezing force of the grasp wrenches (N; ``reference.cooperative.internal_force``)."""
         q, qd = y[:self.nm], y[self.nm:]
-        try:
-            return float(np.linalg.norm(self.c.internal_force(self.system, q, qd, tau,
-                                                              self.theta)))
-        except (AttributeError, TypeError):
-            return None
+        W = self._fast.closed_chain_forward_dynamics(q, qd, tau, self.theta)[2]
+        return float(self.c.internal_force(self.system, q, W))
 
 
 #: Plant classes by scenario name.
