@@ -1,0 +1,120 @@
+"""Cooperative controller on dual_planar3: Lyapunov identity, patterns, scenario errors, and the
+closed-loop convergence with three failures on the closed-chain plant."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from derive.system import load_system
+from reference import cooperative as coop
+from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
+from simulate.cli import main
+from simulate.coop_scenario import coop_scenario_from_dict, load_coop_scenario
+from simulate.cooperative import (build_coop, coop_metrics, default_coop_scenario_path,
+                                  simulate_coop)
+from simulate.errors import ScenarioError
+
+
+@pytest.fixture(scope="module")
+def model():
+    return ReferenceSystemModel(load_system("dual_planar3"))
+
+
+def test_default_pattern_set_of_dual_planar3(model):
+    ctrl = NumpyCooperativeController(model, dt=1e-3, lam=1, K=1, Gamma=1, Gamma_rho=1,
+                                      gamma=1, xc0=model.system.object_pose)
+    assert ctrl.N == 42 and ctrl.patterns[0] == () and ctrl.excluded_patterns == []
+    assert ctrl.theta_hat.shape == (6, 42, 70)
+    assert ctrl.rho_hat.shape == (6, 42, 6) and ctrl.K_hat.shape == (6, 42, 3)
+    # a strict bound excludes the worst patterns and reports their worst condition number
+    strict = NumpyCooperativeController(model, dt=1e-3, lam=1, K=1, Gamma=1, Gamma_rho=1,
+                                        gamma=1, xc0=model.system.object_pose, cond_max=30.0)
+    assert strict.excluded_patterns and strict.patterns[0] == ()
+    assert len(strict.patterns) + len(strict.excluded_patterns) == 42
+    assert all(c > 30.0 for _, c in strict.excluded_patterns)
+
+
+@pytest.mark.parametrize("failed", [(), (1,), (0, 4), (1, 3, 5)])
+def test_lyapunov_derivative_on_the_system(model, failed):
+    """Continuous time, true task-space dynamics: V̇ = -rᵀ K_D r (Ḋ by central differences)."""
+    s = model.system
+    rng = np.random.default_rng(len(failed))
+    ctrl = NumpyCooperativeController(model, dt=1e-3, lam=3.0, K=[40.0, 50.0, 30.0],
+                                      Gamma=rng.uniform(0.5, 2, 70) * 1e-3, Gamma_rho=0.5,
+                                      gamma=0.2, xc0=s.object_pose, cond_max=1e6)
+    ctrl.set_state(ctrl.theta_hat + rng.normal(size=ctrl.theta_hat.shape) * 0.1,
+                   rng.normal(size=ctrl.rho_hat.shape), ctrl.K_hat + rng.normal(
+                       size=ctrl.K_hat.shape))
+    theta = s.theta
+    stuck = rng.normal(size=6) * 2
+    xc = s.object_pose + np.array([0.03, -0.02, 0.05])
+    q = coop.ik(s, xc)
+    xcd = np.array([0.1, -0.2, 0.3])
+    refs = (s.object_pose, np.array([0.05, 0.1, -0.1]), np.array([0.3, -0.2, 0.5]))
+    u = ctrl.command(xc, xcd, q, *refs)
+    tau = u.copy()
+    tau[list(failed)] = stuck[list(failed)]
+    xcdd = coop.task_forward_dynamics(s, xc, xcd, q, tau, theta)
+    e, ed = xc - refs[0], xcd - refs[1]
+    r, rd = ed + 3.0 * e, (xcdd - refs[2]) + 3.0 * ed
+    D = coop.task_inertia(s, xc, q, theta)
+    h = 1e-5
+    qd = coop.E(s, xc, q) @ xcd
+    Dp = coop.task_inertia(s, xc + h * xcd, coop.ik(s, xc + h * xcd, q + h * qd), theta)
+    Dm = coop.task_inertia(s, xc - h * xcd, coop.ik(s, xc - h * xcd, q - h * qd), theta)
+    Ddot = (Dp - Dm) / (2 * h)
+    th_s, rh_s, K_s = ctrl.ideal_estimates(theta, failed, stuck)
+    dth, drh, dK = ctrl.rhs(xc, xcd, q, *refs)
+    hm = np.ones(6, bool)
+    hm[list(failed)] = False
+    Vdot = (r @ D @ rd + 0.5 * r @ Ddot @ r
+            + np.sum((ctrl.theta_hat - th_s)[hm] * dth[hm] / ctrl.Gamma[hm])
+            + np.sum((ctrl.rho_hat - rh_s)[hm] * drh[hm] / ctrl.Gamma_rho[hm])
+            + np.sum((ctrl.K_hat - K_s)[hm] * dK[hm] / ctrl.gamma[hm]))
+    expect = -r @ np.diag([40.0, 50.0, 30.0]) @ r
+    assert expect < 0
+    assert Vdot == pytest.approx(expect, rel=1e-6)
+
+
+def _scenario(**over):
+    sc = load_coop_scenario(default_coop_scenario_path("dual_planar3"))
+    return replace(sc, **over)
+
+
+def test_scenario_errors_name_file_and_field(tmp_path):
+    with pytest.raises(ScenarioError, match="plant"):
+        coop_scenario_from_dict({"robot": "dual_planar3", "plant": "rigid"}, "x.yaml")
+    with pytest.raises(ScenarioError, match=r"failures\[0\].arm"):
+        _scenario(failures_spec=[{"arm": 3, "joint": 1, "time": 1, "value": 1}]).failures((3, 3))
+    with pytest.raises(ScenarioError, match="Gamma_rho"):
+        coop_scenario_from_dict({"robot": "dual_planar3", "controller": {"Gamma_rho": -1}})
+    # four failures leave fewer than n_c = 3 working actuators
+    sc = _scenario(failures_spec=[{"arm": 1, "joint": j, "time": 1.0, "value": 0.0}
+                                  for j in (1, 2, 3)] + [{"arm": 2, "joint": 1, "time": 2.0,
+                                                          "value": 0.0}])
+    with pytest.raises(ScenarioError, match="failures"):
+        build_coop(sc)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: dual_planar3\ncontroller: {lam: -1}\n")
+    assert main(["run", "dual_planar3", "--scenario", str(bad), "--no-progress"]) == 2
+
+
+def test_converges_with_three_failures_on_the_closed_chain():
+    """Shortened default: off the reference at start, estimates 30 % off, three stuck
+    actuators on both arms; the last second is within 1e-3 (m, rad) and the fixed controller
+    is not."""
+    sc = _scenario(duration=4.0, substeps=1, failures_spec=[
+        {"arm": 1, "joint": 2, "time": 0.8, "mode": "stuck", "value": 4.0},
+        {"arm": 2, "joint": 1, "time": 1.4, "mode": "stuck", "value": -6.0},
+        {"arm": 2, "joint": 3, "time": 2.0, "mode": "stuck", "value": 1.5}])
+    setup = build_coop(sc)
+    ctrl = setup.adaptive()
+    res = simulate_coop(setup, ctrl, "adaptive")
+    m = coop_metrics(res, 1e-3, 1.0, 1e-3)
+    assert m["finite"] and m["final_window_ok"], m["final_window"]
+    assert np.abs(res.e[0]).max() == pytest.approx(0.03)       # started off the reference
+    fixed = simulate_coop(setup, setup.fixed(ctrl), "fixed", lyapunov=False)
+    mf = coop_metrics(fixed, 1e-3, 1.0, 1e-3)
+    assert mf["final_window"]["max_all"] > 10 * m["final_window"]["max_all"]
+    assert np.all(np.isfinite(ctrl.theta_hat)) and np.abs(ctrl.theta_hat).max() < 1e3
