@@ -51,8 +51,9 @@ DEFAULT_K_MAX = 4.0
 class ReferenceSystemModel:
     """The numeric reference functions of a system bound to it (the generated package's API).
 
-    ``task_regressor`` is evaluated by :class:`reference.cooperative_fast.FastSystem` (equal to
-    :func:`reference.cooperative.task_regressor` to rounding, much faster).
+    ``E``, ``E_dot`` and ``task_regressor`` are evaluated by
+    :class:`reference.cooperative_fast.FastSystem` (equal to the functions of
+    :mod:`reference.cooperative` to rounding, and much faster); the others are those functions.
 
     Parameters
     ----------
@@ -71,13 +72,13 @@ class ReferenceSystemModel:
         self.THETA = np.asarray(system.theta, dtype=float)
 
     def E(self, xc, q):
-        return self._c.E(self.system, xc, q)
+        n_c = self.N_TASK
+        return self._fast.E_and_rate(xc, np.zeros(n_c), q)[0]
 
     def E_dot(self, xc, xcd, q):
-        return self._c.E_dot(self.system, xc, xcd, q)
+        return self._fast.E_and_rate(xc, xcd, q)[1]
 
     def task_regressor(self, xc, xcd, q, vx, vxd):
-        # same values as reference.cooperative.task_regressor, one pass per arm
         return self._fast.task_regressor(xc, xcd, q, vx, vxd)
 
     def task_inertia(self, xc, q, theta=None):

@@ -35,6 +35,28 @@ class FastSystem:
         self.obj = FastChain(d.object_chain)
         self.grasp_inv = np.linalg.inv(np.asarray(system.arms[0].grasp, dtype=float))
 
+    def E_and_rate(self, xc, xcd, q):
+        """``(E, Ė)``, each ``(nm, n_c)``, as :func:`reference.cooperative.E` and ``E_dot``."""
+        s, d = self.system, self.d
+        xc, xcd, q = (np.asarray(x, dtype=float) for x in (xc, xcd, q))
+        To = _coop.object_pose(s, xc)
+        B, Bd = _coop.rate_map(s, xc, xcd)
+        w = (B @ xcd)[3:]
+        E, Ed = np.zeros((s.n_joints, d.n_c)), np.zeros((s.n_joints, d.n_c))
+        for fc, mount, sq in zip(self.arms, s.arms, d.q_slices):
+            r = (To @ np.asarray(mount.grasp))[:3, 3] - To[:3, 3]
+            G = np.eye(6)
+            G[:3, 3:] = -skew(r)
+            Gd = np.zeros((6, 6))
+            Gd[:3, 3:] = -skew(_cross(w, r))
+            A = (G @ B)[d.rows]
+            Ad = (Gd @ B + G @ Bd)[d.rows]
+            J = fc.jacobian_and_rate(q[sq], np.zeros(fc.n), np.zeros((fc.n, 1)))[0][d.rows]
+            Ei = np.linalg.solve(J, A)
+            _, JdE, _ = fc.jacobian_and_rate(q[sq], Ei @ xcd, Ei)
+            E[sq], Ed[sq] = Ei, np.linalg.solve(J, Ad - JdE[d.rows])
+        return E, Ed
+
     def task_regressor(self, xc, xcd, q, vx, vxd, E=None, E_dot=None) -> np.ndarray:
         """``(n_c, p)`` ``Y_x``, as :func:`reference.cooperative.task_regressor`.
 
@@ -43,8 +65,10 @@ class FastSystem:
         s, d = self.system, self.d
         xc, xcd, q = (np.asarray(x, dtype=float) for x in (xc, xcd, q))
         vx, vxd = np.asarray(vx, dtype=float), np.asarray(vxd, dtype=float)
-        E = _coop.E(s, xc, q) if E is None else E
-        Ed = _coop.E_dot(s, xc, xcd, q) if E_dot is None else E_dot
+        if E is None or E_dot is None:
+            E, Ed = self.E_and_rate(xc, xcd, q)
+        else:
+            Ed = E_dot
         Y = np.zeros((d.n_c, d.n_params))
         for fc, sq, st in zip(self.arms, d.q_slices, d.t_slices):
             Ei, Edi = E[sq], Ed[sq]

@@ -141,6 +141,44 @@ class FastChain:
             Y[j, 10 * n + k] = vd[j]
         return Y
 
+    # -- tool Jacobian and its rate -----------------------------------------------------------
+    def jacobian_and_rate(self, q, qd, W):
+        """``(J, J̇(q, q̇) W, T_tool)`` for a ``(n, B)`` matrix ``W`` of joint-rate columns.
+
+        With ``V_i`` the link velocities of ``q̇``, the forward recursion
+        ``a_i = X_i a_{i-1} + V_i × (S_i w_i)`` gives ``a_n = J̇_b w + V_n × (J_b w)`` in
+        last-link coordinates (``J_b`` the body Jacobian); the tool point and world axes follow
+        by ``d/dt R = R [ω_b]×``.
+        """
+        ch = self.ch
+        q, qd, W = (np.asarray(x, dtype=float) for x in (q, qd, W))
+        Xs, poses = self._transforms(q)
+        n, B = self.n, W.shape[1]
+        v = np.zeros(6)
+        a = np.zeros((6, B))
+        for i in range(n):
+            v = Xs[i] @ v + self.S[i] * qd[i]
+            a = Xs[i] @ a + _crm_batch(v[:, None], self.S[i][:, None] * W[i])
+        Jb = np.zeros((6, n))
+        X = np.eye(6)
+        for i in range(n - 1, -1, -1):
+            Jb[:, i] = X @ self.S[i]
+            X = X @ Xs[i]
+        JbW = Jb @ W
+        Jdb = a - _crm_batch(v[:, None], JbW)                       # J̇_b W
+        Rn = poses[-1][:3, :3]
+        pt = ch.tool[:3, 3]
+        P = _skew(pt)
+        wb = v[:3][:, None]
+        J = np.zeros((6, n))
+        J[3:] = Rn @ Jb[:3]
+        J[:3] = Rn @ (Jb[3:] - P @ Jb[:3])
+        lin = JbW[3:] - P @ JbW[:3]
+        Jd = np.zeros((6, B))
+        Jd[3:] = Rn @ (_xb(wb, JbW[:3]) + Jdb[:3])
+        Jd[:3] = Rn @ (_xb(wb, lin) + Jdb[3:] - P @ Jdb[:3])
+        return J, Jd, poses[-1] @ ch.tool
+
     # -- dynamics and tool kinematics ------------------------------------------------------------
     def dynamics(self, q, qd, theta):
         """``(D, h, J, Jdot_qd, T_tool)`` at ``(q, q̇)``.

@@ -10,7 +10,7 @@ description: >
   (m and rad) on every object coordinate over the last 2 s.
 duration: 20.0
 control_rate: 1000      # Hz
-substeps: 2             # RK4 steps per control period (2 kHz plant)
+substeps: 1             # one RK4 step per control period
 plant: closed_chain
 controller:
   # Gains left out are computed from the system (docs/cooperative.md, "Default gains").

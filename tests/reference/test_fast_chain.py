@@ -42,6 +42,9 @@ def test_task_regressor_and_closed_chain(system):
     xcd = rng.normal(size=system.n_c) * 0.3
     qd = coop.E(system, xc, q) @ xcd
     vx, vxd = rng.normal(size=system.n_c), rng.normal(size=system.n_c)
+    E, Ed = fs.E_and_rate(xc, xcd, q)
+    np.testing.assert_allclose(E, coop.E(system, xc, q), atol=1e-13)
+    np.testing.assert_allclose(Ed, coop.E_dot(system, xc, xcd, q), atol=1e-12)
     Y = coop.task_regressor(system, xc, xcd, q, vx, vxd)
     np.testing.assert_allclose(fs.task_regressor(xc, xcd, q, vx, vxd), Y,
                                atol=1e-12 * np.abs(Y).max())
