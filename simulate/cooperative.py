@@ -32,7 +32,8 @@ from .scenario import SCENARIO_DIR, resolve_parameters
 from .trajectories import make_trajectory
 
 __all__ = ["is_system", "CoopSetup", "CoopResult", "FixedCooperativeController", "build_coop",
-           "simulate_coop", "coop_metrics", "run_coop_scenario", "coop_summary", "run_cli"]
+           "simulate_coop", "coop_metrics", "run_coop_scenario", "coop_summary", "run_cli",
+           "pattern_events", "run_pattern"]
 
 
 def is_system(name: str) -> bool:
@@ -306,6 +307,32 @@ def coop_metrics(res: CoopResult, threshold: float = 1e-3, final_window: float =
         out["final_window"]["target"] = target
         out["final_window_ok"] = bool(res.finite and np.all(final < target))
     return to_jsonable(out)
+
+
+def pattern_events(pattern, times, values, arm_joints, mode: str = "stuck") -> list:
+    """Failure events of one pattern (0-based arm-major indices), one time and value each."""
+    from .coop_plant import CoopFailure
+    cuts = np.cumsum((0,) + tuple(arm_joints))
+    out = []
+    for j, t, v in zip(pattern, times, values):
+        arm = int(np.searchsorted(cuts, j, side="right"))
+        out.append(CoopFailure(arm, int(j - cuts[arm - 1] + 1), int(j), float(t), mode,
+                               None if mode != "stuck" else float(v)))
+    return sorted(out, key=lambda e: e.time)
+
+
+def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck") -> dict:
+    """One campaign run: the scenario with the failures of ``pattern`` instead of its own.
+
+    Returns the adaptive run's :func:`coop_metrics` (no figures, no comparison run); the
+    patterns a campaign should draw from are ``build_coop(sc).adaptive().patterns``.
+    """
+    setup = build_coop(sc, events=[])
+    setup.events = pattern_events(pattern, times, values, setup.system.arm_joints, mode)
+    res = simulate_coop(setup, setup.adaptive(), "adaptive", lyapunov=False)
+    mc = sc.metrics
+    return coop_metrics(res, float(mc.get("threshold", 1e-3)),
+                        float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
 
 
 def default_coop_scenario_path(system: str) -> str:
