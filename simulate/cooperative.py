@@ -127,6 +127,12 @@ def build_coop(sc: CoopScenario, events=None) -> CoopSetup:
             raise ScenarioError(sc.source, "initial_error",
                                 f"has {err.size} entries, the task has {system.n_c}")
         xc0 = xc0 + err
+    q = None
+    for t in np.linspace(0.0, sc.duration, 51):
+        try:
+            q = model.ik(traj(t)[0], q)
+        except ValueError as exc:
+            raise ScenarioError(sc.source, "trajectory", f"at t = {t:g} s: {exc}") from exc
     if events:
         from reference.patterns import PatternError, check_pattern
         try:

@@ -95,6 +95,11 @@ def test_scenario_errors_name_file_and_field(tmp_path):
                                                           "value": 0.0}])
     with pytest.raises(ScenarioError, match="failures"):
         build_coop(sc)
+    far = _scenario(trajectory={"type": "sines", "offsets": [5.0, 1.1, 0.0],
+                                "amplitudes": [[0.0], [0.0], [0.0]],
+                                "frequencies": [[1.0], [1.0], [1.0]]})
+    with pytest.raises(ScenarioError, match="trajectory"):
+        build_coop(far)
     bad = tmp_path / "bad.yaml"
     bad.write_text("robot: dual_planar3\ncontroller: {lam: -1}\n")
     assert main(["run", "dual_planar3", "--scenario", str(bad), "--no-progress"]) == 2
