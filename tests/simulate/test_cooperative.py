@@ -123,3 +123,10 @@ def test_converges_with_three_failures_on_the_closed_chain():
     mf = coop_metrics(fixed, 1e-3, 1.0, 1e-3)
     assert mf["final_window"]["max_all"] > 10 * m["final_window"]["max_all"]
     assert np.all(np.isfinite(ctrl.theta_hat)) and np.abs(ctrl.theta_hat).max() < 1e3
+
+
+def test_pattern_events_map_indices_to_arms_and_joints():
+    from simulate.cooperative import pattern_events
+    evs = pattern_events((0, 3, 5), (2.0, 1.0, 3.0), (1.0, -2.0, 0.5), (3, 3))
+    assert [(e.arm, e.joint, e.index, e.time, e.value) for e in evs] == [
+        (2, 1, 3, 1.0, -2.0), (1, 1, 0, 2.0, 1.0), (2, 3, 5, 3.0, 0.5)]
