@@ -3,6 +3,7 @@
 >>> import derive
 >>> model = derive.load("dual_planar3")   # a system file gives a SystemModel
 >>> model.A(1), model.J(1)                # sympy matrices of arm 1's closure
+>>> model.D, model.g                      # planar systems: the totals, for display
 
 The model is built from straight-line programs (:mod:`derive.program`):
 
@@ -51,8 +52,17 @@ class SystemModel:
     Attributes
     ----------
     desc : SystemDescription
-    xc, xcd : list of sympy.Symbol
-        Task coordinates and rates (``x, y, phi`` or ``x, y, z, roll, pitch, yaw``).
+    xc, xcd, vx, vxd : list of sympy.Symbol
+        Task coordinates (``x, y, phi`` or ``x, y, z, roll, pitch, yaw``; m, rad), their
+        rates, and the regressor's reference velocity and acceleration (``n_c`` each).
+    q, tau : list of sympy.Symbol
+        Every arm's joints and torques, arm-major (``nm`` each).
+    theta : list of sympy.Symbol
+        System parameters, named as :attr:`SystemDescription.param_names`.
+    rows : list of int
+        Rows of a twist ``[v; omega]`` the task keeps (planar ``[0, 1, 5]``).
+    perm : list of int
+        Object-chain coordinates ``q_o = xc[perm]`` (spatial: angles in yaw, pitch, roll order).
     """
 
     kind = "system"
@@ -124,7 +134,7 @@ class SystemModel:
             inertial = tuple(float(v) for v in self.desc.object_params) if k == len(kinds) - 1 \
                 else (0.0,) * 10
             joints.append(Joint(name=f"o{k + 1}", type=kind, pre=sp.eye(4), axis=axis,
-                                post=sp.eye(4), inertial=inertial, link_name=f"o{k + 1}"))
+                                post=sp.eye(4), inertial=inertial))
         return Model(RobotDescription(name=f"{self.name}_object", joints=tuple(joints),
                                       gravity=tuple(float(g) for g in self.desc.gravity),
                                       convention="urdf", source=self.desc.source))
@@ -175,14 +185,49 @@ class SystemModel:
 
     def J(self, i: int) -> sp.Matrix:
         """``J_i(q_i)`` (n_c, n): arm ``i``'s tool Jacobian rows of the task, world frame."""
-        return self.arm_models[i - 1].jacobian[self.rows, :]
+        am = self.arm_models[i - 1]
+        k0 = sum(self.desc.arm_joints[:i - 1])
+        return am.jacobian[self.rows, :].xreplace(dict(zip(am.symbols.q,
+                                                           self.q[k0:k0 + am.n])))
+
+    def _display(self, i: int):
+        from .system_display import arm_display
+
+        return arm_display(self, i)
 
     def E(self, i: int) -> sp.Matrix:
         """``E_i = J_i^-1 A_i`` for display (planar systems only: a 3x3 solve)."""
-        if self.desc.task != "planar":
-            raise ValueError("E_i is shown symbolically for planar systems only; spatial ones "
-                             "keep the solve numeric (SystemModel.evaluate)")
-        return self.J(i).LUsolve(self.A(i))
+        return self._display(i).E
+
+    def h(self, i: int) -> sp.Matrix:
+        """World tool pose ``h_i(q_i)`` (4, 4) of arm ``i`` (planar display)."""
+        return self._display(i).h
+
+    def pi(self, i: int) -> sp.Matrix:
+        """World pose ``pi_i(x_c)`` (4, 4) the grasp of arm ``i`` demands."""
+        return self.closure_program.expand()[f"T{i}"]
+
+    def E_dot(self, i: int) -> sp.Matrix:
+        """``Edot_i`` (3, 3) along ``xcd`` (planar display)."""
+        return self._display(i).Edot
+
+    def D_bar(self, i: int) -> sp.Matrix:
+        """Arm ``i``'s inertia in task coordinates ``E_i^T D_i E_i`` (planar display)."""
+        return self._display(i).Dbar
+
+    def g_bar(self, i: int) -> sp.Matrix:
+        """``E_i^T g_i`` (planar display)."""
+        return self._display(i).gbar
+
+    @property
+    def D(self) -> sp.Matrix:
+        """Task-space inertia ``sum_i D_bar_i + D_o`` (planar display)."""
+        return sum((self.D_bar(i) for i in range(1, self.desc.n_arms + 1)), self.D_o)
+
+    @property
+    def g(self) -> sp.Matrix:
+        """Task-space gravity ``sum_i g_bar_i + g_o`` (planar display)."""
+        return sum((self.g_bar(i) for i in range(1, self.desc.n_arms + 1)), self.g_o)
 
     def _object_term(self, key: str) -> sp.Matrix:
         """The object chain's expanded ``D``, ``C`` or ``g`` in task coordinates and symbols."""
@@ -264,7 +309,7 @@ class SystemModel:
                 "g": f["task_gravity"](xc, q, theta)[0][:, 0],
                 "Y": f["task_regressor"](xc, xcd, q, vx, vxd)[0],
                 "xcdd": f["task_forward_dynamics"](xc, xcd, q, tau, theta)[0][:, 0],
-                "T": np.array(f["grasp_poses"](xc))}
+                "T": np.array(f["grasp_frames"](xc))}
 
     # -- straight-line programs (code generation) -------------------------------------------
     @cached_property
@@ -290,8 +335,8 @@ class SystemModel:
                                         [("Y", d.Y)]),
             "task_forward_dynamics": d.program([xc, xcd, q, ("tau", y["tau"]), th],
                                                [("xcdd", d.xcdd)]),
-            "grasp_poses": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
-            "tool_poses": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
+            "grasp_frames": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
+            "tool_frames": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
             "tool_jacobians": d.program([q], [(f"J{i + 1}", J) for i, J in enumerate(d.J)]),
         }
 
@@ -299,14 +344,63 @@ class SystemModel:
         """One program of :attr:`programs`."""
         return self.programs[name]
 
+    @cached_property
+    def base(self):
+        """Base parameters of the task-space regressor (:class:`~derive.base_params.BaseParameters`).
+
+        The regressor is stacked over random states on the closure near the nominal pose
+        (object offsets up to 0.05 m and 0.1 rad, joints by the loader's inverse kinematics,
+        rates uniform in [-2, 2]); leaders are offered link by link as for single robots.
+        """
+        import time
+
+        from .base_params import LEADER_PRIORITY, base_parameters_from_samples
+        from .system import _ArmKinematics, _solve_ik, object_frame
+
+        t0 = time.perf_counter()
+        s = self.desc
+        f = self.program("task_regressor").lambdify()
+        rng = np.random.default_rng(0)
+        count = max(40, int(np.ceil(4 * s.n_params / s.n_c)))
+        amp = np.array([0.05] * (s.n_c // 2) + [0.1] * (s.n_c - s.n_c // 2))
+        kins = [_ArmKinematics(a.base, a.description) for a in s.arms]
+        seeds = [a.q0 if a.q0 is not None else np.zeros(a.n) for a in s.arms]
+        rows = []
+        for _ in range(count):
+            xc = s.object_pose + rng.uniform(-1, 1, s.n_c) * amp
+            To = object_frame(s.task, xc)
+            q = []
+            for k, (kin, mount) in enumerate(zip(kins, s.arms)):
+                qk, res = _solve_ik(kin, To @ mount.grasp, self.rows, [seeds[k]])
+                if res > 1e-9:
+                    raise ValueError(f"{s.name}: no closure near the nominal pose for the base "
+                                     f"parameters (residual {res:.3g})")
+                seeds[k] = qk
+                q.append(qk)
+            xcd, vx, vxd = (rng.uniform(-2, 2, s.n_c) for _ in range(3))
+            rows.append(f(xc, xcd, np.concatenate(q), vx, vxd)[0])
+        order, c = [], 0
+        for size in s.arm_param_sizes + (10,):
+            links = size // 10
+            order += [c + 10 * i + k for i in range(links) for k in LEADER_PRIORITY]
+            order += list(range(c + 10 * links, c + size))
+            c += size
+        base = base_parameters_from_samples(np.vstack(rows), s.param_names, order, s.name)
+        self.timings["base parameters"] = time.perf_counter() - t0
+        return base
+
     def function_specs(self) -> list:
         """Function specs in generation order (see :mod:`derive.system_specs`)."""
         from .system_specs import build_system_specs
 
         return build_system_specs(self)
 
-    def metadata(self) -> dict:
-        """JSON-able facts about the system for generated files."""
+    def controller_laws(self) -> list:
+        """Generated controllers of the system (none yet in derive/)."""
+        return []
+
+    def metadata(self):
+        """The :class:`~derive.contract.PackageMetadata` of the system's package."""
         from .system_specs import build_system_metadata
 
         return build_system_metadata(self)

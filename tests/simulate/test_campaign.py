@@ -3,7 +3,6 @@
 from dataclasses import replace
 
 import numpy as np
-import pytest
 
 from simulate.campaign import admissible_patterns, draw_events
 from simulate.failures import check_admissible
@@ -29,7 +28,6 @@ def test_drawn_events_are_admissible():
 
 
 def test_small_campaign_reconverges(tmp_path):
-    pytest.importorskip("generated.planar3")
     from simulate.campaign import run_campaign
     from simulate.scenario import default_scenario_path, load_scenario
 
