@@ -2,7 +2,8 @@
 
 Notation: ``m`` arms of ``n = n_c`` joints, one actuator per joint, ``nm`` actuators numbered
 arm-major; ``N`` failure patterns (:mod:`reference.patterns`), the no-failure one first, with
-projections ``P_k`` ``(nm, n_c)``; ``E`` ``(nm, n_c)``; ``Y_x`` the ``(n_c, p)`` task-space regressor.
+projections ``P_k`` ``(nm, n_c)``; ``E`` ``(nm, n_c)``; ``Y_x`` the ``(n_c, p)`` task-space
+regressor.
 With ``e = x_c - xc_ref``, ``r = ė + λ e``, ``v_x = xcd_ref - λ e``, ``v̇_x = xcdd_ref - λ ė`` and
 ``s = E r`` (``s_j = E_(j) r``), actuator ``j`` commands
 
@@ -17,10 +18,11 @@ from ``θ̂_j1 = θ̂_0``, ``K̂_j1 = diag(K_D)``, every other block and every `
 ``k`` are evaluated block by block; the ``nm × N p`` matrix of stacked ``P_k Y_x`` is never formed.
 
 State shapes: ``theta_hat (nm, N, p)``, ``rho_hat (nm, N, nm)``, ``K_hat (nm, N, n_c)``.
-Options, off by default: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``rho_bounds``) onto
+Options, off by default: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``p_bounds``) onto
 boxes after each Euler step; σ-modification (``-σ Γ θ̂``, ``-σ Γρ ρ̂``, ``-σ γ (K̂ - K̂(0))``); a
 dead-zone (no adaptation while ``max |r_l| < deadzone``, the leakage still acts); saturation
-``|u_j| <= u_max``; on by default: the box ``|K̂_jkl| <= K_max K_D,l``. Discrete time (:meth:`step`): command from the current estimates, then one
+``|u_j| <= u_max``; on by default: the box ``|K̂_jkl| <= K_max K_D,l``. Discrete time
+(:meth:`step`): command from the current estimates, then one
 forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
 continuous-time right-hand side.
 
@@ -31,7 +33,7 @@ a generated system package, or :class:`ReferenceSystemModel` (reference/cooperat
 
 from __future__ import annotations
 
-from typing import Callable, Optional, Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 
@@ -164,8 +166,10 @@ class NumpyCooperativeController:
         Nominal pose and the inverse-kinematics start along the reference.
     cond_max : float
         Exclusion bound along the reference and online guard (:mod:`reference.patterns`).
-    theta_bounds, rho_bounds : (lo, hi), optional
-        Projection boxes (scalars or ``(p,)``, ``(nm,)``), applied to every block.
+    theta_bounds, p_bounds : (lo, hi), optional
+        Projection boxes of ``θ̂`` (scalars or ``(p,)``) and of the failure-torque estimates
+        ``ρ̂`` (scalars or ``(nm,)``; the project's name for the box of the offset-like
+        estimates, ``p̂`` in the concurrent controller), applied to every block.
     K_max : float or None
         Projection of every ``K̂`` entry onto ``[-K_max K_D,l, K_max K_D,l]`` (the ideal values
         ``0`` and ``K_D`` lie inside for ``K_max >= 1``); the ``K̂`` laws are quadratic in ``r``,
@@ -180,7 +184,7 @@ class NumpyCooperativeController:
                  Gamma_rho=None, gamma=None, max_failures: Optional[int] = None,
                  patterns: Optional[Sequence] = None, pattern_weights=None, reference=None,
                  reference_duration: float = 10.0, xc0=None, q0=None,
-                 cond_max: float = DEFAULT_COND_MAX, theta_bounds=None, rho_bounds=None,
+                 cond_max: float = DEFAULT_COND_MAX, theta_bounds=None, p_bounds=None,
                  K_max: Optional[float] = DEFAULT_K_MAX,
                  sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
         self.model = model
@@ -224,8 +228,8 @@ class NumpyCooperativeController:
         self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
         self.theta_bounds = None if theta_bounds is None else tuple(
             np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
-        self.rho_bounds = None if rho_bounds is None else tuple(
-            np.broadcast_to(np.asarray(b, dtype=float), (nm,)) for b in rho_bounds)
+        self.p_bounds = None if p_bounds is None else tuple(
+            np.broadcast_to(np.asarray(b, dtype=float), (nm,)) for b in p_bounds)
         if K_max is not None and not float(K_max) >= 1.0:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
         self.K_max = None if K_max is None else float(K_max) * self.K
@@ -342,8 +346,8 @@ class NumpyCooperativeController:
         self._K += self.dt * kd
         if self.theta_bounds is not None:
             np.clip(self._theta, *self.theta_bounds, out=self._theta)
-        if self.rho_bounds is not None:
-            np.clip(self._rho, *self.rho_bounds, out=self._rho)
+        if self.p_bounds is not None:
+            np.clip(self._rho, *self.p_bounds, out=self._rho)
         if self.K_max is not None:
             np.clip(self._K, -self.K_max, self.K_max, out=self._K)
         return u

@@ -79,7 +79,7 @@ class FastSystem:
         return Y
 
     def closed_chain_forward_dynamics(self, q, qd, tau, theta=None):
-        """``(qdd, xcdd, wrenches)``, as :func:`reference.cooperative.closed_chain_forward_dynamics`."""
+        """``(qdd, xcdd, wrenches)`` as ``reference.cooperative.closed_chain_forward_dynamics``."""
         s, d = self.system, self.d
         q, qd, tau = (np.asarray(x, dtype=float) for x in (q, qd, tau))
         t = d.theta(theta)

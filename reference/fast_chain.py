@@ -9,7 +9,7 @@ machine precision (tests/reference/test_fast_chain.py):
 
 - :meth:`FastChain.regressor`: the Slotine–Li regressor ``Y(q, q̇, v, v̇)`` with the exact
   Christoffel ``C``, from ``D v̇ + g`` (one pass with ``v̇`` and gravity) and
-  ``C(q, q̇) v = ½ (c(q̇ + v) - c(q̇) - c(v))``, ``c(w) = C(q, w) w`` (three passes without gravity);
+  ``C(q, q̇) v = ½ (c(q̇ + v) - c(q̇) - c(v))``, ``c(w) = C(q, w) w`` (three passes, no gravity);
   every link force is linear in the link's 10 parameters, so each pass gives a ``6 × 10`` block
   per link and one backward pass carries all columns. Rotor-inertia columns are ``v̇_i``.
 - :meth:`FastChain.dynamics`: ``D(q)`` (composite rigid bodies), the bias ``h = C q̇ + g``,

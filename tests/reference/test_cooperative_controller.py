@@ -145,7 +145,7 @@ def test_options_saturation_deadzone_projection_sigma():
     th0 = c.theta_hat
     c.step(*args)
     np.testing.assert_array_equal(c.theta_hat, th0)
-    c = NumpyCooperativeController(model, theta_bounds=(-0.05, 0.05), rho_bounds=(-1e-3, 1e-3),
+    c = NumpyCooperativeController(model, theta_bounds=(-0.05, 0.05), p_bounds=(-1e-3, 1e-3),
                                    **base)
     for _ in range(5):
         c.step(*args)

@@ -25,7 +25,8 @@ def test_chain_recursions(system):
         q, qd, v, vd = (rng.normal(size=ch.n) for _ in range(4))
         th = rng.normal(size=ch.n_params)
         ref = coop.slotine_li(ch, q, qd, v, vd, th)
-        np.testing.assert_allclose(fc.regressor(q, qd, v, vd) @ th, ref, atol=1e-12 * (1 + np.abs(ref).max()))
+        np.testing.assert_allclose(fc.regressor(q, qd, v, vd) @ th, ref,
+                                   atol=1e-12 * (1 + np.abs(ref).max()))
         D, h, J, Jdq, T = fc.dynamics(q, qd, th)
         np.testing.assert_allclose(D, crba(ch, q, th), atol=1e-12)
         np.testing.assert_allclose(h, rnea(ch, q, qd, np.zeros(ch.n), th), atol=1e-12)
