@@ -28,8 +28,7 @@ bench: $(STAMP)
 	$(PY) -m benchmarks
 
 sim: $(STAMP)
-	@test -f generated/$(ROBOT)/__init__.py || grep -qs '^arms:' robots/$(ROBOT).yaml || \
-	    $(PY) -m codegen gen $(ROBOT)
+	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)
 	$(PY) -m simulate run $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
 
 campaign: $(STAMP)

@@ -31,7 +31,7 @@ from .metrics import reconvergence_delay, segment_bounds, to_jsonable
 from .scenario import SCENARIO_DIR, resolve_parameters
 from .trajectories import make_trajectory
 
-__all__ = ["is_system", "CoopSetup", "CoopResult", "FixedCooperativeController", "build_coop",
+__all__ = ["is_system", "controller_model", "CoopSetup", "CoopResult", "FixedCooperativeController", "build_coop",
            "simulate_coop", "coop_metrics", "run_coop_scenario", "coop_summary", "run_cli",
            "pattern_events", "run_pattern"]
 
@@ -87,6 +87,7 @@ class CoopSetup:
     events: list
     xc0: np.ndarray
     xcd0: np.ndarray
+    model_backend: str = "reference"
 
     def adaptive(self):
         """A fresh :class:`~reference.cooperative_controller.NumpyCooperativeController`."""
@@ -106,16 +107,46 @@ class CoopSetup:
                                           self.scenario.controller.get("u_max"))
 
 
-def build_coop(sc: CoopScenario, events=None) -> CoopSetup:
-    """Load the system and assemble a :class:`CoopSetup` (``events`` overrides the scenario's)."""
+_MODEL_API = ("E", "task_regressor", "task_inertia", "ik", "THETA", "N_TASK", "N_JOINTS")
+
+
+def controller_model(system, backend: str = "auto"):
+    """The model functions the controller evaluates: ``(model, backend name)``.
+
+    ``"generated"``: the system's generated package (``generated.<name>``, compiled C);
+    ``"reference"``: :class:`reference.cooperative_controller.ReferenceSystemModel` (numpy);
+    ``"auto"``: the generated package when it imports and has the functions, else the
+    reference. The plants always use the reference.
+    """
+    import importlib
+    from reference.cooperative_controller import ReferenceSystemModel
+    if backend in ("auto", "generated"):
+        try:
+            mod = importlib.import_module(f"generated.{system.name}")
+            if all(hasattr(mod, a) for a in _MODEL_API) and mod.N_JOINTS == system.n_joints \
+                    and np.array_equal(np.asarray(mod.THETA), system.theta):
+                return mod, "generated"
+        except ImportError:
+            pass
+        if backend == "generated":
+            raise LookupError(f"no generated package generated.{system.name} with the model "
+                              f"functions {_MODEL_API} for this description")
+    return ReferenceSystemModel(system), "reference"
+
+
+def build_coop(sc: CoopScenario, events=None, backend: str = "auto") -> CoopSetup:
+    """Load the system and assemble a :class:`CoopSetup` (``events`` overrides the scenario's;
+    ``backend`` chooses the controller's model functions, see :func:`controller_model`)."""
     from derive.description import InputError
     from derive.system import load_system
-    from reference.cooperative_controller import ReferenceSystemModel
     try:
         system = load_system(sc.robot)
     except InputError as exc:
         raise ScenarioError(sc.source, "robot", str(exc)) from exc
-    model = ReferenceSystemModel(system)
+    try:
+        model, model_backend = controller_model(system, backend)
+    except LookupError as exc:
+        raise ScenarioError(sc.source, "robot", str(exc)) from exc
     theta_true, theta0 = resolve_parameters(sc, system.theta)
     traj = make_trajectory(sc.trajectory, system.n_c, sc.source, "trajectory", sc.base_dir)
     if events is None:
@@ -142,7 +173,8 @@ def build_coop(sc: CoopScenario, events=None) -> CoopSetup:
         except PatternError as exc:
             raise ScenarioError(sc.source, "failures", str(exc)) from exc
     return CoopSetup(sc, system, model, PLANTS[sc.plant], theta_true, theta0, traj,
-                     list(events), np.asarray(xc0, dtype=float), np.asarray(xcd0, dtype=float))
+                     list(events), np.asarray(xc0, dtype=float), np.asarray(xcd0, dtype=float),
+                     model_backend)
 
 
 @dataclass
@@ -346,11 +378,11 @@ def default_coop_scenario_path(system: str) -> str:
 
 
 def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress: bool = True,
-                      plots: bool = True) -> dict:
+                      plots: bool = True, backend: str = "auto") -> dict:
     """Adaptive run (and the fixed comparison when asked), ``metrics.json`` and figures."""
     out_dir = out_dir or os.path.join("sim_out", sc.robot, sc.name)
     t0 = time.perf_counter()
-    setup = build_coop(sc)
+    setup = build_coop(sc, backend=backend)
     ctrl = setup.adaptive()
     t_setup = time.perf_counter() - t0
     mc = sc.metrics
@@ -362,6 +394,7 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     results = {"adaptive": adaptive}
     doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
            "kind": "cooperative", "plant": sc.plant, "controller_impl": "numpy",
+           "controller_model": setup.model_backend,
            "controller": sc.controller, "duration_s": sc.duration, "dt_s": sc.dt,
            "substeps": sc.substeps, "n_patterns": ctrl.N, "patterns": ctrl.patterns,
            "excluded_patterns": [{"pattern": p, "cond": c} for p, c in ctrl.excluded_patterns],
@@ -401,7 +434,8 @@ def coop_summary(doc: dict) -> str:
     fmt = (lambda x: "-" if x is None else f"{x:.2e}")
     lines = [f"{doc['robot']} / {doc['scenario']}: {doc['duration_s']:g} s at "
              f"{1 / doc['dt_s']:g} Hz, plant={doc['plant']}, {doc['n_patterns']} patterns "
-             f"({len(doc['excluded_patterns'])} excluded), state {doc['state_size']} numbers",
+             f"({len(doc['excluded_patterns'])} excluded), state {doc['state_size']} numbers, "
+             f"model functions: {doc['controller_model']}",
              f"{'coord':>6}  {'max|e| last %gs adaptive' % w:>26}  {'fixed':>10}"]
     for i, name in enumerate(a["coordinates"]):
         lines.append(f"{name:>6}  {fmt(a['final_window']['max'][i]):>26}  "
@@ -433,8 +467,10 @@ def run_cli(args) -> int:
     if getattr(args, "command", "run") != "run":
         raise ScenarioError(path, "robot", "campaigns of cooperating systems are not wired "
                                            "into this command yet")
+    backend = {"auto": "auto", "generated": "generated",
+               "numpy": "reference"}[getattr(args, "controller", "auto")]
     doc = run_coop_scenario(sc, args.out, progress=not args.no_progress,
-                            plots=not args.no_plots)
+                            plots=not args.no_plots, backend=backend)
     print(coop_summary(doc))
     print(f"wrote {', '.join(doc['files'])}")
     return 0 if doc["adaptive"].get("final_window_ok", True) else 1

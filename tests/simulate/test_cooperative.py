@@ -130,3 +130,29 @@ def test_pattern_events_map_indices_to_arms_and_joints():
     evs = pattern_events((0, 3, 5), (2.0, 1.0, 3.0), (1.0, -2.0, 0.5), (3, 3))
     assert [(e.arm, e.joint, e.index, e.time, e.value) for e in evs] == [
         (2, 1, 3, 1.0, -2.0), (1, 1, 0, 2.0, 1.0), (2, 3, 5, 3.0, 0.5)]
+
+
+def test_oracle_on_the_generated_model_functions(tmp_path, model):
+    """The controller evaluated with the generated package's E and Y_x (compiled C) steps as
+    with the numeric reference."""
+    import codegen
+    from codegen.cli import main as codegen_main
+    out = tmp_path / "dual_planar3"
+    assert codegen_main(["gen", "dual_planar3", "--out", str(out)]) == 0
+    gen = codegen.load(str(out))
+    s = model.system
+    kw = dict(dt=1e-3, lam=20.0, K=[100.0, 100.0, 50.0], Gamma=1e-3, Gamma_rho=10.0,
+              gamma=10.0, xc0=s.object_pose)
+    a, b = NumpyCooperativeController(model, **kw), NumpyCooperativeController(gen, **kw)
+    assert a.patterns == b.patterns
+    rng = np.random.default_rng(3)
+    q = model.ik(s.object_pose)
+    refs = (s.object_pose, np.zeros(3), np.zeros(3))
+    for _ in range(20):
+        xc = s.object_pose + rng.normal(size=3) * 0.01
+        q = model.ik(xc, q)
+        xcd = rng.normal(size=3) * 0.1
+        ua, ub = a.step(xc, xcd, q, *refs), b.step(xc, xcd, q, *refs)
+        np.testing.assert_allclose(ub, ua, rtol=1e-11, atol=1e-11 * np.abs(ua).max())
+    np.testing.assert_allclose(b.theta_hat, a.theta_hat, atol=1e-12)
+    np.testing.assert_allclose(b.rho_hat, a.rho_hat, atol=1e-10)
