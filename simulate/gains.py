@@ -1,4 +1,10 @@
-"""Gain suggestions that scale with each joint's effective inertia and regressor size.
+"""Controller gains: the robot's defaults, and suggestions along a given reference.
+
+:func:`robot_defaults` applies the default rule of :mod:`simulate.default_gains`
+(docs/controller_defaults.md) to a simulated robot; the shipped scenarios use it.
+:func:`suggest_gains` is the older trajectory-based suggestion, kept for studies:
+
+Gain suggestions that scale with each joint's effective inertia and regressor size.
 
 At a control period ``dt`` the sampled loop stays well damped while
 ``dt * eig(D^-1 sum_j K_ij)`` is a fraction of one, and the adaptation loops of joint ``i``
@@ -20,7 +26,9 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-__all__ = ["suggest_gains", "loop_speed"]
+from .default_gains import default_bounds, default_gains
+
+__all__ = ["suggest_gains", "loop_speed", "robot_defaults", "robot_limits"]
 
 
 def _samples(trajectory: Callable, duration: float, samples: int):
@@ -79,3 +87,44 @@ def loop_speed(mass_matrix: Callable, trajectory: Callable, actuators: Sequence[
         ev = np.linalg.eigvals(np.linalg.solve(mass_matrix(q), np.diag(ksum)))
         worst = max(worst, float(np.max(np.abs(ev))))
     return worst
+
+
+def robot_limits(name: str, n: int):
+    """``(lower, upper, effort)`` per joint from the robot's description (``nan``: none)."""
+    lower, upper, effort = np.full(n, -np.inf), np.full(n, np.inf), np.full(n, np.nan)
+    try:
+        from derive.loaders import load_description
+        desc = load_description(name)
+    except Exception:  # noqa: BLE001 - no description: no limits
+        return lower, upper, effort
+    for i, j in enumerate(desc.joints[:n]):
+        lower[i] = j.limits.get("lower", -np.inf)
+        upper[i] = j.limits.get("upper", np.inf)
+        effort[i] = j.limits.get("effort", np.nan)
+    return lower, upper, effort
+
+
+def robot_defaults(robot, dt: float, actuators=None) -> dict:
+    """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
+
+    The rule of :mod:`simulate.default_gains` (docs/controller_defaults.md) on the nominal
+    model: gains, sigma-modification, the step-ratio limit, saturation at the effort limits
+    and the projection boxes. ``actuators`` overrides the description's counts.
+
+    Returns
+    -------
+    dict
+        Keyword arguments of :class:`~simulate.controllers.NumpyConcurrentController`
+        (``lam``, ``K``, ``Gamma``, ``gamma``, ``sigma``, ``step_limit``, ``saturation``,
+        ``theta_bounds``, ``p_bounds``), plus ``"rule"``: the model figures used.
+    """
+    acts = tuple(robot.actuators if actuators is None else actuators)
+    lower, upper, effort = robot_limits(robot.name, robot.n)
+    nominal = robot.make_dynamics(robot.theta_nominal)
+    g = default_gains(nominal.mass_matrix, robot.regressor, robot.theta_nominal, acts, dt,
+                      lower, upper, effort)
+    b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
+    out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit")}
+    out.update(saturation=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
+    out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa")}
+    return out

@@ -11,6 +11,8 @@ Timing model
   the grid). Events at or before a segment start (within 1e-12 s) are active on that segment.
 - Applied actuator torques are the commands of healthy actuators and the stuck values of failed
   ones (:class:`~simulate.failures.FailureInjector`); joint torques are their per-joint sums.
+- With a :class:`~simulate.noise.MeasurementNoise` the controller reads the noisy measurement
+  of ``(q, qd)`` drawn at each tick; the logged state and errors are the true ones.
 - Samples are logged at the control ticks, ``t_k`` for ``k = 0 .. N - 1`` with
   ``N = round(duration / dt)``; the logged applied torque is the one applied right after
   ``t_k``; ``V`` and estimate norms use the estimates the command at ``t_k`` was computed with.
@@ -99,7 +101,7 @@ class SimResult:
 def simulate(plant: Plant, controller, trajectory: Callable, events, duration: float,
              dt: float, substeps: int = 4, x0: Optional[np.ndarray] = None,
              theta_true: Optional[np.ndarray] = None, progress: bool = False,
-             label: str = "") -> SimResult:
+             label: str = "", noise=None) -> SimResult:
     """Run the sampled closed loop.
 
     Parameters
@@ -126,6 +128,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         Show a tqdm progress bar.
     label : str
         Name stored in the result.
+    noise : MeasurementNoise, optional
+        What the controller reads instead of the true state (restarted from its seed).
 
     Returns
     -------
@@ -136,6 +140,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     substeps = max(1, int(substeps))
     h = dt / substeps
     injector = FailureInjector(events, plant.actuators)
+    if noise is not None:
+        noise.reset()
     if x0 is None:
         q_start, qd_start, _ = trajectory(0.0)
         x0 = np.concatenate([q_start, qd_start])
@@ -159,7 +165,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         q, qd = x[:n], x[n:]
         qdes, qddes, qdddes = trajectory(t)
         theta_before, p_before = controller.theta_hat, controller.p_hat
-        u = np.asarray(controller.step(q, qd, qdes, qddes, qdddes), dtype=float)
+        q_meas, qd_meas = (q, qd) if noise is None else noise.measure(q, qd)
+        u = np.asarray(controller.step(q_meas, qd_meas, qdes, qddes, qdddes), dtype=float)
         injector.activate(t, prev_applied, u)
         e = q - qdes
         r = (qd - qddes) + lam * e

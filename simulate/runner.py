@@ -159,7 +159,7 @@ def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "
     return simulate(setup.plant, controller, setup.trajectory, setup.events, sc.duration, sc.dt,
                     sc.substeps, x0=setup.x0,
                     theta_true=setup.theta_true if lyapunov else None, progress=progress,
-                    label=label)
+                    label=label, noise=sc.noise)
 
 
 def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = True,

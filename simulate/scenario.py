@@ -7,7 +7,9 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     duration: 15.0               # s [10]
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
-    controller:                  # NumpyConcurrentController keyword arguments
+    controller:                  # NumpyConcurrentController keyword arguments; a key left
+                                 # out takes the robot's default (docs/controller_defaults.md),
+                                 # an explicit null switches an option off
       lam: 20                    # 1/s, scalar or one per joint
       K: 100                     # scalar or one per actuator (joint-major)
       Gamma: 300                 # scalar, per parameter (p), or one per actuator
@@ -17,6 +19,11 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       sigma: 0.0
       deadzone: 0.0              # rad/s on r
       saturation: null           # N m, scalar or one per actuator
+    noise:                       # measurement noise, see simulate.noise [none]
+      q: 1.0e-5                  # rad, standard deviation on q
+      qd: 1.0e-3                 # rad/s, on q_dot
+      quantum: 0.0               # rad, encoder resolution (0: none)
+      seed: 0
     true_parameters:             # the plant's theta [nominal]
       scale: 1.0                 # theta_true = scale * nominal, or
       values: [...]              # explicit vector (p)
@@ -44,13 +51,14 @@ import yaml
 
 from .errors import ScenarioError
 from .failures import parse_failures
+from .noise import MeasurementNoise
 
 __all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_path",
            "resolve_parameters"]
 
 _TOP = {"name", "robot", "duration", "control_rate", "substeps", "controller",
         "true_parameters", "initial_estimate", "trajectory", "initial_error", "failures",
-        "metrics", "comparison", "backends", "description"}
+        "metrics", "comparison", "backends", "description", "noise"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
                "saturation"}
 
@@ -79,6 +87,8 @@ class Scenario:
     failures_spec : list
         Raw failure entries; :meth:`failures` checks them against the robot.
     comparison : bool
+    noise : MeasurementNoise or None
+        What the controller reads (``None``: the true state).
     base_dir : str
         Directory of the scenario file (relative CSV paths).
     """
@@ -98,6 +108,7 @@ class Scenario:
     metrics: dict
     comparison: bool
     backends: dict
+    noise: Optional[MeasurementNoise] = None
     base_dir: str = "."
     raw: dict = field(default_factory=dict)
 
@@ -176,6 +187,15 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     if not isinstance(failures, list):
         raise ScenarioError(source, "failures", "expected a list of failure events")
     ie = doc.get("initial_error")
+    noise = _mapping(doc, "noise", source)
+    bad = set(noise) - {"q", "qd", "quantum", "seed"}
+    if bad:
+        raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
+                            "unknown noise option (expected q, qd, quantum, seed)")
+    try:
+        noise = MeasurementNoise(**noise) if noise else None
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(source, "noise", str(exc)) from exc
     return Scenario(name=str(name), robot=robot, source=source,
                     duration=_number(doc, "duration", 10.0, source), dt=1.0 / rate,
                     substeps=sub, controller=ctrl,
@@ -185,7 +205,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
                     initial_error=None if ie is None else list(np.atleast_1d(ie)),
                     failures_spec=failures, metrics=metrics,
                     comparison=bool(doc.get("comparison", True)), backends=backends,
-                    base_dir=base_dir, raw=dict(doc))
+                    noise=noise, base_dir=base_dir, raw=dict(doc))
 
 
 def load_scenario(path: str) -> Scenario:
