@@ -8,7 +8,7 @@ OUT    ?=
 SCENARIO ?=
 SAMPLES ?=
 
-.PHONY: gen test bench sim campaign venv clean
+.PHONY: gen test bench sim campaign sweep noise venv clean
 
 venv: $(STAMP)
 
@@ -26,6 +26,12 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+sweep: $(STAMP)
+	$(PY) -m benchmarks.robustness sweep
+
+noise: $(STAMP)
+	$(PY) -m benchmarks.robustness noise
 
 sim: $(STAMP)
 	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)

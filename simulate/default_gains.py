@@ -20,17 +20,18 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - sigma-modification ``sigma = lambda e_sigma / P`` with ``P`` the largest joint torque of the
   samples at the reference motion (N m): the leakage alone moves the steady filtered error by
   at most ``sigma |p_hat|`` and the position error by ``e_sigma`` for ``|p_hat| <= P``;
-- ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given.
+- ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given;
+- :func:`default_bounds`: projection boxes of the estimates from the nominal parameters.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["default_gains", "RULE"]
+__all__ = ["default_gains", "default_bounds", "RULE"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
-RULE = dict(c_K=0.3, c_loop=0.4, c_lam=5.0, s_nom=0.05, f_p=0.5, step_limit=0.1,
+RULE = dict(c_K=0.3, c_loop=0.4, c_lam=5.0, s_nom=0.2, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, samples=64, seed=0)
 
 
@@ -125,8 +126,8 @@ _NONNEGATIVE = ("m", "Ixx", "Iyy", "Izz", "Ia", "fv", "fc")
 _GROUPS = (("m",), ("mx", "my", "mz"), ("Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"))
 
 
-def default_bounds(theta, names, actuators, torque_scale, effort=None, model_error=1.0,
-                   margin=0.5):
+def default_bounds(theta, names, actuators, torque_scale, effort=None, model_error=0.5,
+                   margin=0.2):
     """Projection boxes ``theta_bounds`` ``(lo, hi)`` of ``(p,)`` and ``p_bounds`` of ``(M,)``.
 
     Each healthy actuator's ideal share of ``theta`` lies between ``theta / m_i`` and

@@ -104,12 +104,13 @@ def robot_limits(name: str, n: int):
     return lower, upper, effort
 
 
-def robot_defaults(robot, dt: float, actuators=None) -> dict:
+def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
     The rule of :mod:`simulate.default_gains` (docs/controller_defaults.md) on the nominal
     model: gains, sigma-modification, the step-ratio limit, saturation at the effort limits
-    and the projection boxes. ``actuators`` overrides the description's counts.
+    and the projection boxes. ``actuators`` overrides the description's counts; ``rule``
+    overrides constants of :data:`simulate.default_gains.RULE`.
 
     Returns
     -------
@@ -122,7 +123,7 @@ def robot_defaults(robot, dt: float, actuators=None) -> dict:
     lower, upper, effort = robot_limits(robot.name, robot.n)
     nominal = robot.make_dynamics(robot.theta_nominal)
     g = default_gains(nominal.mass_matrix, robot.regressor, robot.theta_nominal, acts, dt,
-                      lower, upper, effort)
+                      lower, upper, effort, **rule)
     b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
     out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit")}
     out.update(saturation=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])

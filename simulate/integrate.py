@@ -66,6 +66,8 @@ class SimResult:
         Failure state right after each tick.
     theta_norm : (N, M) ndarray
         ``||theta_hat_ij||`` per actuator.
+    theta_abs : (N, M) ndarray
+        ``max_k |theta_hat_ij,k|`` per actuator.
     p_hat : (N, M) ndarray
     V : (N,) ndarray or None
         Lyapunov function (3.16), when requested.
@@ -75,6 +77,8 @@ class SimResult:
     events : list of FailureEvent
     dt : float
     label : str
+    x_final : (2n,) ndarray
+        State at the end of the run (``t = N dt``), to continue from.
     """
 
     t: np.ndarray
@@ -96,6 +100,8 @@ class SimResult:
     events: list = field(default_factory=list)
     dt: float = 0.0
     label: str = ""
+    theta_abs: Optional[np.ndarray] = None
+    x_final: Optional[np.ndarray] = None
 
 
 def simulate(plant: Plant, controller, trajectory: Callable, events, duration: float,
@@ -150,7 +156,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_des", "qd_des", "e", "r")}
     u_cmd_log, u_act_log = np.empty((N, M)), np.empty((N, M))
     failed_log = np.zeros((N, M), dtype=bool)
-    th_norm, p_log = np.empty((N, M)), np.empty((N, M))
+    th_norm, th_abs, p_log = np.empty((N, M)), np.empty((N, M)), np.empty((N, M))
     V = np.empty(N) if want_V else None
     lam = np.asarray(controller.lam, dtype=float)
     prev_applied = None
@@ -185,6 +191,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         u_act_log[k] = injector.apply(u)
         failed_log[k] = injector.failed
         th_norm[k] = np.linalg.norm(theta_before, axis=1)
+        th_abs[k] = np.abs(theta_before).max(axis=1)
         p_log[k] = p_before
         # integrate over [t, t + dt] on the sub-step grid, split at failure instants
         for s in range(substeps):
@@ -208,4 +215,4 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
                      theta_norm=th_norm, p_hat=p_log, V=V,
                      theta_hat_final=controller.theta_hat, p_hat_final=controller.p_hat,
                      actuators=plant.actuators, events=list(injector.events), dt=dt,
-                     label=label, **logs)
+                     label=label, theta_abs=th_abs, x_final=x, **logs)

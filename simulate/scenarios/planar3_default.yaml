@@ -8,16 +8,9 @@ description: >
 duration: 15.0
 control_rate: 1000      # Hz
 substeps: 4             # RK4 steps per control period (4 kHz plant)
-controller:
-  # Per actuator, joint-major [J1A1, J1A2, J2A1, J2A2, J3A1, J3A2], from
-  # simulate.gains.suggest_gains with kappa = 300 1/s, beta = 1e5 1/s^2, beta_p = 1e5 1/s^2
-  # along this reference: K, Gamma and gamma scale with each joint's effective inertia
-  # (1.55, 0.157, 0.036 kg m^2), so that at 1 kHz the sampled loop stays damped
-  # (dt * max eig(D^-1 sum_j K_ij) = 0.7) and every joint adapts equally fast.
-  lam: 60.0                                    # 1/s
-  K: [233, 233, 23.6, 23.6, 5.37, 5.37]        # N m s/rad
-  Gamma: [3.61, 3.61, 0.712, 0.712, 0.417, 0.417]
-  gamma: [77500, 77500, 7860, 7860, 1790, 1790]
+controller: {}          # every gain and option from the robot's default rule at this rate
+                        # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
+                        # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
 true_parameters: {scale: 1.0}         # the plant uses the nominal parameters
 initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
 trajectory:

@@ -8,15 +8,9 @@ description: >
 duration: 15.0
 control_rate: 1000      # Hz
 substeps: 4             # RK4 steps per control period
-controller:
-  # Per actuator, joint-major [J1A1, J1A2, ..., J6A2], from simulate.gains.suggest_gains with
-  # kappa = 300 1/s, beta = 1e5 1/s^2, beta_p = 1e5 1/s^2 along this reference: the gains scale
-  # with each joint's effective inertia, which drops from ~1.7 kg m^2 (joint 1) to ~4e-5 kg m^2
-  # (joint 6, no motor inertia in this model).
-  lam: 60.0                                                         # 1/s
-  K: [257, 257, 203, 203, 36.7, 36.7, 0.249, 0.249, 0.0951, 0.0951, 0.00589, 0.00589]
-  Gamma: [6.7, 6.7, 7.1, 7.1, 1.67, 1.67, 0.00844, 0.00844, 0.0124, 0.0124, 0.0005, 0.0005]
-  gamma: [85800, 85800, 67500, 67500, 12200, 12200, 83.1, 83.1, 31.7, 31.7, 1.96, 1.96]
+controller: {}          # every gain and option from the robot's default rule at this rate
+                        # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
+                        # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
 true_parameters: {scale: 1.0}
 initial_estimate: {scale: 0.7}
 trajectory:

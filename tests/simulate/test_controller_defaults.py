@@ -24,7 +24,7 @@ def test_default_gains_follow_the_rule():
     # step ratio at the reference motion is s_nom, split half and half
     y2 = np.repeat(g["Y2"], robot.ACTUATORS)
     s = 1e-3 * (np.array(g["Gamma"]) * y2 + np.array(g["gamma"])) * m / (kappa * d_eff)
-    assert np.allclose(s, 0.05)
+    assert np.allclose(s, 0.2)
     assert g["u_max"] == [40.0, 40.0, 20.0, 20.0, np.inf, np.inf]
     # D_eff is the smallest 1 / (D^-1)_ii met: never above the value at any configuration
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):

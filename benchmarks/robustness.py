@@ -1,0 +1,101 @@
+"""``make sweep`` and ``make noise``: the default concurrent controller on every shipped robot.
+
+``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
+[--duration 30]`` prints, per robot, the worst final error without and with failures, the
+number of diverged runs, the peak torque and the largest estimates of the sweep of
+:func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration 3600]
+[--window 600]`` prints the per-window estimate sizes of :func:`simulate.sweep.long_run` at two
+noise levels, with the robustness options on (the defaults) and off. Figures only, never
+pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
+stated simulation assumption (docs/controller_defaults.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+
+from simulate.noise import MeasurementNoise
+from simulate.sweep import format_rows, long_run, summarize, sweep
+
+ROBOTS = ("planar3", "puma560", "arm6", "panda")
+NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
+
+
+def _robot(name: str, tmp: str):
+    """The robot with its generated package (generated here when not under generated/)."""
+    import codegen
+    import derive
+    from codegen.pipeline import generate
+    from simulate.robots import load_robot
+
+    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                        "generated", name)
+    if not os.path.isfile(os.path.join(here, "__init__.py")):
+        here = os.path.join(tmp, name)
+        generate(derive.load(name), here, compile_check=False)
+    sys.modules[f"generated.{name}"] = codegen.load(here)
+    robot = load_robot(name, plant="generated", regressor="generated")
+    acts = tuple(max(2, m) for m in robot.actuators)
+    return robot, acts
+
+
+def run_sweep(args) -> None:
+    cols = ["robot", "failures", "runs", "diverged", "worst_final", "worst_joint",
+            "worst_offset", "peak_u", "theta_abs_max", "p_abs_max"]
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
+        for name in args.robots:
+            robot, acts = _robot(name, tmp)
+            rows += sweep(robot, duration=args.duration, references=args.references,
+                          draws=args.draws, actuators=acts, seed=args.seed)
+            print(format_rows(summarize([r for r in rows if r["robot"] == name]), cols),
+                  flush=True)
+    print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
+          "0.05, 0.1 rad from rest; targets: no failure < 3e-4, failures < 1e-3 rad\n")
+    print(format_rows(summarize(rows), cols))
+
+
+def run_noise(args) -> None:
+    with tempfile.TemporaryDirectory(prefix="noise-") as tmp:
+        for name in args.robots:
+            robot, acts = _robot(name, tmp)
+            for sq, sv in NOISE_LEVELS:
+                for label, over in (("defaults", {}),
+                                    ("off", dict(sigma=0.0, theta_bounds=None,
+                                                 p_bounds=None))):
+                    def make(robot, acts, th0, dt, over=over):
+                        from simulate.sweep import default_controller
+                        return default_controller(robot, acts, th0, dt, **over)
+                    out = long_run(robot, MeasurementNoise(q=sq, qd=sv, seed=1),
+                                   duration=args.duration, window=args.window,
+                                   actuators=acts, make_controller=make)
+                    print(f"{name:8s} noise q {sq:.0e} qd {sv:.0e} options {label:8s} "
+                          f"failure {out['failures']}")
+                    for key in ("theta", "p", "e"):
+                        print(f"    max |{key}| per {args.window:g} s window: "
+                              + " ".join(f"{v:.3g}" for v in out[key]), flush=True)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.robustness", description=__doc__)
+    sub = ap.add_subparsers(dest="what", required=True)
+    s = sub.add_parser("sweep")
+    s.add_argument("--robots", nargs="*", default=list(ROBOTS))
+    s.add_argument("--references", type=int, default=2)
+    s.add_argument("--draws", type=int, default=2)
+    s.add_argument("--duration", type=float, default=30.0)
+    s.add_argument("--seed", type=int, default=0)
+    n = sub.add_parser("noise")
+    n.add_argument("--robots", nargs="*", default=list(ROBOTS))
+    n.add_argument("--duration", type=float, default=3600.0)
+    n.add_argument("--window", type=float, default=600.0)
+    args = ap.parse_args(argv)
+    (run_sweep if args.what == "sweep" else run_noise)(args)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,34 @@
+# Noisy variant of the default planar3 scenario (vertical plane, two actuators per joint).
+# Two stuck-actuator failures on different joints; the controller starts 30 % off the truth.
+name: planar3_noisy
+robot: planar3
+description: >
+  The default scenario with measurement noise on q and q_dot and encoder quantisation.
+  15 s at 1 kHz. Joint 1 actuator 1 sticks at +20 N m from 2 s, joint 3 actuator 2 sticks at
+  -5 N m from 4.5 s. Target: max |e| < 1e-3 rad on every joint over the last 2 s.
+duration: 15.0
+control_rate: 1000      # Hz
+substeps: 4             # RK4 steps per control period (4 kHz plant)
+controller: {}          # every gain and option from the robot's default rule at this rate
+                        # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
+                        # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
+true_parameters: {scale: 1.0}         # the plant uses the nominal parameters
+initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
+trajectory:
+  type: sines
+  offsets: [0.4, 0.6, -0.4]           # rad
+  amplitudes:  [[0.5, 0.2, 0.1], [0.4, 0.2, 0.1], [0.5, 0.2, 0.1]]   # rad
+  frequencies: [[0.21, 0.53, 1.1], [0.29, 0.67, 1.3], [0.37, 0.79, 1.7]]  # Hz
+failures:
+  - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 20.0}    # N m
+  - {joint: 3, actuator: 2, time: 4.5, mode: stuck, value: -5.0}    # N m
+metrics:
+  threshold: 1.0e-3     # rad, re-convergence
+  final_window: 2.0     # s
+  target: 1.0e-3        # rad
+comparison: true
+noise:                  # what an encoder and a velocity estimate give the controller
+  q: 1.0e-5             # rad, standard deviation
+  qd: 1.0e-3            # rad/s
+  quantum: 6.0e-6       # rad, a 2^20-count encoder
+  seed: 1

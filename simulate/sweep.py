@@ -1,0 +1,242 @@
+"""Robustness sweep and long noisy runs of the default concurrent controller.
+
+:func:`sweep` (issue "a sampled loop that cannot run away"): for one robot, default gains at
+the control period, ``theta0 = 0.7 theta``, random references inside the joint ranges, random
+failure draws (stuck actuators on distinct joints, stuck torque up to ``stuck_fraction`` of the
+joint's peak gravity torque over its range, at random times), initial offsets per joint from
+rest. :func:`long_run` (parameter drift under noise): long runs with measurement noise, the
+estimates' sizes per window. Both return plain rows; :func:`format_rows` prints them.
+``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
+tests/simulate/test_sweep.py a short one. See docs/controller_defaults.md.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from .controllers import NumpyConcurrentController
+from .failures import FailureEvent
+from .gains import robot_defaults, robot_limits
+from .integrate import simulate
+from .noise import MeasurementNoise
+from .plant import Plant
+from .trajectories import SumOfSines
+
+__all__ = ["random_reference", "peak_gravity", "random_failures", "sweep", "long_run",
+           "summarize", "format_rows", "default_controller"]
+
+
+def _ranges(robot):
+    lower, upper, _ = robot_limits(robot.name, robot.n)
+    lo = np.where(np.isfinite(lower), lower, -np.pi)
+    hi = np.where(np.isfinite(upper), upper, np.pi)
+    return lo, hi
+
+
+def random_reference(robot, rng, amplitude: float = 0.5) -> SumOfSines:
+    """Three sines per joint around the middle of its range, within 30 % of its half-span
+    (at most ``amplitude`` rad or m in all), frequencies 0.15-1.2 Hz, random phases."""
+    lo, hi = _ranges(robot)
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    amp = np.minimum(0.3 * half, amplitude)[:, None] * np.array([0.55, 0.3, 0.15])
+    return SumOfSines(mid, amp, rng.uniform(0.15, 1.2, amp.shape),
+                      rng.uniform(0, 2 * np.pi, amp.shape))
+
+
+def peak_gravity(robot, samples: int = 200, seed: int = 0) -> np.ndarray:
+    """Per-joint ``max |g_i(q)|`` over configurations drawn in the joint ranges (N m or N)."""
+    lo, hi = _ranges(robot)
+    z = np.zeros(robot.n)
+    Q = np.random.default_rng(seed).uniform(lo, hi, (samples, robot.n))
+    return np.max([np.abs(robot.regressor(q, z, z, z) @ robot.theta_nominal) for q in Q],
+                  axis=0)
+
+
+def random_failures(robot, actuators, rng, count: int, t_range, stuck_fraction: float = 0.5,
+                    g_peak=None) -> list:
+    """``count`` stuck actuators on distinct joints with at least two actuators."""
+    g_peak = peak_gravity(robot) if g_peak is None else g_peak
+    joints = [i for i, m in enumerate(actuators) if m >= 2]
+    chosen = rng.choice(joints, size=min(count, len(joints)), replace=False)
+    return [FailureEvent(joint=int(i) + 1, actuator=int(rng.integers(1, actuators[i] + 1)),
+                         time=float(rng.uniform(*t_range)), mode="stuck",
+                         value=float(rng.uniform(-stuck_fraction, stuck_fraction) * g_peak[i]))
+            for i in sorted(chosen)]
+
+
+def default_controller(robot, actuators, theta0, dt, **over):
+    """:class:`NumpyConcurrentController` with the robot's defaults (``over`` overrides)."""
+    opts = robot_defaults(robot, dt, actuators)
+    opts.pop("rule")
+    opts.update(over)
+    return NumpyConcurrentController(robot.regressor, actuators, theta0, dt, **opts)
+
+
+def _one(robot, plant, actuators, make_controller, traj, events, duration, dt, substeps,
+         offset, window, noise=None):
+    ctrl = make_controller(robot, actuators, 0.7 * robot.theta_nominal, dt)
+    q0, _, _ = traj(0.0)
+    x0 = np.concatenate([q0 + offset, np.zeros(robot.n)])
+    t0 = time.perf_counter()
+    with np.errstate(all="ignore"):
+        res = simulate(plant, ctrl, traj, events, duration, dt, substeps, x0=x0, noise=noise)
+    last = res.t >= res.t[-1] + dt - window - 1e-12
+    finite = bool(np.all(np.isfinite(res.e)) and np.all(np.isfinite(res.theta_hat_final)))
+    err = np.abs(res.e[last]).max(axis=0) if finite else np.full(robot.n, np.inf)
+    return res, {"final_max": float(err.max()), "worst_joint": int(np.argmax(err)) + 1,
+                 "finite": finite, "peak_u": float(np.nanmax(np.abs(res.u_cmd))),
+                 "theta_abs_max": float(np.nanmax(np.abs(res.theta_hat_final))),
+                 "theta_norm_max": float(np.nanmax(res.theta_norm)),
+                 "p_abs_max": float(np.nanmax(np.abs(res.p_hat))),
+                 "seconds": time.perf_counter() - t0}
+
+
+def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
+          draws: int = 2, offsets: Sequence[float] = (0.0, 0.01, 0.05, 0.1),
+          failures: int = 3, stuck_fraction: float = 0.5, actuators=None, substeps: int = 2,
+          seed: int = 0, window: float = 2.0, make_controller: Optional[Callable] = None,
+          progress: Optional[Callable] = None) -> list:
+    """Rows of the sweep, one per (reference, failure draw or none, offset).
+
+    Parameters
+    ----------
+    robot : RobotModel
+    dt, duration : float
+        Control period and run length (s).
+    references, draws : int
+        Random references, and random failure draws per reference (plus one run without).
+    offsets : sequence of float
+        Initial offset added to every joint (rad or m), from rest.
+    failures : int
+        Stuck actuators per draw, on distinct joints; at random times in the first half of
+        the run (``[1, duration / 2]`` s), so that the last ``window`` seconds measure the
+        state after re-convergence.
+    actuators : sequence of int, optional
+        Overrides the description's actuator counts (a simulation assumption).
+    make_controller : callable, optional
+        ``(robot, actuators, theta0, dt) -> controller``; default :func:`default_controller`.
+    progress : callable, optional
+        Called with each finished row.
+
+    Returns
+    -------
+    list of dict
+        ``robot, reference, failures (list), offset, final_max, worst_joint, finite, peak_u,
+        theta_abs_max, theta_norm_max, p_abs_max, seconds``.
+    """
+    acts = tuple(robot.actuators if actuators is None else actuators)
+    robot = dataclasses.replace(robot, actuators=acts)
+    plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
+    make_controller = make_controller or default_controller
+    rng = np.random.default_rng(seed)
+    g_peak = peak_gravity(robot)
+    rows = []
+    for k in range(references):
+        traj = random_reference(robot, rng)
+        sets = [[]] + [random_failures(robot, acts, rng, failures,
+                                       (1.0, 0.5 * duration), stuck_fraction, g_peak)
+                       for _ in range(draws)]
+        for events in sets:
+            for off in offsets:
+                _, row = _one(robot, plant, acts, make_controller, traj, events, duration, dt,
+                              substeps, off, window)
+                row.update(robot=robot.name, reference=k, offset=float(off),
+                           failures=[(e.joint, e.actuator, round(e.time, 2), round(e.value, 3))
+                                     for e in events])
+                rows.append(row)
+                if progress is not None:
+                    progress(row)
+    return rows
+
+
+def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: float = 600.0,
+             dt: float = 1e-3, failures=None, actuators=None, substeps: int = 1,
+             make_controller: Optional[Callable] = None, seed: int = 0) -> dict:
+    """One long noisy run: per window, ``max |theta_hat|``, ``max |p_hat|`` and ``max |e|``.
+
+    Parameters
+    ----------
+    robot : RobotModel
+    noise : MeasurementNoise
+    duration, window : float
+        Run length and window length (s).
+    failures : list of FailureEvent, optional
+        Default: one stuck actuator on the joint of largest gravity torque at 2 s, stuck at
+        0.3 times that torque.
+    make_controller : callable, optional
+        As for :func:`sweep`.
+
+    Returns
+    -------
+    dict
+        ``theta`` (max abs entry of any theta_hat_ij), ``p`` (max abs p_hat_ij), ``e`` (max
+        abs tracking error), each a list with one value per window, plus ``failures``.
+    """
+    acts = tuple(robot.actuators if actuators is None else actuators)
+    robot = dataclasses.replace(robot, actuators=acts)
+    plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
+    if failures is None:
+        g = peak_gravity(robot)
+        i = int(np.argmax(np.where(np.asarray(acts) >= 2, g, -1.0)))
+        failures = [FailureEvent(joint=i + 1, actuator=1, time=2.0, mode="stuck",
+                                 value=float(0.3 * g[i]))]
+    traj = random_reference(robot, np.random.default_rng(seed))
+    ctrl = (make_controller or default_controller)(robot, acts, 0.7 * robot.theta_nominal, dt)
+    out = {"theta": [], "p": [], "e": [], "failures": [e.as_dict() for e in failures]}
+    q0, qd0, _ = traj(0.0)
+    x = np.concatenate([q0, qd0])
+    for w in range(int(round(duration / window))):
+        t0 = w * window
+        evs = [dataclasses.replace(e, time=max(e.time - t0, 0.0)) for e in failures]
+        wnoise = dataclasses.replace(noise, seed=noise.seed + w)
+        with np.errstate(all="ignore"):
+            res = simulate(plant, ctrl, lambda t, t0=t0: traj(t + t0), evs, window, dt,
+                           substeps, x0=x, noise=wnoise)
+        out["theta"].append(float(np.nanmax(res.theta_abs)))
+        out["p"].append(float(np.nanmax(np.abs(res.p_hat))))
+        out["e"].append(float(np.nanmax(np.abs(res.e))))
+        x = res.x_final
+        if not np.all(np.isfinite(x)):
+            break
+    return out
+
+
+def summarize(rows) -> list:
+    """Per robot and case (no failure / failures): runs, diverged, worst final error with its
+    joint and offset, peak torque, largest estimates."""
+    out = []
+    for name in dict.fromkeys(r["robot"] for r in rows):
+        for case, pick in (("none", lambda r: not r["failures"]),
+                           ("stuck", lambda r: bool(r["failures"]))):
+            sel = [r for r in rows if r["robot"] == name and pick(r)]
+            if not sel:
+                continue
+            worst = max(sel, key=lambda r: r["final_max"])
+            out.append({"robot": name, "failures": case, "runs": len(sel),
+                        "diverged": sum(not r["finite"] for r in sel),
+                        "worst_final": worst["final_max"], "worst_joint": worst["worst_joint"],
+                        "worst_offset": worst["offset"],
+                        "worst_draw": worst["failures"],
+                        "peak_u": max(r["peak_u"] for r in sel),
+                        "theta_abs_max": max(r["theta_abs_max"] for r in sel),
+                        "p_abs_max": max(r["p_abs_max"] for r in sel)})
+    return out
+
+
+def format_rows(rows, columns: Sequence[str]) -> str:
+    """A plain-text table of ``rows`` (dicts) with the given columns."""
+    def fmt(v):
+        if isinstance(v, float):
+            return f"{v:.3g}"
+        return str(v)
+    cells = [[fmt(r.get(c, "")) for c in columns] for r in rows]
+    widths = [max(len(c), *(len(x[i]) for x in cells)) if cells else len(c)
+              for i, c in enumerate(columns)]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(columns, widths))]
+    lines.append("-" * len(lines[0]))
+    lines += ["  ".join(x.ljust(w) for x, w in zip(row, widths)) for row in cells]
+    return "\n".join(lines)
