@@ -7,18 +7,18 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     duration: 15.0               # s [10]
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
-    controller:                  # NumpyConcurrentController keyword arguments; a key left
-                                 # out takes the robot's default (docs/controller_defaults.md),
+    controller:                  # gains and options (docs/algorithms.md); a key left out
+                                 # takes the robot's default (docs/controller_defaults.md),
                                  # an explicit null switches an option off
       lam: 20                    # 1/s, scalar or one per joint
       K: 100                     # scalar or one per actuator (joint-major)
       Gamma: 300                 # scalar, per parameter (p), or one per actuator
       gamma: 3000                # scalar or one per actuator
       theta_bounds: null         # [lo, hi] projection box (scalars or per parameter)
-      p_bounds: null             # [lo, hi]
+      p_bounds: null             # [lo, hi], independent of theta_bounds
       sigma: 0.0
       deadzone: 0.0              # rad/s on r
-      saturation: null           # N m, scalar or one per actuator
+      u_max: null                # N m, torque saturation, scalar or one per actuator
     noise:                       # measurement noise, see simulate.noise [none]
       q: 1.0e-5                  # rad, standard deviation on q
       qd: 1.0e-3                 # rad/s, on q_dot
@@ -60,7 +60,7 @@ _TOP = {"name", "robot", "duration", "control_rate", "substeps", "controller",
         "true_parameters", "initial_estimate", "trajectory", "initial_error", "failures",
         "metrics", "comparison", "backends", "description", "noise"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
-               "saturation"}
+               "u_max"}
 
 SCENARIO_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
 
