@@ -134,12 +134,15 @@ PARAMETERS = (
                  "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,
                  "", "project_theta", _INF),
-    LawParameter("p_min", "scalar", "lower bound of every p_hat_ij", "N m | N", -_INF,
+    LawParameter("p_min", "actuator", "lower bound of p_hat_ij", "N m | N", -_INF,
                  "", "project_p", -_INF),
-    LawParameter("p_max", "scalar", "upper bound of every p_hat_ij", "N m | N", _INF,
+    LawParameter("p_max", "actuator", "upper bound of p_hat_ij", "N m | N", _INF,
                  "", "project_p", _INF),
-    LawParameter("u_max", "actuator", "torque saturation |u_ij| <= u_max", "N m | N", _INF,
-                 "positive", "saturate", _INF),
+    LawParameter("u_max", "actuator", "torque saturation |u_ij| <= u_max, with anti-windup",
+                 "N m | N", _INF, "positive", "saturate", _INF),
+    LawParameter("step_limit", "scalar",
+                 "cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij", "1", _INF,
+                 "positive", "limit_step", _INF),
     LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
 )
 
@@ -162,7 +165,7 @@ OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | 
 #: Intermediate quantities of the kernels: ``(name, size)``; ``y`` is row ``joint_of[a]`` of
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
 INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
-                ("Y_theta", "actuator"))
+                ("Y_theta", "actuator"), ("YGY", "actuator"), ("h", "actuator"))
 
 
 #: What one discrete step keeps: ``{output: where it goes}`` (a state, or the ``r`` and ``u``
@@ -209,15 +212,31 @@ def _kernels() -> tuple:
                                                          evaluate=False)),
                              (s["r"], True), evaluate=False)),
     ))
-    dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),))
+    dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),
+                                   ("YGY", sp.Mul(s["Gamma"], s["y"], s["y"],
+                                                  evaluate=False))))
+    ratio, u_raw = sym("ratio"), sym("u_raw")
+    # anti-windup: no integration while the unsaturated command is beyond its limit and r_i
+    # has the sign that pushes it further out (u_max = inf when saturation is off)
+    high = sp.And(sp.GreaterThan(u_raw, s["u_max"], evaluate=False),
+                  sp.StrictLessThan(s["r"], 0, evaluate=False), evaluate=False)
+    low = sp.And(sp.LessThan(u_raw, -s["u_max"], evaluate=False),
+                 sp.StrictGreaterThan(s["r"], 0, evaluate=False), evaluate=False)
     actuator = Kernel("actuator", (
         *_clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
         ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"])),
-        *_clip("p_next", s["p_hat"] + s["dt"] * s["dp"], s["p_min"], s["p_max"]),
+        # step-ratio limit of the sampled update (docs/controller_defaults.md): the Euler step
+        # is dt * min(1, step_limit / ratio); step_limit = inf leaves it dt
+        ("ratio", s["dt"] * (s["YGY"] + s["gamma"]) / s["K"]),
+        ("h", sp.Piecewise((sp.Integer(0), high), (sp.Integer(0), low),
+                           (s["dt"] * s["step_limit"] / ratio,
+                            sp.StrictGreaterThan(ratio, s["step_limit"], evaluate=False)),
+                           (s["dt"], True), evaluate=False)),
+        *_clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
         ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])),
-        *_clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"], s["theta_min"],
+        *_clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),
     ))
     return joint, dot, actuator, estimate

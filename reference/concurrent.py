@@ -15,7 +15,14 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. :meth:`~NumpyConcurrentController.step`
 returns the command at the current estimates, then advances them by one forward-Euler step
-of ``dt`` and clips them to the projection boxes; :meth:`~NumpyConcurrentController.rhs` gives
+of length ``h_ij`` and clips them to the projection boxes, with ``h_ij = dt`` unless
+
+- the step-ratio limit is on: ``h_ij = dt min(1, s_max / s_ij)``,
+  ``s_ij = dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij`` (docs/controller_defaults.md);
+- the actuator is saturated outward: ``h_ij = 0`` while the unsaturated command is
+  ``>= u_max`` with ``r_i < 0`` or ``<= -u_max`` with ``r_i > 0`` (anti-windup);
+
+ :meth:`~NumpyConcurrentController.rhs` gives
 the continuous-time right-hand side without changing them.
 """
 
@@ -134,12 +141,14 @@ class NumpyConcurrentController:
     deadzone : float
         No adaptation on joint ``i`` while ``|r_i| <= deadzone``; 0 disables it.
     u_max : float or (M,) array_like, optional
-        Per-actuator command limit ``|u_ij| <= u_max``.
+        Per-actuator command limit ``|u_ij| <= u_max``, with anti-windup.
+    step_limit : float, optional
+        ``s_max > 0``, the cap of the step ratio of the sampled update; ``None`` disables it.
     """
 
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
-                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -165,6 +174,9 @@ class NumpyConcurrentController:
         self.sigma = float(sigma)
         self.deadzone = float(deadzone)
         self.u_max = None if u_max is None else _per_actuator(u_max, M, "u_max")
+        if step_limit is not None and not step_limit > 0:
+            raise ValueError(f"step_limit must be positive (None: off), got {step_limit}")
+        self.step_limit = None if step_limit is None else float(step_limit)
         self.reset()
 
     # -- state ---------------------------------------------------------------------------------
@@ -190,12 +202,32 @@ class NumpyConcurrentController:
         Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
         return Y, r
 
-    def _command(self, Y, r):
+    def _unsaturated(self, Y, r):
         Yj = Y[self.joint_of]
-        u = np.einsum("mp,mp->m", Yj, self._theta) + self._p - self.K * r[self.joint_of]
+        return np.einsum("mp,mp->m", Yj, self._theta) + self._p - self.K * r[self.joint_of]
+
+    def _command(self, Y, r):
+        u = self._unsaturated(Y, r)
         if self.u_max is not None:
             u = np.clip(u, -self.u_max, self.u_max)
         return u
+
+    def step_lengths(self, Y, r) -> np.ndarray:
+        """``h_ij`` ``(M,)``: the Euler step of each actuator's estimates (s)."""
+        h = np.full(self.n_act, self.dt)
+        if self.step_limit is not None:
+            Yj = Y[self.joint_of]
+            if self.Gamma.ndim == 2:
+                ygy = np.einsum("mp,mp->m", self.Gamma, Yj * Yj)
+            else:
+                ygy = np.einsum("mp,mpk,mk->m", Yj, self.Gamma, Yj)
+            s = self.dt * (ygy + self.gamma) / self.K
+            h = np.where(s > self.step_limit, self.dt * self.step_limit / s, h)
+        if self.u_max is not None:
+            u, ri = self._unsaturated(Y, r), r[self.joint_of]
+            out = ((u >= self.u_max) & (ri < 0)) | ((u <= -self.u_max) & (ri > 0))
+            h = np.where(out, 0.0, h)
+        return h
 
     def _rates(self, Y, r):
         ra = r[self.joint_of].copy()
@@ -236,8 +268,9 @@ class NumpyConcurrentController:
         Y, r = self._evaluate(q, qd, q_ref, qd_ref, qdd_ref)
         u = self._command(Y, r)
         th_dot, p_dot = self._rates(Y, r)
-        self._theta = self._theta + self.dt * th_dot
-        self._p = self._p + self.dt * p_dot
+        h = self.step_lengths(Y, r)
+        self._theta = self._theta + h[:, None] * th_dot
+        self._p = self._p + h * p_dot
         if self.theta_bounds is not None:
             self._theta = np.clip(self._theta, *self.theta_bounds)
         if self.p_bounds is not None:

@@ -115,9 +115,10 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     Returns
     -------
     dict
-        Keyword arguments of :class:`~simulate.controllers.NumpyConcurrentController`
-        (``lam``, ``K``, ``Gamma``, ``gamma``, ``sigma``, ``step_limit``, ``saturation``,
-        ``theta_bounds``, ``p_bounds``), plus ``"rule"``: the model figures used.
+        Keyword arguments of :class:`~simulate.controllers.NumpyConcurrentController` and of
+        the generated ``ConcurrentController`` (``lam``, ``K``, ``Gamma``, ``gamma``,
+        ``sigma``, ``step_limit``, ``u_max``, ``theta_bounds``, ``p_bounds``), plus
+        ``"rule"``: the model figures used.
     """
     acts = tuple(robot.actuators if actuators is None else actuators)
     lower, upper, effort = robot_limits(robot.name, robot.n)
@@ -126,6 +127,6 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
                       lower, upper, effort, **rule)
     b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
     out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit")}
-    out.update(saturation=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
+    out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
     out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa")}
     return out

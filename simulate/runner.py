@@ -16,6 +16,7 @@ import numpy as np
 
 from .controllers import FixedController, NumpyConcurrentController, gain_matrix
 from .errors import ScenarioError
+from .gains import robot_defaults
 from .integrate import SimResult, simulate
 from .metrics import compute_metrics, to_jsonable
 from .plant import Plant
@@ -43,6 +44,10 @@ class RunSetup:
     trajectory : callable
     events : list of FailureEvent
     x0 : (2n,) ndarray
+    gains : dict
+        Controller gains and options: the robot's defaults at the scenario's rate
+        (:func:`simulate.gains.robot_defaults`, docs/controller_defaults.md) with the
+        scenario's ``controller`` keys overriding them.
     """
 
     scenario: Scenario
@@ -53,6 +58,7 @@ class RunSetup:
     trajectory: object
     events: list
     x0: np.ndarray
+    gains: Optional[dict] = None
 
     def adaptive(self, impl: str = "auto"):
         """A fresh adaptive controller with the scenario's gains.
@@ -68,23 +74,28 @@ class RunSetup:
         if impl == "auto":
             try:
                 return generated_controller(self.robot.name, self.robot.actuators,
-                                            self.theta0, sc.dt, sc.controller)
+                                            self.theta0, sc.dt, self.options)
             except (LookupError, ValueError):
                 impl = "numpy"
         try:
             if impl == "numpy":
                 return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
-                                                 self.theta0, sc.dt, **sc.controller)
+                                                 self.theta0, sc.dt, **self.options)
             if impl == "generated":
                 return generated_controller(self.robot.name, self.robot.actuators,
-                                            self.theta0, sc.dt, sc.controller)
+                                            self.theta0, sc.dt, self.options)
         except ValueError as exc:
             raise ScenarioError(sc.source, "controller", str(exc)) from exc
         raise ValueError(f"controller implementation {impl!r} is not 'numpy' or 'generated'")
 
+    @property
+    def options(self) -> dict:
+        """The controller options in use (:attr:`gains`, or the scenario's own)."""
+        return self.gains if self.gains is not None else self.scenario.controller
+
     def fixed(self) -> FixedController:
         """The non-adaptive comparison controller (same ``theta0``, ``lam``, ``K``)."""
-        c = self.scenario.controller
+        c = self.options
         kw = {k: c[k] for k in ("lam", "K", "u_max") if c.get(k) is not None}
         return FixedController(self.robot.regressor, self.robot.actuators, self.theta0, **kw)
 
@@ -144,8 +155,11 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             raise ScenarioError(sc.source, "initial_error",
                                 f"has {err.size} entries, the robot has {robot.n} joints")
         q0 = q0 + err
+    gains = robot_defaults(robot, sc.dt)
+    gains.pop("rule")
+    gains.update(sc.controller)
     return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
-                    np.concatenate([q0, qd0]))
+                    np.concatenate([q0, qd0]), gains)
 
 
 def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "",
@@ -203,7 +217,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
            "actuators": list(setup.robot.actuators),
            "backends": {"plant": setup.robot.plant_backend,
                         "regressor": setup.robot.regressor_backend},
-           "controller": sc.controller,
+           "controller": setup.gains,
            "controller_impl": ("numpy" if isinstance(ctrl, NumpyConcurrentController)
                                else "generated"),
            "duration_s": sc.duration, "dt_s": sc.dt,

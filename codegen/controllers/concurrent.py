@@ -128,7 +128,12 @@ def concurrent_context(law, robot: str) -> dict:
     for mode in ("step", "rhs"):
         stores = _stores(law, mode)
         base = _c_base(law, stores)
-        modes[mode] = {k.domain: c_kernel(k, sizes, base, stores) for k in law.kernels}
+        modes[mode], outer = {}, ()
+        for k in law.kernels:  # the estimate loop is nested in the actuator kernel's block
+            modes[mode][k.domain] = c_kernel(k, sizes, base, stores,
+                                             outer if k.domain == "estimate" else ())
+            if k.domain == "actuator":
+                outer = [tmp[:-1] for tmp, _, _ in modes[mode][k.domain]]
         modes[mode]["locals"] = _locals(law, mode, stores, count)
         used = symbols_used(law.kernels, stores)
         modes[mode]["switched"] = [p_ for p_ in params if p_["switch"] and p_["name"] in used]

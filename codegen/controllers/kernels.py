@@ -65,7 +65,7 @@ def symbols_used(kernels, stores) -> set:
     return {x.name for k in kernels for _, e in kept(k, stores) for x in e.free_symbols}
 
 
-def c_kernel(kernel, sizes: dict, base: dict, stores: dict) -> list:
+def c_kernel(kernel, sizes: dict, base: dict, stores: dict, scope=()) -> list:
     """``[(local name, C lvalue, C expression)]`` of one kernel.
 
     Each output is computed into a local ``const double <name>_`` first (later formulas of
@@ -82,9 +82,14 @@ def c_kernel(kernel, sizes: dict, base: dict, stores: dict) -> list:
         ``"u"``, ...); scalars map to a value expression (``"g->sigma"``).
     stores : dict
         ``{output name: C array it is stored to}``; outputs not listed stay local.
+    scope : iterable of str
+        Outputs of an enclosing kernel whose locals ``<name>_`` are in scope (the actuator
+        kernel around the estimate loop): read from the local, not from the array that is
+        stored only after the loop.
     """
     keep = kept(kernel, stores)
     access = {name: base.get(name, name) + _C_INDEX[kind] for name, kind in sizes.items()}
+    access.update({name: f"{name}_" for name in scope})
     out = []
     for name, expr in keep:
         code = _one_line(_CPrinter(access).doprint(expr))

@@ -12,9 +12,10 @@ static const int joint_of[NA] = { 0, 0, 1, 1, 2, 2 };
 static const int m_of[NA] = { 2, 2, 2, 2, 2, 2 };
 static const double off_theta_min[30] = { -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY };
 static const double off_theta_max[30] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
-static const double off_p_min[1] = { -INFINITY };
-static const double off_p_max[1] = { INFINITY };
+static const double off_p_min[6] = { -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY, -INFINITY };
+static const double off_p_max[6] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
 static const double off_u_max[6] = { INFINITY, INFINITY, INFINITY, INFINITY, INFINITY, INFINITY };
+static const double off_step_limit[1] = { INFINITY };
 
 long planar3_concurrent_state_size(void) { return (long)sizeof(planar3_concurrent_state); }
 
@@ -39,6 +40,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(&g->sigma, 1, 1, 1, 0)) return -1;
     if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
     if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
+    if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
     if (violates(&g->dt, 1, 1, 1, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
@@ -57,10 +59,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const planar3_concurrent_gains *g = &s->g;
     const double *theta_min = g->project_theta ? g->theta_min : off_theta_min;
     const double *theta_max = g->project_theta ? g->theta_max : off_theta_max;
-    const double *p_min = g->project_p ? &g->p_min : off_p_min;
-    const double *p_max = g->project_p ? &g->p_max : off_p_max;
+    const double *p_min = g->project_p ? g->p_min : off_p_min;
+    const double *p_max = g->project_p ? g->p_max : off_p_max;
     const double *u_max = g->saturate ? g->u_max : off_u_max;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], Y[NJ * NP];
+    const double *step_limit = g->limit_step ? &g->step_limit : off_step_limit;
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
@@ -84,21 +87,29 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             Y_theta[a] = Y_theta_;
         }
         {
+            double YGY_ = 0.0;
+            for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
+            YGY[a] = YGY_;
+        }
+        {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((p_next_raw_ < p_min[0]) ? (p_min[0]) : (p_next_raw_));
-            const double p_next_ = ((p_next_lo_ > p_max[0]) ? (p_max[0]) : (p_next_lo_));
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((u_raw_ >= u_max[a] && s->r[i] < 0) ? (0) : ((u_raw_ <= -u_max[a] && s->r[i] > 0) ? (0) : ((ratio_ > step_limit[0]) ? (g->dt*step_limit[0]/ratio_) : (g->dt))));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((p_next_raw_ < p_min[a]) ? (p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((p_next_lo_ > p_max[a]) ? (p_max[a]) : (p_next_lo_));
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
-                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_raw_ = dtheta_*h_ + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((theta_next_raw_ < theta_min[k]) ? (theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((theta_next_lo_ > theta_max[k]) ? (theta_max[k]) : (theta_next_lo_));
                 s->theta_hat[a * NP + k] = theta_next_;
             }
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         }
 }
@@ -111,7 +122,8 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
     const double *u_max = g->saturate ? g->u_max : off_u_max;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
+    const double *step_limit = g->limit_step ? &g->step_limit : off_step_limit;
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
@@ -135,16 +147,24 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             Y_theta[a] = Y_theta_;
         }
         {
+            double YGY_ = 0.0;
+            for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
+            YGY[a] = YGY_;
+        }
+        {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((u_raw_ >= u_max[a] && r[i] < 0) ? (0) : ((u_raw_ <= -u_max[a] && r[i] > 0) ? (0) : ((ratio_ > step_limit[0]) ? (g->dt*step_limit[0]/ratio_) : (g->dt))));
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
             u[a] = u_;
             dp[a] = dp_;
+            h[a] = h_;
         }
         for (k = np; k < NP; ++k) dtheta[a * NP + k] = 0.0;  /* entries not estimated */
 }

@@ -36,6 +36,7 @@ typedef struct {
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
     int saturate;  /* 0: off; on: uses u_max */
+    int limit_step;  /* 0: off; on: uses step_limit */
     double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda e, 1/s, > 0 */
     double K[PLANAR3_CC_NA];  /* feedback gain K_ij, N m s/rad | N s/m, > 0 */
     double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
@@ -44,9 +45,10 @@ typedef struct {
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
-    double p_min;  /* lower bound of every p_hat_ij, N m | N */
-    double p_max;  /* upper bound of every p_hat_ij, N m | N */
-    double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, N m | N, > 0 */
+    double p_min[PLANAR3_CC_NA];  /* lower bound of p_hat_ij, N m | N */
+    double p_max[PLANAR3_CC_NA];  /* upper bound of p_hat_ij, N m | N */
+    double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, with anti-windup, N m | N, > 0 */
+    double step_limit;  /* cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij, 1, > 0 */
     double dt;  /* control period (forward-Euler step), s, > 0 */
 } planar3_concurrent_gains;
 

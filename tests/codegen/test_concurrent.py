@@ -74,7 +74,7 @@ def _every_option(theta0):
     lo = -np.abs(theta0) - 0.02
     hi = np.abs(theta0) + 0.02
     return {"sigma": 0.05, "deadzone": 0.4, "theta_bounds": (lo, hi), "p_bounds": (-0.5, 0.4),
-            "u_max": 6.0}
+            "u_max": 6.0, "step_limit": 0.004}
 
 
 def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
@@ -96,7 +96,7 @@ def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
 
 def _agree(c, r, steps, seed):
     """Step both along a trajectory; return how often each option was active."""
-    active = {"deadzone": 0, "saturation": 0}
+    active = {"deadzone": 0, "saturation": 0, "step_limit": 0, "windup": 0}
     for state in _trajectory(len(r.actuators), steps, seed):
         u_c, dth_c, dp_c = c.rhs(*state)
         u_r, dth_r, dp_r = r.rhs(*state)
@@ -107,6 +107,10 @@ def _agree(c, r, steps, seed):
         active["deadzone"] += int(np.any(np.abs(r_i) <= r.deadzone))
         if r.u_max is not None:
             active["saturation"] += int(np.any(np.abs(u_r) == r.u_max))
+        Y, rr = r._evaluate(*state)
+        h = r.step_lengths(Y, rr)
+        active["windup"] += int(np.any(h == 0))
+        active["step_limit"] += int(np.any((h > 0) & (h < r.dt)))
         np.testing.assert_allclose(c.step(*state), u_r, rtol=1e-10, atol=1e-10)
         r.step(*state)
         np.testing.assert_allclose(c.theta_hat, r.theta_hat, rtol=1e-10, atol=1e-13)
@@ -119,6 +123,7 @@ def _agree(c, r, steps, seed):
     {"sigma": 0.05},
     {"deadzone": 0.4},
     {"u_max": 6.0},
+    {"step_limit": 0.004},
     "every",
 ])
 def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
@@ -130,7 +135,9 @@ def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
     if "deadzone" in options:
         assert active["deadzone"] > 0
     if "u_max" in options:
-        assert active["saturation"] > 0
+        assert active["saturation"] > 0 and active["windup"] > 0
+    if "step_limit" in options:
+        assert active["step_limit"] > 0
 
 
 def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_regressor):
@@ -139,13 +146,15 @@ def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_regress
     assert c.backend == "casadi"
     active = _agree(c, r, 30, seed=5)
     assert active["deadzone"] > 0 and active["saturation"] > 0
+    assert active["windup"] > 0 and active["step_limit"] > 0
 
 
 @pytest.mark.parametrize("use_base", [False, True])
 def test_c_and_fallback_agree_bit_for_bit_in_spirit(pkg, fallback_pkg, ref_regressor,
                                                     use_base):
     """C and the fallback evaluate the same law: agreement far below the oracle tolerance."""
-    options = {"sigma": 0.02, "deadzone": 0.3, "p_bounds": (-0.5, 0.5), "u_max": 8.0}
+    options = {"sigma": 0.02, "deadzone": 0.3, "p_bounds": (-0.5, 0.5), "u_max": 8.0,
+               "step_limit": 0.004}
     c, _ = _controllers(pkg, ref_regressor, options, use_base=use_base)
     f, _ = _controllers(fallback_pkg, ref_regressor, options, use_base=use_base)
     for state in _trajectory(pkg.N_JOINTS, 30, seed=6):

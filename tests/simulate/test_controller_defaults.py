@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import generated.planar3 as robot
+from simulate.controllers import NumpyConcurrentController
 from simulate.default_gains import default_bounds, default_gains
 from simulate.noise import MeasurementNoise
 
@@ -41,6 +42,82 @@ def test_default_bounds_contain_every_ideal_share():
     for share in (robot.THETA / 2, robot.THETA):
         assert np.all(lo <= share) and np.all(share <= hi)
     assert np.all(lo[[0, 10, 20]] == 0)  # masses stay non-negative
+
+
+def _controllers(**opts):
+    g = _gains()
+    kw = dict(lam=g["lam"], K=g["K"], Gamma=g["Gamma"], gamma=g["gamma"], sigma=1e-3)
+    lo, hi = default_bounds(robot.THETA, robot.PARAM_NAMES, robot.ACTUATORS,
+                            g["torque_scale"])["theta_bounds"]
+    pb = (-np.full(6, 30.0), np.full(6, 30.0))
+    ref = NumpyConcurrentController(robot.regressor, robot.ACTUATORS, 0.7 * robot.THETA, 1e-3,
+                                    theta_bounds=(lo, hi), p_bounds=pb, **kw, **opts)
+    kw["Gamma"] = np.asarray(kw["Gamma"])[:, None]
+    gen = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=1e-3, theta_bounds=(lo, hi),
+                                     p_bounds=pb, **kw, **opts)
+    return ref, gen
+
+
+@pytest.mark.parametrize("opts", [dict(step_limit=0.1), dict(step_limit=0.1, u_max=15.0),
+                                  dict(u_max=5.0)])
+def test_generated_controller_matches_the_oracle_with_the_new_options(opts):
+    ref, gen = _controllers(**dict(opts))
+    rng = np.random.default_rng(0)
+    limited = wound = False
+    for k in range(200):
+        q, qd = rng.uniform(-1, 1, 3), rng.uniform(-3, 3, 3)
+        sig = (rng.uniform(-1, 1, 3), rng.uniform(-1, 1, 3), rng.uniform(-30, 30, 3))
+        th0 = ref.theta_hat
+        Y, r = ref._evaluate(q, qd, *sig)
+        sc = ref.step_lengths(Y, r) / ref.dt
+        u_ref = ref.step(q, qd, *sig)
+        u_gen = gen.step(q, qd, *sig)
+        assert np.allclose(u_gen, u_ref, rtol=1e-9, atol=1e-9)
+        assert np.allclose(gen.theta_hat, ref.theta_hat, rtol=1e-9, atol=1e-12)
+        assert np.allclose(gen.p_hat, ref.p_hat, rtol=1e-9, atol=1e-12)
+        limited |= bool(np.any((sc > 0) & (sc < 1)))
+        wound |= bool(np.any(np.all(ref.theta_hat == th0, axis=1)))
+    if "step_limit" in opts:
+        assert limited
+    if "u_max" in opts:
+        assert wound
+
+
+def test_step_limit_caps_the_step_ratio_and_vanishes_as_dt_goes_to_zero():
+    g = _gains()
+    kw = dict(lam=g["lam"], K=g["K"], Gamma=g["Gamma"], gamma=g["gamma"])
+    q, qd = np.array([0.1, 0.2, 0.3]), np.array([5.0, -4.0, 3.0])
+    sig = (np.zeros(3), np.zeros(3), np.zeros(3))
+    for dt, capped in ((1e-3, True), (1e-7, False)):
+        c = NumpyConcurrentController(robot.regressor, robot.ACTUATORS, robot.THETA, dt,
+                                      step_limit=0.1, **kw)
+        Y, r = c._evaluate(q, qd, *sig)
+        scale = c.step_lengths(Y, r) / dt
+        Yj = Y[c.joint_of]
+        s = dt * (np.sum(c.Gamma * Yj * Yj, axis=1) + c.gamma) / c.K
+        eff = s * scale
+        assert np.all(eff <= 0.1 + 1e-12)
+        assert np.any(scale < 1) == capped
+
+
+def test_anti_windup_stops_integration_only_outward():
+    c = NumpyConcurrentController(robot.regressor, robot.ACTUATORS, robot.THETA, 1e-3,
+                                  lam=10.0, K=100.0, Gamma=1.0, gamma=10.0, u_max=1.0)
+    z = np.zeros(3)
+    # q above the reference: r > 0, u = Y theta - K r very negative, saturated at -1;
+    # adaptation would push it further down (p_hat decreasing): frozen
+    c.step(np.full(3, 0.5), z, z, z, z)
+    assert np.all(c.p_hat == 0)
+    # same state, but now the command is saturated high while r < 0 pushes it higher: frozen
+    c2 = NumpyConcurrentController(robot.regressor, robot.ACTUATORS, robot.THETA, 1e-3,
+                                   lam=10.0, K=100.0, Gamma=1.0, gamma=10.0, u_max=1.0)
+    c2.step(np.full(3, -0.5), z, z, z, z)
+    assert np.all(c2.p_hat == 0)
+    # unsaturated: integrates
+    c3 = NumpyConcurrentController(robot.regressor, robot.ACTUATORS, robot.THETA, 1e-3,
+                                   lam=10.0, K=100.0, Gamma=1.0, gamma=10.0, u_max=1e9)
+    c3.step(np.full(3, 0.5), z, z, z, z)
+    assert np.all(c3.p_hat < 0)
 
 
 def test_measurement_noise_statistics_and_quantisation():
