@@ -162,6 +162,7 @@ def package_files(robot: str, functions, meta: dict, latex: dict, laws=()) -> di
             out[name] = render.render(template, name, **ctx, ctl=ctl["ctl"]).encode()
     here = Path(__file__).resolve().parent
     verbatim = list(_VERBATIM) + [(spec.runtime, f"{spec.module}.py") for spec, _ in controllers]
+    verbatim += [helper for spec, _ in controllers for helper in spec.helpers]
     for src, name in verbatim:
         text = (here / src).read_text(encoding="utf-8")
         out[name] = (render.header_comment(name, f"codegen/{src}") + text).encode()

@@ -1,6 +1,6 @@
 """Controller gains: the robot's defaults, and suggestions along a given reference.
 
-:func:`robot_defaults` applies the default rule of :mod:`simulate.default_gains`
+:func:`robot_defaults` applies the default rule of :mod:`codegen.controllers.concurrent_gains`
 (docs/controller_defaults.md) to a simulated robot; the shipped scenarios use it.
 :func:`suggest_gains` is the older trajectory-based suggestion, kept for studies:
 
@@ -26,7 +26,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .default_gains import default_bounds, default_gains
+from codegen.controllers.concurrent_gains import default_bounds, default_gains
 
 __all__ = ["suggest_gains", "loop_speed", "robot_defaults", "robot_limits"]
 
@@ -107,10 +107,10 @@ def robot_limits(name: str, n: int):
 def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
-    The rule of :mod:`simulate.default_gains` (docs/controller_defaults.md) on the nominal
+    The rule of :mod:`codegen.controllers.concurrent_gains` (docs/controller_defaults.md) on the nominal
     model: gains, sigma-modification, the step-ratio limit, saturation at the effort limits
     and the projection boxes. ``actuators`` overrides the description's counts; ``rule``
-    overrides constants of :data:`simulate.default_gains.RULE`.
+    overrides constants of :data:`codegen.controllers.concurrent_gains.RULE`.
 
     Returns
     -------

@@ -35,6 +35,9 @@ class ControllerSpec:
         Output patterns of the C files to compile into the library.
     runtime : str
         Python source under ``codegen/`` copied verbatim into the package as ``module``.
+    helpers : tuple of (str, str)
+        Further ``(source under codegen/, package file name)`` copied verbatim (modules the
+        runtime imports, e.g. the default-gain rule).
     module : str
         Package module name of the runtime (``"_concurrent"``); it defines
         ``make_controller_class(library, config, theta_nominal, base_map)``.
@@ -58,6 +61,7 @@ class ControllerSpec:
     readme: str
     doc: str
     summary: str
+    helpers: tuple = ()
 
 
 CONCURRENT = ControllerSpec(
@@ -74,6 +78,7 @@ CONCURRENT = ControllerSpec(
         "(see {robot}_concurrent.h); u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref).",
     summary="adaptive failure-compensation controller of the concurrently actuated joints "
             "(state struct and glue; the law is in the generated functions)",
+    helpers=(("controllers/concurrent_gains.py", "_concurrent_gains.py"),),
 )
 
 #: Controller specs by law name.

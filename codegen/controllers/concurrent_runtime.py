@@ -137,6 +137,50 @@ class ConcurrentController:
         self._c = None
         self.reset(theta0)
 
+    @classmethod
+    def default_gains(cls, dt, **rule) -> dict:
+        """The robot's default gains and options at the control period ``dt`` (s).
+
+        The rule of the package's ``_concurrent_gains.py`` (docs/controller_defaults.md of
+        failsafe-dyn) on the nominal model, the joint ranges and effort limits of
+        ``params.json`` and the actuator counts; ``rule`` overrides its constants. For the
+        standard parameters (``use_base=False``).
+
+        Returns
+        -------
+        dict
+            Constructor keywords: ``lam``, ``K``, ``Gamma`` (n_act, p), ``gamma``, ``sigma``,
+            ``step_limit``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
+            ``p_bounds`` and ``dt``; ``ConcurrentController(**defaults)`` uses them all.
+        """
+        import json
+        import os
+
+        try:
+            from . import _concurrent_gains as gains_rule  # inside a generated package
+        except ImportError:
+            from . import concurrent_gains as gains_rule  # codegen/controllers
+        cfg = cls._cfg
+        with open(os.path.join(cls._library.package_dir, "params.json"), encoding="utf-8") as fh:
+            meta = json.load(fh)
+        limits = meta.get("limits") or [{}] * cfg["n"]
+        if isinstance(limits, dict):
+            limits = [limits.get(name, {}) for name in meta["joint_names"]]
+        lower = [float(lim.get("lower", -np.inf)) for lim in limits]
+        upper = [float(lim.get("upper", np.inf)) for lim in limits]
+        effort = [lim.get("effort") for lim in limits]
+        theta = cls._theta_nominal
+        inertia = cls._library.function("inertia")
+        regressor = cls._library.function(cfg["regressors"][0])
+        g = gains_rule.default_gains(lambda q: inertia(q, theta), regressor, theta,
+                                     cfg["actuators"], dt, lower, upper, effort, **rule)
+        b = gains_rule.default_bounds(theta, meta["param_names"], cfg["actuators"],
+                                      g["torque_scale"], effort)
+        return {"lam": g["lam"], "K": g["K"], "gamma": g["gamma"],
+                "Gamma": np.outer(g["Gamma"], np.ones(cfg["p"])), "sigma": g["sigma"],
+                "step_limit": g["step_limit"], "u_max": g["u_max"],
+                "theta_bounds": b["theta_bounds"], "p_bounds": b["p_bounds"], "dt": float(dt)}
+
     def _shaped(self, name, kind, value, size):
         """The full-size float64 array of one parameter (``(n_act, NP)`` for estimates)."""
         nmax = self._cfg["n_max"]

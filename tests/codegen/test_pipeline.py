@@ -29,7 +29,8 @@ def _committed_packages() -> list:
 GOLDEN = _committed_packages()
 EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "_build.py",
             "_runtime.py", "example.c", "model.md", "model.tex", "params.json", "{r}.c", "{r}.h",
-            "{r}_api.c", "{r}_functions.casadi", "_concurrent.py", "{r}_concurrent.c",
+            "{r}_api.c", "{r}_functions.casadi", "_concurrent.py", "_concurrent_gains.py",
+            "{r}_concurrent.c",
             "{r}_concurrent.h"]
 
 

@@ -5,7 +5,7 @@ import pytest
 
 import generated.planar3 as robot
 from simulate.controllers import NumpyConcurrentController
-from simulate.default_gains import default_bounds, default_gains
+from codegen.controllers.concurrent_gains import default_bounds, default_gains
 from simulate.noise import MeasurementNoise
 
 
@@ -134,3 +134,20 @@ def test_measurement_noise_statistics_and_quantisation():
     assert np.allclose(q, [0.001, -0.002, 0.5])
     with pytest.raises(ValueError):
         MeasurementNoise(q=-1.0)
+
+
+def test_package_exposes_the_same_defaults_as_the_simulator():
+    """``ConcurrentController.default_gains(dt)`` (the package's copy of the rule, limits from
+    its params.json) gives the simulator's defaults, and the constructor takes them."""
+    from simulate.gains import robot_defaults
+    from simulate.robots import load_robot
+
+    pkg = robot.ConcurrentController.default_gains(2e-3)
+    sim = robot_defaults(load_robot("planar3"), 2e-3)
+    for key in ("lam", "K", "gamma", "sigma", "step_limit"):
+        assert np.allclose(pkg[key], sim[key]), key
+    assert np.allclose(pkg["Gamma"], np.asarray(sim["Gamma"])[:, None])
+    assert np.allclose(pkg["theta_bounds"], sim["theta_bounds"])
+    assert pkg["u_max"] is None and sim["u_max"] is None  # planar3 gives no effort limits
+    c = robot.ConcurrentController(theta0=0.7 * robot.THETA, **pkg)
+    assert c.dt == 2e-3 and c.step_limit == pkg["step_limit"]
