@@ -13,7 +13,6 @@ stated simulation assumption (docs/controller_defaults.md).
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import tempfile
 
@@ -25,19 +24,22 @@ NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
 
 
 def _robot(name: str, tmp: str):
-    """The robot with its generated package (generated here when not under generated/)."""
-    import codegen
+    """The robot on its generated package (generated under ``tmp`` when not in generated/)."""
+    from pathlib import Path
+
     import derive
     from codegen.pipeline import generate
-    from simulate.robots import load_robot
+    from simulate import robots
 
-    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                        "generated", name)
-    if not os.path.isfile(os.path.join(here, "__init__.py")):
-        here = os.path.join(tmp, name)
-        generate(derive.load(name), here, compile_check=False)
-    sys.modules[f"generated.{name}"] = codegen.load(here)
-    robot = load_robot(name, plant="generated", regressor="generated")
+    root = robots.GENERATED_DIR
+    if not (root / name / "__init__.py").is_file():
+        root = Path(tmp)
+        generate(derive.load(name), root / name, compile_check=False)
+    saved, robots.GENERATED_DIR = robots.GENERATED_DIR, root
+    try:
+        robot = robots.load_robot(name, plant="generated", regressor="generated")
+    finally:
+        robots.GENERATED_DIR = saved
     acts = tuple(max(2, m) for m in robot.actuators)
     return robot, acts
 

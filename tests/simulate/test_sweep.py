@@ -1,0 +1,61 @@
+"""A short robustness sweep and a short noisy run of the default controller (docs/controller_defaults.md).
+
+The full versions are ``make sweep`` and ``make noise``. Here: planar3 with the numeric
+reference as the plant (spatial-vector forward dynamics, no generated dynamics in the loop),
+the robot's default gains at 1 kHz, ``theta0 = 0.7 theta``, one random reference, initial
+offsets 0 and 0.1 rad per joint from rest, without failures and with three stuck actuators
+on distinct joints.
+"""
+
+import numpy as np
+import pytest
+
+from codegen.controllers.concurrent_gains import default_bounds
+from simulate.gains import robot_defaults
+from simulate.noise import MeasurementNoise
+from simulate.robots import load_robot
+from simulate.sweep import long_run, summarize, sweep
+
+
+@pytest.fixture(scope="module")
+def planar3_reference():
+    robot = load_robot("planar3", plant="reference", regressor="generated")
+    assert robot.plant_backend == "reference"
+    return robot
+
+
+def test_short_sweep_on_the_reference_plant(planar3_reference):
+    robot = planar3_reference
+    rows = sweep(robot, duration=8.0, references=1, draws=1, offsets=(0.0, 0.1), seed=3,
+                 substeps=1)
+    assert len(rows) == 4 and sum(bool(r["failures"]) for r in rows) == 2
+    assert all(len(r["failures"]) == 3 for r in rows if r["failures"])
+    for r in rows:
+        assert r["finite"], r
+    # every estimate inside the default projection box
+    b = robot_defaults(robot, 1e-3)
+    hi = np.max(np.abs(np.asarray(b["theta_bounds"])))
+    assert max(r["theta_abs_max"] for r in rows) <= hi
+    assert max(r["p_abs_max"] for r in rows) <= np.max(np.abs(b["p_bounds"]))
+    summary = {s["failures"]: s for s in summarize(rows)}
+    assert summary["none"]["diverged"] == summary["stuck"]["diverged"] == 0
+    # 8 s runs are short of full convergence (make sweep runs 30 s): regressions, not targets
+    assert summary["none"]["worst_final"] < 5e-3, summary["none"]
+    assert summary["stuck"]["worst_final"] < 5e-3, summary["stuck"]
+
+
+def test_short_noisy_run_keeps_the_estimates_flat():
+    """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 40 s in 10 s windows (generated plant):
+    with the defaults the estimates settle; the box bounds them whatever happens."""
+    robot = load_robot("planar3")
+    out = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=2), duration=40.0,
+                   window=10.0)
+    assert len(out["theta"]) == 4 and np.all(np.isfinite(out["theta"]))
+    box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
+                         robot_defaults(robot, 1e-3)["rule"]["torque_scale"])
+    assert max(out["theta"]) <= np.max(np.abs(box["theta_bounds"]))
+    assert max(out["p"]) <= np.max(np.abs(box["p_bounds"]))
+    # flat: the last window's largest parameter estimate within 5 % of the previous one's
+    # (p_hat, driven by gamma times the noise, jitters more from window to window)
+    assert out["theta"][-1] <= 1.05 * out["theta"][-2]
+    assert max(out["e"][1:]) < 5e-3
