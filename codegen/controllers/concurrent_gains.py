@@ -33,8 +33,8 @@ import numpy as np
 __all__ = ["default_gains", "default_bounds", "RULE"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
-RULE = dict(c_K=0.3, c_loop=0.4, c_lam=5.0, s_nom=0.2, f_p=0.5, step_limit=0.4,
-            motion=1.0, e_sigma=3e-5, samples=64, seed=0)
+RULE = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2, f_p=0.5, step_limit=0.4,
+            motion=1.0, e_sigma=3e-5, u_scale=5.0, samples=64, seed=0)
 
 
 def _configurations(lower, upper, samples, rng):
@@ -110,11 +110,13 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     gamma = c["f_p"] * c["s_nom"] * kappa * per / dt
     Gamma = (1.0 - c["f_p"]) * c["s_nom"] * kappa * per / (dt * np.maximum(y2, 1e-300))
     sigma = lam * c["e_sigma"] / max(float(tau.max()), 1e-300)
+    eff = np.full(n, np.nan) if effort is None else np.array(
+        [np.nan if x is None else float(x) for x in effort])
+    if c["u_scale"] > 0:  # a protective limit where the description gives none
+        eff = np.where(np.isfinite(eff), eff, c["u_scale"] * tau)
     u_max = None
-    if effort is not None:
-        eff = np.array([np.nan if x is None else float(x) for x in effort])
-        if np.any(np.isfinite(eff)):
-            u_max = np.repeat(np.where(np.isfinite(eff), eff, np.inf), m).tolist()
+    if np.any(np.isfinite(eff)):
+        u_max = np.repeat(np.where(np.isfinite(eff), eff, np.inf), m).tolist()
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "step_limit": float(c["step_limit"]), "u_max": u_max,

@@ -19,14 +19,16 @@ def test_default_gains_follow_the_rule():
     m = np.repeat(robot.ACTUATORS, robot.ACTUATORS)
     d_eff = np.repeat(g["D_eff"], robot.ACTUATORS)
     kappa = g["kappa"]
-    assert kappa == pytest.approx(min(0.3e3, 0.4e3 / g["mu"]))
+    assert kappa == pytest.approx(min(0.3e3, 0.7e3 / g["mu"]))
     assert np.allclose(np.array(g["K"]) * m / d_eff, kappa)
     assert g["lam"] == pytest.approx(kappa / 5)
     # step ratio at the reference motion is s_nom, split half and half
     y2 = np.repeat(g["Y2"], robot.ACTUATORS)
     s = 1e-3 * (np.array(g["Gamma"]) * y2 + np.array(g["gamma"])) * m / (kappa * d_eff)
     assert np.allclose(s, 0.2)
-    assert g["u_max"] == [40.0, 40.0, 20.0, 20.0, np.inf, np.inf]
+    # effort limits where given, else the protective 5 x torque scale
+    assert g["u_max"] == [40.0, 40.0, 20.0, 20.0] + [5 * g["torque_scale"][2]] * 2
+    assert np.all(np.asarray(g["torque_scale"]) > 0)
     # D_eff is the smallest 1 / (D^-1)_ii met: never above the value at any configuration
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):
         assert np.all(np.array(g["D_eff"]) <= 1 / np.diag(np.linalg.inv(robot.inertia(q)))
@@ -148,6 +150,8 @@ def test_package_exposes_the_same_defaults_as_the_simulator():
         assert np.allclose(pkg[key], sim[key]), key
     assert np.allclose(pkg["Gamma"], np.asarray(sim["Gamma"])[:, None])
     assert np.allclose(pkg["theta_bounds"], sim["theta_bounds"])
-    assert pkg["u_max"] is None and sim["u_max"] is None  # planar3 gives no effort limits
+    # planar3 gives no effort limits: the protective limit of 5 torque scales
+    assert np.allclose(pkg["u_max"], sim["u_max"])
+    assert np.allclose(sim["u_max"], np.repeat(5 * np.asarray(sim["rule"]["torque_scale"]), 2))
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, **pkg)
     assert c.dt == 2e-3 and c.step_limit == pkg["step_limit"]
