@@ -107,10 +107,11 @@ def robot_limits(name: str, n: int):
 def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
-    The rule of :mod:`codegen.controllers.concurrent_gains` (docs/controller_defaults.md) on the nominal
-    model: gains, sigma-modification, the step-ratio limit, saturation at the effort limits
-    and the projection boxes. ``actuators`` overrides the description's counts; ``rule``
-    overrides constants of :data:`codegen.controllers.concurrent_gains.RULE`.
+    The rule of :mod:`codegen.controllers.concurrent_gains` (docs/controller_defaults.md) on
+    the nominal model: gains, sigma-modification, the step-ratio limit, saturation (at the
+    effort limits, else the protective limit) and the projection boxes. ``actuators``
+    overrides the description's counts; ``rule`` overrides constants of
+    :data:`codegen.controllers.concurrent_gains.RULE`.
 
     Returns
     -------

@@ -1,4 +1,4 @@
-"""Default gains, step-ratio limit, anti-windup and measurement noise (docs/controller_defaults.md)."""
+"""Default gains, step-ratio limit, anti-windup, measurement noise (docs/controller_defaults.md)."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""A short robustness sweep and a short noisy run of the default controller (docs/controller_defaults.md).
+"""Short robustness sweep and noisy run of the default controller (docs/controller_defaults.md).
 
 The full versions are ``make sweep`` and ``make noise``. Here: planar3 with the numeric
 reference as the plant (spatial-vector forward dynamics, no generated dynamics in the loop),
