@@ -125,8 +125,25 @@ def concurrent_context(law, robot: str) -> dict:
     sizes = _symbol_sizes(law)
     count["row"] = sz["n_max"]
     modes = {}
+    # actuator-kernel outputs the nested estimate loop reads: it reads their locals, so they
+    # need no array (an array set but never read would not even compile with -Werror)
+    kern = {k.domain: k for k in law.kernels}
+    nested = ({name for name, _ in kern["actuator"].outputs}
+              & {x.name for _, e in kern["estimate"].outputs for x in e.free_symbols})
     for mode in ("step", "rhs"):
         stores = _stores(law, mode)
+        results = set(law.step) if mode == "step" else set(law.rhs)
+        for name in nested - results:
+            stores.pop(name, None)
+        # actuator intermediates no kept formula of this mode reads (the step length in rhs)
+        while True:
+            used = symbols_used(law.kernels, stores)
+            idle = [name for name, size in law.intermediate
+                    if size == "actuator" and name in stores and name not in used]
+            if not idle:
+                break
+            for name in idle:
+                stores.pop(name)
         base = _c_base(law, stores)
         modes[mode], outer = {}, ()
         for k in law.kernels:  # the estimate loop is nested in the actuator kernel's block

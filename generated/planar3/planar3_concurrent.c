@@ -63,7 +63,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *p_max = g->project_p ? g->p_max : off_p_max;
     const double *u_max = g->saturate ? g->u_max : off_u_max;
     const double *step_limit = g->limit_step ? &g->step_limit : off_step_limit;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
@@ -109,7 +109,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
                 s->theta_hat[a * NP + k] = theta_next_;
             }
             u[a] = u_;
-            h[a] = h_;
             s->p_hat[a] = p_next_;
         }
 }
@@ -122,8 +121,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
     const double *u_max = g->saturate ? g->u_max : off_u_max;
-    const double *step_limit = g->limit_step ? &g->step_limit : off_step_limit;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
@@ -147,24 +145,16 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             Y_theta[a] = Y_theta_;
         }
         {
-            double YGY_ = 0.0;
-            for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
-            YGY[a] = YGY_;
-        }
-        {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -u_max[a]) ? (-u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > u_max[a]) ? (u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((u_raw_ >= u_max[a] && r[i] < 0) ? (0) : ((u_raw_ <= -u_max[a] && r[i] > 0) ? (0) : ((ratio_ > step_limit[0]) ? (g->dt*step_limit[0]/ratio_) : (g->dt))));
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
             u[a] = u_;
             dp[a] = dp_;
-            h[a] = h_;
         }
         for (k = np; k < NP; ++k) dtheta[a * NP + k] = 0.0;  /* entries not estimated */
 }
