@@ -1,7 +1,7 @@
 """The concurrent-actuation failure-compensation law, defined once (docs/algorithms.md §4-5).
 
-This module is the only definition of the controller (4.3), the update laws (4.4), (4.5),
-their options (§5) and the discrete step (§6). Code generation prints its kernels into the
+This module is the only definition of the errors (4.3), the controller (4.4), the update laws
+(4.5), their options (5.1)-(5.4) and the discrete step (6.1). Code generation prints its kernels into the
 generated C controller (loops over joints, actuators and estimate entries) and into the
 package's numpy fallback (the same kernels vectorised over those index ranges); the regressor
 between the stages is the model's generated ``regressor`` or ``base_regressor``. The
@@ -39,12 +39,19 @@ scalar symbols, for every index of its domain:
 A symbol in a kernel is a signal (:data:`SIGNALS`), a state (:data:`STATE`), a parameter
 (:data:`PARAMETERS`) or an output of an earlier kernel, indexed by its own size: ``rho`` in
 the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``.
+The C step replaces the estimates as it goes (:data:`STEP`: ``p_hat`` in the ``actuator``
+kernel, ``theta_hat`` entry by entry in the ``estimate`` kernel), so a kernel reads a state
+only up to the kernel that replaces it; the commands see the estimates before the step.
 
 Adding an option
 ----------------
 1. Append a :class:`LawParameter` to :data:`PARAMETERS` (name, size, meaning, units, default,
    check, and ``switch``/``off`` if it can be turned off in the C struct).
-2. Use its symbol (:func:`sym`) in the kernels.
+2. Use its symbol (:func:`sym`) in the kernels. A new quantity that a later kernel reads
+   (a second per-actuator sum such as ``Y_i Gamma_ij Y_i^T`` for a normalisation, or the
+   unsaturated command for an anti-windup rule in the ``estimate`` kernel) is an output of
+   its kernel listed in :data:`INTERMEDIATE` with its size; any other output is a temporary
+   of its kernel.
 3. Give the oracle (``reference/concurrent.py``) the same option and describe it in
    docs/algorithms.md. The C struct, its validation, the Python class's keywords and both
    evaluations are rendered or derived from :data:`PARAMETERS` and :data:`KERNELS`.
@@ -80,10 +87,12 @@ class LawParameter:
     check : {"positive", "nonnegative", ""}
         Validity condition of the values in use (checked by the C ``init`` and in Python).
     switch : str, optional
-        Name of the C ``int`` field that turns the option on; while it is 0 the glue uses
+        Name of the C ``int`` field that turns the option on; while it is 0 the law uses
         ``off`` instead of the field.
     off : float, optional
-        The value that makes the law behave as without the option (``inf`` for bounds).
+        The value that makes the law behave as without the option (``inf`` for bounds, 0 for
+        a leakage). The generated C specialises its loops on it: on the switch, or, for a
+        scalar without switch, on the value being ``off``.
     """
 
     name: str
@@ -127,9 +136,9 @@ PARAMETERS = (
     LawParameter("gamma", "actuator", "adaptation gain gamma_ij of p_hat_ij", "mixed", 1.0,
                  "positive"),
     LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
-                 "nonnegative"),
+                 "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
-                 "rad/s | m/s", 0.0, "nonnegative"),
+                 "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
                  "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,
@@ -259,7 +268,7 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
     from .description import actuator_table
 
     acts = tuple(int(m) for m in actuators)
-    joint_of, _ = actuator_table(acts)
+    joint_of, m_of = actuator_table(acts)
     return ControllerLaw(
         name="concurrent", parameters=PARAMETERS, kernels=KERNELS,
         signals=SIGNALS, state=STATE, outputs=OUTPUTS, intermediate=INTERMEDIATE,
@@ -267,4 +276,4 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
         step=dict(STEP), rhs=RHS,
         sizes={"n": len(acts), "n_act": len(joint_of), "p": int(p), "pb": int(pb),
                "n_max": max(int(p), int(pb))},
-        actuators=acts)
+        actuators=acts, joint_of=joint_of, m_of=m_of)

@@ -33,7 +33,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       random: 0.3                # theta0 = theta_true * (1 + U(-0.3, 0.3)) ...
       seed: 1                    # ... with this seed
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases} | {type: csv, file}
-    initial_error: [0.0, ...]    # rad, added to q_d(0) [zero]
+    initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]
     failures:                    # see simulate.failures.parse_failures
       - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 8.0}
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
@@ -44,7 +44,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
@@ -73,7 +73,7 @@ def default_scenario_path(robot: str) -> str:
 
 @dataclass
 class Scenario:
-    """A checked scenario (raw mapping kept for the fields parsed later).
+    """A checked scenario.
 
     Attributes
     ----------
@@ -111,7 +111,6 @@ class Scenario:
     backends: dict
     noise: Optional[MeasurementNoise] = None
     base_dir: str = "."
-    raw: dict = field(default_factory=dict)
 
     def failures(self, actuators) -> list:
         """Failure events checked against the robot's ``(m_1, ..., m_n)``."""
@@ -206,7 +205,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
                     initial_error=None if ie is None else list(np.atleast_1d(ie)),
                     failures_spec=failures, metrics=metrics,
                     comparison=bool(doc.get("comparison", True)), backends=backends,
-                    noise=noise, base_dir=base_dir, raw=dict(doc))
+                    noise=noise, base_dir=base_dir)
 
 
 def load_scenario(path: str) -> Scenario:

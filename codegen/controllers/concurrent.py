@@ -11,9 +11,11 @@ rendered into ``__init__.py`` and run by ``concurrent_runtime.py``, copied into 
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
-import textwrap
+
+import sympy as sp
 
 from .kernels import c_kernel, numpy_kernel, symbols_used
 
@@ -70,13 +72,50 @@ def _c_base(law, stores: dict) -> dict:
     """C expression of every symbol's array (or scalar field) inside the law's body."""
     base = {name: name for name, _, _ in law.signals}
     base.update({name: f"s->{name}" for name, _, _ in law.state})
-    for p in law.parameters:
-        if p.switch:  # a local pointer: the field, or the "off" values
-            base[p.name] = p.name + ("[0]" if p.size == "scalar" else "")
-        else:
-            base[p.name] = f"g->{p.name}"
+    base.update({p.name: f"g->{p.name}" for p in law.parameters})
     base.update(stores)
     return base
+
+
+def _variants(law, kernel, sizes, base, stores) -> list:
+    """The kernel printed once per on/off combination of the options it reads.
+
+    An option is a C switch (its parameters are off while the ``int`` field is 0) or a scalar
+    parameter with an ``off`` value and no switch (off while it equals that value, e.g.
+    ``sigma == 0``). Returns ``[(C condition or "", rows)]``, the all-off variant last with
+    condition "". With an option off its parameters take their ``off`` values and sympy
+    simplifies them away (a bound at infinity drops its comparison, a zero gain its term), so
+    the loop does only the work in use.
+    """
+    used = symbols_used([kernel], stores)
+    options = []  # (C condition when on, parameters)
+    for p in law.parameters:
+        if p.name not in used or p.off is None:
+            continue
+        if p.switch:
+            cond = f"g->{p.switch}"
+            if cond not in [c for c, _ in options]:
+                options.append((cond, [q for q in law.parameters if q.switch == p.switch]))
+        elif p.size == "scalar":
+            options.append((f"g->{p.name} != {_c_number(p.off)}", [p]))
+    out = []
+    for states in itertools.product((True, False), repeat=len(options)):
+        off = {}
+        for (_, prms), on in zip(options, states):
+            if not on:
+                off.update({sp.Symbol(q.name, real=True): _sympy_number(q.off) for q in prms})
+        k = type(kernel)(kernel.domain, tuple((n, e.subs(off) if off else e)
+                                              for n, e in kernel.outputs))
+        cond = " && ".join(c if on else f"!({c})" for (c, _), on in zip(options, states))
+        out.append((cond, c_kernel(k, sizes, base, stores)))
+    out[-1] = ("", out[-1][1])
+    return out
+
+
+def _sympy_number(x: float):
+    if math.isinf(x):
+        return sp.oo if x > 0 else -sp.oo
+    return sp.Integer(0) if x == 0 else sp.Float(x)
 
 
 def _locals(law, mode: str, stores: dict, count: dict) -> list:
@@ -100,10 +139,8 @@ def concurrent_context(law, robot: str) -> dict:
         domain, the regressor functions and ``py_config``, the plain data the Python class
         is built from (including the numpy kernels).
     """
-    from derive.description import actuator_table  # the one actuator table
-
     sz = law.sizes
-    joint_of, m_of = actuator_table(law.actuators)
+    joint_of, m_of = law.joint_of, law.m_of
     count = {"joint": sz["n"], "actuator": sz["n_act"], "estimate": sz["n_act"] * sz["n_max"],
              "param": sz["n_max"], "scalar": 1}
     switches, params = [], []
@@ -125,16 +162,8 @@ def concurrent_context(law, robot: str) -> dict:
     sizes = _symbol_sizes(law)
     count["row"] = sz["n_max"]
     modes = {}
-    # actuator-kernel outputs the nested estimate loop reads: it reads their locals, so they
-    # need no array (an array set but never read would not even compile with -Werror)
-    kern = {k.domain: k for k in law.kernels}
-    nested = ({name for name, _ in kern["actuator"].outputs}
-              & {x.name for _, e in kern["estimate"].outputs for x in e.free_symbols})
     for mode in ("step", "rhs"):
         stores = _stores(law, mode)
-        results = set(law.step) if mode == "step" else set(law.rhs)
-        for name in nested - results:
-            stores.pop(name, None)
         # actuator intermediates no kept formula of this mode reads (the step length in rhs)
         while True:
             used = symbols_used(law.kernels, stores)
@@ -145,15 +174,8 @@ def concurrent_context(law, robot: str) -> dict:
             for name in idle:
                 stores.pop(name)
         base = _c_base(law, stores)
-        modes[mode], outer = {}, ()
-        for k in law.kernels:  # the estimate loop is nested in the actuator kernel's block
-            modes[mode][k.domain] = c_kernel(k, sizes, base, stores,
-                                             outer if k.domain == "estimate" else ())
-            if k.domain == "actuator":
-                outer = [tmp[:-1] for tmp, _, _ in modes[mode][k.domain]]
+        modes[mode] = {k.domain: _variants(law, k, sizes, base, stores) for k in law.kernels}
         modes[mode]["locals"] = _locals(law, mode, stores, count)
-        used = symbols_used(law.kernels, stores)
-        modes[mode]["switched"] = [p_ for p_ in params if p_["switch"] and p_["name"] in used]
     (std, p), (basefn, pb) = law.regressors
     py_params = [{"name": p_.name, "size": p_.size, "default": repr(float(p_.default)),
                   "check": p_.check, "switch": p_.switch,
