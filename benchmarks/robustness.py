@@ -7,7 +7,9 @@ number of diverged runs, the peak torque and the largest estimates of the sweep 
 [--window 600]`` prints the per-window estimate sizes of :func:`simulate.sweep.long_run` at two
 noise levels, with the robustness options on (the defaults) and off. Figures only, never
 pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
-stated simulation assumption (docs/controller_defaults.md).
+stated simulation assumption (docs/controller_defaults.md). Run times on one core: the sweep
+about 2-4 min per robot with one reference and one draw; a 3600 s noisy run about 15 min
+(planar3) to 30 min (7 joints), four per robot.
 """
 
 from __future__ import annotations

@@ -1,10 +1,10 @@
 """Robustness sweep and long noisy runs of the default concurrent controller.
 
-:func:`sweep` (issue "a sampled loop that cannot run away"): for one robot, default gains at
+:func:`sweep` (can the sampled loop run away?): for one robot, default gains at
 the control period, ``theta0 = 0.7 theta``, random references inside the joint ranges, random
 failure draws (stuck actuators on distinct joints, stuck torque up to ``stuck_fraction`` of the
 joint's peak gravity torque over its range, at random times), initial offsets per joint from
-rest. :func:`long_run` (parameter drift under noise): long runs with measurement noise, the
+rest. :func:`long_run` (do the estimates drift under noise?): long runs with measurement noise, the
 estimates' sizes per window. Both return plain rows; :func:`format_rows` prints them.
 ``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
 tests/simulate/test_sweep.py a short one. See docs/controller_defaults.md.
