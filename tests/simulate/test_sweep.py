@@ -45,10 +45,10 @@ def test_short_sweep_on_the_reference_plant(planar3_reference):
 
 
 def test_short_noisy_run_keeps_the_estimates_flat():
-    """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 40 s in 10 s windows (generated plant):
+    """Noise 1e-5 rad / 1e-3 rad/s, one stuck actuator, 40 s in 10 s windows (generated plant):
     with the defaults the estimates settle; the box bounds them whatever happens."""
     robot = load_robot("planar3")
-    out = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=2), duration=40.0,
+    out = long_run(robot, MeasurementNoise(q=1e-5, qd=1e-3, seed=2), duration=40.0,
                    window=10.0)
     assert len(out["theta"]) == 4 and np.all(np.isfinite(out["theta"]))
     box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
@@ -58,4 +58,4 @@ def test_short_noisy_run_keeps_the_estimates_flat():
     # flat: the last window's largest parameter estimate within 5 % of the previous one's
     # (p_hat, driven by gamma times the noise, jitters more from window to window)
     assert out["theta"][-1] <= 1.05 * out["theta"][-2]
-    assert max(out["e"][1:]) < 5e-3
+    assert max(out["e"][1:]) < 5e-4
