@@ -18,7 +18,7 @@ WORKERS ?=
 SCHEDULER ?=
 RESUME ?=
 
-.PHONY: gen test bench sim campaign venv clean
+.PHONY: gen test bench sim campaign sweep noise venv clean
 
 venv: $(STAMP)
 
@@ -38,6 +38,12 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+sweep: $(STAMP)
+	$(PY) -m benchmarks.robustness sweep
+
+noise: $(STAMP)
+	$(PY) -m benchmarks.robustness noise
 
 sim: $(STAMP)
 	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)

@@ -11,6 +11,8 @@ Timing model
   the grid). Events at or before a segment start (within 1e-12 s) are active on that segment.
 - Applied actuator torques are the commands of healthy actuators and the stuck values of failed
   ones (:class:`~simulate.failures.FailureInjector`); joint torques are their per-joint sums.
+- With a :class:`~simulate.noise.MeasurementNoise` the controller reads the noisy measurement
+  of ``(q, qd)`` drawn at each tick; the logged state and errors are the true ones.
 - Samples are logged at the control ticks, ``t_k`` for ``k = 0 .. N - 1`` with
   ``N = round(duration / dt)``; the logged applied torque is the one applied right after
   ``t_k``; ``V`` and estimate norms use the estimates the command at ``t_k`` was computed with.
@@ -64,6 +66,8 @@ class SimResult:
         Failure state right after each tick.
     theta_norm : (N, M) ndarray
         ``||theta_hat_ij||`` per actuator.
+    theta_abs : (N, M) ndarray
+        ``max_k |theta_hat_ij,k|`` per actuator.
     p_hat : (N, M) ndarray
     V : (N,) ndarray or None
         Lyapunov function (4.7) of docs/algorithms.md, when requested.
@@ -73,6 +77,8 @@ class SimResult:
     events : list of FailureEvent
     dt : float
     label : str
+    x_final : (2n,) ndarray
+        State at the end of the run (``t = N dt``), to continue from.
     """
 
     t: np.ndarray
@@ -94,12 +100,14 @@ class SimResult:
     events: list = field(default_factory=list)
     dt: float = 0.0
     label: str = ""
+    theta_abs: Optional[np.ndarray] = None
+    x_final: Optional[np.ndarray] = None
 
 
 def simulate(plant: Plant, controller, trajectory: Callable, events, duration: float,
              dt: float, substeps: int = 4, x0: Optional[np.ndarray] = None,
              theta_true: Optional[np.ndarray] = None, progress: bool = False,
-             label: str = "") -> SimResult:
+             label: str = "", noise=None) -> SimResult:
     """Run the sampled closed loop.
 
     Parameters
@@ -126,6 +134,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         Show a tqdm progress bar.
     label : str
         Name stored in the result.
+    noise : MeasurementNoise, optional
+        What the controller reads instead of the true state (restarted from its seed).
 
     Returns
     -------
@@ -136,6 +146,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     substeps = max(1, int(substeps))
     h = dt / substeps
     injector = FailureInjector(events, plant.actuators)
+    if noise is not None:
+        noise.reset()
     if x0 is None:
         q_start, qd_start, _ = trajectory(0.0)
         x0 = np.concatenate([q_start, qd_start])
@@ -144,7 +156,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
     logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_ref", "qd_ref", "e", "r")}
     u_cmd_log, u_act_log = np.empty((N, M)), np.empty((N, M))
     failed_log = np.zeros((N, M), dtype=bool)
-    th_norm, p_log = np.empty((N, M)), np.empty((N, M))
+    th_norm, th_abs, p_log = np.empty((N, M)), np.empty((N, M)), np.empty((N, M))
     V = np.empty(N) if want_V else None
     lam = np.asarray(controller.lam, dtype=float)
     prev_applied = None
@@ -159,7 +171,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         q, qd = x[:n], x[n:]
         q_ref, qd_ref, qdd_ref = trajectory(t)
         theta_before, p_before = controller.theta_hat, controller.p_hat
-        u = np.asarray(controller.step(q, qd, q_ref, qd_ref, qdd_ref), dtype=float)
+        q_meas, qd_meas = (q, qd) if noise is None else noise.measure(q, qd)
+        u = np.asarray(controller.step(q_meas, qd_meas, q_ref, qd_ref, qdd_ref), dtype=float)
         injector.activate(t, prev_applied, u)
         e = q - q_ref
         r = (qd - qd_ref) + lam * e
@@ -178,6 +191,7 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         u_act_log[k] = injector.apply(u)
         failed_log[k] = injector.failed
         th_norm[k] = np.linalg.norm(theta_before, axis=1)
+        th_abs[k] = np.abs(theta_before).max(axis=1)
         p_log[k] = p_before
         # integrate over [t, t + dt] on the sub-step grid, split at failure instants
         for s in range(substeps):
@@ -201,4 +215,4 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
                      theta_norm=th_norm, p_hat=p_log, V=V,
                      theta_hat_final=controller.theta_hat, p_hat_final=controller.p_hat,
                      actuators=plant.actuators, events=list(injector.events), dt=dt,
-                     label=label, **logs)
+                     label=label, theta_abs=th_abs, x_final=x, **logs)

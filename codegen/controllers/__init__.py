@@ -36,6 +36,9 @@ class ControllerSpec:
     runtime : str or None
         Python source under ``codegen/`` copied verbatim into the package as ``module``
         (``None``: a C-only controller, no Python class).
+    helpers : tuple of (str, str)
+        Further ``(source under codegen/, package file name)`` copied verbatim (modules the
+        runtime imports, e.g. the default-gain rule).
     module : str
         Package module name of the runtime (``"_concurrent"``); it defines
         ``make_controller_class(library, config, theta_nominal, base_map)``.
@@ -59,6 +62,7 @@ class ControllerSpec:
     readme: str
     doc: str
     summary: str
+    helpers: tuple = ()
 
 
 CONCURRENT = ControllerSpec(
@@ -75,6 +79,7 @@ CONCURRENT = ControllerSpec(
         "(see {robot}_concurrent.h); u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref).",
     summary="adaptive failure-compensation controller of the concurrently actuated joints "
             "(state struct and glue; the law is in the generated functions)",
+    helpers=(("controllers/concurrent_gains.py", "_concurrent_gains.py"),),
 )
 
 #: Controller specs by law name.

@@ -164,6 +164,15 @@ def concurrent_context(law, robot: str) -> dict:
     modes = {}
     for mode in ("step", "rhs"):
         stores = _stores(law, mode)
+        # actuator intermediates no kept formula of this mode reads (the step length in rhs)
+        while True:
+            used = symbols_used(law.kernels, stores)
+            idle = [name for name, size in law.intermediate
+                    if size == "actuator" and name in stores and name not in used]
+            if not idle:
+                break
+            for name in idle:
+                stores.pop(name)
         base = _c_base(law, stores)
         modes[mode] = {k.domain: _variants(law, k, sizes, base, stores) for k in law.kernels}
         modes[mode]["locals"] = _locals(law, mode, stores, count)

@@ -34,6 +34,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(&g->sigma, 1, 1, 1, 0)) return -1;
     if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
     if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
+    if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
     if (violates(&g->dt, 1, 1, 1, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
@@ -50,7 +51,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], Y[NJ * NP];
+    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
@@ -85,81 +86,212 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
             Y_theta[a] = Y_theta_;
         }
-        if (g->sigma != 0.0 && g->project_p && g->saturate) {
+        {
+            double YGY_ = 0.0;
+            for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
+            YGY[a] = YGY_;
+        }
+        if (g->sigma != 0.0 && g->project_p && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((p_next_raw_ < g->p_min) ? (g->p_min) : (p_next_raw_));
-            const double p_next_ = ((p_next_lo_ > g->p_max) ? (g->p_max) : (p_next_lo_));
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((u_raw_ >= g->u_max[a] && s->r[i] < 0) ? (0) : ((u_raw_ <= -g->u_max[a] && s->r[i] > 0) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt))));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((p_next_raw_ < g->p_min[a]) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((p_next_lo_ > g->p_max[a]) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->project_p && !(g->saturate)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
-            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
-            u[a] = u_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->project_p) && g->saturate) {
+        if (g->sigma != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate)) {
+        if (g->sigma != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
             const double p_next_lo_ = p_next_raw_;
             const double p_next_ = p_next_lo_;
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && g->saturate) {
+        if (g->sigma != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->project_p && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*rho[i];
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
-            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate)) {
+        if (!(g->sigma != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
             const double dp_ = -g->gamma[a]*rho[i];
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min > p_next_raw_) ? (g->p_min) : (p_next_raw_));
-            const double p_next_ = ((g->p_max < p_next_lo_) ? (g->p_max) : (p_next_lo_));
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate) {
+        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*rho[i];
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
             const double p_next_lo_ = p_next_raw_;
             const double p_next_ = p_next_lo_;
             u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
         {
@@ -167,16 +299,18 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
             const double dp_ = -g->gamma[a]*rho[i];
-            const double p_next_raw_ = dp_*g->dt + s->p_hat[a];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
             const double p_next_lo_ = p_next_raw_;
             const double p_next_ = p_next_lo_;
             u[a] = u_;
+            h[a] = h_;
             s->p_hat[a] = p_next_;
         }
         if (g->sigma != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
-                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((theta_next_raw_ < g->theta_min[k]) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((theta_next_lo_ > g->theta_max[k]) ? (g->theta_max[k]) : (theta_next_lo_));
                 s->theta_hat[a * NP + k] = theta_next_;
@@ -185,7 +319,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         if (g->sigma != 0.0 && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
-                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
                 s->theta_hat[a * NP + k] = theta_next_;
@@ -194,7 +328,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         if (!(g->sigma != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
-                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
                 s->theta_hat[a * NP + k] = theta_next_;
@@ -203,7 +337,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
-                const double theta_next_raw_ = g->dt*dtheta_ + s->theta_hat[a * NP + k];
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
                 s->theta_hat[a * NP + k] = theta_next_;
