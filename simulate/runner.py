@@ -127,7 +127,8 @@ def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
         if G.ndim != 2:
             raise ValueError("the generated controller takes diagonal Gamma only")
         kw["Gamma"] = G
-    return cls(theta0=theta0, dt=dt, **kw)
+    # the scenario's keys were merged over the robot's defaults already: take them as given
+    return cls(theta0=theta0, dt=dt, defaults="law", **kw)
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:

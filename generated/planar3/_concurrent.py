@@ -21,6 +21,9 @@ import numpy as np
 __all__ = ["ConcurrentController", "make_controller_class"]
 
 _SIGNALS = ("q", "qd", "q_ref", "qd_ref", "qdd_ref")
+#: Keywords that :meth:`ConcurrentController.default_gains` supplies when left out.
+_RULE_GAINS = ("lam", "K", "Gamma", "gamma", "sigma", "step_limit")
+_UNSET = object()  # "not given": distinct from None, which turns an option off
 
 
 def _sizes(cfg: dict) -> dict:
@@ -65,17 +68,24 @@ class ConcurrentController:
         base parameters when ``use_base``); each actuator starts with ``theta0 / m_i``.
     use_base : bool
         Estimate the base parameters (``np = pb``) instead of the standard ones (``np = p``).
-    theta_bounds : (lo, hi) of scalars or (np,) arrays, optional
-        Box projection of each actuator's estimate (sets ``theta_min``, ``theta_max``).
-    p_bounds : (lo, hi) floats, optional
+    theta_bounds : (lo, hi) of scalars or (np,) arrays, or None, optional
+        Box projection of each actuator's estimate (sets ``theta_min``, ``theta_max``);
+        ``None`` turns it off.
+    p_bounds : (lo, hi) floats or (n_act,) arrays, or None, optional
         Bounds of each ``p_hat_ij`` (sets ``p_min``, ``p_max``), independent of
-        ``theta_bounds``.
-    u_max : float or (n_act,) array_like, optional
-        Per-actuator torque saturation (off when ``None``).
+        ``theta_bounds``; ``None`` turns them off.
+    u_max : float or (n_act,) array_like, or None, optional
+        Per-actuator torque saturation; ``None`` turns it off.
+    defaults : {"model", "law"}
+        Where what is not given comes from. ``"model"`` (default): the robot's defaults of
+        :meth:`default_gains` at ``dt`` (gains from the nominal model, saturation at the effort
+        limits, projection boxes from the nominal parameters; docs/controller_defaults.md of
+        failsafe-dyn). ``"law"``: the law's neutral values (every option off, unit gains; the
+        plain update law, as the independent oracle takes it).
     **gains
         The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
         (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``deadzone``,
-        ``dt``); each a scalar or an array of its size.
+        ``step_limit``, ``dt``); each a scalar or an array of its size.
 
     Notes
     -----
@@ -92,8 +102,8 @@ class ConcurrentController:
     #: ``{name: (size, default, check, switch)}`` of the law's parameters.
     PARAMETERS: dict = {}
 
-    def __init__(self, theta0=None, use_base=False, theta_bounds=None, p_bounds=None,
-                 u_max=None, **gains):
+    def __init__(self, theta0=None, use_base=False, theta_bounds=_UNSET, p_bounds=_UNSET,
+                 u_max=_UNSET, defaults="model", **gains):
         cfg = self._cfg
         self.use_base = bool(use_base)
         self.np = cfg["pb"] if self.use_base else cfg["p"]
@@ -102,6 +112,13 @@ class ConcurrentController:
         if unknown:
             raise TypeError(f"unknown controller parameters {unknown}; known: "
                             f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds")
+        if defaults not in ("model", "law"):
+            raise ValueError(f"defaults must be 'model' or 'law', got {defaults!r}")
+        options = {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "u_max": u_max}
+        if defaults == "model":
+            self._model_defaults(gains, options)
+        theta_bounds, p_bounds, u_max = (None if options[k] is _UNSET else options[k]
+                                         for k in ("theta_bounds", "p_bounds", "u_max"))
         explicit = {"theta_min": None, "theta_max": None, "p_min": None, "p_max": None}
         if theta_bounds is not None:
             explicit["theta_min"], explicit["theta_max"] = theta_bounds
@@ -137,6 +154,22 @@ class ConcurrentController:
         self._state = self._State()
         self._c = None
         self.reset(theta0)
+
+    def _model_defaults(self, gains: dict, options: dict) -> None:
+        """Fill what the caller left out (in place) from :meth:`default_gains`."""
+        missing = [k for k in _RULE_GAINS if k not in gains]
+        unset = [k for k, v in options.items() if v is _UNSET]
+        if not missing and not unset:
+            return
+        dt = gains.get("dt", self.PARAMETERS["dt"][1])
+        d = self.default_gains(dt)
+        if self.use_base:  # the rule's boxes are per standard parameter; its Gamma per actuator
+            d["Gamma"] = np.asarray(d["Gamma"])[:, :1]
+            d["theta_bounds"] = None
+        for k in missing:
+            gains[k] = d[k]
+        for k in unset:
+            options[k] = d[k]
 
     @classmethod
     def default_gains(cls, dt, **rule) -> dict:

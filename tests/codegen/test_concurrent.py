@@ -89,7 +89,8 @@ def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
             return ref_regressor(q, qd, v, vd)[:, cols]
     else:
         theta0, Y = 0.7 * pkg.THETA, ref_regressor
-    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, use_base=use_base, **gains, **options)
+    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, use_base=use_base, defaults="law",
+                                 **gains, **options)
     r = NumpyConcurrentController(Y, pkg.ACTUATORS, theta0, 1e-3, **gains, **options)
     return c, r
 
@@ -169,7 +170,7 @@ def test_projection_keeps_estimates_in_bounds(pkg, ref_regressor):
     hi = theta0 + 0.05 * np.abs(theta0) + 1e-3
     gains = dict(lam=4.0, K=15.0, Gamma=50.0, gamma=50.0)
     c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, theta_bounds=(lo, hi),
-                                 p_bounds=(-1, 1), **gains)
+                                 p_bounds=(-1, 1), defaults="law", **gains)
     r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3,
                                   theta_bounds=(lo, hi), p_bounds=(-1.0, 1.0), **gains)
     hits = 0
@@ -194,7 +195,7 @@ def test_p_bounds_apply_without_theta_bounds(pkg, ref_regressor):
 
 def test_initial_shares_and_rhs_consistent_with_step(pkg):
     theta0 = 0.8 * pkg.THETA
-    c = pkg.ConcurrentController(theta0=theta0, dt=2e-3, **GAINS)
+    c = pkg.ConcurrentController(theta0=theta0, dt=2e-3, defaults="law", **GAINS)
     m = np.repeat(pkg.ACTUATORS, pkg.ACTUATORS)
     np.testing.assert_allclose(c.theta_hat, theta0[None, :] / m[:, None])
     np.testing.assert_array_equal(c.p_hat, 0.0)
@@ -219,7 +220,7 @@ def test_base_parameter_variant_matches_the_oracle(pkg, ref_regressor):
 def test_defaults_are_the_oracles(pkg, ref_regressor):
     """Drifted copy fixed: the package and the oracle share their defaults (gamma = 1)."""
     theta0 = 0.7 * pkg.THETA
-    c = pkg.ConcurrentController(theta0=theta0)
+    c = pkg.ConcurrentController(theta0=theta0, defaults="law")
     r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, theta0, 1e-3)
     _agree(c, r, 10, seed=8)
 
@@ -228,7 +229,7 @@ def test_deadzone_boundary_is_inclusive(pkg, ref_regressor):
     """Drifted copy fixed: no adaptation at |r_i| == deadzone exactly (``<=``)."""
     q = np.array([0.1, 0.2, 0.3])
     zero = np.zeros(3)
-    c = pkg.ConcurrentController(lam=2.0, deadzone=0.25)
+    c = pkg.ConcurrentController(lam=2.0, deadzone=0.25, defaults="law")
     r = NumpyConcurrentController(ref_regressor, pkg.ACTUATORS, pkg.THETA, 1e-3, lam=2.0,
                                   deadzone=0.25)
     # r = qd - qd_ref + lam (q - q_ref) = 2 * 0.125 = 0.25 on joint 1, larger elsewhere

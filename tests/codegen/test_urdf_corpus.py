@@ -106,7 +106,7 @@ def test_limits_reach_the_package_and_the_controller_default(generated):
     limit = np.repeat(expected, pkg.ACTUATORS)
     ctrl = pkg.ConcurrentController(K=1000.0)
     np.testing.assert_array_equal(ctrl.u_max, limit)
-    assert pkg.ConcurrentController(u_max=None).u_max is None
+    assert np.all(np.isinf(pkg.ConcurrentController(u_max=None).u_max))  # off
     # commands far beyond the limits (K r = 1000 * 5 * 3) are clipped to them
     q = np.zeros(chain.n)
     u = ctrl.step(q, q, np.full(chain.n, 3.0), q, q)

@@ -56,7 +56,7 @@ def _controllers(**opts):
                                     theta_bounds=(lo, hi), p_bounds=pb, **kw, **opts)
     kw["Gamma"] = np.asarray(kw["Gamma"])[:, None]
     gen = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=1e-3, theta_bounds=(lo, hi),
-                                     p_bounds=pb, **kw, **opts)
+                                     p_bounds=pb, defaults="law", **kw, **opts)
     return ref, gen
 
 
@@ -155,3 +155,22 @@ def test_package_exposes_the_same_defaults_as_the_simulator():
     assert np.allclose(sim["u_max"], np.repeat(5 * np.asarray(sim["rule"]["torque_scale"]), 2))
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, **pkg)
     assert c.dt == 2e-3 and c.step_limit == pkg["step_limit"]
+
+
+def test_constructor_takes_what_is_left_out_from_the_model():
+    """``ConcurrentController(dt=...)`` runs the robot's defaults, not fixed numbers."""
+    d = robot.ConcurrentController.default_gains(2e-3)
+    c = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=2e-3)
+    for key in ("lam", "K", "gamma", "sigma", "step_limit", "u_max"):
+        assert np.allclose(getattr(c, key), d[key]), key
+    assert np.allclose(c.Gamma, d["Gamma"])
+    assert np.allclose(c.theta_min, d["theta_bounds"][0])
+    assert np.allclose(c.p_max, d["p_bounds"][1])
+    # what is given wins, None turns an option off, and "law" gives the plain law
+    c2 = robot.ConcurrentController(dt=2e-3, lam=7.0, u_max=None, theta_bounds=None)
+    assert np.allclose(c2.lam, 7.0) and np.allclose(c2.K, d["K"])
+    assert np.all(np.isinf(c2.u_max)) and np.all(np.isinf(c2.theta_max))
+    plain = robot.ConcurrentController(dt=2e-3, defaults="law")
+    assert plain.sigma == 0.0 and np.all(np.isinf(plain.u_max))
+    with pytest.raises(ValueError, match="defaults"):
+        robot.ConcurrentController(defaults="tuned")
