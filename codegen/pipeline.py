@@ -172,7 +172,9 @@ def package_files(robot: str, functions, meta: dict, latex: dict, laws=()) -> di
     verbatim += [helper for spec, _ in controllers for helper in spec.helpers]
     for src, name in verbatim:
         text = (here / src).read_text(encoding="utf-8")
-        out[name] = (render.header_comment(name, f"codegen/{src}") + text).encode()
+        # a helper may come from outside codegen/ (the reference's gain rule): named from the root
+        origin = os.path.normpath(f"codegen/{src}").replace(os.sep, "/")
+        out[name] = (render.header_comment(name, origin) + text).encode()
     out["params.json"] = (json.dumps(meta, sort_keys=True, indent=2) + "\n").encode()
     for name, text in sorted(latex.items()):
         source = f"the symbolic model of {robot} (derive)"

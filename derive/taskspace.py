@@ -396,8 +396,11 @@ class SystemModel:
         return build_system_specs(self)
 
     def controller_laws(self) -> list:
-        """Generated controllers of the system (none yet in derive/)."""
-        return []
+        """Generated controllers of the system: the cooperative law (derive/cooperative_law.py)."""
+        from .cooperative_law import cooperative_law
+
+        d = self.desc
+        return [cooperative_law(d.n_joints, d.n_c, d.n_params)]
 
     def metadata(self):
         """The :class:`~derive.contract.PackageMetadata` of the system's package."""

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from .concurrent import concurrent_context
+from .cooperative import cooperative_context
 
 __all__ = ["ControllerSpec", "CONTROLLERS", "controller_spec"]
 
@@ -82,8 +83,27 @@ CONCURRENT = ControllerSpec(
     helpers=(("controllers/concurrent_gains.py", "_concurrent_gains.py"),),
 )
 
+COOPERATIVE = ControllerSpec(
+    name="cooperative",
+    templates=(("c/cooperative.h.j2", "{robot}_cooperative.h"),
+               ("c/cooperative.c.j2", "{robot}_cooperative.c")),
+    context=cooperative_context,
+    c_sources=("{robot}_cooperative.c",),
+    runtime="controllers/cooperative_runtime.py",
+    module="_cooperative",
+    class_name="CooperativeController",
+    readme="docs/cooperative.md.j2",
+    doc="Adaptive failure-pattern controller of the arms holding the object (see "
+        "{robot}_cooperative.h); u = ctrl.step(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref).",
+    summary="adaptive failure-pattern controller of the cooperating arms (state struct and "
+            "loops; the law's formulas printed from derive/cooperative_law.py)",
+    helpers=(("controllers/cooperative_projection.h", "cooperative_projection.h"),
+             ("../reference/patterns.py", "patterns.py"),
+             ("../reference/cooperative_gains.py", "_cooperative_gains.py")),
+)
+
 #: Controller specs by law name.
-CONTROLLERS = {c.name: c for c in (CONCURRENT,)}
+CONTROLLERS = {c.name: c for c in (CONCURRENT, COOPERATIVE)}
 
 
 def controller_spec(name: str) -> ControllerSpec:

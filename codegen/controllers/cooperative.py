@@ -1,0 +1,169 @@
+"""Template context of the cooperative failure-pattern controller (docs/cooperative.md).
+
+The law is defined once, in :mod:`derive.cooperative_law`, as kernels over index letters
+(``j`` actuator, ``i`` actuator column, ``k`` pattern, ``c`` task coordinate, ``p`` parameter).
+Here each kernel is printed twice: as C loops (``c/cooperative.c.j2`` places them: the task
+and actuator kernels first, the block kernels inside its loops over patterns ``k`` and
+actuators ``j``, the command last) and as numpy code over whole arrays for the package's
+fallback (run by ``cooperative_runtime.py``, copied into the package as ``_cooperative.py``).
+The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbol's letters.
+"""
+
+from __future__ import annotations
+
+from .concurrent import _c_number
+from .kernels import _CPrinter, _NumpyPrinter, _one_line
+
+__all__ = ["cooperative_context"]
+
+#: C expression of every symbol; ``b = j * nk + k`` is the block of actuator j, pattern k.
+_C_ACCESS = {
+    "xc": "xc[c]", "xcd": "xcd[c]", "xc_ref": "xc_ref[c]", "xcd_ref": "xcd_ref[c]",
+    "xcdd_ref": "xcdd_ref[c]",
+    "lam": "g->lam[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
+    "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
+    "sigma": "g->sigma", "deadzone": "g->deadzone", "theta_min": "g->theta_min[p]",
+    "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
+    "K_max": "g->K_max", "u_max": "g->u_max[j]", "dt": "g->dt",
+    "theta_hat": "s->theta_hat[b * NP + p]", "rho_hat": "s->rho_hat[b * NA + i]",
+    "K_hat": "s->K_hat[b * NC + c]",
+    "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Y[c + NC * p]", "rmax": "rmax",
+    "P": "P[j * NC + c]", "w": "s->w[k]", "first": "first",
+    "r": "r[c]", "v": "v[c]", "vd": "vd[c]", "sa": "sa[j]", "u_raw": "u_raw[j]",
+    "u": "u[j]", "dtheta": "dtheta[b * NP + p]", "drho": "drho[b * NA + i]",
+    "dK": "dK[b * NC + c]",
+}
+_BOUND = {"j": "NA", "i": "NA", "k": "nk", "c": "NC", "p": "NP"}
+#: Parameter sizes: (C array length, letters of the numpy value).
+_SIZES = {"task": ("NC", "c"), "actuator": ("NA", "j"), "act_param": ("NA * NP", "jp"),
+          "act_act": ("NA * NA", "ji"), "act_task": ("NA * NC", "jc"), "param": ("NP", "p"),
+          "scalar": ("", "")}
+
+
+def _stores(law, mode: str) -> dict:
+    """``{output: C lvalue symbol}`` of a mode (what its kernels must write)."""
+    if mode == "step":
+        targets = {"theta_hat": "theta_hat", "rho_hat": "rho_hat", "K_hat": "K_hat", "u": "u"}
+        stores = {o: targets[t] for o, t in law.step.items()}
+    else:
+        stores = {o: o for o in law.rhs}
+    stores.update({name: name for name, _ in law.intermediate})
+    return stores
+
+
+def _kept(kernel, stores) -> list:
+    """The kernel's outputs that are stored, accumulated or feed one that is, in order."""
+    keep, used = [], set()
+    for name, expr, over in reversed(kernel.outputs):
+        if name in stores or name in kernel.accumulate or name in used:
+            keep.append((name, expr, over))
+            used |= {x.name for x in expr.free_symbols}
+    return keep[::-1]
+
+
+def _c_kernel(kernel, stores, bound: str, indent: str) -> list:
+    """C lines of one kernel: loops over its letters not in ``bound``, its kept outputs as
+    locals ``<name>_``, then their stores and accumulations."""
+    access = dict(_C_ACCESS)
+    lines, pad = [], indent
+    loops = [x for x in kernel.domain if x not in bound]
+    for x in loops:
+        lines.append(f"{pad}for ({x} = 0; {x} < {_BOUND[x]}; ++{x}) {{")
+        pad += "    "
+    stored = []
+    for name, expr, over in _kept(kernel, stores):
+        code = _one_line(_CPrinter(access).doprint(expr))
+        if over:
+            lines.append(f"{pad}double {name}_ = 0.0;")
+            lines.append(f"{pad}for ({over} = 0; {over} < {_BOUND[over]}; ++{over}) "
+                         f"{name}_ += {code};")
+        else:
+            lines.append(f"{pad}const double {name}_ = {code};")
+        access[name] = f"{name}_"
+        if name in stores:
+            stored.append(f"{pad}{_C_ACCESS[stores[name]]} = {name}_;")
+        if name in kernel.accumulate:
+            stored.append(f"{pad}{_C_ACCESS[kernel.accumulate[name]]} += {name}_;")
+    lines += stored
+    for _ in loops:
+        pad = pad[:-4]
+        lines.append(f"{pad}}}")
+    return lines
+
+
+def _numpy_kernel(kernel) -> list:
+    """``[(name, numpy expression, sum axes)]``: each output over the axes
+    ``domain + over`` (summed over the trailing ``over`` axes), and the accumulations as
+    ``(target, expression, axes)`` summing the output over the letters the target lacks."""
+    from derive.cooperative_law import LETTERS
+
+    letters = dict(LETTERS)
+    out = []
+    for name, expr, over in kernel.outputs:
+        axes = kernel.domain + over
+        access = {}
+        for x in expr.free_symbols:
+            have = letters.get(x.name, kernel.domain)
+            access[x.name] = x.name if have in ("", axes) else \
+                f"_al({x.name}, {have!r}, {axes!r})"
+        code = _one_line(_NumpyPrinter(access).doprint(expr))
+        sum_axes = tuple(range(len(kernel.domain), len(axes)))
+        out.append((name, code, sum_axes))
+        letters[name] = kernel.domain
+    for name, target in kernel.accumulate.items():
+        have = LETTERS[target]
+        axes = tuple(n for n, x in enumerate(kernel.domain) if x not in have)
+        out.append((target, f"{target} + numpy.sum({name}, axis={axes})", ()))
+    return out
+
+
+def cooperative_context(law, robot: str) -> dict:
+    """Template context from the cooperative :class:`derive.contract.ControllerLaw`.
+
+    Returns
+    -------
+    dict
+        Sizes (``nm``, ``n_c``, ``p``), the parameter rows ``params`` (C declaration, length,
+        validation), the printed C kernels per mode (``modes[mode][stage]``, stages ``task``,
+        ``actuator``, ``block`` and ``command``), the model function names and ``py_config``.
+    """
+    sz = law.sizes
+    R = robot.upper()
+    params = []
+    for prm in law.parameters:
+        n, _ = _SIZES[prm.size]
+        count = {"": 1, "NC": sz["n_c"], "NA": sz["nm"], "NP": sz["p"],
+                 "NA * NP": sz["nm"] * sz["p"], "NA * NA": sz["nm"] ** 2,
+                 "NA * NC": sz["nm"] * sz["n_c"]}[n]
+        params.append({
+            "name": prm.name, "doc": prm.doc, "units": prm.units, "check": prm.check,
+            "header_decl": f"double {prm.name}" + (
+                "[" + " * ".join(f"{R}_CO_{t}" for t in n.split(" * ")) + "]" if n else ""),
+            "ref": f"g->{prm.name}" if n else f"&g->{prm.name}", "count": count,
+            "off": None if prm.off is None else _c_number(prm.off)})
+    task, actuator, theta, rho, gain, command = law.kernels
+    modes = {}
+    for mode in ("step", "rhs"):
+        st = _stores(law, mode)
+        modes[mode] = {
+            "task": _c_kernel(task, st, "", "    "),
+            "actuator": _c_kernel(actuator, st, "", "    "),
+            "block": sum((_c_kernel(k_, st, "jk", "            ")
+                          for k_ in (theta, rho, gain)), []),
+            "command": _c_kernel(command, st, "", "    ")}
+    py_params = [{"name": p_.name, "size": p_.size, "letters": _SIZES[p_.size][1],
+                  "default": repr(float(p_.default)), "check": p_.check,
+                  "off": None if p_.off is None else repr(float(p_.off))}
+                 for p_ in law.parameters]
+    (efn, _), (yfn, _) = law.regressors
+    return {
+        "robot": robot, "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"],
+        "guard": f"{R}_COOPERATIVE_H", "params": params, "modes": modes,
+        "E": f"{robot}_{efn}", "regressor": f"{robot}_{yfn}",
+        "py_config": {
+            "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"], "parameters": py_params,
+            "step": dict(law.step), "rhs": list(law.rhs),
+            "kernels": [{"domain": k_.domain, "outputs": _numpy_kernel(k_)}
+                        for k_ in law.kernels]},
+    }
+

@@ -1,0 +1,385 @@
+"""Python side of the generated cooperative failure-pattern controller.
+
+Copied verbatim into every generated system package as ``_cooperative.py``; it depends on
+numpy, the package's model functions (``E``, ``task_regressor``, ``task_inertia``, ``ik``), its
+copy of the pattern machinery (``patterns.py``) and of the default-gain rule
+(``_cooperative_gains.py``), both copied from the project's ``reference/``. The class chooses
+the patterns and gains when it is built, then runs ``<system>_cooperative_step`` / ``_rhs`` of
+the C library; without a C compiler it evaluates the law's kernels printed as numpy code
+(``config["kernels"]``, from the definition the C loops were printed from, derive/
+cooperative_law.py of failsafe-dyn). No formula of the law is written here; see
+docs/cooperative.md of failsafe-dyn.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import importlib
+import sys
+
+import numpy as np
+
+__all__ = ["CooperativeController", "make_controller_class"]
+
+_SIGNALS = ("xc", "xcd", "q", "xc_ref", "xcd_ref", "xcdd_ref")
+
+
+def _al(x, have: str, want: str):
+    """``x`` with axes ``have`` arranged for broadcasting over the axes ``want``."""
+    x = np.asarray(x)
+    present = [a for a in want if a in have]
+    x = np.transpose(x, [have.index(a) for a in present])
+    it = iter(x.shape)
+    return x.reshape([next(it) if a in have else 1 for a in want])
+
+
+def _gain(value, shape, name: str) -> np.ndarray:
+    """A positive gain: scalar, per actuator ``(nm,)``, per component, or the full shape."""
+    a = np.asarray(value, dtype=float)
+    nm, last = shape
+    if a.ndim == 1 and a.shape[0] == nm and nm != last:
+        a = a[:, None]
+    try:
+        out = np.broadcast_to(a, shape).copy()
+    except ValueError:
+        raise ValueError(f"{name} of shape {a.shape} fits neither a scalar, ({nm},) per "
+                         f"actuator, ({last},) per component nor ({nm}, {last})") from None
+    if not np.all(np.isfinite(out)) or np.any(out <= 0):
+        raise ValueError(f"{name} must be finite and positive")
+    return out
+
+
+class CooperativeController:
+    """Adaptive failure compensation for the arms of a cooperating system (docs/cooperative.md).
+
+    Parameters
+    ----------
+    lam, K : float or (n_c,) array_like, optional
+        ``λ`` (1/s) and ``K_D``, the initial feedback gain of the no-failure block.
+    Gamma : float, (p,), (nm,) or (nm, p) array_like, optional
+        Diagonal ``Γ_j`` of the ``θ̂`` laws (times the pattern weight in block ``k``).
+    Gamma_rho : float, (nm,) or (nm, nm) array_like, optional
+        Diagonal ``Γρ_j`` of the ``ρ̂`` laws.
+    gamma : float, (n_c,), (nm,) or (nm, n_c) array_like, optional
+        ``γ_jl`` of the ``K̂`` laws. Every gain left out comes from the package's default-gain
+        rule along the reference (with the pattern weights it computes).
+    theta0 : (p,) array_like, optional
+        Initial estimate of the no-failure blocks; default ``THETA``.
+    dt : float
+        Control period (s).
+    max_failures : int, optional
+        Bound of the pattern enumeration; default ``nm - n_c``.
+    patterns : sequence of tuple, optional
+        Explicit pattern list (must contain ``()``).
+    pattern_weights : (N,) array_like, optional
+    reference : (S, n_c) array_like or callable, optional
+        Samples of ``x_c`` or ``ref(t)``; patterns above ``cond_max`` along it are excluded
+        (``excluded_patterns``); default the nominal pose.
+    reference_duration : float
+        Time span sampled from a callable reference (s).
+    xc0, q0 : array_like, optional
+        Nominal pose and the inverse-kinematics start along the reference.
+    cond_max : float
+        Exclusion bound along the reference and online guard.
+    theta_bounds, p_bounds : (lo, hi), optional
+        Boxes of ``θ̂`` (scalars or ``(p,)``) and ``ρ̂`` (scalars or ``(nm,)``).
+    K_max : float or None
+        Box ``|K̂_jkl| <= K_max K_l``; ``None`` turns it off.
+    sigma, deadzone : float
+    u_max : float or (nm,) array_like, optional
+
+    Notes
+    -----
+    The pattern list is fixed here and handed to the C controller at init; the projections
+    ``P_k`` are recomputed in every step from ``E`` at the measured state.
+    """
+
+    _cfg: dict = {}
+    _library = None
+    _theta_nominal = None
+
+    def __init__(self, lam=None, K=None, Gamma=None, Gamma_rho=None, gamma=None, theta0=None,
+                 dt: float = 1e-3, max_failures=None, patterns=None, pattern_weights=None,
+                 reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
+                 cond_max: float = 1e3, theta_bounds=None, p_bounds=None, K_max=4.0,
+                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+        base = __name__.rpartition(".")[0]
+        pkg = sys.modules[base]
+        pat = importlib.import_module(base + ".patterns")
+        rule = importlib.import_module(base + "._cooperative_gains")
+        self._pkg, self._pat = pkg, pat
+        cfg = self._cfg
+        self.nm, self.n_c, self.p = nm, n_c, p = cfg["nm"], cfg["n_c"], cfg["p"]
+        self.theta0 = np.asarray(self._theta_nominal if theta0 is None else theta0,
+                                 dtype=float).reshape(-1)
+        if self.theta0.shape != (p,):
+            raise ValueError(f"theta0 must have {p} entries, got {self.theta0.size}")
+        self.dt = float(dt)
+        self.cond_max = float(cond_max)
+        if not self.cond_max > 1.0:
+            raise ValueError(f"cond_max = {cond_max!r} must exceed 1")
+        if not self.dt > 0:
+            raise ValueError(f"dt = {dt!r} must be positive")
+        self.max_failures = nm - n_c if max_failures is None else int(max_failures)
+        if xc0 is None and reference is None:
+            xc0 = pkg.OBJECT_POSE
+        xs, qs = rule.reference_samples(pkg, reference, reference_duration, xc0, q0)
+        E_s = [np.asarray(pkg.E(x, q), dtype=float) for x, q in zip(xs[:, :, 0], qs)]
+        self.patterns, self.excluded_patterns = pat.select_patterns(
+            E_s, self.max_failures, self.cond_max, patterns)
+        self.masks = pat.pattern_masks(self.patterns, nm)
+        self.N = N = len(self.patterns)
+        given = [lam, K, Gamma, Gamma_rho, gamma]
+        self.default_gains = None
+        if any(g is None for g in given):
+            d = self.default_gains = rule.default_gains(pkg, self.theta0, xs, qs, self.masks,
+                                                        self.dt, self.cond_max)
+            lam, K, Gamma, Gamma_rho, gamma = (d[k] if g is None else g for k, g in zip(
+                ("lam", "K", "Gamma", "Gamma_rho", "gamma"), given))
+            if pattern_weights is None:
+                pattern_weights = d["pattern_weights"]
+        if pattern_weights is None:
+            pattern_weights = np.ones(N)
+        self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
+        if K_max is not None and not float(K_max) >= 1.0:
+            raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
+        for name, x in (("sigma", sigma), ("deadzone", deadzone)):
+            if not float(x) >= 0:
+                raise ValueError(f"{name} = {x!r} must be non-negative")
+        inf = np.inf
+        lo_t, hi_t = (-inf, inf) if theta_bounds is None else theta_bounds
+        lo_p, hi_p = (-inf, inf) if p_bounds is None else p_bounds
+        values = {
+            "lam": _gain(lam, (1, n_c), "lam")[0], "K": _gain(K, (1, n_c), "K")[0],
+            "Gamma": _gain(Gamma, (nm, p), "Gamma"),
+            "Gamma_rho": _gain(Gamma_rho, (nm, nm), "Gamma_rho"),
+            "gamma": _gain(gamma, (nm, n_c), "gamma"),
+            "sigma": float(sigma), "deadzone": float(deadzone),
+            "theta_min": np.broadcast_to(np.asarray(lo_t, dtype=float), (p,)).copy(),
+            "theta_max": np.broadcast_to(np.asarray(hi_t, dtype=float), (p,)).copy(),
+            "p_min": np.broadcast_to(np.asarray(lo_p, dtype=float), (nm,)).copy(),
+            "p_max": np.broadcast_to(np.asarray(hi_p, dtype=float), (nm,)).copy(),
+            "K_max": inf if K_max is None else float(K_max),
+            "u_max": (np.full(nm, inf) if u_max is None else
+                      _gain(u_max, (1, nm), "u_max")[0]),
+            "cond_max": self.cond_max, "dt": self.dt}
+        self._values = values
+        for name, v in values.items():
+            setattr(self, name, v)
+        self._bind_struct()
+        self._c = None
+        self.guarded = 0
+        self.reset()
+
+    # -- state -----------------------------------------------------------------------------
+    def _bind_struct(self):
+        d, cfg = ctypes.c_double, self._cfg
+        n = {"task": cfg["n_c"], "actuator": cfg["nm"], "act_param": cfg["nm"] * cfg["p"],
+             "act_act": cfg["nm"] ** 2, "act_task": cfg["nm"] * cfg["n_c"], "param": cfg["p"]}
+        fields = [(prm["name"], d if prm["size"] == "scalar" else d * n[prm["size"]])
+                  for prm in cfg["parameters"]]
+
+        class Gains(ctypes.Structure):
+            _fields_ = fields
+
+        pd = ctypes.POINTER(d)
+
+        class State(ctypes.Structure):
+            _fields_ = [("g", Gains), ("n_patterns", ctypes.c_int), ("guarded", ctypes.c_int),
+                        ("theta_hat", pd), ("rho_hat", pd), ("K_hat", pd), ("h", pd),
+                        ("w", pd)]
+
+        self._State = State
+        self._state = State()
+        nm, N = self.nm, self.N
+        self._store = np.zeros(N * (nm * (self.p + nm + self.n_c) + nm + 1))
+        a = 0
+        self._views = {}
+        for name, shape in (("theta_hat", (nm, N, self.p)), ("rho_hat", (nm, N, nm)),
+                            ("K_hat", (nm, N, self.n_c)), ("h", (N, nm)), ("w", (N,))):
+            size = int(np.prod(shape))
+            self._views[name] = self._store[a:a + size].reshape(shape)
+            a += size
+
+    def reset(self) -> None:
+        """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, the rest 0)."""
+        g = self._state.g
+        for name, v in self._values.items():
+            if np.ndim(v) == 0:
+                setattr(g, name, float(v))
+            else:
+                np.ctypeslib.as_array(getattr(g, name))[:] = np.asarray(v).reshape(-1)
+        lib = self._library
+        if lib is not None:
+            lib.load()
+        if lib is not None and lib.backend == "c":
+            init = getattr(lib._cdll, f"{lib.robot}_cooperative_init")
+            init.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                             ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_long]
+            init.restype = ctypes.c_int
+            masks = np.ascontiguousarray(self.masks, dtype=float)
+            w = np.ascontiguousarray(self.pattern_weights, dtype=float)
+            status = init(ctypes.addressof(self._state), ctypes.addressof(self._state.g),
+                          self.N, masks.ctypes.data, w.ctypes.data, self.theta0.ctypes.data,
+                          self._store.ctypes.data, self._store.size)
+            if status != 0:
+                raise ValueError(f"{lib.robot}_cooperative_init rejected the gains")
+            return
+        v = self._views
+        v["theta_hat"][:] = 0.0
+        v["theta_hat"][:, 0, :] = self.theta0
+        v["rho_hat"][:] = 0.0
+        v["K_hat"][:] = 0.0
+        v["K_hat"][:, 0, :] = self.K
+        v["h"][:] = self.masks
+        v["w"][:] = self.pattern_weights
+
+    @property
+    def theta_hat(self) -> np.ndarray:
+        """``(nm, N, p)`` copy."""
+        return self._views["theta_hat"].copy()
+
+    @property
+    def rho_hat(self) -> np.ndarray:
+        """``(nm, N, nm)`` copy."""
+        return self._views["rho_hat"].copy()
+
+    @property
+    def K_hat(self) -> np.ndarray:
+        """``(nm, N, n_c)`` copy."""
+        return self._views["K_hat"].copy()
+
+    @property
+    def state_size(self) -> int:
+        """Number of adapted values, ``nm N (p + nm + n_c)``."""
+        return self.nm * self.N * (self.p + self.nm + self.n_c)
+
+    def set_state(self, theta_hat, rho_hat, K_hat) -> None:
+        """Overwrite the estimates (shapes as the properties)."""
+        for name, x in (("theta_hat", theta_hat), ("rho_hat", rho_hat), ("K_hat", K_hat)):
+            self._views[name][:] = np.asarray(x, dtype=float).reshape(self._views[name].shape)
+
+    @property
+    def backend(self) -> str:
+        """``"c"`` (the compiled controller) or ``"numpy"`` (the printed kernels)."""
+        if self._c is None:
+            self._bind()
+        return "c" if self._c else "numpy"
+
+    # -- evaluation ------------------------------------------------------------------------
+    def _bind(self):
+        lib = self._library
+        lib.load()
+        self._in = np.zeros((6, max(self.nm, self.n_c)))
+        if lib.backend != "c":
+            self._kernels = [[(o, compile(code, f"<{o}>", "eval"), axes)
+                              for o, code, axes in k["outputs"]] for k in self._cfg["kernels"]]
+            self._c = False
+            return
+        cd, robot = lib._cdll, lib.robot
+        step = getattr(cd, f"{robot}_cooperative_step")
+        step.argtypes = [ctypes.c_void_p] * 8
+        step.restype = ctypes.c_int
+        rhs = getattr(cd, f"{robot}_cooperative_rhs")
+        rhs.argtypes = [ctypes.c_void_p] * 11
+        rhs.restype = ctypes.c_int
+        size = getattr(cd, f"{robot}_cooperative_state_size")
+        size.restype = ctypes.c_long
+        if size() != ctypes.sizeof(self._State):
+            raise RuntimeError(f"{robot}: controller state layout differs from the library")
+        self._c = (step, rhs)
+
+    def _signals(self, args):
+        sizes = (self.n_c, self.n_c, self.nm, self.n_c, self.n_c, self.n_c)
+        out = []
+        for name, x, n in zip(_SIGNALS, args, sizes):
+            a = np.ascontiguousarray(x, dtype=float).reshape(-1)
+            if a.shape != (n,):
+                raise ValueError(f"{name} must have {n} entries, got {a.size}")
+            out.append(a)
+        return out
+
+    def _call(self, which, sig, outputs):
+        if self._c is None:
+            self._bind()
+        if not self._c:
+            return False
+        status = self._c[which](ctypes.addressof(self._state), *[a.ctypes.data for a in sig],
+                                *[o.ctypes.data for o in outputs])
+        if status != 0:
+            raise RuntimeError(f"{self._library.robot}: controller returned status {status}")
+        self.guarded = int(self._state.guarded) if which == 0 else self.guarded
+        return True
+
+    def _law_outputs(self, sig) -> dict:
+        """The law's outputs at the current state by the numpy kernels (fallback)."""
+        pkg = self._pkg
+        ns = {"numpy": np, "_al": _al, **dict(zip(_SIGNALS, sig)), **self._values}
+        for name in ("theta_hat", "rho_hat", "K_hat"):
+            ns[name] = self._views[name].copy()
+        ns["w"] = self.pattern_weights
+        ns["first"] = (np.arange(self.N) == 0).astype(float)
+        ns["u_raw"] = np.zeros(self.nm)
+        for n, outputs in enumerate(self._kernels):
+            for name, code, axes in outputs:
+                val = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
+                ns[name] = np.sum(val, axis=tuple(axes)) if axes else val
+            if n == 0:   # the model between the task and actuator kernels
+                E = np.asarray(pkg.E(ns["xc"], ns["q"]), dtype=float)
+                ns["E_j"] = ns["E_i"] = E
+                ns["Y"] = np.asarray(pkg.task_regressor(ns["xc"], ns["xcd"], ns["q"], ns["v"],
+                                                        ns["vd"]), dtype=float)
+                ns["rmax"] = float(np.max(np.abs(ns["r"])))
+            elif n == 1:  # the projections with the online guard
+                P, _, guarded = self._pat.projections(E, self.masks, self.cond_max)
+                ns["P"] = P
+                ns["guarded"] = int(np.sum(guarded))
+        ns["u"] = np.broadcast_to(ns["u"], (self.nm,)).copy()
+        return ns
+
+    def step(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:
+        """Commands ``(nm,)`` (N m, arm-major) at the current estimates, then one Euler step.
+
+        ``xc, xcd``: measured object pose and rate ``(n_c,)``; ``q``: measured joints
+        ``(nm,)``; ``xc_ref, xcd_ref, xcdd_ref``: the reference ``(n_c,)`` each.
+        """
+        sig = self._signals((xc, xcd, q, xc_ref, xcd_ref, xcdd_ref))
+        u = np.empty(self.nm)
+        if self._call(0, sig, [u]):
+            return u
+        ns = self._law_outputs(sig)
+        for out, state in self._cfg["step"].items():
+            if state != "u":
+                self._views[state][:] = np.broadcast_to(ns[out], self._views[state].shape)
+        self.guarded = ns["guarded"]
+        return ns["u"]
+
+    def rhs(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
+        """``(u, theta_hat_dot, rho_hat_dot, K_hat_dot)``; the estimates are not changed."""
+        sig = self._signals((xc, xcd, q, xc_ref, xcd_ref, xcdd_ref))
+        u = np.empty(self.nm)
+        rates = [np.empty(self._views[n].shape) for n in ("theta_hat", "rho_hat", "K_hat")]
+        if self._call(1, sig, [u] + rates):
+            return (u, *rates)
+        ns = self._law_outputs(sig)
+        return (ns["u"], *[np.broadcast_to(ns[n], r.shape).copy()
+                           for n, r in zip(("dtheta", "drho", "dK"), rates)])
+
+    def command(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:
+        """Commands only ``(nm,)``; the state is not changed."""
+        return self.rhs(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref)[0]
+
+    def pattern_index(self, failed) -> int:
+        """Index in :attr:`patterns` of a set of failed actuators (``LookupError`` if absent)."""
+        key = tuple(sorted(int(i) for i in failed))
+        try:
+            return self.patterns.index(key)
+        except ValueError:
+            raise LookupError(f"pattern {key} is not among the controller's patterns") from None
+
+
+def make_controller_class(library, config: dict, theta_nominal, base_map):
+    """A :class:`CooperativeController` subclass bound to one generated system package."""
+    attrs = dict(_cfg=dict(config), _library=library,
+                 _theta_nominal=np.asarray(theta_nominal, dtype=float))
+    return type("CooperativeController", (CooperativeController,), attrs)

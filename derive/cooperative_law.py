@@ -1,0 +1,213 @@
+"""The cooperative failure-pattern law, defined once (docs/cooperative.md, "The controller").
+
+This module is the only definition of the generated cooperative controller's formulas: the
+task-space errors, the command summed over the pattern blocks, the update laws of every
+block, their options and the forward-Euler step. Code generation
+(``codegen/controllers/cooperative.py``) prints the kernels below as the loop bodies of the C
+controller and as numpy code for the package's fallback. The independent numpy oracle is
+:class:`reference.cooperative_controller.NumpyCooperativeController`.
+
+Index letters
+-------------
+``j`` actuator (``nm``, arm-major), ``i`` actuator as a column index (``nm``, of ``ρ̂_jk`` and
+of ``E``'s rows), ``k`` pattern (``N``, the no-failure one first), ``c`` task coordinate
+(``n_c``), ``p`` parameter (``p``). Every symbol has the letters it is indexed by
+(:data:`LETTERS`): ``theta_hat`` is ``jkp``, ``Y`` (the task-space regressor) ``cp``, ``E_j``
+and ``E_i`` are ``E`` read at row ``j`` or ``i``, ``P`` the projections ``P_k[j, c]`` is
+``kjc``.
+
+The law in the kernels' form
+----------------------------
+With ``PY_jkp = Σ_c P_k[j,c] Y_cp`` and ``PE_jki = Σ_c P_k[j,c] E_ic`` the command of the
+oracle, ``u_j = Σ_k P_k[j,:] (Y θ̂_jk − Eᵀ ρ̂_jk − K̂_jk ∘ r)``, is
+``Σ_k (Σ_p PY_jkp θ̂_jkp − Σ_i PE_jki ρ̂_jki − Σ_c P_k[j,c] K̂_jkc r_c)``, and the rates
+``−Γ Y_xᵀ P_k[j,:]ᵀ s_j``, ``Γρ E P_k[j,:]ᵀ s_j``, ``γ P_k[j,c] r_c s_j`` are
+``−Γ s_j PY_jkp``, ``Γρ s_j PE_jki``, ``γ s_j P_k[j,c] r_c``: every estimate entry costs
+``n_c`` multiply-adds and one update, and the ``nm × N p`` stacked matrix is never formed.
+
+Kernels
+-------
+:data:`KERNELS` is an ordered tuple of :class:`Kernel`. A kernel computes its outputs for every
+index of its domain; an output with ``over`` letters is the sum of its formula over those
+letters (an inner loop); an output listed in ``accumulate`` is added into the named array
+(whose letters are a subset of the domain: the sum over the missing letters). Between the
+``actuator`` kernel and the block kernels the glue evaluates the model (``E``, ``Y``), the
+largest ``|r_c|`` (``rmax``), and the projections ``P_k`` with the online guard
+(:mod:`reference.patterns`, docs/cooperative.md "Online guard"; numeric linear algebra, not a
+formula of the law). The block kernels (domains ``jkp``, ``jki``, ``jkc``) run for one pattern
+``k`` and one actuator ``j`` at a time in C.
+
+The pattern list is fixed when the controller is initialised (it depends on the reference,
+``max_failures`` and ``cond_max`` given then); ``P_k`` is recomputed in every evaluation from
+``E`` at the measured state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .concurrent import LawParameter, _clip, sym
+from .contract import ControllerLaw
+
+__all__ = ["Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "LETTERS", "KERNELS",
+           "STEP", "RHS", "cooperative_law"]
+
+_INF = float("inf")
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """Scalar formulas evaluated for every index of a domain (see the module docstring).
+
+    Attributes
+    ----------
+    domain : str
+        Index letters of the loop (``"c"``, ``"j"``, ``"jkp"``, ...).
+    outputs : tuple of (str, sympy.Expr, str)
+        ``(name, formula, over)`` in evaluation order; ``over`` is ``""`` or the letters the
+        formula is summed over.
+    accumulate : dict
+        ``{output: array}``: the output is added into the array (zero before the first
+        kernel that adds to it).
+    """
+
+    domain: str
+    outputs: tuple
+    accumulate: dict = field(default_factory=dict)
+
+
+#: Gains and options, in the order of the C struct. Sizes: ``task`` (n_c), ``actuator``
+#: (nm), ``act_param`` (nm × p), ``act_act`` (nm × nm), ``act_task`` (nm × n_c), ``param``
+#: (p), ``scalar``. An option is off at its ``off`` value (infinite bounds, zero leakage).
+PARAMETERS = (
+    LawParameter("lam", "task", "lambda of r = de/dt + lambda e", "1/s", 1.0, "positive"),
+    LawParameter("K", "task", "K_D, initial feedback gain of the no-failure block",
+                 "N s/m | N m s/rad", 1.0, "positive"),
+    LawParameter("Gamma", "act_param", "diagonal Gamma_j of the theta_hat laws", "mixed", 1.0,
+                 "positive"),
+    LawParameter("Gamma_rho", "act_act", "diagonal Gamma_rho_j of the rho_hat laws", "mixed",
+                 1.0, "positive"),
+    LawParameter("gamma", "act_task", "gamma_jl of the K_hat laws", "mixed", 1.0, "positive"),
+    LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
+                 "nonnegative", off=0.0),
+    LawParameter("deadzone", "scalar", "no adaptation while max |r_l| < deadzone (0: off)",
+                 "m/s | rad/s", 0.0, "nonnegative", off=0.0),
+    LawParameter("theta_min", "param", "lower bound of every theta_hat_jk", "mixed", -_INF,
+                 "", off=-_INF),
+    LawParameter("theta_max", "param", "upper bound of every theta_hat_jk", "mixed", _INF,
+                 "", off=_INF),
+    LawParameter("p_min", "actuator", "lower bound of rho_hat_jk[i]", "N m | N", -_INF, "",
+                 off=-_INF),
+    LawParameter("p_max", "actuator", "upper bound of rho_hat_jk[i]", "N m | N", _INF, "",
+                 off=_INF),
+    LawParameter("K_max", "scalar", "box |K_hat_jkl| <= K_max K_l (inf: off)", "1", 4.0,
+                 "positive", off=_INF),
+    LawParameter("u_max", "actuator", "command saturation |u_j| <= u_max_j (inf: off)",
+                 "N m | N", _INF, "positive", off=_INF),
+    LawParameter("cond_max", "scalar", "online guard: bound on cond(Ebar_k^T Ebar_k)", "1",
+                 1e3, "positive"),
+    LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
+)
+
+#: Measured and reference signals, each ``(n_c,)`` but ``q`` ``(nm,)``.
+SIGNALS = (("xc", "task", "measured object pose", "m | rad"),
+           ("xcd", "task", "its rate", "m/s | rad/s"),
+           ("q", "actuator", "measured joint positions, arm-major", "rad"),
+           ("xc_ref", "task", "reference pose", "m | rad"),
+           ("xcd_ref", "task", "reference rate", "m/s | rad/s"),
+           ("xcdd_ref", "task", "reference acceleration", "m/s^2 | rad/s^2"))
+#: Estimates: ``(name, letters, meaning)``.
+STATE = (("theta_hat", "jkp", "parameter estimates of actuator j in pattern block k"),
+         ("rho_hat", "jki", "failure-torque estimates of actuator j in block k"),
+         ("K_hat", "jkc", "feedback gains of actuator j in block k"))
+#: Results: ``(name, letters, meaning)``.
+OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
+           ("theta_next", "jkp", "theta_hat after one Euler step, projected"),
+           ("rho_next", "jki", "rho_hat after one Euler step, projected"),
+           ("K_next", "jkc", "K_hat after one Euler step, boxed"),
+           ("dtheta", "jkp", "rate of theta_hat (rhs)"),
+           ("drho", "jki", "rate of rho_hat (rhs)"),
+           ("dK", "jkc", "rate of K_hat (rhs)"))
+
+#: Index letters of every symbol a kernel reads or writes (outputs of the kernels included).
+LETTERS = {
+    "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
+    "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
+    "sigma": "", "deadzone": "", "theta_min": "p", "theta_max": "p", "p_min": "i",
+    "p_max": "i", "K_max": "", "u_max": "j", "dt": "",
+    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc",
+    # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
+    "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",
+    # kernel outputs
+    "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j", "u": "j",
+    "PY": "jkp", "PE": "jki", "dtheta": "jkp", "drho": "jki", "dK": "jkc",
+    "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
+    "u_th": "jkp", "u_rho": "jki", "u_K": "jkc",
+}
+
+#: What one discrete step keeps: ``{output: state or result}``.
+STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat"}
+#: What the continuous-time right-hand side returns (the state is not changed).
+RHS = ("u", "dtheta", "drho", "dK")
+#: Outputs the glue reads after the kernel that computes them (kept in arrays).
+INTERMEDIATE = (("r", "c"), ("v", "c"), ("vd", "c"), ("sa", "j"), ("u_raw", "j"))
+
+
+def _kernels() -> tuple:
+    s = {name: sym(name) for name in LETTERS}
+    e = s["xc"] - s["xc_ref"]
+    ed = s["xcd"] - s["xcd_ref"]
+    task = Kernel("c", (("r", ed + s["lam"] * e, ""),
+                        ("v", s["xcd_ref"] - s["lam"] * e, ""),
+                        ("vd", s["xcdd_ref"] - s["lam"] * ed, "")))
+    # s_j = E_(j) r, then the dead-zone: no adaptation while max |r_c| < deadzone (the
+    # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)
+    actuator = Kernel("j", (("s", s["E_j"] * s["r"], "c"),
+                            ("sa", sp.Piecewise((sp.Integer(0), sp.StrictLessThan(
+                                s["rmax"], s["deadzone"], evaluate=False)), (s["s"], True),
+                                evaluate=False), "")))
+    w = s["w"]
+    theta = Kernel("jkp", (
+        ("PY", s["P"] * s["Y"], "c"),
+        ("u_th", s["PY"] * s["theta_hat"], ""),
+        ("dtheta", -s["Gamma"] * w * (s["sa"] * s["PY"] + s["sigma"] * s["theta_hat"]), ""),
+        *((n, x, "") for n, x in _clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"],
+                                       s["theta_min"], s["theta_max"]))),
+        {"u_th": "u_raw"})
+    rho = Kernel("jki", (
+        ("PE", s["P"] * s["E_i"], "c"),
+        ("u_rho", -s["PE"] * s["rho_hat"], ""),
+        ("drho", s["Gamma_rho"] * w * (s["sa"] * s["PE"] - s["sigma"] * s["rho_hat"]), ""),
+        *((n, x, "") for n, x in _clip("rho_next", s["rho_hat"] + s["dt"] * s["drho"],
+                                       s["p_min"], s["p_max"]))),
+        {"u_rho": "u_raw"})
+    # K_hat(0) is K in the no-failure block (first = 1) and zero elsewhere
+    gain = Kernel("jkc", (
+        ("u_K", -s["P"] * s["K_hat"] * s["r"], ""),
+        ("dK", s["gamma"] * w * (s["sa"] * s["P"] * s["r"]
+                                 - s["sigma"] * (s["K_hat"] - s["first"] * s["K"])), ""),
+        *((n, x, "") for n, x in _clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
+                                       -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
+        {"u_K": "u_raw"})
+    command = Kernel("j", tuple((n, x, "") for n, x in _clip("u", s["u_raw"], -s["u_max"],
+                                                              s["u_max"])))
+    return task, actuator, theta, rho, gain, command
+
+
+#: The law, kernel by kernel, in evaluation order: ``c`` (errors), ``j`` (``s``, dead-zone),
+#: the block kernels ``jkp``, ``jki``, ``jkc``, then ``j`` (saturated command).
+KERNELS = _kernels()
+
+
+def cooperative_law(nm: int, n_c: int, p: int) -> ControllerLaw:
+    """The cooperative controller of a system of ``nm`` actuators, ``n_c`` task coordinates
+    and ``p`` parameters (one actuator per joint)."""
+    nm, n_c, p = int(nm), int(n_c), int(p)
+    return ControllerLaw(
+        name="cooperative", parameters=PARAMETERS, kernels=KERNELS,
+        signals=SIGNALS, state=STATE, outputs=OUTPUTS, intermediate=INTERMEDIATE,
+        regressors=(("E", n_c), ("task_regressor", p)),
+        step=dict(STEP), rhs=RHS, sizes={"nm": nm, "n_c": n_c, "p": p},
+        actuators=(1,) * nm, joint_of=tuple(range(nm)), m_of=(1,) * nm)
