@@ -16,7 +16,9 @@ from .kernels import _CPrinter, _NumpyPrinter, _one_line
 
 __all__ = ["cooperative_context"]
 
-#: C expression of every symbol; ``b = j * nk + k`` is the block of actuator j, pattern k.
+#: C expression of every symbol; ``b = j * nk + k`` is the block of actuator j, pattern k;
+#: ``th``, ``rh``, ``kh`` are the state's estimate arrays (restrict-qualified locals), ``wk``
+#: the weight of pattern k.
 _C_ACCESS = {
     "xc": "xc[c]", "xcd": "xcd[c]", "xc_ref": "xc_ref[c]", "xcd_ref": "xcd_ref[c]",
     "xcdd_ref": "xcdd_ref[c]",
@@ -25,10 +27,9 @@ _C_ACCESS = {
     "sigma": "g->sigma", "deadzone": "g->deadzone", "theta_min": "g->theta_min[p]",
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
     "K_max": "g->K_max", "u_max": "g->u_max[j]", "dt": "g->dt",
-    "theta_hat": "s->theta_hat[b * NP + p]", "rho_hat": "s->rho_hat[b * NA + i]",
-    "K_hat": "s->K_hat[b * NC + c]",
+    "theta_hat": "th[b * NP + p]", "rho_hat": "rh[b * NA + i]", "K_hat": "kh[b * NC + c]",
     "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Y[c + NC * p]", "rmax": "rmax",
-    "P": "P[j * NC + c]", "w": "s->w[k]", "first": "first",
+    "P": "P[j * NC + c]", "w": "wk", "first": "first",
     "r": "r[c]", "v": "v[c]", "vd": "vd[c]", "sa": "sa[j]", "u_raw": "u_raw[j]",
     "u": "u[j]", "dtheta": "dtheta[b * NP + p]", "drho": "drho[b * NA + i]",
     "dK": "dK[b * NC + c]",
