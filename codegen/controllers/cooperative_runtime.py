@@ -186,7 +186,7 @@ class CooperativeController:
 
         class State(ctypes.Structure):
             _fields_ = [("g", Gains), ("n_patterns", ctypes.c_int), ("guarded", ctypes.c_int),
-                        ("theta_hat", pd), ("rho_hat", pd), ("K_hat", pd), ("h", pd),
+                        ("boxed", ctypes.c_int), ("theta_hat", pd), ("rho_hat", pd), ("K_hat", pd), ("h", pd),
                         ("w", pd)]
 
         self._State = State
@@ -258,6 +258,7 @@ class CooperativeController:
         """Overwrite the estimates (shapes as the properties)."""
         for name, x in (("theta_hat", theta_hat), ("rho_hat", rho_hat), ("K_hat", K_hat)):
             self._views[name][:] = np.asarray(x, dtype=float).reshape(self._views[name].shape)
+        self._state.boxed = 0   # the C step may skip blocks only once it has boxed them
 
     @property
     def backend(self) -> str:

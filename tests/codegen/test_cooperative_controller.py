@@ -242,3 +242,22 @@ def test_state_struct_layout(pkg, ref_model):
         size = getattr(pkg._LIB._cdll, "dual_planar3_cooperative_state_size")
         size.restype = ctypes.c_long
         assert size() == ctypes.sizeof(c._State)
+
+
+@pytest.mark.skipif(CC is None, reason="no C compiler")
+def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
+    """sigma = 0: the C step skips the blocks of actuators a pattern counts as failed once
+    every estimate is boxed; the results stay those of the oracle, also after set_state puts
+    estimates outside the boxes."""
+    c, o = _pair(pkg, ref_model, sigma=0.0)
+    _step_for_step(c, o, ref_model, steps=10)
+    rng = np.random.default_rng(8)
+    state = [x + rng.normal(size=x.shape) for x in (o.theta_hat, o.rho_hat, o.K_hat)]
+    c.set_state(*state)
+    o.set_state(*state)
+    _step_for_step(c, o, ref_model, steps=6)
+    xc, xcd, q, ref = next(_states(ref_model, 1, seed=9))
+    u, *rates = c.rhs(xc, xcd, q, *ref)
+    _close(u, o.command(xc, xcd, q, *ref))
+    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
+        _close(a, b)
