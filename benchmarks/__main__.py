@@ -1,4 +1,5 @@
-"""``make bench``: derivation times, C ns per call, Python overhead, ``make gen`` time, campaigns.
+"""``make bench``: derivation times, C ns per call, Python overhead, ``make gen`` time, campaigns,
+the cooperative controller (generated C and numpy oracle).
 
 Figures only, never pass/fail: the targets are printed beside them for reading.
 Run ``python -m benchmarks [--robots planar3 puma560 ...] [--quick]``.
@@ -18,6 +19,7 @@ from derive.model import Model
 
 from .c_bench import bench_c
 from .campaign_bench import bench_campaign
+from . import coop_c_bench, coop_controller_bench
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
 from .urdf_bench import FUNCTIONS as URDF_FUNCTIONS
@@ -122,6 +124,9 @@ def main(argv=None) -> int:
     print("== `make gen` of the cooperating systems, s; targets "
           + ", ".join(f"{k} <= {v}" for k, v in GEN_TARGETS.items()) + "\n")
     _table([[name, f"{bench_generation(name):.1f}"] for name in SYSTEMS], ["system", "seconds"])
+
+    coop_c_bench.report(quick=args.quick)
+    coop_controller_bench.main([])
     return 0
 
 
