@@ -6,7 +6,8 @@ nominal pose with the package's own ``E`` and ``ik``), write a C harness that in
 ``<system>_cooperative_state`` with the patterns of each bound and times
 ``<system>_cooperative_step`` on inputs that change every iteration, and, for comparison, the
 model functions the step evaluates (``E`` and ``task_regressor``). Best of five repeats of process CPU time (the machine may be shared),
-compiled with the package's flags. Figures only.
+compiled with the package's flags (``-O3``) and, for comparison, with ``-march=native`` added.
+Figures only.
 """
 
 from __future__ import annotations
@@ -100,7 +101,8 @@ def _list(x) -> str:
 
 
 def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
-    """Rows ``[system, max_failures, patterns, state, step µs, model µs, target]``."""
+    """Rows ``[system, max_failures, patterns, state, step µs (package flags), step µs
+    (package flags and -march=native), model µs, target]``."""
     import derive
     from reference import patterns as pat
 
@@ -127,22 +129,24 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
         src += _MODEL.format(robot=system, nc=nc, iters=2000 if quick else 20000)
         (out / "bench_coop.c").write_text(src)
         names = c_sources(system, [controller_spec(law.name) for law in model.controller_laws()])
-        exe = out / "bench_coop"
-        subprocess.run([*build.find_compiler(), *[f for f in build.CFLAGS if f != "-fPIC"],
-                        "-I", str(out), "-o", str(exe), str(out / "bench_coop.c"),
-                        *[str(s) for s in build.sources(out, names)], "-lm"], check=True,
-                       capture_output=True, text=True)
-        res = subprocess.run([str(exe)], check=True, capture_output=True, text=True)
-    times = {}
-    for line in res.stdout.splitlines():
-        kind, mf, us = line.split()
-        times[(kind, int(mf))] = float(us)
+        times = {}
+        for flavour, extra in (("", []), ("native", ["-march=native"])):
+            exe = out / f"bench_coop{flavour}"
+            subprocess.run([*build.find_compiler(), *[f for f in build.CFLAGS if f != "-fPIC"],
+                            *extra, "-I", str(out), "-o", str(exe), str(out / "bench_coop.c"),
+                            *[str(s) for s in build.sources(out, names)], "-lm"], check=True,
+                           capture_output=True, text=True)
+            res = subprocess.run([str(exe)], check=True, capture_output=True, text=True)
+            for line in res.stdout.splitlines():
+                kind, mf, us = line.split()
+                times[(kind + flavour, int(mf))] = float(us)
     model_us = times[("model", 0)]
     rows = []
     for mf in bounds:
         nk, state = sizes[mf]
         target = TARGETS_US.get((system, mf))
-        rows.append([system, mf, nk, state, f"{times[('step', mf)]:.1f}", f"{model_us:.1f}",
+        rows.append([system, mf, nk, state, f"{times[('step', mf)]:.1f}",
+                     f"{times[('stepnative', mf)]:.1f}", f"{model_us:.1f}",
                      "" if target is None else f"<= {target:g}"])
     return rows
 
@@ -165,7 +169,8 @@ def report(systems=tuple(BOUNDS), quick: bool = False) -> None:
         rows += bench_coop_c(name, BOUNDS.get(name, (1, 2)), quick)
     print("== Generated cooperative controller in C, us per step (best of 5, -O3); the model")
     print("   functions E and task_regressor it evaluates, alone, for comparison\n")
-    _table(rows, ["system", "max_failures", "patterns", "state", "step", "E + Y_x", "target"])
+    _table(rows, ["system", "max_failures", "patterns", "state", "step", "step -march=native",
+                  "E + Y_x", "target"])
 
 
 if __name__ == "__main__":

@@ -80,7 +80,9 @@ class Kernel:
 
 #: Gains and options, in the order of the C struct. Sizes: ``task`` (n_c), ``actuator``
 #: (nm), ``act_param`` (nm × p), ``act_act`` (nm × nm), ``act_task`` (nm × n_c), ``param``
-#: (p), ``scalar``. An option is off at its ``off`` value (infinite bounds, zero leakage).
+#: (p), ``scalar``. An option is off at its ``off`` value (infinite bounds, zero leakage);
+#: the bounds and the saturation also have a C switch (``int``, 0: off, the fields ignored),
+#: on which the generated loops are specialised, as are ``sigma`` and ``deadzone`` on 0.
 PARAMETERS = (
     LawParameter("lam", "task", "lambda of r = de/dt + lambda e", "1/s", 1.0, "positive"),
     LawParameter("K", "task", "K_D, initial feedback gain of the no-failure block",
@@ -95,17 +97,17 @@ PARAMETERS = (
     LawParameter("deadzone", "scalar", "no adaptation while max |r_l| < deadzone (0: off)",
                  "m/s | rad/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_jk", "mixed", -_INF,
-                 "", off=-_INF),
+                 "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_jk", "mixed", _INF,
-                 "", off=_INF),
+                 "", "project_theta", _INF),
     LawParameter("p_min", "actuator", "lower bound of rho_hat_jk[i]", "N m | N", -_INF, "",
-                 off=-_INF),
+                 "project_p", -_INF),
     LawParameter("p_max", "actuator", "upper bound of rho_hat_jk[i]", "N m | N", _INF, "",
-                 off=_INF),
+                 "project_p", _INF),
     LawParameter("K_max", "scalar", "box |K_hat_jkl| <= K_max K_l (inf: off)", "1", 4.0,
                  "positive", off=_INF),
     LawParameter("u_max", "actuator", "command saturation |u_j| <= u_max_j (inf: off)",
-                 "N m | N", _INF, "positive", off=_INF),
+                 "N m | N", _INF, "positive", "saturate", _INF),
     LawParameter("cond_max", "scalar", "online guard: bound on cond(Ebar_k^T Ebar_k)", "1",
                  1e3, "positive"),
     LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),

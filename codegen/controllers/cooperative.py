@@ -11,7 +11,11 @@ The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbo
 
 from __future__ import annotations
 
-from .concurrent import _c_number
+import itertools
+
+import sympy as sp
+
+from .concurrent import _c_number, _sympy_number
 from .kernels import _CPrinter, _NumpyPrinter, _one_line
 
 __all__ = ["cooperative_context"]
@@ -92,6 +96,50 @@ def _c_kernel(kernel, stores, bound: str, indent: str) -> list:
     return lines
 
 
+def _options(law, kernel) -> list:
+    """``[(C condition when on, parameters)]`` of the options a kernel reads: a switch of the
+    gains struct, or a scalar with an ``off`` value and no switch (``g->sigma != 0.0``)."""
+    used = {x.name for _, e, _ in kernel.outputs for x in e.free_symbols}
+    out = []
+    for prm in law.parameters:
+        if prm.name not in used or prm.off is None or prm.name == "K_max":
+            continue
+        if prm.switch:
+            cond = f"g->{prm.switch}"
+            if cond not in [c for c, _ in out]:
+                out.append((cond, [q for q in law.parameters if q.switch == prm.switch]))
+        elif prm.size == "scalar":
+            out.append((f"g->{prm.name} != {_c_number(prm.off)}", [prm]))
+    return out
+
+
+def _c_variants(law, kernel, stores, bound: str, indent: str) -> list:
+    """C lines of a kernel specialised per on/off combination of its options: with an option
+    off its parameters take their ``off`` values and sympy drops what they no longer do (a
+    bound at infinity its comparison, a zero leakage its term); all options on comes first,
+    all off last (the ``else``)."""
+    options = _options(law, kernel)
+    if not options:
+        return _c_kernel(kernel, stores, bound, indent)
+    lines = []
+    combos = list(itertools.product((True, False), repeat=len(options)))
+    for n, states in enumerate(combos):
+        off = {}
+        for (_, prms), on in zip(options, states):
+            if not on:
+                off.update({sp.Symbol(q.name, real=True): _sympy_number(q.off) for q in prms})
+        k = type(kernel)(kernel.domain, tuple((nm_, e.subs(off) if off else e, o)
+                                              for nm_, e, o in kernel.outputs),
+                         kernel.accumulate)
+        cond = " && ".join(c if on else f"!({c})" for (c, _), on in zip(options, states))
+        head = ("if (" + cond + ") {" if n == 0 else
+                "} else {" if n == len(combos) - 1 else "} else if (" + cond + ") {")
+        lines.append(indent + head)
+        lines += _c_kernel(k, stores, bound, indent + "    ")
+    lines.append(indent + "}")
+    return lines
+
+
 def _numpy_kernel(kernel) -> list:
     """``[(name, numpy expression, sum axes)]``: each output over the axes
     ``domain + over`` (summed over the trailing ``over`` axes), and the accumulations as
@@ -130,8 +178,11 @@ def cooperative_context(law, robot: str) -> dict:
     """
     sz = law.sizes
     R = robot.upper()
-    params = []
+    params, switches = [], []
     for prm in law.parameters:
+        if prm.switch and prm.switch not in [s_["name"] for s_ in switches]:
+            switches.append({"name": prm.switch, "params": [q.name for q in law.parameters
+                                                            if q.switch == prm.switch]})
         n, _ = _SIZES[prm.size]
         count = {"": 1, "NC": sz["n_c"], "NA": sz["nm"], "NP": sz["p"],
                  "NA * NP": sz["nm"] * sz["p"], "NA * NA": sz["nm"] ** 2,
@@ -141,28 +192,32 @@ def cooperative_context(law, robot: str) -> dict:
             "header_decl": f"double {prm.name}" + (
                 "[" + " * ".join(f"{R}_CO_{t}" for t in n.split(" * ")) + "]" if n else ""),
             "ref": f"g->{prm.name}" if n else f"&g->{prm.name}", "count": count,
+            "switch": prm.switch,
             "off": None if prm.off is None else _c_number(prm.off)})
     task, actuator, theta, rho, gain, command = law.kernels
     modes = {}
     for mode in ("step", "rhs"):
         st = _stores(law, mode)
         modes[mode] = {
-            "task": _c_kernel(task, st, "", "    "),
-            "actuator": _c_kernel(actuator, st, "", "    "),
-            "block": sum((_c_kernel(k_, st, "jk", "            ")
+            "task": _c_variants(law, task, st, "", "    "),
+            "actuator": _c_variants(law, actuator, st, "", "    "),
+            "block": sum((_c_variants(law, k_, st, "jk", "            ")
                           for k_ in (theta, rho, gain)), []),
-            "command": _c_kernel(command, st, "", "    ")}
+            "command": _c_variants(law, command, st, "", "    ")}
     py_params = [{"name": p_.name, "size": p_.size, "letters": _SIZES[p_.size][1],
+                  "switch": p_.switch,
                   "default": repr(float(p_.default)), "check": p_.check,
                   "off": None if p_.off is None else repr(float(p_.off))}
                  for p_ in law.parameters]
     (efn, _), (yfn, _) = law.regressors
     return {
         "robot": robot, "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"],
-        "guard": f"{R}_COOPERATIVE_H", "params": params, "modes": modes,
+        "guard": f"{R}_COOPERATIVE_H", "params": params, "switches": switches,
+        "modes": modes,
         "E": f"{robot}_{efn}", "regressor": f"{robot}_{yfn}",
         "py_config": {
             "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"], "parameters": py_params,
+            "switches": [s_["name"] for s_ in switches],
             "step": dict(law.step), "rhs": list(law.rhs),
             "kernels": [{"domain": k_.domain, "outputs": _numpy_kernel(k_)}
                         for k_ in law.kernels]},

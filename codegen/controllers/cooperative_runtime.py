@@ -176,8 +176,9 @@ class CooperativeController:
         d, cfg = ctypes.c_double, self._cfg
         n = {"task": cfg["n_c"], "actuator": cfg["nm"], "act_param": cfg["nm"] * cfg["p"],
              "act_act": cfg["nm"] ** 2, "act_task": cfg["nm"] * cfg["n_c"], "param": cfg["p"]}
-        fields = [(prm["name"], d if prm["size"] == "scalar" else d * n[prm["size"]])
-                  for prm in cfg["parameters"]]
+        fields = [(s_, ctypes.c_int) for s_ in cfg["switches"]]
+        fields += [(prm["name"], d if prm["size"] == "scalar" else d * n[prm["size"]])
+                   for prm in cfg["parameters"]]
 
         class Gains(ctypes.Structure):
             _fields_ = fields
@@ -204,6 +205,10 @@ class CooperativeController:
     def reset(self) -> None:
         """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, the rest 0)."""
         g = self._state.g
+        for s_ in self._cfg["switches"]:   # on when one of its fields is not at its off value
+            prms = [p_ for p_ in self._cfg["parameters"] if p_["switch"] == s_]
+            setattr(g, s_, int(any(np.any(np.asarray(self._values[p_["name"]])
+                                          != float(p_["off"])) for p_ in prms)))
         for name, v in self._values.items():
             if np.ndim(v) == 0:
                 setattr(g, name, float(v))

@@ -108,24 +108,27 @@ def _close(a, b, tol=1e-9):
     assert np.max(np.abs(a - b)) <= tol * scale, np.max(np.abs(a - b)) / scale
 
 
-def _step_for_step(c, o, ref_model, steps=25):
+def _step_for_step(c, o, ref_model, steps=25, acting=True):
     guarded, dz, sat, boxed = 0, 0, 0, set()
     for xc, xcd, q, ref in _states(ref_model, steps):
         u_c, u_o = c.step(xc, xcd, q, *ref), o.step(xc, xcd, q, *ref)
         _close(u_c, u_o)
         sat += np.any(np.abs(u_o) == o.u_max)
-        for name, x, lo, hi in (("rho", o.rho_hat, *o.p_bounds), ("K", o.K_hat, -o.K_max, o.K_max),
-                                ("theta", o.theta_hat, *o.theta_bounds)):
-            if np.any(x == lo) or np.any(x == hi):
-                boxed.add(name)
+        if acting:
+            for name, x, lo, hi in (("rho", o.rho_hat, *o.p_bounds),
+                                    ("K", o.K_hat, -o.K_max, o.K_max),
+                                    ("theta", o.theta_hat, *o.theta_bounds)):
+                if np.any(x == lo) or np.any(x == hi):
+                    boxed.add(name)
         _close(c.theta_hat, o.theta_hat)
         _close(c.rho_hat, o.rho_hat)
         _close(c.K_hat, o.K_hat)
         assert c.guarded == int(np.sum(o.guarded))
         guarded += c.guarded
         dz += np.max(np.abs(xcd - ref[1] + c.lam * (xc - ref[0]))) < c.deadzone
-    assert sat > 0                                  # the saturation acted
-    assert boxed == {"rho", "K", "theta"}           # the boxes acted
+    if acting:
+        assert sat > 0                              # the saturation acted
+        assert boxed == {"rho", "K", "theta"}       # the boxes acted
     return guarded, dz
 
 
@@ -257,6 +260,19 @@ def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
     o.set_state(*state)
     _step_for_step(c, o, ref_model, steps=6)
     xc, xcd, q, ref = next(_states(ref_model, 1, seed=9))
+    u, *rates = c.rhs(xc, xcd, q, *ref)
+    _close(u, o.command(xc, xcd, q, *ref))
+    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
+        _close(a, b)
+
+
+@pytest.mark.skipif(CC is None, reason="no C compiler")
+def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
+    """The loops specialised for the options off (no boxes, leakage, dead-zone, saturation)."""
+    c, o = _pair(pkg, ref_model, theta_bounds=None, p_bounds=None, sigma=0.0, deadzone=0.0,
+                 u_max=None, K_max=None)
+    _step_for_step(c, o, ref_model, steps=10, acting=False)
+    xc, xcd, q, ref = next(_states(ref_model, 1, seed=6))
     u, *rates = c.rhs(xc, xcd, q, *ref)
     _close(u, o.command(xc, xcd, q, *ref))
     for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
