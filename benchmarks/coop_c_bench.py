@@ -5,7 +5,8 @@ system: generate its package into a scratch directory (compiled, to choose the p
 nominal pose with the package's own ``E`` and ``ik``), write a C harness that initialises
 ``<system>_cooperative_state`` with the patterns of each bound and times
 ``<system>_cooperative_step`` on inputs that change every iteration, and, for comparison, the
-model functions the step evaluates (``E`` and ``task_regressor``). Best of five repeats of process CPU time (the machine may be shared),
+model functions the step evaluates (``E`` and ``task_regressor``). Best of five repeats of
+process CPU time (the machine may be shared),
 compiled with the package's flags (``-O3``) and, for comparison, with ``-march=native`` added.
 Figures only.
 """
@@ -37,7 +38,8 @@ _HEAD = """\
 #include "{robot}.h"
 #include "{robot}_cooperative.h"
 static double now(void) {{
-    struct timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); return t.tv_sec + 1e-9 * t.tv_nsec;
+    struct timespec t; clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
 }}
 static volatile double sink;
 static const double xc0[{nc}] = {{ {xc} }};

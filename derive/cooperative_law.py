@@ -20,7 +20,8 @@ The law in the kernels' form
 ----------------------------
 With ``PY_jkp = Σ_c P_k[j,c] Y_cp`` and ``PE_jki = Σ_c P_k[j,c] E_ic`` the command of the
 oracle, ``u_j = Σ_k P_k[j,:] (Y θ̂_jk − Eᵀ ρ̂_jk − K̂_jk ∘ r)``, is
-``Σ_k (Σ_p PY_jkp θ̂_jkp − Σ_i PE_jki ρ̂_jki − Σ_c P_k[j,c] K̂_jkc r_c)``, and the rates
+``Σ_k (Σ_p PY_jkp θ̂_jkp − Σ_i PE_jki ρ̂_jki − Σ_c P_k[j,c] K̂_jkc r_c)``, and the
+rates
 ``−Γ Y_xᵀ P_k[j,:]ᵀ s_j``, ``Γρ E P_k[j,:]ᵀ s_j``, ``γ P_k[j,c] r_c s_j`` are
 ``−Γ s_j PY_jkp``, ``Γρ s_j PE_jki``, ``γ s_j P_k[j,c] r_c``: every estimate entry costs
 ``n_c`` multiply-adds and one update, and the ``nm × N p`` stacked matrix is never formed.

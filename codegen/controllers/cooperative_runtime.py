@@ -187,7 +187,8 @@ class CooperativeController:
 
         class State(ctypes.Structure):
             _fields_ = [("g", Gains), ("n_patterns", ctypes.c_int), ("guarded", ctypes.c_int),
-                        ("boxed", ctypes.c_int), ("theta_hat", pd), ("rho_hat", pd), ("K_hat", pd), ("h", pd),
+                        ("boxed", ctypes.c_int), ("theta_hat", pd), ("rho_hat", pd),
+                        ("K_hat", pd), ("h", pd),
                         ("w", pd)]
 
         self._State = State
@@ -203,7 +204,7 @@ class CooperativeController:
             a += size
 
     def reset(self) -> None:
-        """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, the rest 0)."""
+        """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, others 0)."""
         g = self._state.g
         for s_ in self._cfg["switches"]:   # on when one of its fields is not at its off value
             prms = [p_ for p_ in self._cfg["parameters"] if p_["switch"] == s_]

@@ -73,7 +73,8 @@ def _options(ref_model, p):
     rng = np.random.default_rng(3)
     return dict(lam=[4.0, 5.0, 6.0], K=[30.0, 40.0, 5.0],
                 Gamma=rng.uniform(0.5, 2.0, (6, p)) * 1e-2,
-                Gamma_rho=rng.uniform(0.5, 2.0, (6, 6)) * 1e2, gamma=rng.uniform(1.0, 3.0, (6, 3)) * 3e3,
+                Gamma_rho=rng.uniform(0.5, 2.0, (6, 6)) * 1e2,
+                gamma=rng.uniform(1.0, 3.0, (6, 3)) * 3e3,
                 pattern_weights=rng.uniform(0.5, 1.5, 42), theta0=None, dt=2e-3,
                 max_failures=3, xc0=ref_model.system.object_pose,
                 cond_max=_cond_max(ref_model), theta_bounds=(-1e-3, 30.0),
