@@ -33,7 +33,7 @@ from .trajectories import make_trajectory
 
 __all__ = ["is_system", "controller_model", "CoopSetup", "CoopResult", "FixedCooperativeController", "build_coop",
            "simulate_coop", "coop_metrics", "run_coop_scenario", "coop_summary", "run_cli",
-           "pattern_events", "run_pattern"]
+           "pattern_events", "run_pattern", "campaign_cli"]
 
 
 def is_system(name: str) -> bool:
@@ -373,8 +373,12 @@ def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck") -
                         float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
 
 
-def default_coop_scenario_path(system: str) -> str:
-    return os.path.join(SCENARIO_DIR, f"{system}_default.yaml")
+def default_coop_scenario_path(system: str, purpose: str = "default") -> str:
+    """``simulate/scenarios/<system>_<purpose>.yaml``; a campaign falls back to ``_default``."""
+    path = os.path.join(SCENARIO_DIR, f"{system}_{purpose}.yaml")
+    if purpose != "default" and not os.path.isfile(path):
+        path = os.path.join(SCENARIO_DIR, f"{system}_default.yaml")
+    return path
 
 
 def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress: bool = True,
@@ -457,16 +461,16 @@ def coop_summary(doc: dict) -> str:
 def run_cli(args) -> int:
     """``python -m simulate run SYSTEM``; the exit status (2 on a scenario error)."""
     from dataclasses import replace
-    path = args.scenario or default_coop_scenario_path(args.robot)
+    path = args.scenario or default_coop_scenario_path(
+        args.robot, "campaign" if getattr(args, "command", "run") == "campaign" else "default")
     sc = load_coop_scenario(path)
     if sc.robot != args.robot:
         raise ScenarioError(path, "robot", f"the scenario is for {sc.robot!r}, not "
                                            f"{args.robot!r}")
     if getattr(args, "duration", None):
         sc = replace(sc, duration=args.duration)
-    if getattr(args, "command", "run") != "run":
-        raise ScenarioError(path, "robot", "campaigns of cooperating systems are not wired "
-                                           "into this command yet")
+    if getattr(args, "command", "run") == "campaign":
+        return campaign_cli(args, sc)
     backend = {"auto": "auto", "generated": "generated",
                "numpy": "reference"}[getattr(args, "controller", "auto")]
     doc = run_coop_scenario(sc, args.out, progress=not args.no_progress,
@@ -474,3 +478,44 @@ def run_cli(args) -> int:
     print(coop_summary(doc))
     print(f"wrote {', '.join(doc['files'])}")
     return 0 if doc["adaptive"].get("final_window_ok", True) else 1
+
+
+def campaign_cli(args, sc: CoopScenario) -> int:
+    """``python -m simulate campaign SYSTEM``: the cooperative campaign (docs/campaigns.md)."""
+    import sys
+    from .campaign import campaign_table, run_campaign
+    from .campaign.cooperative import cooperative_campaign
+    modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
+    bad = [m for m in modes if m not in ("stuck", "lock", "float")]
+    if bad or not modes:
+        raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
+    if args.workers is not None and args.workers < 1:
+        raise ScenarioError("<command line>", "--workers", f"{args.workers} is not >= 1")
+    for opt in ("package", "plant", "regressor"):
+        if getattr(args, opt, None):
+            raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
+                                "cooperating system (the plant is the scenario's `plant`)")
+    if getattr(args, "controller", "auto") == "generated":
+        raise ScenarioError("<command line>", "--controller", "the cooperative campaign runs "
+                                                              "the numpy controller")
+    camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
+                                max_patterns=args.max_patterns, modes=modes,
+                                fraction=args.fraction)
+    out = args.out or os.path.join("sim_out", sc.robot, "campaign")
+    try:
+        doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
+                           resume=args.resume, progress=not args.no_progress)
+    except (RuntimeError, OSError) as exc:   # cluster or worker set-up, not a run
+        print(f"error: campaign in {out}: {exc}", file=sys.stderr)
+        return 2
+    print(campaign_table(doc))
+    if args.parquet:
+        from .campaign import ResultStore
+        with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
+            st.to_parquet(os.path.join(out, "results.parquet"))
+    print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
+    lost = doc.get("engine", {}).get("not_stored", 0)
+    if lost:
+        print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
+              f"--resume to run them", file=sys.stderr)
+    return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1

@@ -51,7 +51,7 @@ def summarize(rows: list, coordinates=()) -> dict:
         by_n[r["n_failed"]][0] += 1
         by_n[r["n_failed"]][1] += int(r["reconverged"])
         for c in r["failed_coordinates"] or sorted({f.get("joint") for f in r["failures"]
-                                                   if f.get("joint")}):
+                                                   if f.get("joint") and "arm" not in f}):
             if 1 <= c <= n_coord:
                 by_c[c - 1][0] += 1
                 by_c[c - 1][1] += int(r["reconverged"])
@@ -196,7 +196,8 @@ def write_report(store, out_dir: str, extra: dict = None) -> dict:
               "| pattern | sample | status | max \\|e\\| final window (rad) | re-converged after "
               "(s) | failures (time s, mode, value N m) |", "|---|---:|---|---:|---:|---|"]
     for w in summary["worst"]:
-        fl = "; ".join(f"J{f['joint']}A{f['actuator']} {f['time']:.2f} {f['mode']}"
+        fl = "; ".join((f"A{f['arm']}J{f['joint']}" if "arm" in f else
+                        f"J{f['joint']}A{f['actuator']}") + f" {f['time']:.2f} {f['mode']}"
                        + (f" {f['value']:+.3g}" if f.get("value") is not None else "")
                        for f in w["failures"] if "joint" in f)
         status = w["status"] if w["status"] == "ok" else f"error: {w['error']}"

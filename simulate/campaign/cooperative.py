@@ -1,0 +1,235 @@
+"""The cooperative-controller kind: every admissible pattern of a cooperating system.
+
+The patterns are the cooperative controller's own (``build_coop(sc).adaptive().patterns``:
+at most ``max_failures`` failed actuators, rank-tested and within ``cond_max`` along the
+reference), the empty one left out; each is labelled by its actuators, ``"A1J2+A2J1"`` (arm,
+joint, 1-based). Run ``(pattern, sample)`` draws from its own seed
+(:func:`~simulate.campaign.spec.run_seed`):
+
+- one failure mode for the run, uniformly from ``modes`` (``stuck`` by default);
+- per failed actuator ``j`` a failure time uniform in ``[t_lo, t_hi]`` (s) and, for ``stuck``,
+  a value uniform in ``±fraction · max_t |u*_j(t)|``, with ``u* = E (EᵀE)⁻¹ Y_x θ`` the
+  failure-free minimum-norm joint torques along the reference (true parameters).
+
+A run **re-converged** when its estimates stayed finite, every failure was followed by a
+return below the threshold, and every object coordinate's ``max |e_l|`` over the final window
+is below the scenario's ``metrics.target`` (``final_window_ok`` of
+:func:`simulate.cooperative.coop_metrics`). The default gains of the controller cost seconds
+to compute and are the same for every run, so each worker process computes them once
+(:func:`prepare`) and passes them to every run's controller. See ``docs/campaigns.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Optional, Sequence
+
+import numpy as np
+
+from ..errors import ScenarioError
+from ..metrics import to_jsonable
+from .spec import Campaign, make_specs
+
+__all__ = ["CoopContext", "coop_pattern_label", "coop_peak_torque", "cooperative_campaign",
+           "draw_failures", "run_failures", "prepare"]
+
+_GAIN_KEYS = ("lam", "K", "Gamma", "Gamma_rho", "gamma", "pattern_weights")
+
+
+def coop_pattern_label(pattern, arm_joints) -> str:
+    """``"A1J2+A2J1"`` for 0-based arm-major actuator indices (``"none"`` when empty)."""
+    cuts = np.cumsum((0,) + tuple(arm_joints))
+    parts = []
+    for j in pattern:
+        arm = int(np.searchsorted(cuts, j, side="right"))
+        parts.append(f"A{arm}J{int(j - cuts[arm - 1] + 1)}")
+    return "+".join(parts) or "none"
+
+
+def coop_peak_torque(setup, samples: int = 200) -> np.ndarray:
+    """``max_t |E (EᵀE)⁻¹ Y_x(x_ref, ẋ_ref, q, ẋ_ref, ẍ_ref) θ|`` per actuator (N m), ``(nm,)``."""
+    m = setup.model
+    peak = np.zeros(setup.system.n_joints)
+    q = None
+    for t in np.linspace(0.0, setup.scenario.duration, samples):
+        x, xd, xdd = setup.trajectory(t)
+        q = np.asarray(m.ik(x, q), dtype=float)
+        E = np.asarray(m.E(x, q), dtype=float)
+        Y = np.asarray(m.task_regressor(x, xd, q, xd, xdd), dtype=float)
+        peak = np.maximum(peak, np.abs(E @ np.linalg.solve(E.T @ E, Y @ setup.theta_true)))
+    return peak
+
+
+@dataclass(frozen=True)
+class CoopContext:
+    """What every run of a cooperative campaign shares (shipped once to each worker).
+
+    Attributes
+    ----------
+    scenario : CoopScenario
+        Base scenario (its failures are replaced by each run's).
+    arm_joints : tuple of int
+    peak : tuple of float
+        Failure-free peak torque per actuator (N m), :func:`coop_peak_torque`.
+    t_range : (float, float)
+        Failure-time window (s).
+    fraction : float
+    modes : tuple of str
+    """
+
+    scenario: object
+    arm_joints: tuple
+    peak: tuple
+    t_range: tuple
+    fraction: float
+    modes: tuple
+
+
+_GAINS: dict = {}
+
+
+def _gains(sc) -> dict:
+    """The controller's default gains for ``sc`` (computed once per process and scenario)."""
+    from ..cooperative import build_coop
+
+    key = (sc.source, sc.name, repr(sorted(sc.controller.items())), sc.duration, sc.dt)
+    if key not in _GAINS:
+        ctrl = build_coop(sc, events=[]).adaptive()
+        dg = ctrl.default_gains or {}
+        _GAINS[key] = {k: dg[k] for k in _GAIN_KEYS if k in dg and k not in sc.controller}
+    return _GAINS[key]
+
+
+def prepare(ctx: CoopContext, packages: dict) -> None:
+    """Compute the default gains once in this worker process."""
+    _gains(ctx.scenario)
+
+
+def draw_failures(ctx: CoopContext, spec) -> list:
+    """The run's failures as plain dicts (arm, joint, actuator, time, mode, value), by time."""
+    from ..cooperative import pattern_events
+
+    rng = np.random.default_rng(spec.seed)
+    mode = str(rng.choice(list(ctx.modes)))
+    times = [float(rng.uniform(*ctx.t_range)) for _ in spec.pattern]
+    values = [float(rng.uniform(-1, 1) * ctx.fraction * ctx.peak[j]) for j in spec.pattern]
+    events = pattern_events(spec.pattern, times, values, ctx.arm_joints, mode)
+    return [{"arm": e.arm, "joint": e.joint, "actuator": e.index + 1, "time": e.time,
+             "mode": e.mode, "value": e.value} for e in events]
+
+
+def run_failures(ctx: CoopContext, spec, failures: list, packages: dict) -> dict:
+    """Simulate one run; the result fields of :data:`~simulate.campaign.spec.RESULT_FIELDS`.
+
+    ``failed_coordinates`` is empty: an actuator's failure does not belong to one object
+    coordinate.
+    """
+    from ..cooperative import run_pattern
+
+    sc = ctx.scenario
+    sc = replace(sc, controller={**_gains(sc), **sc.controller})
+    pattern = [f["actuator"] - 1 for f in failures]
+    modes = {f["mode"] for f in failures}
+    m = run_pattern(sc, pattern, [f["time"] for f in failures],
+                    [f["value"] for f in failures], modes.pop() if modes else "stuck")
+    last = m["segments"][-1]["reconverge_s"] if failures else m["initial_convergence_s"]
+    ok = bool(m.get("final_window_ok")) and m["finite"] and all(
+        f["reconverged"] for f in m["failures"])
+    return {"reconverged": ok, "reconverge_s": last,
+            "final_window_max": m["final_window"]["max_all"],
+            "error_max": list(m["final_window"]["max"]), "failed_coordinates": [],
+            "metrics": m}
+
+
+def _definition(sc) -> dict:
+    keys = ("name", "robot", "duration", "dt", "substeps", "plant", "controller",
+            "true_parameters", "initial_estimate", "trajectory", "initial_error", "metrics")
+    out = {k: getattr(sc, k) for k in keys}
+    out["noise"] = sc.raw.get("noise")
+    return to_jsonable(out)
+
+
+def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional[float] = None,
+                         t_range=None, fraction: float = 0.5, modes: Sequence[str] = ("stuck",),
+                         max_patterns: Optional[int] = None,
+                         patterns: Optional[Sequence] = None) -> Campaign:
+    """The campaign of the cooperative controller on a scenario (built on the client).
+
+    Parameters
+    ----------
+    sc : CoopScenario
+        Base scenario (gains, trajectory, estimates, plant); its failures are replaced.
+    samples : int
+        Runs per pattern.
+    seed : int
+        Campaign seed.
+    duration : float, optional
+        Overrides the scenario's duration (s).
+    t_range : (float, float), optional
+        Failure-time window (s); default ``[0.1, 0.3] * duration``, which leaves the final
+        window and at least as long again for re-convergence.
+    fraction : float
+        Stuck values within ``±fraction`` of each actuator's failure-free peak torque.
+    modes : sequence of str
+        Failure modes drawn from (one per run).
+    max_patterns : int, optional
+        A subset of the patterns drawn with ``seed``.
+    patterns : sequence of tuple, optional
+        Explicit patterns (0-based arm-major actuator indices) instead of all admissible ones;
+        each must be among the controller's.
+
+    Raises
+    ------
+    ScenarioError
+        Bad options or a pattern the controller does not carry.
+    """
+    from ..cooperative import build_coop
+
+    if duration is not None:
+        sc = replace(sc, duration=float(duration))
+    sc = replace(sc, failures_spec=[])
+    if samples < 1:
+        raise ScenarioError("<command line>", "--samples", f"{samples} is not >= 1")
+    if not 0 < fraction:
+        raise ScenarioError("<command line>", "--fraction", f"{fraction} is not > 0")
+    setup = build_coop(sc, events=[])
+    ctrl = setup.adaptive()
+    admissible = [tuple(p) for p in ctrl.patterns if p]
+    if patterns is not None:
+        want = [tuple(sorted(int(j) for j in p)) for p in patterns]
+        bad = [p for p in want if p not in admissible]
+        if bad:
+            raise ScenarioError("<command line>", "patterns",
+                                f"{bad} not among the controller's admissible patterns")
+        admissible = want
+    if max_patterns is not None and max_patterns < len(admissible):
+        keep = sorted(np.random.default_rng(seed).choice(len(admissible), size=max_patterns,
+                                                         replace=False))
+        admissible = [admissible[k] for k in keep]
+    peak = coop_peak_torque(setup)
+    t_range = tuple(float(x) for x in t_range) if t_range else (0.1 * sc.duration,
+                                                                 0.3 * sc.duration)
+    if not 0 <= t_range[0] <= t_range[1] < sc.duration:
+        raise ScenarioError("<command line>", "t_range",
+                            f"{t_range} is not a window inside [0, {sc.duration}) s")
+    arm_joints = tuple(int(n) for n in setup.system.arm_joints)
+    labels = [coop_pattern_label(p, arm_joints) for p in admissible]
+    ctx = CoopContext(sc, arm_joints, tuple(float(x) for x in peak), t_range, float(fraction),
+                      tuple(modes))
+    dg = ctrl.default_gains or {}
+    _GAINS[(sc.source, sc.name, repr(sorted(sc.controller.items())), sc.duration, sc.dt)] = {
+        k: dg[k] for k in _GAIN_KEYS if k in dg and k not in sc.controller}
+    definition = {"kind": "cooperative", "robot": sc.robot, "scenario": _definition(sc),
+                  "arm_joints": list(arm_joints), "samples": int(samples), "seed": int(seed),
+                  "failure_time_range_s": list(t_range), "stuck_fraction_of_peak": float(fraction),
+                  "modes": list(modes), "max_patterns": max_patterns,
+                  "patterns": len(admissible), "controller_patterns": ctrl.N,
+                  "excluded_patterns": [list(p) for p, _ in ctrl.excluded_patterns],
+                  "controller_impl": "numpy", "controller_model": setup.model_backend,
+                  "plant": sc.plant, "peak_actuator_torque": list(ctx.peak),
+                  "threshold": float(sc.metrics.get("target", 1e-3))}
+    coords = ("x", "y", "phi") if setup.system.task == "planar" else (
+        "x", "y", "z", "roll", "pitch", "yaw")
+    return Campaign("cooperative", definition, make_specs(admissible, labels, samples, seed),
+                    draw_failures, run_failures, ctx, packages=(), coordinates=coords,
+                    prepare=prepare)
