@@ -18,10 +18,12 @@ from ``θ̂_j1 = θ̂_0``, ``K̂_j1 = diag(K_D)``, every other block and every `
 ``k`` are evaluated block by block; the ``nm × N p`` matrix of stacked ``P_k Y_x`` is never formed.
 
 State shapes: ``theta_hat (nm, N, p)``, ``rho_hat (nm, N, nm)``, ``K_hat (nm, N, n_c)``.
-Options, off by default: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``p_bounds``) onto
-boxes after each Euler step; σ-modification (``-σ Γ θ̂``, ``-σ Γρ ρ̂``, ``-σ γ (K̂ - K̂(0))``); a
-dead-zone (no adaptation while ``max |r_l| < deadzone``, the leakage still acts); saturation
-``|u_j| <= u_max``; on by default: the box ``|K̂_jkl| <= K_max K_D,l``. Discrete time
+Options: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``p_bounds``) onto boxes after
+each Euler step and σ-modification (``-σ Γ θ̂``, ``-σ Γρ ρ̂``, ``-σ γ (K̂ - K̂(0))``), on by
+default with the sizes of :func:`reference.cooperative_gains.default_robustness`
+(``theta_bounds=None``, ``p_bounds=None``, ``sigma=0`` turn them off); the box
+``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
+``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``. Discrete time
 (:meth:`step`): command from the current estimates, then one
 forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
 continuous-time right-hand side.
@@ -38,7 +40,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from . import patterns as _pat
-from .cooperative_gains import default_gains, reference_samples
+from .cooperative_gains import default_gains, default_robustness, reference_samples
 
 __all__ = ["NumpyCooperativeController", "ReferenceSystemModel", "task_errors",
            "DEFAULT_COND_MAX"]
@@ -166,16 +168,21 @@ class NumpyCooperativeController:
         Nominal pose and the inverse-kinematics start along the reference.
     cond_max : float
         Exclusion bound along the reference and online guard (:mod:`reference.patterns`).
-    theta_bounds, p_bounds : (lo, hi), optional
+    theta_bounds, p_bounds : (lo, hi), "auto" or None
         Projection boxes of ``θ̂`` (scalars or ``(p,)``) and of the failure-torque estimates
         ``ρ̂`` (scalars or ``(nm,)``; the project's name for the box of the offset-like
-        estimates, ``p̂`` in the concurrent controller), applied to every block.
+        estimates, ``p̂`` in the concurrent controller), applied to every block; ``"auto"``
+        (default): the boxes of :func:`~reference.cooperative_gains.default_robustness`;
+        ``None``: off.
     K_max : float or None
         Projection of every ``K̂`` entry onto ``[-K_max K_D,l, K_max K_D,l]`` (the ideal values
         ``0`` and ``K_D`` lie inside for ``K_max >= 1``); the ``K̂`` laws are quadratic in ``r``,
         so without it a large initial error can drive the gains past what the sampled loop
         tolerates. ``None`` disables it.
-    sigma, deadzone : float
+    sigma : float or "auto"
+        σ-modification; ``"auto"`` (default): the size of
+        :func:`~reference.cooperative_gains.default_robustness`; 0: off.
+    deadzone : float
     u_max : float or (nm,) array_like, optional
         Command saturation (N m).
     """
@@ -184,9 +191,9 @@ class NumpyCooperativeController:
                  Gamma_rho=None, gamma=None, max_failures: Optional[int] = None,
                  patterns: Optional[Sequence] = None, pattern_weights=None, reference=None,
                  reference_duration: float = 10.0, xc0=None, q0=None,
-                 cond_max: float = DEFAULT_COND_MAX, theta_bounds=None, p_bounds=None,
+                 cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
-                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+                 sigma="auto", deadzone: float = 0.0, u_max=None):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
         self.nm = nm = int(model.N_JOINTS)
@@ -226,6 +233,17 @@ class NumpyCooperativeController:
         self.Gamma = _gain(Gamma, (nm, p), "Gamma")[:, None, :] * w           # (nm, N, p)
         self.Gamma_rho = _gain(Gamma_rho, (nm, nm), "Gamma_rho")[:, None, :] * w
         self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
+        auto = [v for v in (theta_bounds, p_bounds, sigma) if isinstance(v, str)]
+        if any(v != "auto" for v in auto):
+            raise ValueError(f"theta_bounds, p_bounds and sigma take values, None/0 or 'auto', "
+                             f"not {auto}")
+        self.default_robustness = None
+        if auto:
+            self.default_robustness = default_robustness(model, xs, qs, self.lam, u_max)
+            theta_bounds, p_bounds, sigma = (
+                self.default_robustness[k] if isinstance(v, str) else v
+                for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
+                             ("sigma", sigma)))
         self.theta_bounds = None if theta_bounds is None else tuple(
             np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
         self.p_bounds = None if p_bounds is None else tuple(

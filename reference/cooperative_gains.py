@@ -176,3 +176,73 @@ def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[fl
             "Gamma_rho": beta_rho_dt2 / dt ** 2 / worst[1], "gamma": beta_K / worst[2],
             "pattern_weights": weights,
             "D_eff": d_eff, "rates": worst}
+
+
+#: Constants of :func:`default_robustness` (docs/cooperative.md, "Bounded estimates under noise").
+ROBUST_RULE = {"theta_scale": 1.5, "theta_rel": 0.2, "theta_abs": 0.02, "p_scale": 2.0,
+               "e_sigma": 3e-5}
+
+
+def peak_torques(model, theta, xs, qs) -> np.ndarray:
+    """``max |E (EᵀE)⁻¹ Y_x θ|`` per actuator along the samples (N m), ``(nm,)``.
+
+    The failure-free minimum-norm joint torques at the reference's rates (gravity included).
+    """
+    peak = np.zeros(int(model.N_JOINTS))
+    for x, q in zip(xs, qs):
+        xc, xcd, xcdd = x[:, 0], x[:, 1], x[:, 2]
+        E = np.asarray(model.E(xc, q), dtype=float)
+        Y = np.asarray(model.task_regressor(xc, xcd, q, xcd, xcdd), dtype=float)
+        peak = np.maximum(peak, np.abs(E @ np.linalg.solve(E.T @ E, Y @ theta)))
+    return peak
+
+
+def default_robustness(model, xs, qs, lam, u_max=None, theta_scale: float = 1.5,
+                       theta_rel: float = 0.2, theta_abs: float = 0.02, p_scale: float = 2.0,
+                       e_sigma: float = 3e-5) -> dict:
+    """Default projection boxes and σ-modification of the cooperative controller.
+
+    From the nominal parameters ``θ`` (``model.THETA``) and the reference samples:
+
+    - ``theta_bounds``: component ``k`` of every block ``θ̂_jk`` within
+      ``[θs·min(θ_k, 0) − m_k, θs·max(θ_k, 0) + m_k]``, ``m_k = θr |θ_k| + θa ‖θ‖_∞``: the
+      ideal values (``θ`` in the active block, 0 elsewhere) lie inside, true parameters up to
+      ``θs`` times the nominal ones are reachable, nominal zeros can move;
+    - ``p_bounds``: ``ρ̂`` entries of stuck actuator ``i`` within ``±u_max,i`` when a saturation
+      is given (an actuator cannot be stuck beyond what it can produce), else
+      ``±ps · max_i P_i`` with ``P_i`` the failure-free peak torque (:func:`peak_torques`);
+    - ``sigma``: ``λ e_σ min_j ‖E_(j)‖ / max_i P_i``. At the leakage's equilibrium
+      ``E P_k[j,:]ᵀ s_j = σ ρ̂_jk`` with ``s_j = E_(j) r`` and ``‖P_k Eᵀ‖ ≈ 1``, so
+      ``|r| ≲ σ |ρ̂| / ‖E_(j)‖`` and the steady position error it causes stays near ``e_σ``
+      (m, rad) for ``|ρ̂| ≤ max P``.
+
+    Parameters
+    ----------
+    model : object
+        ``E``, ``task_regressor``, ``THETA``, ``N_JOINTS``.
+    xs, qs : ndarray
+        From :func:`reference_samples`.
+    lam : (n_c,) array_like
+        ``λ`` of the controller (1/s); its smallest entry is used.
+    u_max : float or (nm,) array_like, optional
+
+    Returns
+    -------
+    dict
+        ``theta_bounds`` ((p,), (p,)), ``p_bounds`` ((nm,), (nm,)), ``sigma`` (float),
+        ``peak`` ((nm,) N m).
+    """
+    theta = np.asarray(model.THETA, dtype=float).reshape(-1)
+    margin = theta_rel * np.abs(theta) + theta_abs * np.max(np.abs(theta))
+    lo = theta_scale * np.minimum(theta, 0.0) - margin
+    hi = theta_scale * np.maximum(theta, 0.0) + margin
+    peak = peak_torques(model, theta, xs, qs)
+    nm = peak.size
+    if u_max is not None:
+        pb = np.broadcast_to(np.asarray(u_max, dtype=float), (nm,)).copy()
+    else:
+        pb = np.full(nm, p_scale * float(np.max(peak)))
+    e_row = min(float(np.min(np.linalg.norm(np.asarray(model.E(x[:, 0], q), dtype=float),
+                                            axis=1))) for x, q in zip(xs, qs))
+    sigma = float(np.min(lam)) * e_sigma * e_row / float(np.max(peak))
+    return {"theta_bounds": (lo, hi), "p_bounds": (-pb, pb), "sigma": sigma, "peak": peak}

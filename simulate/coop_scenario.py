@@ -21,6 +21,12 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       - {arm: 1, joint: 2, time: 2.0, mode: stuck, value: 8.0}   # 1-based arm and joint
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
     comparison: true             # also run the non-adaptive controller [true]
+    noise: {q: 1e-5, qd: 1e-3, quantum: 0, seed: 1}   # measurement noise [none], see below
+
+``noise`` (:class:`simulate.noise.MeasurementNoise`): the controller reads, every tick, the
+object pose ``x_c + n_q`` and rate ``ẋ_c + n_qd`` (``q``, ``qd`` in m and rad, m/s and rad/s)
+and the joint positions ``q`` with the same ``n_q`` level rounded to the encoder resolution
+``quantum`` (rad); the plant and the logged errors use the true state.
 """
 
 from __future__ import annotations
@@ -35,12 +41,13 @@ import yaml
 from .coop_plant import PLANTS, CoopFailure
 from .errors import ScenarioError
 from .failures import FAILURE_MODES
+from .noise import MeasurementNoise
 
 __all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
 
 _TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", "plant",
         "controller", "true_parameters", "initial_estimate", "trajectory", "initial_error",
-        "failures", "metrics", "comparison"}
+        "failures", "metrics", "comparison", "noise"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
                "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights"}
 
@@ -66,6 +73,7 @@ class CoopScenario:
     comparison: bool
     base_dir: str = "."
     raw: dict = field(default_factory=dict)
+    noise: Optional[MeasurementNoise] = None
 
     def failures(self, arm_joints) -> list:
         """Failure events checked against the system's joint counts per arm."""
@@ -191,6 +199,15 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     if not isinstance(failures, list):
         raise ScenarioError(source, "failures", "expected a list of failure events")
     ie = doc.get("initial_error")
+    noise = _mapping(doc, "noise", source)
+    bad = set(noise) - {"q", "qd", "quantum", "seed"}
+    if bad:
+        raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
+                            "unknown noise option (expected q, qd, quantum, seed)")
+    try:
+        noise = MeasurementNoise(**noise) if noise else None
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(source, "noise", str(exc)) from exc
     return CoopScenario(name=str(name), robot=robot, source=source,
                         duration=_positive(doc, "duration", 10.0, source), dt=1.0 / rate,
                         substeps=sub, plant=plant, controller=ctrl,
@@ -200,7 +217,7 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
                         initial_error=None if ie is None else list(np.atleast_1d(ie)),
                         failures_spec=failures, metrics=metrics,
                         comparison=bool(doc.get("comparison", True)), base_dir=base_dir,
-                        raw=dict(doc))
+                        raw=dict(doc), noise=noise)
 
 
 def load_coop_scenario(path: str) -> CoopScenario:

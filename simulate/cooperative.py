@@ -1,7 +1,7 @@
 """Closed-loop runs of a cooperating system: setup, sampled loop, metrics, figures, command line.
 
 Timing model as for single arms (:mod:`simulate.integrate`): the controller runs every ``dt``
-on the measured ``(x_c, ẋ_c, q)``, its commands are held, the plant is integrated with RK4 on
+on the measured ``(x_c, ẋ_c, q)`` (with the scenario's ``noise``, :func:`coop_measurement`), its commands are held, the plant is integrated with RK4 on
 ``substeps`` sub-steps, split at failure instants. Logged at the control ticks: object pose and
 reference, errors ``e = x_c - xc_ref`` and ``r``, commanded and applied torques, the failure
 state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``, ``K̂_j`` (over all pattern blocks), ``V`` (for
@@ -200,6 +200,7 @@ class CoopResult:
     label: str = ""
     task: str = "planar"
     finite: bool = True
+    windows: Optional[dict] = None
 
 
 def _norms(ctrl, name):
@@ -209,10 +210,35 @@ def _norms(ctrl, name):
     return np.linalg.norm(np.asarray(a).reshape(a.shape[0], -1), axis=1)
 
 
+def coop_measurement(noise):
+    """What the controller reads: ``measure(xc, xcd, q) -> (xc, xcd, q)`` (identity without noise).
+
+    ``x_c`` gets ``noise.q`` and ``ẋ_c`` ``noise.qd`` (Gaussian, no quantisation: the pose is
+    computed, not read from an encoder); ``q`` gets ``noise.q`` rounded to ``noise.quantum``.
+    Two generators, seeded ``seed`` and ``seed + 1``, restarted by each call.
+    """
+    if noise is None or not noise.active:
+        return lambda xc, xcd, q: (xc, xcd, q)
+    from .noise import MeasurementNoise
+    task = MeasurementNoise(noise.q, noise.qd, 0.0, int(noise.seed))
+    joints = MeasurementNoise(noise.q, 0.0, noise.quantum, int(noise.seed) + 1)
+
+    def measure(xc, xcd, q):
+        xm, xdm = task.measure(xc, xcd)
+        return xm, xdm, joints.measure(q, np.zeros_like(q))[0]
+    return measure
+
+
 def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool = True,
-                  progress: bool = False) -> CoopResult:
-    """Run the sampled closed loop on the scenario's plant (module docstring)."""
+                  progress: bool = False, window: Optional[float] = None) -> CoopResult:
+    """Run the sampled closed loop on the scenario's plant (module docstring).
+
+    ``window`` (s): also record, per window of that length, the largest ``|θ̂|``, ``|ρ̂|``,
+    ``|K̂|`` entries, ``|e|``, and the drifts ``|θ̂ - θ̂(0)|``, ``|K̂ - K̂(0)|`` (largest entries,
+    ``CoopResult.windows``).
+    """
     sc = setup.scenario
+    measure = coop_measurement(getattr(sc, "noise", None))
     plant = setup.plant_cls(setup.system, setup.theta_true)
     nm, n_c = plant.nm, plant.n_c
     dt, N = sc.dt, int(round(sc.duration / sc.dt))
@@ -227,6 +253,12 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
     Fint = np.full(N, np.nan) if plant.kind == "closed_chain" else None
     guarded = np.zeros(N, dtype=int)
     lam = np.asarray(controller.lam, dtype=float)
+    W = None
+    if window:
+        nw = int(np.ceil(N * dt / window - 1e-9))
+        W = {"window_s": float(window), **{k: np.zeros(nw) for k in (
+            "theta", "rho", "K", "e", "theta_drift", "K_drift")}}
+        start = {n: getattr(controller, n) for n in ("theta_hat", "K_hat")}
     prev, finite = None, True
     bar = None
     if progress:
@@ -246,7 +278,7 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
                                            inj.stuck)
             except LookupError:      # active pattern not among the controller's
                 pass
-        u = np.asarray(controller.step(xc, xcd, q, *ref), dtype=float)
+        u = np.asarray(controller.step(*measure(xc, xcd, q), *ref), dtype=float)
         inj.activate(t, prev, u)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(y))):
             finite = False
@@ -257,6 +289,14 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
         if th is not None:
             U["th"][k], U["rho"][k], U["K"][k] = th, rho, Kn
         guarded[k] = int(np.sum(getattr(controller, "guarded", 0)))
+        if W is not None:
+            w = min(int(t / window + 1e-9), W["e"].size - 1)
+            for key, name in (("theta", "theta_hat"), ("rho", "rho_hat"), ("K", "K_hat")):
+                W[key][w] = max(W[key][w], float(np.max(np.abs(getattr(controller, name)))))
+            W["e"][w] = max(W["e"][w], float(np.max(np.abs(e))))
+            for key, name in (("theta_drift", "theta_hat"), ("K_drift", "K_hat")):
+                W[key][w] = max(W[key][w], float(np.max(np.abs(getattr(controller, name)
+                                                                - start[name]))))
         if Fint is not None and k % 10 == 0:
             f = plant.internal_force(y, inj.apply(u))
             Fint[k] = np.nan if f is None else f
@@ -279,7 +319,9 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
                       u_cmd=U["u_cmd"], u_act=U["u_act"], failed=failed, theta_norm=U["th"],
                       rho_norm=U["rho"], K_norm=U["K"], V=V, internal_force=Fint,
                       guarded=guarded, events=list(setup.events), dt=dt, label=label,
-                      task=setup.system.task, finite=finite)
+                      task=setup.system.task, finite=finite,
+                      windows=None if W is None else {k: (v.tolist() if isinstance(v, np.ndarray)
+                                                          else v) for k, v in W.items()})
 
 
 def coop_labels(res) -> list:

@@ -12,6 +12,9 @@ from reference.cooperative_controller import NumpyCooperativeController
 from tests.reference.toy_system import ToySystem
 
 
+#: The update law without the default projection and leakage (docs/cooperative.md).
+BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None)
+
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
     return ToySystem(E, **kw)
@@ -52,7 +55,7 @@ def _refs(rng, n_c=3):
 def test_blockwise_equals_dense_matrices():
     rng = np.random.default_rng(1)
     model = _toy()
-    ctrl = NumpyCooperativeController(model, dt=1e-3, max_failures=3,
+    ctrl = NumpyCooperativeController(model, **BARE, dt=1e-3, max_failures=3,
                                       Gamma=rng.uniform(0.5, 2, 2), Gamma_rho=2.0,
                                       gamma=rng.uniform(1, 3, (6, 3)), lam=3.0, K=5.0,
                                       cond_max=1e12, pattern_weights=rng.uniform(1, 2, 42))
@@ -81,7 +84,7 @@ def test_initial_values_give_the_model_based_controller():
     rng = np.random.default_rng(2)
     model = _toy()
     theta0 = np.array([1.5, 0.2])
-    ctrl = NumpyCooperativeController(model, theta0=theta0, dt=1e-3, lam=4.0, K=[3, 4, 5],
+    ctrl = NumpyCooperativeController(model, **BARE, theta0=theta0, dt=1e-3, lam=4.0, K=[3, 4, 5],
                                       Gamma=1, Gamma_rho=1, gamma=1, cond_max=1e12)
     assert ctrl.theta_hat.shape == (6, 42, 2) and ctrl.rho_hat.shape == (6, 42, 6)
     assert ctrl.K_hat.shape == (6, 42, 3)
@@ -101,7 +104,7 @@ def test_lyapunov_derivative_is_minus_r_K_r_between_failures(failed):
     """Continuous time: V̇ = -rᵀ K_D r for any estimates, any state, the active pattern fixed."""
     rng = np.random.default_rng(len(failed))
     model = _toy(seed=4)
-    ctrl = NumpyCooperativeController(model, dt=1e-3, lam=2.0, K=[4, 5, 6],
+    ctrl = NumpyCooperativeController(model, **BARE, dt=1e-3, lam=2.0, K=[4, 5, 6],
                                       Gamma=rng.uniform(0.5, 2, 2),
                                       Gamma_rho=rng.uniform(0.5, 2, 6),
                                       gamma=rng.uniform(0.5, 2, (6, 3)), cond_max=1e12,
@@ -137,7 +140,7 @@ def test_options_saturation_deadzone_projection_sigma():
     rng = np.random.default_rng(5)
     model = _toy()
     base = dict(dt=1e-2, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
-                max_failures=1)
+                max_failures=1, sigma=0.0)
     args = (rng.normal(size=3), rng.normal(size=3), np.zeros(6)) + _refs(rng)
     c = NumpyCooperativeController(model, u_max=0.01, **base)
     assert np.max(np.abs(c.step(*args))) <= 0.01 + 1e-15
@@ -151,7 +154,8 @@ def test_options_saturation_deadzone_projection_sigma():
         c.step(*args)
     assert np.all(np.abs(c.theta_hat) <= 0.05) and np.all(np.abs(c.rho_hat) <= 1e-3)
     # sigma-modification alone (dead-zone on) pulls theta_hat towards zero
-    c = NumpyCooperativeController(model, deadzone=1e6, sigma=1.0, **base)
+    c = NumpyCooperativeController(model, deadzone=1e6, **{**base, "sigma": 1.0,
+                                                           "theta_bounds": None})
     c.step(*args)
     np.testing.assert_allclose(c.theta_hat, th0 * (1 - 1e-2 * 1.0))
 
