@@ -18,7 +18,7 @@ WORKERS ?=
 SCHEDULER ?=
 RESUME ?=
 
-.PHONY: gen test bench sim campaign sweep noise venv clean
+.PHONY: gen test bench sim campaign sweep noise noise-coop venv clean
 
 venv: $(STAMP)
 
@@ -44,6 +44,11 @@ sweep: $(STAMP)
 
 noise: $(STAMP)
 	$(PY) -m benchmarks.robustness noise
+
+# The cooperative controller (dual_planar3) under noise, defaults and options off; DURATION in s.
+DURATION ?= 600
+noise-coop: $(STAMP)
+	$(PY) -m benchmarks.coop_noise --duration $(DURATION) --window $$(( $(DURATION) / 6 ))
 
 sim: $(STAMP)
 	@test -f generated/$(ROBOT)/__init__.py || $(PY) -m codegen gen $(ROBOT)

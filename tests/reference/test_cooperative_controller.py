@@ -206,3 +206,36 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
                                  5: (3.0, 1.0 * mass)})
     assert np.all(np.isfinite(err))
     assert err[-1000:].max() < 1e-3
+
+
+def test_default_boxes_and_sigma_hold_the_ideal_estimates():
+    """On by default, sized from the nominal parameters: θ and 0 (the ideal values of every
+    block) inside the θ̂ box; ρ̂ box at u_max when given; each option switchable."""
+    from reference.cooperative_gains import default_robustness, peak_torques, reference_samples
+    model = _toy(seed=2)
+    base = dict(dt=1e-3, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
+                max_failures=1)
+    c = NumpyCooperativeController(model, **base)
+    lo, hi = c.theta_bounds
+    th = model.THETA
+    assert np.all(lo <= np.minimum(th, 0)) and np.all(hi >= np.maximum(th, 0))
+    assert np.all(hi - lo > 0) and np.all(hi < 2 * np.abs(th) + 0.05 * np.abs(th).max())
+    assert np.all(hi >= 1.5 * th)                      # parameters up to 1.5 times nominal
+    xs, qs = reference_samples(model, None, xc0=np.zeros(3))
+    peak = peak_torques(model, th, xs, qs)
+    E = model.E(np.zeros(3), None)
+    tau = E @ np.linalg.solve(E.T @ E, model.task_regressor(np.zeros(3), np.zeros(3), None,
+                                                            np.zeros(3), np.zeros(3)) @ th)
+    np.testing.assert_allclose(peak, np.abs(tau), rtol=1e-12)
+    np.testing.assert_allclose(c.p_bounds[1], 2 * peak.max())
+    assert c.sigma == pytest.approx(2.0 * 3e-5 * np.linalg.norm(E, axis=1).min() / peak.max())
+    d = default_robustness(model, xs, qs, np.array([2.0]), u_max=7.0)
+    np.testing.assert_array_equal(d["p_bounds"][1], np.full(6, 7.0))
+    off = NumpyCooperativeController(model, **base, **BARE)
+    assert off.theta_bounds is None and off.p_bounds is None and off.sigma == 0.0
+    with pytest.raises(ValueError, match="auto"):
+        NumpyCooperativeController(model, sigma="on", **base)
+    # a drifting estimate stops at the face: set theta_hat outside, one step clips it
+    c.set_state(np.full(c.theta_hat.shape, 1e6), c.rho_hat, c.K_hat)
+    c.step(np.zeros(3), np.zeros(3), None, *_refs(np.random.default_rng(0)))
+    np.testing.assert_array_equal(c.theta_hat, np.broadcast_to(hi, c.theta_hat.shape))

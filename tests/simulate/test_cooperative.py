@@ -156,3 +156,49 @@ def test_oracle_on_the_generated_model_functions(tmp_path, model):
         np.testing.assert_allclose(ub, ua, rtol=1e-11, atol=1e-11 * np.abs(ua).max())
     np.testing.assert_allclose(b.theta_hat, a.theta_hat, atol=1e-12)
     np.testing.assert_allclose(b.rho_hat, a.rho_hat, atol=1e-10)
+
+
+def test_measurement_noise_reaches_the_controller():
+    from simulate.cooperative import coop_measurement
+    from simulate.noise import MeasurementNoise
+    meas = coop_measurement(MeasurementNoise(1e-4, 1e-2, 1e-2, 4))
+    xc, xcd, q = np.zeros(3), np.ones(3), np.full(6, 0.123)
+    draws = [meas(xc, xcd, q) for _ in range(4000)]
+    x = np.array([d[0] for d in draws])
+    xd = np.array([d[1] for d in draws]) - 1.0
+    qq = np.array([d[2] for d in draws])
+    assert np.std(x) == pytest.approx(1e-4, rel=0.05) and np.std(xd) == pytest.approx(1e-2,
+                                                                                        rel=0.05)
+    np.testing.assert_allclose(qq / 1e-2, np.round(qq / 1e-2), atol=1e-9)   # encoder steps
+    assert set(np.round(qq.ravel(), 6)) == {0.12}
+    assert coop_measurement(None)(xc, xcd, q)[0] is xc
+    with pytest.raises(ScenarioError, match="noise.sigma"):
+        coop_scenario_from_dict({"robot": "dual_planar3", "noise": {"sigma": 1}}, "n.yaml")
+    with pytest.raises(ScenarioError, match="noise"):
+        coop_scenario_from_dict({"robot": "dual_planar3", "noise": {"q": -1}}, "n.yaml")
+
+
+def test_short_noisy_run_keeps_estimates_in_the_default_boxes():
+    """1.5 s with noise on x_c, its rate and q and one stuck actuator: the measured noise is
+    seen (the run differs from the noiseless one), estimates stay inside the default boxes,
+    tracking stays within 1e-3 (the long version: benchmarks/coop_noise.py)."""
+    from simulate.noise import MeasurementNoise
+    sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
+    sc = replace(sc, duration=1.5, failures_spec=[
+        {"arm": 1, "joint": 2, "time": 0.3, "mode": "stuck", "value": 4.0}])
+    noisy = replace(sc, noise=MeasurementNoise(1e-5, 1e-3, 0.0, 1))
+    out = {}
+    for key, s in (("clean", sc), ("noisy", noisy)):
+        setup = build_coop(s)
+        ctrl = setup.adaptive()
+        res = simulate_coop(setup, ctrl, key, lyapunov=False, window=0.5)
+        out[key] = (ctrl, res)
+    ctrl, res = out["noisy"]
+    assert res.finite and len(res.windows["theta"]) == 3
+    assert not np.allclose(res.u_cmd, out["clean"][1].u_cmd, rtol=0, atol=1e-9)
+    lo, hi = ctrl.theta_bounds
+    assert np.all(ctrl.theta_hat >= lo - 1e-12) and np.all(ctrl.theta_hat <= hi + 1e-12)
+    assert np.all(np.abs(ctrl.rho_hat) <= ctrl.p_bounds[1] + 1e-12)
+    assert np.all(np.abs(ctrl.K_hat) <= ctrl.K_max + 1e-9) and ctrl.sigma > 0
+    assert max(res.windows["e"][1:]) < 1e-3
+    assert res.windows["rho"][-1] < ctrl.p_bounds[1].max()
