@@ -20,6 +20,9 @@ all ``N`` patterns, so the effective gains stay the same whether the
 controller carries 4 patterns or 2510; the projections ``P_k`` (and so the geometry of the
 grasps) enter through ``c_j``. ``Y_x`` is evaluated at the reference's rates and with a unit
 acceleration probe, the larger of the two norms.
+
+:func:`default_robustness` sizes the default projection boxes and σ-modification from the
+nominal parameters and the reference (docs/cooperative.md, "Bounded estimates under noise").
 """
 
 from __future__ import annotations
@@ -30,7 +33,8 @@ import numpy as np
 
 from . import patterns as _pat
 
-__all__ = ["default_gains", "reference_samples", "loop_rates"]
+__all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
+           "peak_torques", "ROBUST_RULE"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
@@ -197,9 +201,7 @@ def peak_torques(model, theta, xs, qs) -> np.ndarray:
     return peak
 
 
-def default_robustness(model, xs, qs, lam, u_max=None, theta_scale: float = 1.5,
-                       theta_rel: float = 0.2, theta_abs: float = 0.02, p_scale: float = 2.0,
-                       e_sigma: float = 3e-5) -> dict:
+def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
     """Default projection boxes and σ-modification of the cooperative controller.
 
     From the nominal parameters ``θ`` (``model.THETA``) and the reference samples:
@@ -225,6 +227,9 @@ def default_robustness(model, xs, qs, lam, u_max=None, theta_scale: float = 1.5,
     lam : (n_c,) array_like
         ``λ`` of the controller (1/s); its smallest entry is used.
     u_max : float or (nm,) array_like, optional
+    **rule
+        Overrides of :data:`ROBUST_RULE`: ``theta_scale`` (θs), ``theta_rel`` (θr),
+        ``theta_abs`` (θa), ``p_scale`` (ps), ``e_sigma`` (e_σ).
 
     Returns
     -------
@@ -232,6 +237,12 @@ def default_robustness(model, xs, qs, lam, u_max=None, theta_scale: float = 1.5,
         ``theta_bounds`` ((p,), (p,)), ``p_bounds`` ((nm,), (nm,)), ``sigma`` (float),
         ``peak`` ((nm,) N m).
     """
+    bad = set(rule) - set(ROBUST_RULE)
+    if bad:
+        raise ValueError(f"unknown rule constant(s) {sorted(bad)}, expected {sorted(ROBUST_RULE)}")
+    c = {**ROBUST_RULE, **rule}
+    theta_scale, theta_rel, theta_abs = c["theta_scale"], c["theta_rel"], c["theta_abs"]
+    p_scale, e_sigma = c["p_scale"], c["e_sigma"]
     theta = np.asarray(model.THETA, dtype=float).reshape(-1)
     margin = theta_rel * np.abs(theta) + theta_abs * np.max(np.abs(theta))
     lo = theta_scale * np.minimum(theta, 0.0) - margin
