@@ -1,4 +1,4 @@
-"""``make noise-coop``: the cooperative controller under measurement noise, defaults and options off.
+"""``make noise-coop``: the cooperative controller under measurement noise, defaults, options off.
 
 ``python -m benchmarks.coop_noise [--duration S] [--window S] [--noise Q QD] [--plant P]``:
 dual_planar3 (``simulate/scenarios/dual_planar3_campaign.yaml``: closed-chain plant, started on

@@ -23,8 +23,8 @@ each Euler step and σ-modification (``-σ Γ θ̂``, ``-σ Γρ ρ̂``, ``-σ �
 default with the sizes of :func:`reference.cooperative_gains.default_robustness`
 (``theta_bounds=None``, ``p_bounds=None``, ``sigma=0`` turn them off); the box
 ``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
-``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``. Discrete time
-(:meth:`step`): command from the current estimates, then one
+``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``.
+Discrete time (:meth:`step`): command from the current estimates, then one
 forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
 continuous-time right-hand side.
 
