@@ -2,9 +2,9 @@
 
 Timing model as for single arms (:mod:`simulate.integrate`): the controller runs every ``dt``
 on the measured ``(x_c, ẋ_c, q)`` (with the scenario's ``noise``, :func:`coop_measurement`),
-its commands are held, the plant is integrated with RK4 on ``substeps`` sub-steps, split at failure instants. Logged at the control ticks: object pose and
-reference, errors ``e = x_c - xc_ref`` and ``r``, commanded and applied torques, the failure
-state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``, ``K̂_j`` (over all pattern blocks), ``V`` (for
+its commands are held, the plant is integrated with RK4 on ``substeps`` sub-steps, split at
+failure instants. Logged at the control ticks: object pose and reference, errors
+``e = x_c - xc_ref`` and ``r``, commanded and applied torques, the failure state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``, ``K̂_j`` (over all pattern blocks), ``V`` (for
 the adaptive controller, the active pattern's ideal estimates), and, on the closed chain, the
 internal (squeezing) force.
 
