@@ -1,10 +1,10 @@
 """Closed-loop runs of a cooperating system: setup, sampled loop, metrics, figures, command line.
 
 Timing model as for single arms (:mod:`simulate.integrate`): the controller runs every ``dt``
-on the measured ``(x_c, ẋ_c, q)``, its commands are held, the plant is integrated with RK4 on
-``substeps`` sub-steps, split at failure instants. Logged at the control ticks: object pose and
-reference, errors ``e = x_c - xc_ref`` and ``r``, commanded and applied torques, the failure
-state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``, ``K̂_j`` (over all pattern blocks), ``V`` (for
+on the measured ``(x_c, ẋ_c, q)`` (with the scenario's ``noise``, :func:`coop_measurement`),
+its commands are held, the plant is integrated with RK4 on ``substeps`` sub-steps, split at
+failure instants. Logged at the control ticks: object pose and reference, errors
+``e = x_c - xc_ref`` and ``r``, commanded and applied torques, the failure state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``, ``K̂_j`` (over all pattern blocks), ``V`` (for
 the adaptive controller, the active pattern's ideal estimates), and, on the closed chain, the
 internal (squeezing) force.
 
@@ -33,7 +33,8 @@ from .trajectories import make_trajectory
 
 __all__ = ["is_system", "controller_model", "CoopSetup", "CoopResult", "FixedCooperativeController", "build_coop",
            "simulate_coop", "coop_metrics", "run_coop_scenario", "coop_summary", "run_cli",
-           "pattern_events", "run_pattern"]
+           "pattern_events", "run_pattern", "campaign_cli",
+           "coop_measurement"]
 
 
 def is_system(name: str) -> bool:
@@ -200,6 +201,7 @@ class CoopResult:
     label: str = ""
     task: str = "planar"
     finite: bool = True
+    windows: Optional[dict] = None
 
 
 def _norms(ctrl, name):
@@ -209,10 +211,35 @@ def _norms(ctrl, name):
     return np.linalg.norm(np.asarray(a).reshape(a.shape[0], -1), axis=1)
 
 
+def coop_measurement(noise):
+    """What the controller reads: ``measure(xc, xcd, q) -> (xc, xcd, q)`` (identity without noise).
+
+    ``x_c`` gets ``noise.q`` and ``ẋ_c`` ``noise.qd`` (Gaussian, no quantisation: the pose is
+    computed, not read from an encoder); ``q`` gets ``noise.q`` rounded to ``noise.quantum``.
+    Two generators, seeded ``seed`` and ``seed + 1``, restarted by each call.
+    """
+    if noise is None or not noise.active:
+        return lambda xc, xcd, q: (xc, xcd, q)
+    from .noise import MeasurementNoise
+    task = MeasurementNoise(noise.q, noise.qd, 0.0, int(noise.seed))
+    joints = MeasurementNoise(noise.q, 0.0, noise.quantum, int(noise.seed) + 1)
+
+    def measure(xc, xcd, q):
+        xm, xdm = task.measure(xc, xcd)
+        return xm, xdm, joints.measure(q, np.zeros_like(q))[0]
+    return measure
+
+
 def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool = True,
-                  progress: bool = False) -> CoopResult:
-    """Run the sampled closed loop on the scenario's plant (module docstring)."""
+                  progress: bool = False, window: Optional[float] = None) -> CoopResult:
+    """Run the sampled closed loop on the scenario's plant (module docstring).
+
+    ``window`` (s): also record, per window of that length, the largest ``|θ̂|``, ``|ρ̂|``,
+    ``|K̂|`` entries, ``|e|``, and the drifts ``|θ̂ - θ̂(0)|``, ``|K̂ - K̂(0)|`` (largest entries,
+    ``CoopResult.windows``).
+    """
     sc = setup.scenario
+    measure = coop_measurement(getattr(sc, "noise", None))
     plant = setup.plant_cls(setup.system, setup.theta_true)
     nm, n_c = plant.nm, plant.n_c
     dt, N = sc.dt, int(round(sc.duration / sc.dt))
@@ -227,6 +254,12 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
     Fint = np.full(N, np.nan) if plant.kind == "closed_chain" else None
     guarded = np.zeros(N, dtype=int)
     lam = np.asarray(controller.lam, dtype=float)
+    W = None
+    if window:
+        nw = int(np.ceil(N * dt / window - 1e-9))
+        W = {"window_s": float(window), **{k: np.zeros(nw) for k in (
+            "theta", "rho", "K", "e", "theta_drift", "K_drift")}}
+        start = {n: getattr(controller, n) for n in ("theta_hat", "K_hat")}
     prev, finite = None, True
     bar = None
     if progress:
@@ -246,7 +279,7 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
                                            inj.stuck)
             except LookupError:      # active pattern not among the controller's
                 pass
-        u = np.asarray(controller.step(xc, xcd, q, *ref), dtype=float)
+        u = np.asarray(controller.step(*measure(xc, xcd, q), *ref), dtype=float)
         inj.activate(t, prev, u)
         if not (np.all(np.isfinite(u)) and np.all(np.isfinite(y))):
             finite = False
@@ -257,6 +290,14 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
         if th is not None:
             U["th"][k], U["rho"][k], U["K"][k] = th, rho, Kn
         guarded[k] = int(np.sum(getattr(controller, "guarded", 0)))
+        if W is not None:
+            w = min(int(t / window + 1e-9), W["e"].size - 1)
+            for key, name in (("theta", "theta_hat"), ("rho", "rho_hat"), ("K", "K_hat")):
+                W[key][w] = max(W[key][w], float(np.max(np.abs(getattr(controller, name)))))
+            W["e"][w] = max(W["e"][w], float(np.max(np.abs(e))))
+            for key, name in (("theta_drift", "theta_hat"), ("K_drift", "K_hat")):
+                W[key][w] = max(W[key][w], float(np.max(np.abs(getattr(controller, name)
+                                                                - start[name]))))
         if Fint is not None and k % 10 == 0:
             f = plant.internal_force(y, inj.apply(u))
             Fint[k] = np.nan if f is None else f
@@ -279,7 +320,9 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
                       u_cmd=U["u_cmd"], u_act=U["u_act"], failed=failed, theta_norm=U["th"],
                       rho_norm=U["rho"], K_norm=U["K"], V=V, internal_force=Fint,
                       guarded=guarded, events=list(setup.events), dt=dt, label=label,
-                      task=setup.system.task, finite=finite)
+                      task=setup.system.task, finite=finite,
+                      windows=None if W is None else {k: (v.tolist() if isinstance(v, np.ndarray)
+                                                          else v) for k, v in W.items()})
 
 
 def coop_labels(res) -> list:
@@ -373,8 +416,12 @@ def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck") -
                         float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
 
 
-def default_coop_scenario_path(system: str) -> str:
-    return os.path.join(SCENARIO_DIR, f"{system}_default.yaml")
+def default_coop_scenario_path(system: str, purpose: str = "default") -> str:
+    """``simulate/scenarios/<system>_<purpose>.yaml``; a campaign falls back to ``_default``."""
+    path = os.path.join(SCENARIO_DIR, f"{system}_{purpose}.yaml")
+    if purpose != "default" and not os.path.isfile(path):
+        path = os.path.join(SCENARIO_DIR, f"{system}_default.yaml")
+    return path
 
 
 def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress: bool = True,
@@ -457,16 +504,16 @@ def coop_summary(doc: dict) -> str:
 def run_cli(args) -> int:
     """``python -m simulate run SYSTEM``; the exit status (2 on a scenario error)."""
     from dataclasses import replace
-    path = args.scenario or default_coop_scenario_path(args.robot)
+    path = args.scenario or default_coop_scenario_path(
+        args.robot, "campaign" if getattr(args, "command", "run") == "campaign" else "default")
     sc = load_coop_scenario(path)
     if sc.robot != args.robot:
         raise ScenarioError(path, "robot", f"the scenario is for {sc.robot!r}, not "
                                            f"{args.robot!r}")
     if getattr(args, "duration", None):
         sc = replace(sc, duration=args.duration)
-    if getattr(args, "command", "run") != "run":
-        raise ScenarioError(path, "robot", "campaigns of cooperating systems are not wired "
-                                           "into this command yet")
+    if getattr(args, "command", "run") == "campaign":
+        return campaign_cli(args, sc)
     backend = {"auto": "auto", "generated": "generated",
                "numpy": "reference"}[getattr(args, "controller", "auto")]
     doc = run_coop_scenario(sc, args.out, progress=not args.no_progress,
@@ -474,3 +521,44 @@ def run_cli(args) -> int:
     print(coop_summary(doc))
     print(f"wrote {', '.join(doc['files'])}")
     return 0 if doc["adaptive"].get("final_window_ok", True) else 1
+
+
+def campaign_cli(args, sc: CoopScenario) -> int:
+    """``python -m simulate campaign SYSTEM``: the cooperative campaign (docs/campaigns.md)."""
+    import sys
+    from .campaign import campaign_table, run_campaign
+    from .campaign.cooperative import cooperative_campaign
+    modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
+    bad = [m for m in modes if m not in ("stuck", "lock", "float")]
+    if bad or not modes:
+        raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
+    if args.workers is not None and args.workers < 1:
+        raise ScenarioError("<command line>", "--workers", f"{args.workers} is not >= 1")
+    for opt in ("package", "plant", "regressor"):
+        if getattr(args, opt, None):
+            raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
+                                "cooperating system (the plant is the scenario's `plant`)")
+    if getattr(args, "controller", "auto") == "generated":
+        raise ScenarioError("<command line>", "--controller", "the cooperative campaign runs "
+                                                              "the numpy controller")
+    camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
+                                max_patterns=args.max_patterns, modes=modes,
+                                fraction=args.fraction)
+    out = args.out or os.path.join("sim_out", sc.robot, "campaign")
+    try:
+        doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
+                           resume=args.resume, progress=not args.no_progress)
+    except (RuntimeError, OSError) as exc:   # cluster or worker set-up, not a run
+        print(f"error: campaign in {out}: {exc}", file=sys.stderr)
+        return 2
+    print(campaign_table(doc))
+    if args.parquet:
+        from .campaign import ResultStore
+        with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
+            st.to_parquet(os.path.join(out, "results.parquet"))
+    print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
+    lost = doc.get("engine", {}).get("not_stored", 0)
+    if lost:
+        print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
+              f"--resume to run them", file=sys.stderr)
+    return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1

@@ -12,6 +12,9 @@ from reference.cooperative_controller import NumpyCooperativeController
 from tests.reference.toy_system import ToySystem
 
 
+#: The update law without the default projection and leakage (docs/cooperative.md).
+BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None)
+
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
     return ToySystem(E, **kw)
@@ -52,7 +55,7 @@ def _refs(rng, n_c=3):
 def test_blockwise_equals_dense_matrices():
     rng = np.random.default_rng(1)
     model = _toy()
-    ctrl = NumpyCooperativeController(model, dt=1e-3, max_failures=3,
+    ctrl = NumpyCooperativeController(model, **BARE, dt=1e-3, max_failures=3,
                                       Gamma=rng.uniform(0.5, 2, 2), Gamma_rho=2.0,
                                       gamma=rng.uniform(1, 3, (6, 3)), lam=3.0, K=5.0,
                                       cond_max=1e12, pattern_weights=rng.uniform(1, 2, 42))
@@ -81,7 +84,7 @@ def test_initial_values_give_the_model_based_controller():
     rng = np.random.default_rng(2)
     model = _toy()
     theta0 = np.array([1.5, 0.2])
-    ctrl = NumpyCooperativeController(model, theta0=theta0, dt=1e-3, lam=4.0, K=[3, 4, 5],
+    ctrl = NumpyCooperativeController(model, **BARE, theta0=theta0, dt=1e-3, lam=4.0, K=[3, 4, 5],
                                       Gamma=1, Gamma_rho=1, gamma=1, cond_max=1e12)
     assert ctrl.theta_hat.shape == (6, 42, 2) and ctrl.rho_hat.shape == (6, 42, 6)
     assert ctrl.K_hat.shape == (6, 42, 3)
@@ -101,7 +104,7 @@ def test_lyapunov_derivative_is_minus_r_K_r_between_failures(failed):
     """Continuous time: V̇ = -rᵀ K_D r for any estimates, any state, the active pattern fixed."""
     rng = np.random.default_rng(len(failed))
     model = _toy(seed=4)
-    ctrl = NumpyCooperativeController(model, dt=1e-3, lam=2.0, K=[4, 5, 6],
+    ctrl = NumpyCooperativeController(model, **BARE, dt=1e-3, lam=2.0, K=[4, 5, 6],
                                       Gamma=rng.uniform(0.5, 2, 2),
                                       Gamma_rho=rng.uniform(0.5, 2, 6),
                                       gamma=rng.uniform(0.5, 2, (6, 3)), cond_max=1e12,
@@ -137,7 +140,7 @@ def test_options_saturation_deadzone_projection_sigma():
     rng = np.random.default_rng(5)
     model = _toy()
     base = dict(dt=1e-2, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
-                max_failures=1)
+                max_failures=1, sigma=0.0)
     args = (rng.normal(size=3), rng.normal(size=3), np.zeros(6)) + _refs(rng)
     c = NumpyCooperativeController(model, u_max=0.01, **base)
     assert np.max(np.abs(c.step(*args))) <= 0.01 + 1e-15
@@ -151,7 +154,8 @@ def test_options_saturation_deadzone_projection_sigma():
         c.step(*args)
     assert np.all(np.abs(c.theta_hat) <= 0.05) and np.all(np.abs(c.rho_hat) <= 1e-3)
     # sigma-modification alone (dead-zone on) pulls theta_hat towards zero
-    c = NumpyCooperativeController(model, deadzone=1e6, sigma=1.0, **base)
+    c = NumpyCooperativeController(model, deadzone=1e6, **{**base, "sigma": 1.0,
+                                                           "theta_bounds": None})
     c.step(*args)
     np.testing.assert_allclose(c.theta_hat, th0 * (1 - 1e-2 * 1.0))
 
@@ -202,3 +206,36 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
                                  5: (3.0, 1.0 * mass)})
     assert np.all(np.isfinite(err))
     assert err[-1000:].max() < 1e-3
+
+
+def test_default_boxes_and_sigma_hold_the_ideal_estimates():
+    """On by default, sized from the nominal parameters: θ and 0 (the ideal values of every
+    block) inside the θ̂ box; ρ̂ box at u_max when given; each option switchable."""
+    from reference.cooperative_gains import default_robustness, peak_torques, reference_samples
+    model = _toy(seed=2)
+    base = dict(dt=1e-3, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
+                max_failures=1)
+    c = NumpyCooperativeController(model, **base)
+    lo, hi = c.theta_bounds
+    th = model.THETA
+    assert np.all(lo <= np.minimum(th, 0)) and np.all(hi >= np.maximum(th, 0))
+    assert np.all(hi - lo > 0) and np.all(hi < 2 * np.abs(th) + 0.05 * np.abs(th).max())
+    assert np.all(hi >= 1.5 * th)                      # parameters up to 1.5 times nominal
+    xs, qs = reference_samples(model, None, xc0=np.zeros(3))
+    peak = peak_torques(model, th, xs, qs)
+    E = model.E(np.zeros(3), None)
+    tau = E @ np.linalg.solve(E.T @ E, model.task_regressor(np.zeros(3), np.zeros(3), None,
+                                                            np.zeros(3), np.zeros(3)) @ th)
+    np.testing.assert_allclose(peak, np.abs(tau), rtol=1e-12)
+    np.testing.assert_allclose(c.p_bounds[1], 2 * peak.max())
+    assert c.sigma == pytest.approx(2.0 * 3e-5 * np.linalg.norm(E, axis=1).min() / peak.max())
+    d = default_robustness(model, xs, qs, np.array([2.0]), u_max=7.0)
+    np.testing.assert_array_equal(d["p_bounds"][1], np.full(6, 7.0))
+    off = NumpyCooperativeController(model, **base, **BARE)
+    assert off.theta_bounds is None and off.p_bounds is None and off.sigma == 0.0
+    with pytest.raises(ValueError, match="auto"):
+        NumpyCooperativeController(model, sigma="on", **base)
+    # a drifting estimate stops at the face: set theta_hat outside, one step clips it
+    c.set_state(np.full(c.theta_hat.shape, 1e6), c.rho_hat, c.K_hat)
+    c.step(np.zeros(3), np.zeros(3), None, *_refs(np.random.default_rng(0)))
+    np.testing.assert_array_equal(c.theta_hat, np.broadcast_to(hi, c.theta_hat.shape))
