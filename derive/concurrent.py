@@ -152,6 +152,9 @@ PARAMETERS = (
     LawParameter("step_limit", "scalar",
                  "cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij", "1", _INF,
                  "positive", "limit_step", _INF),
+    LawParameter("vd_delay", "scalar",
+                 "weight of the last step's velocity error in vd (0: off, 1: delayed)", "1",
+                 0.0, "nonnegative", off=0.0),
     LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
 )
 
@@ -163,14 +166,16 @@ SIGNALS = (("q", "joint positions", "rad | m"),
            ("qdd_ref", "reference accelerations", "rad/s^2 | m/s^2"))
 #: Estimates: ``(name, size, meaning)``.
 STATE = (("theta_hat", "estimate", "parameter estimates, one row of NP per actuator"),
-         ("p_hat", "actuator", "failure-compensation estimates"))
+         ("p_hat", "actuator", "failure-compensation estimates"),
+         ("ed_last", "joint", "velocity error qd - qd_ref of the last step (rad/s | m/s)"))
 #: Results of one evaluation: ``(name, size, meaning)``.
 OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | N)"),
            ("theta_next", "estimate", "theta_hat after one forward-Euler step, projected"),
            ("p_next", "actuator", "p_hat after one forward-Euler step, projected"),
            ("dtheta", "estimate", "continuous-time rate of theta_hat (rhs)"),
            ("dp", "actuator", "continuous-time rate of p_hat (rhs)"),
-           ("r", "joint", "filtered tracking error r (rad/s | m/s)"))
+           ("r", "joint", "filtered tracking error r (rad/s | m/s)"),
+           ("ed", "joint", "velocity error qd - qd_ref (rad/s | m/s), kept as ed_last"))
 #: Intermediate quantities of the kernels: ``(name, size)``; ``y`` is row ``joint_of[a]`` of
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
 INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
@@ -179,7 +184,7 @@ INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
 
 #: What one discrete step keeps: ``{output: where it goes}`` (a state, or the ``r`` and ``u``
 #: the caller reads); the estimates are replaced by their projected Euler step.
-STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r"}
+STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r", "ed": "ed_last"}
 #: What the continuous-time right-hand side returns (the state is not changed).
 RHS = ("u", "dtheta", "dp")
 
@@ -210,11 +215,15 @@ def _kernels() -> tuple:
          [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
          + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
     e = s["q"] - s["q_ref"]
-    ed = s["qd"] - s["qd_ref"]
+    ed = s["ed"]
     joint = Kernel("joint", (
+        ("ed", s["qd"] - s["qd_ref"]),
         ("r", ed + s["lam"] * e),
         ("v", s["qd_ref"] - s["lam"] * e),
-        ("vd", s["qdd_ref"] - s["lam"] * ed),
+        # delayed velocity error in vd (docs/controller_defaults.md): vd_delay = 1 uses the
+        # last step's e_dot, whose noise is independent of this step's r; 0 is the law as
+        # written (the term vanishes)
+        ("vd", s["qdd_ref"] - s["lam"] * (ed + s["vd_delay"] * (s["ed_last"] - ed))),
         # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
         # (at r_i = 0 both branches are 0), so 0 is exactly "off"
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],

@@ -13,7 +13,10 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 ``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij)``
 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
-``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. :meth:`~NumpyConcurrentController.step`
+``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
+on (``vd_delay = 1``), the regressor's ``vd`` uses the velocity error ``e_dot`` of the last
+:meth:`~NumpyConcurrentController.step` (0 before the first) instead of the current one
+(docs/controller_defaults.md); a weight between 0 and 1 mixes the two. :meth:`~NumpyConcurrentController.step`
 returns the command at the current estimates, then advances them by one forward-Euler step
 of length ``h_ij`` and clips them to the projection boxes, with ``h_ij = dt`` unless
 
@@ -147,11 +150,16 @@ class NumpyConcurrentController:
         Per-actuator command limit ``|u_ij| <= u_max``, with anti-windup.
     step_limit : float, optional
         ``s_max > 0``, the cap of the step ratio of the sampled update; ``None`` disables it.
+    vd_delay : float
+        Weight ``w >= 0`` of the last step's velocity error in
+        ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
+        0) disables it.
     """
 
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
-                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None):
+                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None,
+                 vd_delay: float = 0.0):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -180,6 +188,10 @@ class NumpyConcurrentController:
         if step_limit is not None and not step_limit > 0:
             raise ValueError(f"step_limit must be positive (None: off), got {step_limit}")
         self.step_limit = None if step_limit is None else float(step_limit)
+        vd_delay = 0.0 if vd_delay is None else vd_delay
+        if not vd_delay >= 0:
+            raise ValueError(f"vd_delay must be non-negative, got {vd_delay}")
+        self.vd_delay = float(vd_delay)
         self.reset()
 
     # -- state ---------------------------------------------------------------------------------
@@ -188,6 +200,7 @@ class NumpyConcurrentController:
         m = np.asarray(actuator_table(self.actuators)[1], dtype=float)
         self._theta = self.theta0[None, :] / m[:, None]
         self._p = np.zeros(self.n_act)
+        self._ed_last = np.zeros(self.n)
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -202,6 +215,9 @@ class NumpyConcurrentController:
     # -- evaluation -----------------------------------------------------------------------------
     def _evaluate(self, q, qd, q_ref, qd_ref, qdd_ref):
         e, ed, r, v, vd = tracking_errors(self.lam, q, qd, q_ref, qd_ref, qdd_ref)
+        if self.vd_delay:
+            vd = vd - self.lam * self.vd_delay * (self._ed_last - ed)
+        self._ed = ed
         Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
         return Y, r
 
@@ -278,4 +294,5 @@ class NumpyConcurrentController:
             self._theta = np.clip(self._theta, *self.theta_bounds)
         if self.p_bounds is not None:
             self._p = np.clip(self._p, *self.p_bounds)
+        self._ed_last = self._ed
         return u

@@ -20,6 +20,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       deadzone: 0.0              # rad/s on r
       u_max: null                # N m, torque saturation, scalar or one per actuator
       step_limit: 0.4            # cap of the sampled update's step ratio (null: off)
+      vd_delay: 1.0              # last step's velocity error in vd (0 or null: off)
     noise:                       # measurement noise, see simulate.noise [none]
       q: 1.0e-5                  # rad, standard deviation on q
       qd: 1.0e-3                 # rad/s, on q_dot
@@ -61,7 +62,7 @@ _TOP = {"name", "robot", "duration", "control_rate", "substeps", "controller",
         "true_parameters", "initial_estimate", "trajectory", "initial_error", "failures",
         "metrics", "comparison", "backends", "description", "noise"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
-               "u_max", "step_limit"}
+               "u_max", "step_limit", "vd_delay"}
 
 SCENARIO_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenarios")
 

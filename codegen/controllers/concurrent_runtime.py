@@ -40,7 +40,8 @@ def _struct_types(cfg: dict):
 
     class State(ctypes.Structure):
         _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
-                    ("p_hat", d * size["actuator"]), ("r", d * size["joint"])]
+                    ("p_hat", d * size["actuator"]), ("r", d * size["joint"]),
+                    ("ed_last", d * size["joint"])]
 
     return Gains, State
 
@@ -74,7 +75,7 @@ class ConcurrentController:
     **gains
         The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
         (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``deadzone``,
-        ``dt``); each a scalar or an array of its size.
+        ``step_limit``, ``vd_delay``, ``dt``); each a scalar or an array of its size.
 
     Notes
     -----
@@ -150,7 +151,7 @@ class ConcurrentController:
         -------
         dict
             Constructor keywords: ``lam``, ``K``, ``Gamma`` (n_act, p), ``gamma``, ``sigma``,
-            ``step_limit``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
+            ``step_limit``, ``vd_delay``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
             ``p_bounds`` and ``dt``; ``ConcurrentController(**defaults)`` uses them all.
         """
         import json
@@ -178,7 +179,7 @@ class ConcurrentController:
                                       g["torque_scale"], effort)
         return {"lam": g["lam"], "K": g["K"], "gamma": g["gamma"],
                 "Gamma": np.outer(g["Gamma"], np.ones(cfg["p"])), "sigma": g["sigma"],
-                "step_limit": g["step_limit"], "u_max": g["u_max"],
+                "step_limit": g["step_limit"], "vd_delay": g["vd_delay"], "u_max": g["u_max"],
                 "theta_bounds": b["theta_bounds"], "p_bounds": b["p_bounds"], "dt": float(dt)}
 
     def _shaped(self, name, kind, value, size):
@@ -228,6 +229,7 @@ class ConcurrentController:
         th[:, :self.np] = theta0[None, :] / m_of[:, None]
         self._view(self._state.p_hat)[:] = 0.0
         self._view(self._state.r)[:] = 0.0
+        self._view(self._state.ed_last)[:] = 0.0
 
     @staticmethod
     def _view(carray) -> np.ndarray:
@@ -290,7 +292,7 @@ class ConcurrentController:
     def _law_outputs(self, signals):
         """The law's outputs at the current state, by the numpy kernels (fallback).
 
-        Returns ``u, theta_next (n_act * NP), p_next, dtheta (n_act * NP), dp, r``.
+        Returns ``u, theta_next (n_act * NP), p_next, dtheta (n_act * NP), dp, r, ed``.
         """
         cfg, npu = self._cfg, self.np
         ns = {"numpy": np, "J": np.asarray(cfg["joint_of"])}
@@ -299,6 +301,7 @@ class ConcurrentController:
         th = self._theta_block()
         ns["theta_hat"] = th[:, :npu].copy()
         ns["p_hat"] = self._view(self._state.p_hat).copy()
+        ns["ed_last"] = self._view(self._state.ed_last).copy()
         for prm in cfg["parameters"]:
             value = self._used(prm["size"], self._values[prm["name"]])
             if prm["switch"] and not self._on[prm["switch"]]:
@@ -318,7 +321,7 @@ class ConcurrentController:
         u = np.broadcast_to(ns["u"], (cfg["n_act"],)).copy()
         p_next = np.broadcast_to(ns["p_next"], (cfg["n_act"],)).copy()
         dp = np.broadcast_to(ns["dp"], (cfg["n_act"],)).copy()
-        return u, full[0], p_next, full[1], dp, ns["r"].copy()
+        return u, full[0], p_next, full[1], dp, ns["r"].copy(), ns["ed"].copy()
 
     def _call(self, which, signals, outputs):
         if self._c is None:
@@ -338,10 +341,11 @@ class ConcurrentController:
         u = np.empty(self._cfg["n_act"])
         if self._call(0, (q, qd, q_ref, qd_ref, qdd_ref), [u]):
             return u
-        u, th, ph, _, _, r = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+        u, th, ph, _, _, r, ed = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
         self._view(self._state.theta_hat)[:] = th
         self._view(self._state.p_hat)[:] = ph
         self._view(self._state.r)[:] = r
+        self._view(self._state.ed_last)[:] = ed
         return u
 
     def rhs(self, q, qd, q_ref, qd_ref, qdd_ref):
@@ -352,7 +356,7 @@ class ConcurrentController:
         na, nmax = self._cfg["n_act"], self._cfg["n_max"]
         u, dth, dp = np.empty(na), np.empty(na * nmax), np.empty(na)
         if not self._call(1, (q, qd, q_ref, qd_ref, qdd_ref), [u, dth, dp]):
-            u, _, _, dth, dp, _ = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+            u, _, _, dth, dp, _, _ = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
         return u, dth.reshape(na, nmax)[:, :self.np].copy(), dp
 
 

@@ -24,6 +24,8 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   samples at the reference motion (N m): the leakage alone moves the steady filtered error by
   at most ``sigma |p_hat|`` and the position error by ``e_sigma`` for ``|p_hat| <= P``;
 - ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given;
+- ``vd_delay``: the regressor's ``vd`` takes the last step's velocity error, whose noise is
+  independent of the current ``r`` (no noise bias in ``Y^T r``, docs/controller_defaults.md);
 - :func:`default_bounds`: projection boxes of the estimates from the nominal parameters.
 """
 
@@ -35,7 +37,7 @@ __all__ = ["default_gains", "default_bounds", "RULE"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2, f_p=0.5, step_limit=0.4,
-            motion=1.0, e_sigma=3e-5, u_scale=5.0, samples=64, seed=0)
+            motion=1.0, e_sigma=3e-5, u_scale=5.0, vd_delay=1.0, samples=64, seed=0)
 
 
 def _configurations(lower, upper, samples, rng):
@@ -74,7 +76,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     dict
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
         joint-major), ``sigma`` (float), ``step_limit`` (float), ``u_max`` (list of ``M`` or
-        ``None``), and the model figures the rule used: ``D_eff``, ``Y2``, ``torque_scale``
+        ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``, ``torque_scale``
         (per joint), ``mu``, ``kappa``.
     """
     c = dict(RULE)
@@ -121,6 +123,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "step_limit": float(c["step_limit"]), "u_max": u_max,
+            "vd_delay": float(c["vd_delay"]),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
             "mu": float(mu), "kappa": float(kappa)}
 

@@ -35,13 +35,14 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
     if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
     if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
+    if (violates(&g->vd_delay, 1, 1, 1, 0)) return -1;
     if (violates(&g->dt, 1, 1, 1, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
         for (k = 0; k < NP; ++k) s->theta_hat[a * NP + k] = k < np ? theta0[k] / m_of[a] : 0.0;
         s->p_hat[a] = 0.0;
     }
-    for (k = 0; k < NJ; ++k) s->r[k] = 0.0;
+    for (k = 0; k < NJ; ++k) s->r[k] = s->ed_last[k] = 0.0;
     return 0;
 }
 
@@ -55,21 +56,49 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->deadzone != 0.0) {
-            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+        if (g->deadzone != 0.0 && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
             const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
         } else
         {
-            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
             const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
@@ -356,20 +385,44 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->deadzone != 0.0) {
-            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+        if (g->deadzone != 0.0 && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
             const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
         } else
-        {
-            const double r_ = g->lam[i]*(q[i] - q_ref[i]) + qd[i] - qd_ref[i];
+        if (g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
             const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(qd[i] - qd_ref[i]) + qdd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
+            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             r[i] = r_;
             v[i] = v_;

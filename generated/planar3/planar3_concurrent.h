@@ -49,6 +49,7 @@ typedef struct {
     double p_max[PLANAR3_CC_NA];  /* upper bound of p_hat_ij, N m | N */
     double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, with anti-windup, N m | N, > 0 */
     double step_limit;  /* cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij, 1, > 0 */
+    double vd_delay;  /* weight of the last step's velocity error in vd (0: off, 1: delayed), 1, >= 0 */
     double dt;  /* control period (forward-Euler step), s, > 0 */
 } planar3_concurrent_gains;
 
@@ -58,6 +59,7 @@ typedef struct {
     double theta_hat[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* row a: actuator a */
     double p_hat[PLANAR3_CC_NA];
     double r[PLANAR3_CC_NJ];                    /* filtered error r of the last step */
+    double ed_last[PLANAR3_CC_NJ];              /* velocity error of the last step */
 } planar3_concurrent_state;
 
 /** Copy the gains, set theta_hat_ij = theta0 / m_i and p_hat_ij = 0.

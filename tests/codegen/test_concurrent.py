@@ -74,7 +74,7 @@ def _every_option(theta0):
     lo = -np.abs(theta0) - 0.02
     hi = np.abs(theta0) + 0.02
     return {"sigma": 0.05, "deadzone": 0.4, "theta_bounds": (lo, hi), "p_bounds": (-0.5, 0.4),
-            "u_max": 6.0, "step_limit": 0.004}
+            "u_max": 6.0, "step_limit": 0.004, "vd_delay": 0.6}
 
 
 def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
@@ -124,6 +124,7 @@ def _agree(c, r, steps, seed):
     {"deadzone": 0.4},
     {"u_max": 6.0},
     {"step_limit": 0.004},
+    {"vd_delay": 1.0},
     "every",
 ])
 def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
@@ -154,13 +155,39 @@ def test_c_and_fallback_agree_bit_for_bit_in_spirit(pkg, fallback_pkg, ref_regre
                                                     use_base):
     """C and the fallback evaluate the same law: agreement far below the oracle tolerance."""
     options = {"sigma": 0.02, "deadzone": 0.3, "p_bounds": (-0.5, 0.5), "u_max": 8.0,
-               "step_limit": 0.004}
+               "step_limit": 0.004, "vd_delay": 1.0}
     c, _ = _controllers(pkg, ref_regressor, options, use_base=use_base)
     f, _ = _controllers(fallback_pkg, ref_regressor, options, use_base=use_base)
     for state in _trajectory(pkg.N_JOINTS, 30, seed=6):
         np.testing.assert_allclose(c.step(*state), f.step(*state), rtol=1e-13, atol=1e-13)
     np.testing.assert_allclose(c.theta_hat, f.theta_hat, rtol=1e-13, atol=1e-15)
     np.testing.assert_allclose(c.p_hat, f.p_hat, rtol=1e-13, atol=1e-15)
+
+
+def test_vd_delay_feeds_the_last_steps_velocity_error(ref_regressor, pkg):
+    """With ``vd_delay = 1`` the regressor sees ``vd = qdd_ref - lam e_dot`` of the previous
+    step (0 before the first step and after a reset); rhs does not advance it."""
+    seen = []
+
+    def Y(q, qd, v, vd):
+        seen.append(np.array(vd, dtype=float))
+        return ref_regressor(q, qd, v, vd)
+
+    lam = 4.0
+    r = NumpyConcurrentController(Y, pkg.ACTUATORS, 0.7 * pkg.THETA, 1e-3, lam=lam, K=15.0,
+                                  vd_delay=1.0)
+    states = list(_trajectory(pkg.N_JOINTS, 4, seed=8))
+    ed = [np.asarray(s[1]) - s[3] for s in states]
+    r.step(*states[0])
+    np.testing.assert_allclose(seen[-1], states[0][4], atol=1e-14)  # e_dot_last = 0 first
+    r.rhs(*states[1])
+    np.testing.assert_allclose(seen[-1], states[1][4] - lam * ed[0], rtol=1e-14, atol=1e-14)
+    r.step(*states[1])
+    r.step(*states[2])
+    np.testing.assert_allclose(seen[-1], states[2][4] - lam * ed[1], rtol=1e-14, atol=1e-14)
+    r.reset()
+    r.step(*states[3])
+    np.testing.assert_allclose(seen[-1], states[3][4], atol=1e-14)
 
 
 def test_projection_keeps_estimates_in_bounds(pkg, ref_regressor):
