@@ -4,12 +4,14 @@
 [--duration 30]`` prints, per robot, the worst final error without and with failures, the
 number of diverged runs, the peak torque and the largest estimates of the sweep of
 :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration 3600]
-[--window 600]`` prints the per-window estimate sizes of :func:`simulate.sweep.long_run` at two
-noise levels, with the robustness options on (the defaults) and off. Figures only, never
+[--window 600] [--levels 1e-5 1e-4] [--options defaults no-delay off]`` prints the per-window
+estimate sizes of :func:`simulate.sweep.long_run` at two noise levels, with the defaults,
+without the delayed velocity error in ``vd`` (``no-delay``) and with every robustness option
+off (:data:`OPTIONS`). Figures only, never
 pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
 stated simulation assumption (docs/controller_defaults.md). Run times on one core: the sweep
 about 2-4 min per robot with one reference and one draw; a 3600 s noisy run about 15 min
-(planar3) to 30 min (7 joints), four per robot.
+(planar3) to 30 min (7 joints), six per robot.
 """
 
 from __future__ import annotations
@@ -23,6 +25,10 @@ from simulate.sweep import format_rows, long_run, summarize, sweep
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
+#: ``make noise`` option sets: the defaults, the defaults without the delayed velocity error
+#: in ``vd``, and plain gradient adaptation (no sigma, no projection, no delay).
+OPTIONS = {"defaults": {}, "no-delay": {"vd_delay": 0.0},
+           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0}}
 
 
 def _robot(name: str, tmp: str):
@@ -67,9 +73,10 @@ def run_noise(args) -> None:
         for name in args.robots:
             robot, acts = _robot(name, tmp)
             for sq, sv in NOISE_LEVELS:
-                for label, over in (("defaults", {}),
-                                    ("off", dict(sigma=0.0, theta_bounds=None,
-                                                 p_bounds=None))):
+                if args.levels and sq not in args.levels:
+                    continue
+                for label in args.options:
+                    over = OPTIONS[label]
                     def make(robot, acts, th0, dt, over=over):
                         from simulate.sweep import default_controller
                         return default_controller(robot, acts, th0, dt, **over)
@@ -96,6 +103,9 @@ def main(argv=None) -> int:
     n.add_argument("--robots", nargs="*", default=list(ROBOTS))
     n.add_argument("--duration", type=float, default=3600.0)
     n.add_argument("--window", type=float, default=600.0)
+    n.add_argument("--levels", nargs="*", type=float, default=[],
+                   help="position noise levels to run (default both: 1e-5 1e-4)")
+    n.add_argument("--options", nargs="*", choices=list(OPTIONS), default=list(OPTIONS))
     args = ap.parse_args(argv)
     (run_sweep if args.what == "sweep" else run_noise)(args)
     return 0

@@ -59,3 +59,28 @@ def test_short_noisy_run_keeps_the_estimates_flat():
     # (p_hat, driven by gamma times the noise, jitters more from window to window)
     assert out["theta"][-1] <= 1.05 * out["theta"][-2]
     assert max(out["e"][1:]) < 5e-4
+
+
+def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
+    """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 30 s in 10 s windows (generated plant):
+    with the defaults (``vd_delay = 1``) the estimates stay flat and inside the box, tracking
+    within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out to the
+    box (docs/controller_defaults.md)."""
+    from simulate.sweep import default_controller
+
+    robot = load_robot("planar3")
+    box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
+                         robot_defaults(robot, 1e-3)["rule"]["torque_scale"])
+    face = np.max(np.abs(box["theta_bounds"]))
+    runs = {}
+    for delay in (1.0, 0.0):
+        def make(robot, acts, th0, dt, delay=delay):
+            return default_controller(robot, acts, th0, dt, vd_delay=delay)
+        runs[delay] = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3),
+                               duration=30.0, window=10.0, make_controller=make)
+    on, off = runs[1.0], runs[0.0]
+    assert np.all(np.isfinite(on["theta"])) and np.all(np.isfinite(off["theta"]))
+    assert max(on["theta"]) < 0.6 * face
+    assert on["theta"][-1] <= 1.05 * on["theta"][-2]
+    assert max(on["e"][1:]) < 2e-3
+    assert max(off["theta"]) > 1.5 * max(on["theta"])
