@@ -80,9 +80,12 @@ def run_noise(args) -> None:
                     def make(robot, acts, th0, dt, over=over):
                         from simulate.sweep import default_controller
                         return default_controller(robot, acts, th0, dt, **over)
+                    def show(w, th, p, e, name=name, sq=sq, label=label):
+                        print(f"  {name} {sq:.0e} {label} window {w + 1}: max |theta| {th:.3g}"
+                              f"  max |p| {p:.3g}  max |e| {e:.3g}", flush=True)
                     out = long_run(robot, MeasurementNoise(q=sq, qd=sv, seed=1),
                                    duration=args.duration, window=args.window,
-                                   actuators=acts, make_controller=make)
+                                   actuators=acts, make_controller=make, progress=show)
                     print(f"{name:8s} noise q {sq:.0e} qd {sv:.0e} options {label:8s} "
                           f"failure {out['failures']}")
                     for key in ("theta", "p", "e"):

@@ -155,7 +155,8 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
 
 def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: float = 600.0,
              dt: float = 1e-3, failures=None, actuators=None, substeps: int = 1,
-             make_controller: Optional[Callable] = None, seed: int = 0) -> dict:
+             make_controller: Optional[Callable] = None, seed: int = 0,
+             progress: Optional[Callable] = None) -> dict:
     """One long noisy run: per window, ``max |theta_hat|``, ``max |p_hat|`` and ``max |e|``.
 
     Parameters
@@ -169,6 +170,8 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
         0.3 times that torque.
     make_controller : callable, optional
         As for :func:`sweep`.
+    progress : callable, optional
+        Called after each window with ``(index, theta, p, e)``, that window's figures.
 
     Returns
     -------
@@ -199,6 +202,8 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
         out["theta"].append(float(np.nanmax(res.theta_abs)))
         out["p"].append(float(np.nanmax(np.abs(res.p_hat))))
         out["e"].append(float(np.nanmax(np.abs(res.e))))
+        if progress is not None:
+            progress(w, out["theta"][-1], out["p"][-1], out["e"][-1])
         x = res.x_final
         if not np.all(np.isfinite(x)):
             break

@@ -146,7 +146,7 @@ def test_package_exposes_the_same_defaults_as_the_simulator():
 
     pkg = robot.ConcurrentController.default_gains(2e-3)
     sim = robot_defaults(load_robot("planar3"), 2e-3)
-    for key in ("lam", "K", "gamma", "sigma", "step_limit"):
+    for key in ("lam", "K", "gamma", "sigma", "step_limit", "vd_delay"):
         assert np.allclose(pkg[key], sim[key]), key
     assert np.allclose(pkg["Gamma"], np.asarray(sim["Gamma"])[:, None])
     assert np.allclose(pkg["theta_bounds"], sim["theta_bounds"])
@@ -155,3 +155,4 @@ def test_package_exposes_the_same_defaults_as_the_simulator():
     assert np.allclose(sim["u_max"], np.repeat(5 * np.asarray(sim["rule"]["torque_scale"]), 2))
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, **pkg)
     assert c.dt == 2e-3 and c.step_limit == pkg["step_limit"]
+    assert pkg["vd_delay"] == 1.0 and c.vd_delay == 1.0
