@@ -11,9 +11,10 @@ joint, 1-based). Run ``(pattern, sample)`` draws from its own seed
   a value uniform in ``±fraction · max_t |u*_j(t)|``, with ``u* = E (EᵀE)⁻¹ Y_x θ`` the
   failure-free minimum-norm joint torques along the reference (true parameters).
 
-A run **re-converged** when its estimates stayed finite, every failure was followed by a
-return below the threshold, and every object coordinate's ``max |e_l|`` over the final window
-is below the scenario's ``metrics.target`` (``final_window_ok`` of
+A run **re-converged** when its estimates stayed finite, the error returned below the
+threshold after the last failure (failures closer together than the re-convergence time need
+not each be followed by one), and every object coordinate's ``max |e_l|`` over the final
+window is below the scenario's ``metrics.target`` (``final_window_ok`` of
 :func:`simulate.cooperative.coop_metrics`). The default gains of the controller cost seconds
 to compute and are the same for every run, so each worker process computes them once
 (:func:`prepare`) and passes them to every run's controller. See ``docs/campaigns.md``.
@@ -133,8 +134,7 @@ def run_failures(ctx: CoopContext, spec, failures: list, packages: dict) -> dict
     m = run_pattern(sc, pattern, [f["time"] for f in failures],
                     [f["value"] for f in failures], modes.pop() if modes else "stuck")
     last = m["segments"][-1]["reconverge_s"] if failures else m["initial_convergence_s"]
-    ok = bool(m.get("final_window_ok")) and m["finite"] and all(
-        f["reconverged"] for f in m["failures"])
+    ok = bool(m.get("final_window_ok")) and m["finite"] and last is not None
     return {"reconverged": ok, "reconverge_s": last,
             "final_window_max": m["final_window"]["max_all"],
             "error_max": list(m["final_window"]["max"]), "failed_coordinates": [],
