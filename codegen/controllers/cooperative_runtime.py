@@ -81,11 +81,14 @@ class CooperativeController:
         Nominal pose and the inverse-kinematics start along the reference.
     cond_max : float
         Exclusion bound along the reference and online guard.
-    theta_bounds, p_bounds : (lo, hi), optional
-        Boxes of ``θ̂`` (scalars or ``(p,)``) and ``ρ̂`` (scalars or ``(nm,)``).
+    theta_bounds, p_bounds : (lo, hi), "auto" or None
+        Boxes of ``θ̂`` (scalars or ``(p,)``) and ``ρ̂`` (scalars or ``(nm,)``); ``"auto"``
+        (default): the boxes of the rule's ``default_robustness`` (as the oracle); ``None``: off.
     K_max : float or None
         Box ``|K̂_jkl| <= K_max K_l``; ``None`` turns it off.
-    sigma, deadzone : float
+    sigma : float or "auto"
+        σ-modification; ``"auto"`` (default): the rule's size; 0: off.
+    deadzone : float
     u_max : float or (nm,) array_like, optional
 
     Notes
@@ -101,8 +104,8 @@ class CooperativeController:
     def __init__(self, lam=None, K=None, Gamma=None, Gamma_rho=None, gamma=None, theta0=None,
                  dt: float = 1e-3, max_failures=None, patterns=None, pattern_weights=None,
                  reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
-                 cond_max: float = 1e3, theta_bounds=None, p_bounds=None, K_max=4.0,
-                 sigma: float = 0.0, deadzone: float = 0.0, u_max=None):
+                 cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
+                 sigma="auto", deadzone: float = 0.0, u_max=None):
         base = __name__.rpartition(".")[0]
         pkg = sys.modules[base]
         pat = importlib.import_module(base + ".patterns")
@@ -141,6 +144,18 @@ class CooperativeController:
         if pattern_weights is None:
             pattern_weights = np.ones(N)
         self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
+        auto = [v for v in (theta_bounds, p_bounds, sigma) if isinstance(v, str)]
+        if any(v != "auto" for v in auto):
+            raise ValueError(f"theta_bounds, p_bounds and sigma take values, None/0 or 'auto', "
+                             f"not {auto}")
+        self.default_robustness = None
+        if auto:  # the oracle's rule, copied verbatim as _cooperative_gains.py
+            lam_c = _gain(lam, (1, n_c), "lam")[0]
+            self.default_robustness = rule.default_robustness(pkg, xs, qs, lam_c, u_max)
+            theta_bounds, p_bounds, sigma = (
+                self.default_robustness[k] if isinstance(v, str) else v
+                for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
+                             ("sigma", sigma)))
         if K_max is not None and not float(K_max) >= 1.0:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
         for name, x in (("sigma", sigma), ("deadzone", deadzone)):
