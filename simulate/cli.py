@@ -79,22 +79,26 @@ def _scenario(args):
     return sc
 
 
-def _campaign(args, sc) -> int:
-    import os
-
-    from .campaign import campaign_table, concurrent_campaign, run_campaign
+def campaign_modes(args) -> tuple:
+    """The ``--modes`` of a campaign command, checked with ``--workers``."""
+    from .failures import FAILURE_MODES
 
     modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
-    bad = [m for m in modes if m not in ("stuck", "lock", "float")]
+    bad = [m for m in modes if m not in FAILURE_MODES]
     if bad or not modes:
         raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
     if args.workers is not None and args.workers < 1:
         raise ScenarioError("<command line>", "--workers", f"{args.workers} is not >= 1")
-    camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
-                               max_patterns=args.max_patterns, modes=modes,
-                               fraction=args.fraction, impl=args.controller,
-                               package_dir=args.package)
-    out = args.out or os.path.join("sim_out", sc.robot, "campaign")
+    return modes
+
+
+def run_and_report(camp, robot: str, args) -> int:
+    """Run a built campaign of either kind, print its table, return the exit status."""
+    import os
+
+    from .campaign import ResultStore, campaign_table, run_campaign
+
+    out = args.out or os.path.join("sim_out", robot, "campaign")
     try:
         doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
                            resume=args.resume, progress=not args.no_progress)
@@ -103,8 +107,6 @@ def _campaign(args, sc) -> int:
         return 2
     print(campaign_table(doc))
     if args.parquet:
-        from .campaign import ResultStore
-
         with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
             st.to_parquet(os.path.join(out, "results.parquet"))
     print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
@@ -113,6 +115,17 @@ def _campaign(args, sc) -> int:
         print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
               f"--resume to run them", file=sys.stderr)
     return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1
+
+
+def _campaign(args, sc) -> int:
+    from .campaign import concurrent_campaign
+
+    modes = campaign_modes(args)
+    camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
+                               max_patterns=args.max_patterns, modes=modes,
+                               fraction=args.fraction, impl=args.controller,
+                               package_dir=args.package)
+    return run_and_report(camp, sc.robot, args)
 
 
 def main(argv=None) -> int:

@@ -42,6 +42,7 @@ from .coop_plant import PLANTS, CoopFailure
 from .errors import ScenarioError
 from .failures import FAILURE_MODES
 from .noise import MeasurementNoise
+from .scenario import mapping_field, positive_number
 
 __all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
 
@@ -78,24 +79,6 @@ class CoopScenario:
     def failures(self, arm_joints) -> list:
         """Failure events checked against the system's joint counts per arm."""
         return parse_coop_failures(self.failures_spec, arm_joints, self.source)
-
-
-def _positive(doc, key, default, source, prefix=""):
-    val = doc.get(key, default)
-    try:
-        val = float(val)
-    except (TypeError, ValueError):
-        raise ScenarioError(source, prefix + key, f"{val!r} is not a number")
-    if not np.isfinite(val) or val <= 0:
-        raise ScenarioError(source, prefix + key, f"{val!r} must be a finite positive number")
-    return val
-
-
-def _mapping(doc, key, source) -> dict:
-    val = doc.get(key) or {}
-    if not isinstance(val, dict):
-        raise ScenarioError(source, key, f"expected a mapping, got {val!r}")
-    return dict(val)
 
 
 def parse_coop_failures(spec, arm_joints, source: str = "<memory>",
@@ -167,14 +150,14 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
         raise ScenarioError(source, "robot", "missing or not a string")
     name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
                                if source != "<memory>" else f"{robot}_scenario")
-    rate = _positive(doc, "control_rate", 1000.0, source)
+    rate = positive_number(doc, "control_rate", 1000.0, source)
     sub = doc.get("substeps", 4)
     if not isinstance(sub, int) or sub < 1:
         raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
     plant = doc.get("plant", "closed_chain")
     if plant not in PLANTS:
         raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
-    ctrl = _mapping(doc, "controller", source)
+    ctrl = mapping_field(doc, "controller", source)
     bad = set(ctrl) - _CONTROLLER
     if bad:
         raise ScenarioError(source, f"controller.{sorted(bad)[0]}",
@@ -190,16 +173,16 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     mf = ctrl.get("max_failures")
     if mf is not None and (not isinstance(mf, int) or mf < 0):
         raise ScenarioError(source, "controller.max_failures", f"{mf!r} must be an integer >= 0")
-    metrics = _mapping(doc, "metrics", source)
+    metrics = mapping_field(doc, "metrics", source)
     for key in metrics:
         if key not in ("threshold", "final_window", "target"):
             raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
-        _positive(metrics, key, None, source, "metrics.")
+        positive_number(metrics, key, None, source, "metrics.")
     failures = doc.get("failures") or []
     if not isinstance(failures, list):
         raise ScenarioError(source, "failures", "expected a list of failure events")
     ie = doc.get("initial_error")
-    noise = _mapping(doc, "noise", source)
+    noise = mapping_field(doc, "noise", source)
     bad = set(noise) - {"q", "qd", "quantum", "seed"}
     if bad:
         raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
@@ -209,11 +192,11 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     except (TypeError, ValueError) as exc:
         raise ScenarioError(source, "noise", str(exc)) from exc
     return CoopScenario(name=str(name), robot=robot, source=source,
-                        duration=_positive(doc, "duration", 10.0, source), dt=1.0 / rate,
+                        duration=positive_number(doc, "duration", 10.0, source), dt=1.0 / rate,
                         substeps=sub, plant=plant, controller=ctrl,
-                        true_parameters=_mapping(doc, "true_parameters", source),
-                        initial_estimate=_mapping(doc, "initial_estimate", source),
-                        trajectory=_mapping(doc, "trajectory", source),
+                        true_parameters=mapping_field(doc, "true_parameters", source),
+                        initial_estimate=mapping_field(doc, "initial_estimate", source),
+                        trajectory=mapping_field(doc, "trajectory", source),
                         initial_error=None if ie is None else list(np.atleast_1d(ie)),
                         failures_spec=failures, metrics=metrics,
                         comparison=bool(doc.get("comparison", True)), base_dir=base_dir,

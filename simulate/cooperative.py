@@ -525,15 +525,10 @@ def run_cli(args) -> int:
 
 def campaign_cli(args, sc: CoopScenario) -> int:
     """``python -m simulate campaign SYSTEM``: the cooperative campaign (docs/campaigns.md)."""
-    import sys
-    from .campaign import campaign_table, run_campaign
     from .campaign.cooperative import cooperative_campaign
-    modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
-    bad = [m for m in modes if m not in ("stuck", "lock", "float")]
-    if bad or not modes:
-        raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
-    if args.workers is not None and args.workers < 1:
-        raise ScenarioError("<command line>", "--workers", f"{args.workers} is not >= 1")
+    from .cli import campaign_modes, run_and_report
+
+    modes = campaign_modes(args)
     for opt in ("package", "plant", "regressor"):
         if getattr(args, opt, None):
             raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
@@ -544,21 +539,4 @@ def campaign_cli(args, sc: CoopScenario) -> int:
     camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
                                 max_patterns=args.max_patterns, modes=modes,
                                 fraction=args.fraction)
-    out = args.out or os.path.join("sim_out", sc.robot, "campaign")
-    try:
-        doc = run_campaign(camp, out, scheduler=args.scheduler, workers=args.workers,
-                           resume=args.resume, progress=not args.no_progress)
-    except (RuntimeError, OSError) as exc:   # cluster or worker set-up, not a run
-        print(f"error: campaign in {out}: {exc}", file=sys.stderr)
-        return 2
-    print(campaign_table(doc))
-    if args.parquet:
-        from .campaign import ResultStore
-        with ResultStore(doc["store"], camp.kind, camp.definition, resume=True) as st:
-            st.to_parquet(os.path.join(out, "results.parquet"))
-    print(f"wrote {doc['store']}, {os.path.join(out, 'report.md')}")
-    lost = doc.get("engine", {}).get("not_stored", 0)
-    if lost:
-        print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
-              f"--resume to run them", file=sys.stderr)
-    return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1
+    return run_and_report(camp, sc.robot, args)

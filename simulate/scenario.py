@@ -118,7 +118,8 @@ class Scenario:
         return parse_failures(self.failures_spec, actuators, self.source, "failures")
 
 
-def _number(doc, key, default, source, prefix=""):
+def positive_number(doc, key, default, source, prefix=""):
+    """``doc[key]`` (or ``default``) as a finite positive float; ScenarioError naming the field."""
     val = doc.get(key, default)
     try:
         val = float(val)
@@ -129,7 +130,8 @@ def _number(doc, key, default, source, prefix=""):
     return val
 
 
-def _mapping(doc, key, source) -> dict:
+def mapping_field(doc, key, source) -> dict:
+    """``doc[key]`` as a dict (empty when absent); ScenarioError naming the field otherwise."""
     val = doc.get(key) or {}
     if not isinstance(val, dict):
         raise ScenarioError(source, key, f"expected a mapping, got {val!r}")
@@ -154,11 +156,11 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
         raise ScenarioError(source, "robot", "missing or not a string")
     name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
                                if source != "<memory>" else f"{robot}_scenario")
-    rate = _number(doc, "control_rate", 1000.0, source)
+    rate = positive_number(doc, "control_rate", 1000.0, source)
     sub = doc.get("substeps", 4)
     if not isinstance(sub, int) or sub < 1:
         raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
-    ctrl = _mapping(doc, "controller", source)
+    ctrl = mapping_field(doc, "controller", source)
     bad = set(ctrl) - _CONTROLLER
     if bad:
         raise ScenarioError(source, f"controller.{sorted(bad)[0]}",
@@ -173,12 +175,12 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
             if not np.all(np.isfinite(arr)) or (key != "Gamma" or arr.ndim < 2) and np.any(
                     arr <= 0):
                 raise ScenarioError(source, f"controller.{key}", "must be finite and positive")
-    metrics = _mapping(doc, "metrics", source)
+    metrics = mapping_field(doc, "metrics", source)
     for key in metrics:
         if key not in ("threshold", "final_window", "target"):
             raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
-        _number(metrics, key, None, source, "metrics.")
-    backends = _mapping(doc, "backends", source)
+        positive_number(metrics, key, None, source, "metrics.")
+    backends = mapping_field(doc, "backends", source)
     from .robots import BACKENDS
     for key, val in backends.items():
         if key not in ("plant", "regressor") or val not in BACKENDS:
@@ -188,7 +190,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     if not isinstance(failures, list):
         raise ScenarioError(source, "failures", "expected a list of failure events")
     ie = doc.get("initial_error")
-    noise = _mapping(doc, "noise", source)
+    noise = mapping_field(doc, "noise", source)
     bad = set(noise) - {"q", "qd", "quantum", "seed"}
     if bad:
         raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
@@ -198,11 +200,11 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     except (TypeError, ValueError) as exc:
         raise ScenarioError(source, "noise", str(exc)) from exc
     return Scenario(name=str(name), robot=robot, source=source,
-                    duration=_number(doc, "duration", 10.0, source), dt=1.0 / rate,
+                    duration=positive_number(doc, "duration", 10.0, source), dt=1.0 / rate,
                     substeps=sub, controller=ctrl,
-                    true_parameters=_mapping(doc, "true_parameters", source),
-                    initial_estimate=_mapping(doc, "initial_estimate", source),
-                    trajectory=_mapping(doc, "trajectory", source),
+                    true_parameters=mapping_field(doc, "true_parameters", source),
+                    initial_estimate=mapping_field(doc, "initial_estimate", source),
+                    trajectory=mapping_field(doc, "trajectory", source),
                     initial_error=None if ie is None else list(np.atleast_1d(ie)),
                     failures_spec=failures, metrics=metrics,
                     comparison=bool(doc.get("comparison", True)), backends=backends,
