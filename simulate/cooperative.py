@@ -15,7 +15,6 @@ internal (squeezing) force.
 
 from __future__ import annotations
 
-import json
 import os
 import time
 from dataclasses import dataclass, field
@@ -28,6 +27,7 @@ from .coop_scenario import CoopScenario, load_coop_scenario
 from .errors import ScenarioError
 from .integrate import rk4_step
 from .metrics import reconvergence_delay, segment_bounds, to_jsonable
+from .runner import write_metrics
 from .scenario import SCENARIO_DIR, resolve_parameters
 from .trajectories import make_trajectory
 
@@ -466,11 +466,7 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
         from .coop_plots import plot_coop_all
         files = plot_coop_all(adaptive, out_dir, results.get("fixed"), thr)
     doc = to_jsonable(doc)
-    path = os.path.join(out_dir, "metrics.json")
-    with open(path, "w") as fh:
-        json.dump(doc, fh, indent=2, sort_keys=True)
-        fh.write("\n")
-    files.insert(0, path)
+    files.insert(0, write_metrics(doc, out_dir))
     return {**doc, "results": results, "files": files, "out_dir": out_dir}
 
 

@@ -100,6 +100,15 @@ class RunSetup:
         return FixedController(self.robot.regressor, self.robot.actuators, self.theta0, **kw)
 
 
+def write_metrics(doc: dict, out_dir: str) -> str:
+    """Write ``doc`` (JSON-able) as ``out_dir/metrics.json``, sorted keys; return the path."""
+    path = os.path.join(out_dir, "metrics.json")
+    with open(path, "w") as fh:
+        json.dump(doc, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    return path
+
+
 def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
     """The generated package's ``ConcurrentController`` with the scenario's gains and options.
 
@@ -242,11 +251,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
         from .plots import plot_all
         files = plot_all(adaptive, out_dir, results.get("fixed"), thr)
     doc = to_jsonable(doc)
-    path = os.path.join(out_dir, "metrics.json")
-    with open(path, "w") as fh:
-        json.dump(doc, fh, indent=2, sort_keys=True)
-        fh.write("\n")
-    files.insert(0, path)
+    files.insert(0, write_metrics(doc, out_dir))
     return {**doc, "results": results, "files": files, "out_dir": out_dir}
 
 
