@@ -9,9 +9,10 @@ estimate sizes of :func:`simulate.sweep.long_run` at two noise levels, with the 
 without the delayed velocity error in ``vd`` (``no-delay``) and with every robustness option
 off (:data:`OPTIONS`). Figures only, never
 pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
-stated simulation assumption (docs/controller_defaults.md). Run times on one core: the sweep
-about 2-4 min per robot with one reference and one draw; a 3600 s noisy run about 15 min
-(planar3) to 30 min (7 joints), six per robot.
+stated simulation assumption (docs/controller_defaults.md). The closed loop runs in C
+(:mod:`simulate.fastloop`, ``--backend c``, the default when a compiler is there) or in Python
+(``--backend python``, 100 times slower or more); the noise run ends with the table of
+docs/controller_defaults.md and the time per simulated step.
 """
 
 from __future__ import annotations
@@ -32,24 +33,15 @@ OPTIONS = {"defaults": {}, "no-delay": {"vd_delay": 0.0},
 
 
 def _robot(name: str, tmp: str):
-    """The robot on its generated package (generated under ``tmp`` when not in generated/)."""
-    from pathlib import Path
+    """The robot on its generated package with the simulated actuator counts (generated
+    under ``tmp`` unless ``generated/<name>`` has them): ``(robot, actuators, package)``."""
+    from derive.loaders import load_description
+    from simulate import fastloop, robots
 
-    import derive
-    from codegen.pipeline import generate
-    from simulate import robots
-
-    root = robots.GENERATED_DIR
-    if not (root / name / "__init__.py").is_file():
-        root = Path(tmp)
-        generate(derive.load(name), root / name, compile_check=False)
-    saved, robots.GENERATED_DIR = robots.GENERATED_DIR, root
-    try:
-        robot = robots.load_robot(name, plant="generated", regressor="generated")
-    finally:
-        robots.GENERATED_DIR = saved
-    acts = tuple(max(2, m) for m in robot.actuators)
-    return robot, acts
+    acts = tuple(max(2, m) for m in load_description(name).actuators)
+    package = fastloop.package_for(name, acts, root=tmp)
+    robot = robots.load_robot(name, plant="generated", regressor="generated", package=package)
+    return robot, acts, package
 
 
 def run_sweep(args) -> None:
@@ -58,9 +50,10 @@ def run_sweep(args) -> None:
     rows = []
     with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
         for name in args.robots:
-            robot, acts = _robot(name, tmp)
+            robot, acts, package = _robot(name, tmp)
             rows += sweep(robot, duration=args.duration, references=args.references,
-                          draws=args.draws, actuators=acts, seed=args.seed)
+                          draws=args.draws, actuators=acts, seed=args.seed,
+                          backend=args.backend, package=package)
             print(format_rows(summarize([r for r in rows if r["robot"] == name]), cols),
                   flush=True)
     print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
@@ -68,29 +61,51 @@ def run_sweep(args) -> None:
     print(format_rows(summarize(rows), cols))
 
 
+def _series(values) -> str:
+    return ", ".join(f"{v:.3g}" for v in values)
+
+
+def noise_table(results, window: float) -> str:
+    """The markdown table of docs/controller_defaults.md from the runs of :func:`run_noise`."""
+    lines = [f"| robot | noise q, q̇ | options | max \\|θ̂\\| per {window:g} s window | "
+             f"max \\|p̂\\| | max \\|e\\| (rad or m) | µs per step |",
+             "|---|---|---|---|---|---|---|"]
+    for r in results:
+        out = r["out"]
+        us = 1e6 * out["seconds"] / max(out["steps"], 1)
+        lines.append(f"| {r['robot']} | {r['q']:.0e} rad, {r['qd']:.0e} rad/s | {r['options']} "
+                     f"| {_series(out['theta'])} | {_series(out['p'])} | {_series(out['e'])} "
+                     f"| {us:.3g} |")
+    return "\n".join(lines)
+
+
 def run_noise(args) -> None:
+    results = []
     with tempfile.TemporaryDirectory(prefix="noise-") as tmp:
         for name in args.robots:
-            robot, acts = _robot(name, tmp)
+            robot, acts, package = _robot(name, tmp)
             for sq, sv in NOISE_LEVELS:
                 if args.levels and sq not in args.levels:
                     continue
                 for label in args.options:
-                    over = OPTIONS[label]
-                    def make(robot, acts, th0, dt, over=over):
-                        from simulate.sweep import default_controller
-                        return default_controller(robot, acts, th0, dt, **over)
                     def show(w, th, p, e, name=name, sq=sq, label=label):
                         print(f"  {name} {sq:.0e} {label} window {w + 1}: max |theta| {th:.3g}"
                               f"  max |p| {p:.3g}  max |e| {e:.3g}", flush=True)
                     out = long_run(robot, MeasurementNoise(q=sq, qd=sv, seed=1),
                                    duration=args.duration, window=args.window,
-                                   actuators=acts, make_controller=make, progress=show)
+                                   actuators=acts, options=OPTIONS[label], progress=show,
+                                   backend=args.backend, package=package)
+                    us = 1e6 * out["seconds"] / max(out["steps"], 1)
                     print(f"{name:8s} noise q {sq:.0e} qd {sv:.0e} options {label:8s} "
-                          f"failure {out['failures']}")
+                          f"failure {out['failures']} ({out['backend']}, {us:.3g} us/step)")
                     for key in ("theta", "p", "e"):
                         print(f"    max |{key}| per {args.window:g} s window: "
                               + " ".join(f"{v:.3g}" for v in out[key]), flush=True)
+                    results.append({"robot": name, "q": sq, "qd": sv, "options": label,
+                                    "out": out})
+    print(f"\n== noise: default gains, 1 kHz, theta0 = 0.7 theta, one stuck actuator, "
+          f"{args.duration:g} s; actuators per joint as simulated (panda: 2)\n")
+    print(noise_table(results, args.window), flush=True)
 
 
 def main(argv=None) -> int:
@@ -102,6 +117,9 @@ def main(argv=None) -> int:
     s.add_argument("--draws", type=int, default=2)
     s.add_argument("--duration", type=float, default=30.0)
     s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--backend", choices=("auto", "c", "python"), default="auto",
+                   help="closed loop in C (simulate/fastloop.py) or Python; auto: C if "
+                        "a compiler is there")
     n = sub.add_parser("noise")
     n.add_argument("--robots", nargs="*", default=list(ROBOTS))
     n.add_argument("--duration", type=float, default=3600.0)
@@ -109,6 +127,7 @@ def main(argv=None) -> int:
     n.add_argument("--levels", nargs="*", type=float, default=[],
                    help="position noise levels to run (default both: 1e-5 1e-4)")
     n.add_argument("--options", nargs="*", choices=list(OPTIONS), default=list(OPTIONS))
+    n.add_argument("--backend", choices=("auto", "c", "python"), default="auto")
     args = ap.parse_args(argv)
     (run_sweep if args.what == "sweep" else run_noise)(args)
     return 0

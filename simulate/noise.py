@@ -67,3 +67,25 @@ class MeasurementNoise:
         if self.quantum > 0:
             q = np.round(q / self.quantum) * self.quantum
         return q, qd
+
+    def draws(self, count: int, n: int):
+        """The additive parts of the next ``count`` calls of :meth:`measure` for ``n`` joints.
+
+        Continues the same random sequence: ``measure(q, qd)`` at call ``k`` reads
+        ``(Q(q + dq[k]), qd + dqd[k])``. Used by :mod:`simulate.fastloop`, which adds and
+        quantises them in C.
+
+        Returns
+        -------
+        dq, dqd : (count, n) ndarray or None
+            ``None`` where that standard deviation is 0 (nothing is drawn for it).
+        """
+        both = self.q > 0 and self.qd > 0
+        if both:
+            z = self._rng.standard_normal((count, 2 * n))
+            return self.q * z[:, :n], self.qd * z[:, n:]
+        if self.q > 0:
+            return self.q * self._rng.standard_normal((count, n)), None
+        if self.qd > 0:
+            return None, self.qd * self._rng.standard_normal((count, n))
+        return None, None

@@ -8,6 +8,14 @@ rest. :func:`long_run` (do the estimates drift under noise?): long runs with mea
 estimates' sizes per window. Both return plain rows; :func:`format_rows` prints them.
 ``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
 tests/simulate/test_sweep.py a short one. See docs/controller_defaults.md.
+
+Backends: ``backend="python"`` runs :func:`simulate.integrate.simulate` with the numpy
+controller (:func:`default_controller`, or ``make_controller``); ``backend="c"`` runs the same
+loop in C (:mod:`simulate.fastloop`) with the robot's generated controller given the same
+options (:func:`simulate.fastloop.make_controller`) and the generated forward dynamics as the
+plant, 100 times faster or more. ``"auto"`` (the default) takes ``"c"`` when a C compiler is
+there, the robot's plant is the generated one and no ``make_controller`` is given. Both give
+the same figures (the two controllers agree to rounding, tests/simulate/test_fastloop.py).
 """
 
 from __future__ import annotations
@@ -18,6 +26,7 @@ from typing import Callable, Optional, Sequence
 
 import numpy as np
 
+from . import fastloop
 from .controllers import NumpyConcurrentController
 from .failures import FailureEvent
 from .gains import robot_defaults, robot_limits
@@ -76,6 +85,40 @@ def default_controller(robot, actuators, theta0, dt, **over):
     return NumpyConcurrentController(robot.regressor, actuators, theta0, dt, **opts)
 
 
+def _backend(backend: str, robot, make_controller) -> str:
+    """``"c"`` or ``"python"`` for the requested ``backend`` (see the module docstring)."""
+    if backend == "auto":
+        ok = (make_controller is None and robot.plant_backend == "generated"
+              and fastloop.c_available())
+        return "c" if ok else "python"
+    if backend not in ("c", "python"):
+        raise ValueError(f"backend must be 'auto', 'c' or 'python', got {backend!r}")
+    if backend == "c" and make_controller is not None:
+        raise ValueError("make_controller is for the python backend; pass options instead")
+    return backend
+
+
+def _one_c(robot, package, actuators, options, traj, events, duration, dt, substeps, offset,
+           window):
+    ctrl = fastloop.make_controller(package, robot, actuators, 0.7 * robot.theta_nominal, dt,
+                                    **options)
+    q0, _, _ = traj(0.0)
+    x0 = np.concatenate([q0 + offset, np.zeros(robot.n)])
+    N = int(round(duration / dt))
+    tail = min(N, int(round(window / dt)))
+    blocks = [N - tail, N] if tail < N else [N]
+    with np.errstate(all="ignore"):
+        res = fastloop.run(package, ctrl, traj, events, duration, dt, substeps, x0=x0,
+                           theta_true=robot.theta_nominal, blocks=blocks)
+    finite = res.finite and bool(np.all(np.isfinite(res.theta_hat_final)))
+    err = res.e_max[-1] if finite else np.full(robot.n, np.inf)
+    return res, {"final_max": float(err.max()), "worst_joint": int(np.argmax(err)) + 1,
+                 "finite": finite, "peak_u": float(np.nanmax(res.u_abs)),
+                 "theta_abs_max": float(np.nanmax(np.abs(res.theta_hat_final))),
+                 "theta_norm_max": float(np.nanmax(res.theta_norm)),
+                 "p_abs_max": float(np.nanmax(res.p_abs)), "seconds": res.seconds}
+
+
 def _one(robot, plant, actuators, make_controller, traj, events, duration, dt, substeps,
          offset, window, noise=None):
     ctrl = make_controller(robot, actuators, 0.7 * robot.theta_nominal, dt)
@@ -99,7 +142,8 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
           draws: int = 2, offsets: Sequence[float] = (0.0, 0.01, 0.05, 0.1),
           failures: int = 3, stuck_fraction: float = 0.5, actuators=None, substeps: int = 2,
           seed: int = 0, window: float = 2.0, make_controller: Optional[Callable] = None,
-          progress: Optional[Callable] = None) -> list:
+          progress: Optional[Callable] = None, options: Optional[dict] = None,
+          backend: str = "auto", package=None) -> list:
     """Rows of the sweep, one per (reference, failure draw or none, offset).
 
     Parameters
@@ -118,9 +162,16 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
     actuators : sequence of int, optional
         Overrides the description's actuator counts (a simulation assumption).
     make_controller : callable, optional
-        ``(robot, actuators, theta0, dt) -> controller``; default :func:`default_controller`.
+        ``(robot, actuators, theta0, dt) -> controller``; default :func:`default_controller`
+        (python backend only).
     progress : callable, optional
         Called with each finished row.
+    options : dict, optional
+        Overrides of the default options (``None`` turns one off), for either backend.
+    backend : {"auto", "c", "python"}
+        See the module docstring.
+    package : module, optional
+        Generated package for the C backend; default :func:`simulate.fastloop.package_for`.
 
     Returns
     -------
@@ -130,8 +181,14 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
     """
     acts = tuple(robot.actuators if actuators is None else actuators)
     robot = dataclasses.replace(robot, actuators=acts)
-    plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
-    make_controller = make_controller or default_controller
+    options = dict(options or {})
+    backend = _backend(backend, robot, make_controller)
+    if backend == "c":
+        package = package or fastloop.package_for(robot.name, acts)
+    else:
+        plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
+        make_controller = make_controller or (
+            lambda rb, a, th0, dt_: default_controller(rb, a, th0, dt_, **options))
     rng = np.random.default_rng(seed)
     g_peak = peak_gravity(robot)
     rows = []
@@ -142,8 +199,12 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
                        for _ in range(draws)]
         for events in sets:
             for off in offsets:
-                _, row = _one(robot, plant, acts, make_controller, traj, events, duration, dt,
-                              substeps, off, window)
+                if backend == "c":
+                    _, row = _one_c(robot, package, acts, options, traj, events, duration, dt,
+                                    substeps, off, window)
+                else:
+                    _, row = _one(robot, plant, acts, make_controller, traj, events, duration,
+                                  dt, substeps, off, window)
                 row.update(robot=robot.name, reference=k, offset=float(off),
                            failures=[(e.joint, e.actuator, round(e.time, 2), round(e.value, 3))
                                      for e in events])
@@ -156,7 +217,8 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
 def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: float = 600.0,
              dt: float = 1e-3, failures=None, actuators=None, substeps: int = 1,
              make_controller: Optional[Callable] = None, seed: int = 0,
-             progress: Optional[Callable] = None) -> dict:
+             progress: Optional[Callable] = None, options: Optional[dict] = None,
+             backend: str = "auto", package=None) -> dict:
     """One long noisy run: per window, ``max |theta_hat|``, ``max |p_hat|`` and ``max |e|``.
 
     Parameters
@@ -168,7 +230,7 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
     failures : list of FailureEvent, optional
         Default: one stuck actuator on the joint of largest gravity torque at 2 s, stuck at
         0.3 times that torque.
-    make_controller : callable, optional
+    make_controller, options, backend, package
         As for :func:`sweep`.
     progress : callable, optional
         Called after each window with ``(index, theta, p, e)``, that window's figures.
@@ -177,36 +239,54 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
     -------
     dict
         ``theta`` (max abs entry of any theta_hat_ij), ``p`` (max abs p_hat_ij), ``e`` (max
-        abs tracking error), each a list with one value per window, plus ``failures``.
+        abs tracking error), each a list with one value per window, plus ``failures``,
+        ``backend`` (the one used), ``seconds`` (wall clock) and ``steps`` (control periods).
     """
     acts = tuple(robot.actuators if actuators is None else actuators)
     robot = dataclasses.replace(robot, actuators=acts)
-    plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
+    options = dict(options or {})
+    backend = _backend(backend, robot, make_controller)
     if failures is None:
         g = peak_gravity(robot)
         i = int(np.argmax(np.where(np.asarray(acts) >= 2, g, -1.0)))
         failures = [FailureEvent(joint=i + 1, actuator=1, time=2.0, mode="stuck",
                                  value=float(0.3 * g[i]))]
     traj = random_reference(robot, np.random.default_rng(seed))
-    ctrl = (make_controller or default_controller)(robot, acts, 0.7 * robot.theta_nominal, dt)
-    out = {"theta": [], "p": [], "e": [], "failures": [e.as_dict() for e in failures]}
+    theta0 = 0.7 * robot.theta_nominal
+    if backend == "c":
+        package = package or fastloop.package_for(robot.name, acts)
+        ctrl = fastloop.make_controller(package, robot, acts, theta0, dt, **options)
+    else:
+        plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
+        ctrl = (make_controller or default_controller)(
+            robot, acts, theta0, dt, **({} if make_controller else options))
+    out = {"theta": [], "p": [], "e": [], "failures": [e.as_dict() for e in failures],
+           "backend": backend, "seconds": 0.0}
     q0, qd0, _ = traj(0.0)
     x = np.concatenate([q0, qd0])
+    wall = time.perf_counter()
     for w in range(int(round(duration / window))):
         t0 = w * window
         evs = [dataclasses.replace(e, time=max(e.time - t0, 0.0)) for e in failures]
         wnoise = dataclasses.replace(noise, seed=noise.seed + w)
         with np.errstate(all="ignore"):
-            res = simulate(plant, ctrl, lambda t, t0=t0: traj(t + t0), evs, window, dt,
-                           substeps, x0=x, noise=wnoise)
-        out["theta"].append(float(np.nanmax(res.theta_abs)))
-        out["p"].append(float(np.nanmax(np.abs(res.p_hat))))
-        out["e"].append(float(np.nanmax(np.abs(res.e))))
+            if backend == "c":
+                res = fastloop.run(package, ctrl, traj, evs, window, dt, substeps, x0=x,
+                                   noise=wnoise, theta_true=robot.theta_nominal, t0=t0)
+                figures = (res.theta_abs, res.p_abs, res.e_max)
+            else:
+                res = simulate(plant, ctrl, lambda t, t0=t0: traj(t + t0), evs, window, dt,
+                               substeps, x0=x, noise=wnoise)
+                figures = (res.theta_abs, np.abs(res.p_hat), np.abs(res.e))
+        for key, val in zip(("theta", "p", "e"), figures):
+            out[key].append(float(np.nanmax(val)))
         if progress is not None:
             progress(w, out["theta"][-1], out["p"][-1], out["e"][-1])
         x = res.x_final
         if not np.all(np.isfinite(x)):
             break
+    out["seconds"] = time.perf_counter() - wall
+    out["steps"] = int(round(len(out["theta"]) * window / dt))
     return out
 
 

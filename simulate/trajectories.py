@@ -59,6 +59,16 @@ class SumOfSines:
         return (self.offsets + (a * s).sum(axis=1), (a * w * c).sum(axis=1),
                 -(a * w * w * s).sum(axis=1))
 
+    def sample(self, times):
+        """``(q_ref, qd_ref, qdd_ref)`` at every time of ``times`` (N,), each ``(N, n)``: the
+        values of :meth:`__call__`, evaluated for all times at once."""
+        t = np.asarray(times, dtype=float).reshape(-1, 1, 1)
+        arg = self.omega * t + self.phases
+        s, c = np.sin(arg), np.cos(arg)
+        a, w = self.amplitudes, self.omega
+        return (self.offsets + (a * s).sum(axis=2), (a * w * c).sum(axis=2),
+                -(a * w * w * s).sum(axis=2))
+
 
 def natural_cubic_spline(t, y):
     """Second derivatives at the knots of the natural cubic spline through ``(t, y)``.
