@@ -66,18 +66,14 @@ def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     with the defaults (``vd_delay = 1``) the estimates stay flat and inside the box, tracking
     within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out to the
     box (docs/controller_defaults.md)."""
-    from simulate.sweep import default_controller
-
     robot = load_robot("planar3")
     box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
                          robot_defaults(robot, 1e-3)["rule"]["torque_scale"])
     face = np.max(np.abs(box["theta_bounds"]))
     runs = {}
     for delay in (1.0, 0.0):
-        def make(robot, acts, th0, dt, delay=delay):
-            return default_controller(robot, acts, th0, dt, vd_delay=delay)
         runs[delay] = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3),
-                               duration=30.0, window=10.0, make_controller=make)
+                               duration=30.0, window=10.0, options={"vd_delay": delay})
     on, off = runs[1.0], runs[0.0]
     assert np.all(np.isfinite(on["theta"])) and np.all(np.isfinite(off["theta"]))
     assert max(on["theta"]) < 0.6 * face
