@@ -1,18 +1,19 @@
 """``make sweep`` and ``make noise``: the default concurrent controller on every shipped robot.
 
 ``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
-[--duration 30]`` prints, per robot, the worst final error without and with failures, the
-number of diverged runs, the peak torque and the largest estimates of the sweep of
-:func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration 3600]
-[--window 600] [--levels 1e-5 1e-4] [--options defaults no-delay off]`` prints the per-window
-estimate sizes of :func:`simulate.sweep.long_run` at two noise levels, with the defaults,
-without the delayed velocity error in ``vd`` (``no-delay``) and with every robustness option
-off (:data:`OPTIONS`). Figures only, never
-pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
-stated simulation assumption (docs/controller_defaults.md). The closed loop runs in C
-(:mod:`simulate.fastloop`, ``--backend c``, the default when a compiler is there) or in Python
-(``--backend python``, 100 times slower or more); the noise run ends with the table of
-docs/controller_defaults.md and the time per simulated step.
+[--duration 30] [--options defaults]`` prints, per robot, the worst final error without and
+with failures, the number of diverged runs, the peak torque and the largest estimates of the
+sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
+3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults no-delay off step-0.2]`` prints
+the per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels, with the
+defaults, without the delayed velocity error in ``vd`` (``no-delay``), with every robustness
+option off (``off``) and with the step-ratio cap at 0.2 instead of 0.4 (``step-0.2``), the
+sets of :data:`OPTIONS`. Figures only, never pass/fail. Robots with one actuator per joint
+(panda) are simulated with two per joint, a stated simulation assumption
+(docs/controller_defaults.md). The closed loop runs in C (:mod:`simulate.fastloop`,
+``--backend c``, the default when a compiler is there) or in Python (``--backend python``,
+100 times slower or more); the noise run ends with the table of docs/controller_defaults.md
+and the time per simulated step.
 """
 
 from __future__ import annotations
@@ -28,8 +29,11 @@ ROBOTS = ("planar3", "puma560", "arm6", "panda")
 NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
 #: ``make noise`` option sets: the defaults, the defaults without the delayed velocity error
 #: in ``vd``, and plain gradient adaptation (no sigma, no projection, no delay).
+#: ``step-0.2``: the defaults with the step-ratio cap at 0.2 instead of 0.4 (the cause of the
+#: error bursts at 1e-4 rad / 1e-2 rad/s, docs/controller_defaults.md).
 OPTIONS = {"defaults": {}, "no-delay": {"vd_delay": 0.0},
-           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0}}
+           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
+           "step-0.2": {"step_limit": 0.2}}
 
 
 def _robot(name: str, tmp: str):
@@ -51,14 +55,20 @@ def run_sweep(args) -> None:
     with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
         for name in args.robots:
             robot, acts, package = _robot(name, tmp)
-            rows += sweep(robot, duration=args.duration, references=args.references,
-                          draws=args.draws, actuators=acts, seed=args.seed,
-                          backend=args.backend, package=package)
-            print(format_rows(summarize([r for r in rows if r["robot"] == name]), cols),
-                  flush=True)
+            for label in args.options:
+                got = sweep(robot, duration=args.duration, references=args.references,
+                            draws=args.draws, actuators=acts, seed=args.seed,
+                            backend=args.backend, package=package, options=OPTIONS[label])
+                for r in got:
+                    r["options"] = label
+                rows += got
+                print(format_rows(summarize(got), cols), flush=True)
     print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
           "0.05, 0.1 rad from rest; targets: no failure < 3e-4, failures < 1e-3 rad\n")
-    print(format_rows(summarize(rows), cols))
+    for label in args.options:
+        if len(args.options) > 1:
+            print(f"options {label}:")
+        print(format_rows(summarize([r for r in rows if r["options"] == label]), cols))
 
 
 def _series(values) -> str:
@@ -117,6 +127,7 @@ def main(argv=None) -> int:
     s.add_argument("--draws", type=int, default=2)
     s.add_argument("--duration", type=float, default=30.0)
     s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--options", nargs="*", choices=list(OPTIONS), default=["defaults"])
     s.add_argument("--backend", choices=("auto", "c", "python"), default="auto",
                    help="closed loop in C (simulate/fastloop.py) or Python; auto: C if "
                         "a compiler is there")
