@@ -62,7 +62,7 @@ def run_sweep(args) -> None:
                 for r in got:
                     r["options"] = label
                 rows += got
-                print(format_rows(summarize(got), cols), flush=True)
+                print(f"options {label}:\n" + format_rows(summarize(got), cols), flush=True)
     print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
           "0.05, 0.1 rad from rest; targets: no failure < 3e-4, failures < 1e-3 rad\n")
     for label in args.options:
