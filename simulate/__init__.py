@@ -9,6 +9,8 @@ trajectories  sums of sines, CSV splines
 controllers   ``NumpyConcurrentController`` (docs/algorithms.md §4-6), ``FixedController``
 lyapunov      ``V(t)`` (4.7) and the ideal estimates after failures
 integrate     RK4 plant, sampled controller with zero-order hold
+fastloop      the same closed loop in C with the generated controller, for long runs
+sweep         robustness sweep and long noisy runs of the default controller
 metrics       figures of merit (``metrics.json``)
 plots         PNG figures
 scenario      scenario YAML schema and checks
