@@ -11,8 +11,9 @@ Index letters
 -------------
 ``j`` actuator (``nm``, arm-major), ``i`` actuator as a column index (``nm``, of ``ρ̂_jk`` and
 of ``E``'s rows), ``k`` pattern (``N``, the no-failure one first), ``c`` task coordinate
-(``n_c``), ``p`` parameter (``p``). Every symbol has the letters it is indexed by
-(:data:`LETTERS`): ``theta_hat`` is ``jkp``, ``Y`` (the task-space regressor) ``cp``, ``E_j``
+(``n_c``), ``p`` parameter (the ``p_b`` base parameters, docs/cooperative.md "Base
+parameters"). Every symbol has the letters it is indexed by
+(:data:`LETTERS`): ``theta_hat`` is ``jkp``, ``Y`` (the task-space base regressor) ``cp``, ``E_j``
 and ``E_i`` are ``E`` read at row ``j`` or ``i``, ``P`` the projections ``P_k[j, c]`` is
 ``kjc``.
 
@@ -204,13 +205,25 @@ def _kernels() -> tuple:
 KERNELS = _kernels()
 
 
-def cooperative_law(nm: int, n_c: int, p: int) -> ControllerLaw:
-    """The cooperative controller of a system of ``nm`` actuators, ``n_c`` task coordinates
-    and ``p`` parameters (one actuator per joint)."""
+def cooperative_law(nm: int, n_c: int, p: int, base_columns) -> ControllerLaw:
+    """The cooperative controller of a system of ``nm`` actuators (one per joint), ``n_c``
+    task coordinates and ``p`` standard parameters, run on the task-space base parameters.
+
+    ``base_columns`` are the independent columns of ``Y_x`` (``SystemModel.base.independent``):
+    the law's ``p`` letter runs over them, ``Y`` is the base regressor ``Y_b`` (the generated
+    ``task_base_regressor``) and ``θ̂_jk`` estimates ``θ_b = K θ`` (docs/cooperative.md, "Base
+    parameters"). ``sizes``: ``nm``, ``n_c``, ``p`` (= ``len(base_columns)``), ``p_std``
+    (= ``p``), ``base_columns``.
+    """
     nm, n_c, p = int(nm), int(n_c), int(p)
+    cols = tuple(int(c) for c in base_columns)
+    if not cols or len(set(cols)) != len(cols) or not all(0 <= c < p for c in cols):
+        raise ValueError(f"base_columns {cols} must be distinct indices below {p}")
+    pb = len(cols)
     return ControllerLaw(
         name="cooperative", parameters=PARAMETERS, kernels=KERNELS,
         signals=SIGNALS, state=STATE, outputs=OUTPUTS, intermediate=INTERMEDIATE,
-        regressors=(("E", n_c), ("task_regressor", p)),
-        step=dict(STEP), rhs=RHS, sizes={"nm": nm, "n_c": n_c, "p": p},
+        regressors=(("E", n_c), ("task_base_regressor", pb)),
+        step=dict(STEP), rhs=RHS,
+        sizes={"nm": nm, "n_c": n_c, "p": pb, "p_std": p, "base_columns": cols},
         actuators=(1,) * nm, joint_of=tuple(range(nm)), m_of=(1,) * nm)

@@ -16,14 +16,14 @@ __all__ = ["build_system_specs", "build_system_metadata", "SYSTEM_SPEC_ORDER"]
 
 #: Generation order of the system functions.
 SYSTEM_SPEC_ORDER = ("E", "E_dot", "task_inertia", "task_coriolis", "task_gravity",
-                     "task_regressor", "task_forward_dynamics", "grasp_frames", "tool_frames",
-                     "tool_jacobians")
+                     "task_regressor", "task_base_regressor", "task_forward_dynamics",
+                     "grasp_frames", "tool_frames", "tool_jacobians")
 
 
 def build_system_specs(model) -> list:
     """The :class:`FunctionSpec` list of a :class:`~derive.taskspace.SystemModel`."""
     s = model.desc
-    nc, nm, p = s.n_c, s.n_joints, s.n_params
+    nc, nm, p, pb = s.n_c, s.n_joints, s.n_params, model.base.count
     coords = "x, y, phi" if s.task == "planar" else "x, y, z, roll, pitch, yaw"
     xc = Arg("xc", (nc, 1), f"object pose ({coords}), world frame", "m | rad")
     xcd = Arg("xcd", (nc, 1), "rates of xc", "m/s | rad/s")
@@ -47,6 +47,10 @@ def build_system_specs(model) -> list:
                          [Arg("g", (nc, 1), "generalised gravity force", "N | N m")]),
         "task_regressor": ("Task-space regressor: Y theta = D vxd + C vx + g.",
                            [xc, xcd, q, vx, vxd], [Arg("Y", (nc, p), "regressor", "mixed")]),
+        "task_base_regressor": ("Task-space base regressor: Yb theta_b = Y theta with theta_b = "
+                                "BASE_MAP theta (the independent columns of Y).",
+                                [xc, xcd, q, vx, vxd],
+                                [Arg("Yb", (nc, pb), "base regressor", "mixed")]),
         "task_forward_dynamics": ("Object acceleration xcdd = D^-1 (E^T tau - C xcd - g).",
                                   [xc, xcd, q, tau, th],
                                   [Arg("xcdd", (nc, 1), "acceleration of xc",

@@ -331,14 +331,24 @@ class SystemModel:
             "task_inertia": d.program([xc, q, th], [("D", d.D)]),
             "task_coriolis": d.program([xc, xcd, q, th], [("C", d.C)]),
             "task_gravity": d.program([xc, q, th], [("g", d.g)]),
-            "task_regressor": d.program([xc, xcd, q, ("vx", y["vx"]), ("vxd", y["vxd"])],
-                                        [("Y", d.Y)]),
+            "task_regressor": self._task_regressor_program,
+            # only the independent columns: the rest of Y is pruned from the generated code
+            "task_base_regressor": d.program(
+                [xc, xcd, q, ("vx", y["vx"]), ("vxd", y["vxd"])],
+                [("Yb", d.Y[:, list(self.base.independent)])]),
             "task_forward_dynamics": d.program([xc, xcd, q, ("tau", y["tau"]), th],
                                                [("xcdd", d.xcdd)]),
             "grasp_frames": d.program([xc], [(f"T{i + 1}", T) for i, T in enumerate(d.poses)]),
             "tool_frames": d.program([q], [(f"T{i + 1}", T) for i, T in enumerate(d.tools)]),
             "tool_jacobians": d.program([q], [(f"J{i + 1}", J) for i, J in enumerate(d.J)]),
         }
+
+    @cached_property
+    def _task_regressor_program(self):
+        """``Y_x(xc, xcd, q, vx, vxd)``, shared by the base parameters and code generation."""
+        d, y = self.derivation, self.symbols
+        return d.program([("xc", y["xc"]), ("xcd", y["xcd"]), ("q", y["q"]), ("vx", y["vx"]),
+                          ("vxd", y["vxd"])], [("Y", d.Y)])
 
     def program(self, name: str):
         """One program of :attr:`programs`."""
@@ -359,7 +369,7 @@ class SystemModel:
 
         t0 = time.perf_counter()
         s = self.desc
-        f = self.program("task_regressor").lambdify()
+        f = self._task_regressor_program.lambdify()
         rng = np.random.default_rng(0)
         count = max(40, int(np.ceil(4 * s.n_params / s.n_c)))
         amp = np.array([0.05] * (s.n_c // 2) + [0.1] * (s.n_c - s.n_c // 2))
@@ -400,7 +410,7 @@ class SystemModel:
         from .cooperative_law import cooperative_law
 
         d = self.desc
-        return [cooperative_law(d.n_joints, d.n_c, d.n_params)]
+        return [cooperative_law(d.n_joints, d.n_c, d.n_params, self.base.independent)]
 
     def metadata(self):
         """The :class:`~derive.contract.PackageMetadata` of the system's package."""

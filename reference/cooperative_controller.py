@@ -28,6 +28,12 @@ Discrete time (:meth:`step`): command from the current estimates, then one
 forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
 continuous-time right-hand side.
 
+Base parameters (docs/cooperative.md, "Base parameters"): given the independent columns of
+``Y_x`` and the map ``K`` of ``θ_b = K θ`` (``base_columns``, ``base_map``: data, e.g. from a
+package's ``params.json`` and controller configuration or from ``derive``), the oracle runs the
+same law with ``Y_b = Y_x[:, base_columns]`` in place of ``Y_x``, on estimates of ``θ_b``
+(``theta_hat (nm, N, p_b)``); its own ``Y_x`` supplies the columns.
+
 The model is any object with ``E(xc, q)``, ``task_regressor(xc, xcd, q, vx, vxd)``,
 ``task_inertia(xc, q, theta)``, ``ik(xc, q0=None)``, ``THETA``, ``N_TASK`` and ``N_JOINTS``:
 a generated system package, or :class:`ReferenceSystemModel` (reference/cooperative.py).
@@ -40,7 +46,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from . import patterns as _pat
-from .cooperative_gains import default_gains, default_robustness, reference_samples
+from .cooperative_gains import base_box, default_gains, default_robustness, reference_samples
 
 __all__ = ["NumpyCooperativeController", "ReferenceSystemModel", "task_errors",
            "DEFAULT_COND_MAX"]
@@ -134,7 +140,8 @@ class NumpyCooperativeController:
     model : object
         See the module docstring.
     theta0 : (p,) array_like, optional
-        Initial estimate of ``θ_x``; default the model's ``THETA``.
+        Initial estimate of ``θ_x``; default the model's ``THETA``. With base parameters the
+        standard ``(p,)`` vector (mapped by ``base_map``) or the base one ``(p_b,)``.
     dt : float
         Control period (s).
     lam : float or (n_c,) array_like, optional
@@ -185,6 +192,12 @@ class NumpyCooperativeController:
     deadzone : float
     u_max : float or (nm,) array_like, optional
         Command saturation (N m).
+    base_columns : sequence of int, optional
+        Run on the base parameters: the independent columns of ``Y_x`` (with ``base_map``).
+        ``Gamma`` and ``theta_bounds`` are then in base coordinates (``p_b``), the default box
+        the image of the standard one (:func:`~reference.cooperative_gains.base_box`).
+    base_map : (p_b, p) array_like, optional
+        ``K`` of ``θ_b = K θ`` (identity on ``base_columns``).
     """
 
     def __init__(self, model, theta0=None, dt: float = 1e-3, lam=None, K=None, Gamma=None,
@@ -193,12 +206,30 @@ class NumpyCooperativeController:
                  reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
-                 sigma="auto", deadzone: float = 0.0, u_max=None):
+                 sigma="auto", deadzone: float = 0.0, u_max=None, base_columns=None,
+                 base_map=None):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
         self.nm = nm = int(model.N_JOINTS)
-        self.theta0 = np.asarray(model.THETA if theta0 is None else theta0,
-                                 dtype=float).reshape(-1)
+        theta0 = np.asarray(model.THETA if theta0 is None else theta0, dtype=float).reshape(-1)
+        if (base_columns is None) != (base_map is None):
+            raise ValueError("base parameters need both base_columns and base_map")
+        self.base_columns = None if base_columns is None else [int(c) for c in base_columns]
+        self.base_map = None if base_map is None else np.asarray(base_map, dtype=float)
+        theta_std = theta0
+        if self.base_map is not None:
+            pb, p_std = self.base_map.shape
+            if len(self.base_columns) != pb:
+                raise ValueError(f"{len(self.base_columns)} base columns for {pb} base "
+                                 f"parameters")
+            if theta0.size == p_std:
+                theta0 = self.base_map @ theta_std
+            elif theta0.size == pb:     # a standard vector with these base parameters
+                theta_std = np.zeros(p_std)
+                theta_std[self.base_columns] = theta0
+            else:
+                raise ValueError(f"theta0 has {theta0.size} entries, not {p_std} or {pb}")
+        self.theta0 = theta0
         self.p = p = self.theta0.size
         self.dt = float(dt)
         self.cond_max = float(cond_max)
@@ -215,8 +246,9 @@ class NumpyCooperativeController:
         self.N = N = len(kept)
         need = [lam, K, Gamma, Gamma_rho, gamma]
         if any(g is None for g in need):
-            self.default_gains = default_gains(model, self.theta0, xs, qs, self.masks,
-                                               self.dt, self.cond_max)
+            self.default_gains = default_gains(model, theta_std, xs, qs, self.masks,
+                                               self.dt, self.cond_max,
+                                               columns=self.base_columns)
             lam, K, Gamma, Gamma_rho, gamma = (
                 self.default_gains[k] if g is None else g
                 for k, g in zip(("lam", "K", "Gamma", "Gamma_rho", "gamma"), need))
@@ -240,6 +272,9 @@ class NumpyCooperativeController:
         self.default_robustness = None
         if auto:
             self.default_robustness = default_robustness(model, xs, qs, self.lam, u_max)
+            if self.base_map is not None:
+                self.default_robustness["theta_bounds"] = base_box(
+                    self.base_map, *self.default_robustness["theta_bounds"])
             theta_bounds, p_bounds, sigma = (
                 self.default_robustness[k] if isinstance(v, str) else v
                 for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
@@ -299,8 +334,10 @@ class NumpyCooperativeController:
     def _evaluate(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
         e, ed, r, vx, vxd = task_errors(self.lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref)
         E = np.asarray(self.model.E(xc, q), dtype=float).reshape(self.nm, self.n_c)
-        Y = np.asarray(self.model.task_regressor(xc, xcd, q, vx, vxd),
-                       dtype=float).reshape(self.n_c, self.p)
+        Y = np.asarray(self.model.task_regressor(xc, xcd, q, vx, vxd), dtype=float)
+        if self.base_columns is not None:
+            Y = Y[:, self.base_columns]                       # Y_b, Y_b θ_b = Y_x θ
+        Y = Y.reshape(self.n_c, self.p)
         P, cond, guarded = _pat.projections(E, self.masks, self.cond_max)
         self.guarded = guarded
         self.last_cond = cond
@@ -382,7 +419,8 @@ class NumpyCooperativeController:
     def ideal_estimates(self, theta_true, failed=(), stuck=None, K_D=None):
         """Ideal estimates for the active pattern ``failed`` with stuck torques ``stuck``.
 
-        ``θ*_jk = θ`` and ``ρ*_jk = σ τ̄`` in the active block ``k``, zero elsewhere;
+        ``θ*_jk = θ`` (``K θ`` with base parameters; a standard ``theta_true`` is mapped)
+        and ``ρ*_jk = σ τ̄`` in the active block ``k``, zero elsewhere;
         ``K*_jk = K_D`` in the active block (default the initial ``K``), zero elsewhere.
 
         Returns
@@ -391,7 +429,10 @@ class NumpyCooperativeController:
         """
         k = self.pattern_index(failed)
         th = np.zeros_like(self._theta)
-        th[:, k, :] = np.asarray(theta_true, dtype=float)
+        theta_true = np.asarray(theta_true, dtype=float).reshape(-1)
+        if self.base_map is not None and theta_true.size == self.base_map.shape[1]:
+            theta_true = self.base_map @ theta_true
+        th[:, k, :] = theta_true
         rho = np.zeros_like(self._rho)
         tb = np.zeros(self.nm)
         if len(failed):

@@ -34,7 +34,7 @@ import numpy as np
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "ROBUST_RULE"]
+           "peak_torques", "base_box", "ROBUST_RULE"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
@@ -121,7 +121,7 @@ def loop_rates(E, P, D, Y, weights=None):
 
 def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[float] = None,
                   kappa_dt: float = 0.3, beta_dt2: float = 0.1, beta_rho_dt2: float = 0.3,
-                  beta_K: float = 100.0, e0: float = 0.1) -> dict:
+                  beta_K: float = 100.0, e0: float = 0.1, columns=None) -> dict:
     """Gains from the rule of the module docstring.
 
     Parameters
@@ -129,7 +129,7 @@ def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[fl
     model : object
         ``E``, ``task_regressor``, ``task_inertia``.
     theta0 : (p,) ndarray
-        Initial estimate (the inertia used for the scaling).
+        Initial estimate of the standard parameters (the inertia used for the scaling).
     xs, qs : ndarray
         From :func:`reference_samples`.
     masks : (N, nm) ndarray
@@ -140,6 +140,9 @@ def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[fl
         Guard of the projections (as in the controller).
     kappa_dt, beta_dt2, beta_K : float
         ``κ dt``, ``β dt²`` and ``β_K``.
+    columns : sequence of int, optional
+        The columns of ``Y_x`` the controller's regressor keeps (the base regressor ``Y_b``
+        of docs/cooperative.md, "Base parameters"); default all.
 
     Returns
     -------
@@ -173,6 +176,8 @@ def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[fl
         for vd in (xcdd, probe):
             Y = np.asarray(model.task_regressor(xc, xcd + lam * e0, q, xcd + lam * e0, vd),
                            dtype=float)
+            if columns is not None:
+                Y = Y[:, list(columns)]
             th, rh, _ = loop_rates(E, P, D, Y, weights)
             worst[0], worst[1] = max(worst[0], th), max(worst[1], rh)
         worst[2] = max(worst[2], loop_rates(E, P, np.diag(K), Y, weights)[2])
@@ -257,3 +262,28 @@ def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
                                             axis=1))) for x, q in zip(xs, qs))
     sigma = float(np.min(lam)) * e_sigma * e_row / float(np.max(peak))
     return {"theta_bounds": (lo, hi), "p_bounds": (-pb, pb), "sigma": sigma, "peak": peak}
+
+
+def base_box(base_map, lo, hi):
+    """The box of ``θ_b = K θ`` over the box ``lo <= θ <= hi`` (interval image, per row).
+
+    ``K⁺ lo + K⁻ hi <= θ_b <= K⁺ hi + K⁻ lo`` with ``K⁺ = max(K, 0)``, ``K⁻ = min(K, 0)``:
+    every standard vector of the box maps inside, so the ideal values of the box (``θ`` in the
+    active block, 0 elsewhere) stay inside it in base coordinates (docs/cooperative.md,
+    "Base parameters").
+
+    Parameters
+    ----------
+    base_map : (p_b, p) array_like
+        ``K``.
+    lo, hi : (p,) array_like
+        The box of the standard parameters.
+
+    Returns
+    -------
+    (p_b,) ndarray, (p_b,) ndarray
+    """
+    K = np.asarray(base_map, dtype=float)
+    lo, hi = (np.broadcast_to(np.asarray(b, dtype=float), (K.shape[1],)) for b in (lo, hi))
+    kp, kn = np.maximum(K, 0.0), np.minimum(K, 0.0)
+    return kp @ lo + kn @ hi, kp @ hi + kn @ lo

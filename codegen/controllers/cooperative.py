@@ -7,11 +7,21 @@ and actuator kernels first, the block kernels inside its loops over patterns ``k
 actuators ``j``, the command last) and as numpy code over whole arrays for the package's
 fallback (run by ``cooperative_runtime.py``, copied into the package as ``_cooperative.py``).
 The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbol's letters.
+
+The C loops are printed for speed (docs/cooperative.md, "Generated code"): the regressor is
+copied once per evaluation into ``Yr`` laid out row by row (``Yr[c * NP + p]``), so that the
+parameter loop of a block reads every array contiguously over ``p``; the sums over the task
+coordinates are unrolled (``n_c`` is known when the code is printed); and what the parameter
+loop adds to the command goes to per-parameter partial sums ``u_raw_p[j * NP + p]``, added up
+once after the pattern loop, so that the loop carries no scalar reduction and compilers
+vectorise it. The block of a failed actuator ``j`` in pattern ``k`` (a zero row of ``P_k``)
+runs the kernels with ``P = 0`` (only the leakage and the boxes remain).
 """
 
 from __future__ import annotations
 
 import itertools
+import re
 
 import sympy as sp
 
@@ -28,17 +38,23 @@ _C_ACCESS = {
     "xcdd_ref": "xcdd_ref[c]",
     "lam": "g->lam[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
     "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
-    "sigma": "g->sigma", "deadzone": "g->deadzone", "theta_min": "g->theta_min[p]",
+    "sigma": "g_sigma", "deadzone": "g_deadzone", "theta_min": "g->theta_min[p]",
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
-    "K_max": "g->K_max", "u_max": "g->u_max[j]", "dt": "g->dt",
+    "K_max": "g_K_max", "u_max": "g->u_max[j]", "dt": "g_dt",
     "theta_hat": "th[b * NP + p]", "rho_hat": "rh[b * NA + i]", "K_hat": "kh[b * NC + c]",
-    "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Y[c + NC * p]", "rmax": "rmax",
+    "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Yr[c * NP + p]", "rmax": "rmax",
     "P": "P[j * NC + c]", "w": "wk", "first": "first",
     "r": "r[c]", "v": "v[c]", "vd": "vd[c]", "sa": "sa[j]", "u_raw": "u_raw[j]",
     "u": "u[j]", "dtheta": "dtheta[b * NP + p]", "drho": "drho[b * NA + i]",
     "dK": "dK[b * NC + c]",
 }
 _BOUND = {"j": "NA", "i": "NA", "k": "nk", "c": "NC", "p": "NP"}
+#: Scalar gains and the switches are read into locals ``g_<name>`` once per evaluation (the
+#: loops then read no struct field the compiler must reload or test inside them).
+#: The letter of the long, vectorised loop, and the C array of the per-parameter partial sums
+#: of each accumulation target (indexed by the target's letter and ``p``).
+_VECTOR = "p"
+_PARTIAL = {"u_raw": ("u_raw_p", "j")}
 #: Parameter sizes: (C array length, letters of the numpy value).
 _SIZES = {"task": ("NC", "c"), "actuator": ("NA", "j"), "act_param": ("NA * NP", "jp"),
           "act_act": ("NA * NA", "ji"), "act_task": ("NA * NC", "jc"), "param": ("NP", "p"),
@@ -66,9 +82,16 @@ def _kept(kernel, stores) -> list:
     return keep[::-1]
 
 
-def _c_kernel(kernel, stores, bound: str, indent: str) -> list:
+def _indexed(access: dict, letter: str, n: int) -> dict:
+    """``access`` with the index ``letter`` fixed to ``n`` (one term of an unrolled sum)."""
+    return {k: re.sub(rf"\b{letter}\b", str(n), v) for k, v in access.items()}
+
+
+def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
     """C lines of one kernel: loops over its letters not in ``bound``, its kept outputs as
-    locals ``<name>_``, then their stores and accumulations."""
+    locals ``<name>_`` (sums over ``over`` unrolled, ``counts`` gives their lengths), then
+    their stores and accumulations (in the parameter loop into the partial sums
+    :data:`_PARTIAL`)."""
     access = dict(_C_ACCESS)
     lines, pad = [], indent
     loops = [x for x in kernel.domain if x not in bound]
@@ -76,24 +99,60 @@ def _c_kernel(kernel, stores, bound: str, indent: str) -> list:
         lines.append(f"{pad}for ({x} = 0; {x} < {_BOUND[x]}; ++{x}) {{")
         pad += "    "
     stored = []
-    for name, expr, over in _kept(kernel, stores):
-        code = _one_line(_CPrinter(access).doprint(expr))
+    kept = _kept(kernel, stores)
+    # array elements read outside the sums are loaded first, unconditionally: the formulas
+    # then read locals (a clip's bound is no conditional load, the loop can be vectorised)
+    produced = {name for name, _, _ in kept}
+    reads = [x.name for _, expr, over in kept if not over
+             for x in sorted(expr.free_symbols, key=lambda x: x.name)]
+    for name in dict.fromkeys(reads):
+        if name not in produced and "[" in access[name]:
+            lines.append(f"{pad}const double {name}_r = {access[name]};")
+            access[name] = f"{name}_r"
+    for name, expr, over in kept:
         if over:
-            lines.append(f"{pad}double {name}_ = 0.0;")
-            lines.append(f"{pad}for ({over} = 0; {over} < {_BOUND[over]}; ++{over}) "
-                         f"{name}_ += {code};")
+            if len(over) != 1:
+                raise ValueError(f"kernel {kernel.domain}: sum over {over!r}, one letter expected")
+            code = " + ".join(_one_line(_CPrinter(_indexed(access, over, n)).doprint(expr))
+                              for n in range(counts[over]))
         else:
-            lines.append(f"{pad}const double {name}_ = {code};")
+            code = _one_line(_CPrinter(access).doprint(expr))
+        lines.append(f"{pad}const double {name}_ = {code};")
         access[name] = f"{name}_"
         if name in stores:
             stored.append(f"{pad}{_C_ACCESS[stores[name]]} = {name}_;")
         if name in kernel.accumulate:
-            stored.append(f"{pad}{_C_ACCESS[kernel.accumulate[name]]} += {name}_;")
+            target = kernel.accumulate[name]
+            if _VECTOR in loops:
+                arr, letter = _PARTIAL[target]
+                stored.append(f"{pad}{arr}[{letter} * NP + p] += {name}_;")
+            else:
+                stored.append(f"{pad}{_C_ACCESS[target]} += {name}_;")
     lines += stored
     for _ in loops:
         pad = pad[:-4]
         lines.append(f"{pad}}}")
     return lines
+
+
+def _vanish(kernel, zero: dict):
+    """The kernel with the symbols of ``zero`` set to 0: outputs that vanish are replaced by
+    0 in the later formulas and no longer accumulated. Exact for finite values: ``0 * x``
+    adds nothing and ``±0 + y = y``."""
+    zero = dict(zero)
+    outputs, accumulate = [], dict(kernel.accumulate)
+    for name, expr, over in kernel.outputs:
+        expr = expr.xreplace(zero)
+        if expr == 0:
+            zero[sp.Symbol(name, real=True)] = sp.Integer(0)
+            accumulate.pop(name, None)
+        outputs.append((name, expr, over))
+    return type(kernel)(kernel.domain, tuple(outputs), accumulate)
+
+
+def _zero_row(kernel):
+    """The kernel of the block of a failed actuator (its row of ``P_k`` is zero)."""
+    return _vanish(kernel, {sp.Symbol("P", real=True): sp.Integer(0)})
 
 
 def _options(law, kernel) -> list:
@@ -105,22 +164,22 @@ def _options(law, kernel) -> list:
         if prm.name not in used or prm.off is None or prm.name == "K_max":
             continue
         if prm.switch:
-            cond = f"g->{prm.switch}"
+            cond = f"g_{prm.switch}"
             if cond not in [c for c, _ in out]:
                 out.append((cond, [q for q in law.parameters if q.switch == prm.switch]))
         elif prm.size == "scalar":
-            out.append((f"g->{prm.name} != {_c_number(prm.off)}", [prm]))
+            out.append((f"g_{prm.name} != {_c_number(prm.off)}", [prm]))
     return out
 
 
-def _c_variants(law, kernel, stores, bound: str, indent: str) -> list:
+def _c_variants(law, kernel, stores, bound: str, indent: str, counts: dict) -> list:
     """C lines of a kernel specialised per on/off combination of its options: with an option
     off its parameters take their ``off`` values and sympy drops what they no longer do (a
     bound at infinity its comparison, a zero leakage its term); all options on comes first,
     all off last (the ``else``)."""
     options = _options(law, kernel)
     if not options:
-        return _c_kernel(kernel, stores, bound, indent)
+        return _c_kernel(kernel, stores, bound, indent, counts)
     lines = []
     combos = list(itertools.product((True, False), repeat=len(options)))
     for n, states in enumerate(combos):
@@ -128,14 +187,14 @@ def _c_variants(law, kernel, stores, bound: str, indent: str) -> list:
         for (_, prms), on in zip(options, states):
             if not on:
                 off.update({sp.Symbol(q.name, real=True): _sympy_number(q.off) for q in prms})
-        k = type(kernel)(kernel.domain, tuple((nm_, e.subs(off) if off else e, o)
-                                              for nm_, e, o in kernel.outputs),
-                         kernel.accumulate)
+        k = _vanish(type(kernel)(kernel.domain, tuple((nm_, e.subs(off) if off else e, o)
+                                                      for nm_, e, o in kernel.outputs),
+                                 kernel.accumulate), {})
         cond = " && ".join(c if on else f"!({c})" for (c, _), on in zip(options, states))
         head = ("if (" + cond + ") {" if n == 0 else
                 "} else {" if n == len(combos) - 1 else "} else if (" + cond + ") {")
         lines.append(indent + head)
-        lines += _c_kernel(k, stores, bound, indent + "    ")
+        lines += _c_kernel(k, stores, bound, indent + "    ", counts)
     lines.append(indent + "}")
     return lines
 
@@ -172,9 +231,11 @@ def cooperative_context(law, robot: str) -> dict:
     Returns
     -------
     dict
-        Sizes (``nm``, ``n_c``, ``p``), the parameter rows ``params`` (C declaration, length,
-        validation), the printed C kernels per mode (``modes[mode][stage]``, stages ``task``,
-        ``actuator``, ``block`` and ``command``), the model function names and ``py_config``.
+        Sizes (``nm``, ``n_c``, ``p`` the estimated -- base -- parameters, ``p_std`` the
+        standard ones), the parameter rows ``params`` (C declaration, length, validation), the
+        printed C kernels per mode (``modes[mode][stage]``, stages ``task``, ``actuator``,
+        ``block``, ``block_zero`` (a failed actuator's block) and ``command``), the partial-sum
+        arrays ``partial``, the model function names and ``py_config``.
     """
     sz = law.sizes
     R = robot.upper()
@@ -195,15 +256,30 @@ def cooperative_context(law, robot: str) -> dict:
             "switch": prm.switch,
             "off": None if prm.off is None else _c_number(prm.off)})
     task, actuator, theta, rho, gain, command = law.kernels
+    counts = {"c": sz["n_c"], "i": sz["nm"], "j": sz["nm"]}
     modes = {}
     for mode in ("step", "rhs"):
         st = _stores(law, mode)
         modes[mode] = {
-            "task": _c_variants(law, task, st, "", "    "),
-            "actuator": _c_variants(law, actuator, st, "", "    "),
-            "block": sum((_c_variants(law, k_, st, "jk", "            ")
+            "task": _c_variants(law, task, st, "", "    ", counts),
+            "actuator": _c_variants(law, actuator, st, "", "    ", counts),
+            "block": sum((_c_variants(law, k_, st, "jk", "            ", counts)
                           for k_ in (theta, rho, gain)), []),
-            "command": _c_variants(law, command, st, "", "    ")}
+            "block_zero": sum((_c_variants(law, _zero_row(k_), st, "jk", "                ",
+                                           counts) for k_ in (theta, rho, gain)), []),
+            "command": _c_variants(law, command, st, "", "    ", counts)}
+    partial = [{"name": _PARTIAL[t][0], "target": t}
+               for t in sorted({t for k_ in law.kernels if _VECTOR in k_.domain
+                                for t in k_.accumulate.values()})]
+    for m in modes.values():   # the scalar gains and switches the mode's lines read
+        text = "\n".join(line for lines in m.values() for line in lines)
+        used = [f"g_{n} = g->{n}" for n in [p_.name for p_ in law.parameters
+                                             if p_.size == "scalar"]
+                if re.search(rf"\bg_{n}\b", text)]
+        flags = [f"g_{n} = g->{n}" for n in [s_["name"] for s_ in switches]
+                 if re.search(rf"\bg_{n}\b", text)]
+        m["locals"] = ([f"    const double {', '.join(used)};"] if used else []) + \
+            ([f"    const int {', '.join(flags)};"] if flags else [])
     py_params = [{"name": p_.name, "size": p_.size, "letters": _SIZES[p_.size][1],
                   "switch": p_.switch,
                   "default": repr(float(p_.default)), "check": p_.check,
@@ -212,11 +288,14 @@ def cooperative_context(law, robot: str) -> dict:
     (efn, _), (yfn, _) = law.regressors
     return {
         "robot": robot, "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"],
+        "p_std": sz["p_std"],
         "guard": f"{R}_COOPERATIVE_H", "params": params, "switches": switches,
-        "modes": modes,
+        "modes": modes, "partial": partial,
         "E": f"{robot}_{efn}", "regressor": f"{robot}_{yfn}",
         "py_config": {
-            "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"], "parameters": py_params,
+            "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"], "p_std": sz["p_std"],
+            "base_columns": list(sz["base_columns"]), "regressor": yfn,
+            "parameters": py_params,
             "switches": [s_["name"] for s_ in switches],
             "step": dict(law.step), "rhs": list(law.rhs),
             "kernels": [{"domain": k_.domain, "outputs": _numpy_kernel(k_)}

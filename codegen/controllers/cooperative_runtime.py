@@ -1,7 +1,8 @@
 """Python side of the generated cooperative failure-pattern controller.
 
 Copied verbatim into every generated system package as ``_cooperative.py``; it depends on
-numpy, the package's model functions (``E``, ``task_regressor``, ``task_inertia``, ``ik``), its
+numpy, the package's model functions (``E``, ``task_base_regressor``, ``task_regressor``,
+``task_inertia``, ``ik``), its
 copy of the pattern machinery (``patterns.py``) and of the default-gain rule
 (``_cooperative_gains.py``), both copied from the project's ``reference/``. The class chooses
 the patterns and gains when it is built, then runs ``<system>_cooperative_step`` / ``_rhs`` of
@@ -63,8 +64,9 @@ class CooperativeController:
     gamma : float, (n_c,), (nm,) or (nm, n_c) array_like, optional
         ``γ_jl`` of the ``K̂`` laws. Every gain left out comes from the package's default-gain
         rule along the reference (with the pattern weights it computes).
-    theta0 : (p,) array_like, optional
-        Initial estimate of the no-failure blocks; default ``THETA``.
+    theta0 : (p_std,) or (p,) array_like, optional
+        Initial estimate of the no-failure blocks: the standard parameters (mapped to the base
+        ones by ``BASE_MAP``) or the base parameters themselves; default ``THETA``.
     dt : float
         Control period (s).
     max_failures : int, optional
@@ -82,8 +84,10 @@ class CooperativeController:
     cond_max : float
         Exclusion bound along the reference and online guard.
     theta_bounds, p_bounds : (lo, hi), "auto" or None
-        Boxes of ``θ̂`` (scalars or ``(p,)``) and ``ρ̂`` (scalars or ``(nm,)``); ``"auto"``
-        (default): the boxes of the rule's ``default_robustness`` (as the oracle); ``None``: off.
+        Boxes of ``θ̂`` (scalars or ``(p,)``, base parameters) and ``ρ̂`` (scalars or
+        ``(nm,)``); ``"auto"`` (default): the boxes of the rule's ``default_robustness`` (as the
+        oracle; the standard box mapped to the base parameters by the rule's ``base_box``);
+        ``None``: off.
     K_max : float or None
         Box ``|K̂_jkl| <= K_max K_l``; ``None`` turns it off.
     sigma : float or "auto"
@@ -93,6 +97,10 @@ class CooperativeController:
 
     Notes
     -----
+    The estimates are of the task-space base parameters, ``θ_b = BASE_MAP θ`` (``p`` of them,
+    ``p_std`` standard ones; docs/cooperative.md "Base parameters" of failsafe-dyn): the law
+    run with the base regressor ``Y_b`` (``task_base_regressor``, ``Y_b θ_b = Y_x θ``), so
+    ``theta_hat`` is ``(nm, N, p)`` and ``Gamma`` ``(nm, p)`` in base coordinates.
     The pattern list is fixed here and handed to the C controller at init; the projections
     ``P_k`` are recomputed in every step from ``E`` at the measured state.
     """
@@ -100,6 +108,8 @@ class CooperativeController:
     _cfg: dict = {}
     _library = None
     _theta_nominal = None
+    #: ``(p, p_std)`` ``K`` of ``θ_b = K θ`` (the package's ``BASE_MAP``).
+    base_map = None
 
     def __init__(self, lam=None, K=None, Gamma=None, Gamma_rho=None, gamma=None, theta0=None,
                  dt: float = 1e-3, max_failures=None, patterns=None, pattern_weights=None,
@@ -113,10 +123,9 @@ class CooperativeController:
         self._pkg, self._pat = pkg, pat
         cfg = self._cfg
         self.nm, self.n_c, self.p = nm, n_c, p = cfg["nm"], cfg["n_c"], cfg["p"]
-        self.theta0 = np.asarray(self._theta_nominal if theta0 is None else theta0,
-                                 dtype=float).reshape(-1)
-        if self.theta0.shape != (p,):
-            raise ValueError(f"theta0 must have {p} entries, got {self.theta0.size}")
+        self.p_std = cfg["p_std"]
+        self.base_columns = list(cfg["base_columns"])
+        self.theta0, theta_std = self._initial_estimate(theta0)
         self.dt = float(dt)
         self.cond_max = float(cond_max)
         if not self.cond_max > 1.0:
@@ -135,8 +144,9 @@ class CooperativeController:
         given = [lam, K, Gamma, Gamma_rho, gamma]
         self.default_gains = None
         if any(g is None for g in given):
-            d = self.default_gains = rule.default_gains(pkg, self.theta0, xs, qs, self.masks,
-                                                        self.dt, self.cond_max)
+            d = self.default_gains = rule.default_gains(pkg, theta_std, xs, qs, self.masks,
+                                                        self.dt, self.cond_max,
+                                                        columns=self.base_columns)
             lam, K, Gamma, Gamma_rho, gamma = (d[k] if g is None else g for k, g in zip(
                 ("lam", "K", "Gamma", "Gamma_rho", "gamma"), given))
             if pattern_weights is None:
@@ -152,6 +162,8 @@ class CooperativeController:
         if auto:  # the oracle's rule, copied verbatim as _cooperative_gains.py
             lam_c = _gain(lam, (1, n_c), "lam")[0]
             self.default_robustness = rule.default_robustness(pkg, xs, qs, lam_c, u_max)
+            self.default_robustness["theta_bounds"] = rule.base_box(
+                self.base_map, *self.default_robustness["theta_bounds"])
             theta_bounds, p_bounds, sigma = (
                 self.default_robustness[k] if isinstance(v, str) else v
                 for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
@@ -185,6 +197,23 @@ class CooperativeController:
         self._c = None
         self.guarded = 0
         self.reset()
+
+    def _initial_estimate(self, theta0):
+        """``(θ_b0 (p,), a standard vector mapping to it (p_std,))`` from ``theta0``: a
+        standard vector is mapped by ``base_map``; a base vector is taken as it is, with the
+        standard vector that has it at the independent columns and zeros elsewhere
+        (``base_map`` is the identity on those columns)."""
+        p, p_std = self.p, self.p_std
+        th = np.asarray(self._theta_nominal if theta0 is None else theta0,
+                        dtype=float).reshape(-1)
+        if th.shape == (p_std,):
+            return self.base_map @ th, th
+        if th.shape == (p,):
+            std = np.zeros(p_std)
+            std[self.base_columns] = th
+            return th.copy(), std
+        raise ValueError(f"theta0 must have {p_std} (standard) or {p} (base) entries, got "
+                         f"{th.size}")
 
     # -- state -----------------------------------------------------------------------------
     def _bind_struct(self):
@@ -257,7 +286,7 @@ class CooperativeController:
 
     @property
     def theta_hat(self) -> np.ndarray:
-        """``(nm, N, p)`` copy."""
+        """``(nm, N, p)`` copy (base parameters)."""
         return self._views["theta_hat"].copy()
 
     @property
@@ -349,8 +378,8 @@ class CooperativeController:
             if n == 0:   # the model between the task and actuator kernels
                 E = np.asarray(pkg.E(ns["xc"], ns["q"]), dtype=float)
                 ns["E_j"] = ns["E_i"] = E
-                ns["Y"] = np.asarray(pkg.task_regressor(ns["xc"], ns["xcd"], ns["q"], ns["v"],
-                                                        ns["vd"]), dtype=float)
+                ns["Y"] = np.asarray(getattr(pkg, self._cfg["regressor"])(
+                    ns["xc"], ns["xcd"], ns["q"], ns["v"], ns["vd"]), dtype=float)
                 ns["rmax"] = float(np.max(np.abs(ns["r"])))
             elif n == 1:  # the projections with the online guard
                 P, _, guarded = self._pat.projections(E, self.masks, self.cond_max)
@@ -403,5 +432,6 @@ class CooperativeController:
 def make_controller_class(library, config: dict, theta_nominal, base_map):
     """A :class:`CooperativeController` subclass bound to one generated system package."""
     attrs = dict(_cfg=dict(config), _library=library,
-                 _theta_nominal=np.asarray(theta_nominal, dtype=float))
+                 _theta_nominal=np.asarray(theta_nominal, dtype=float),
+                 base_map=np.asarray(base_map, dtype=float))
     return type("CooperativeController", (CooperativeController,), attrs)

@@ -5,13 +5,16 @@ number of patterns the online guard damps) and in the continuous-time right-hand
 every option on: the compiled C controller of the package, the package's numpy fallback (the
 same kernels printed as numpy, no compiler) and
 ``reference.cooperative_controller.NumpyCooperativeController`` on the numeric reference model
-(``reference/cooperative.py``, no generated code).
+(``reference/cooperative.py``, no generated code). All three run on the task-space base
+parameters; the oracle is handed the independent columns and the map ``K`` as data (from the
+symbolic model's base parameters) and selects those columns of its own ``Y_x``.
 """
 
 from __future__ import annotations
 
 import ctypes
 import logging
+import re
 import shutil
 import subprocess
 
@@ -31,9 +34,14 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 
 
 @pytest.fixture(scope="module")
-def generated(tmp_path_factory):
+def model():
+    return derive.load("dual_planar3")
+
+
+@pytest.fixture(scope="module")
+def generated(tmp_path_factory, model):
     out = tmp_path_factory.mktemp("coop") / "dual_planar3"
-    pipeline.generate(derive.load("dual_planar3"), out)
+    pipeline.generate(model, out)
     return out
 
 
@@ -56,8 +64,15 @@ def fallback_pkg(generated, tmp_path, monkeypatch):
 
 
 @pytest.fixture(scope="module")
-def ref_model():
-    return ReferenceSystemModel(load_system("dual_planar3"))
+def ref_model(model):
+    ref = ReferenceSystemModel(load_system("dual_planar3"))
+    ref.base = {"base_columns": list(model.base.independent), "base_map": model.base.K}
+    return ref
+
+
+def _oracle(ref_model, **opts):
+    """The oracle on the base parameters (their columns and map as data)."""
+    return NumpyCooperativeController(ref_model, **ref_model.base, **opts)
 
 
 def _cond_max(ref_model):
@@ -97,10 +112,10 @@ def _states(ref_model, steps, seed=11):
 
 
 def _pair(package, ref_model, **override):
-    opts = _options(ref_model, len(package.THETA))
+    opts = _options(ref_model, len(package.BASE_PARAM_NAMES))
     opts["theta0"] = 0.7 * package.THETA
     opts.update(override)
-    return package.CooperativeController(**opts), NumpyCooperativeController(ref_model, **opts)
+    return package.CooperativeController(**opts), _oracle(ref_model, **opts)
 
 
 def _close(a, b, tol=1e-9):
@@ -170,15 +185,20 @@ def test_default_gains_and_patterns_follow_the_reference_rule(pkg, ref_model):
     x0 = ref_model.system.object_pose
     ref = x0 + np.outer(np.sin(np.linspace(0, 6, 9)), [0.05, -0.04, 0.1])
     c = pkg.CooperativeController(dt=1e-3, reference=ref)
-    o = NumpyCooperativeController(ref_model, dt=1e-3, reference=ref)
+    o = _oracle(ref_model, dt=1e-3, reference=ref)
     assert c.patterns == o.patterns and c.excluded_patterns == o.excluded_patterns
-    for name in ("lam", "K", "pattern_weights"):
+    for name in ("lam", "K", "pattern_weights", "sigma"):
         _close(getattr(c, name), getattr(o, name), 1e-8)
     _close(c.Gamma, o.Gamma[:, 0, :] / o.pattern_weights[0], 1e-8)
     _close(c.gamma, o.gamma[:, 0, :] / o.pattern_weights[0], 1e-8)
-    assert c.theta_hat.shape == (6, 42, len(pkg.THETA))
+    _close(c.theta_min, o.theta_bounds[0], 1e-12)
+    _close(c.theta_max, o.theta_bounds[1], 1e-12)
+    pb = len(pkg.BASE_PARAM_NAMES)
+    assert pb < len(pkg.THETA)
+    assert c.theta_hat.shape == (6, 42, pb)
+    _close(c.theta_hat[:, 0, :], np.asarray(pkg.BASE_MAP) @ pkg.THETA, 1e-14)
     assert c.rho_hat.shape == (6, 42, 6) and c.K_hat.shape == (6, 42, 3)
-    assert c.state_size == o.state_size == 6 * 42 * (len(pkg.THETA) + 6 + 3)
+    assert c.state_size == o.state_size == 6 * 42 * (pb + 6 + 3)
     # a tight bound excludes patterns, listed with their worst condition number
     tight = pkg.CooperativeController(dt=1e-3, reference=ref, cond_max=20.0)
     assert tight.excluded_patterns and all(cnd > 20.0 for _, cnd in tight.excluded_patterns)
@@ -216,6 +236,7 @@ int main(void) {
     g.dt = 1e-3; g.K_max = 4.0; g.cond_max = 1e3;
     for (i = 0; i < 3; ++i) { g.lam[i] = 1.0; g.K[i] = 1.0; }
     for (i = 0; i < 6 * DUAL_PLANAR3_CO_NP; ++i) g.Gamma[i] = 1.0;
+    for (i = 0; i < DUAL_PLANAR3_CO_NP; ++i) th0[i] = 0.1 * i;
     for (i = 0; i < 36; ++i) g.Gamma_rho[i] = 1.0;
     for (i = 0; i < 18; ++i) g.gamma[i] = 1.0;
     for (i = 0; i < DUAL_PLANAR3_CO_NP; ++i) { g.theta_min[i] = -1e9; g.theta_max[i] = 1e9; }
@@ -278,3 +299,45 @@ def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
     _close(u, o.command(xc, xcd, q, *ref))
     for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
         _close(a, b)
+
+
+def test_theta0_standard_or_base(pkg, ref_model):
+    """theta0 as the standard vector (mapped by BASE_MAP) or as the base vector gives the same
+    controller, with the default gains computed at the same inertia."""
+    K = np.asarray(pkg.BASE_MAP)
+    theta = 0.8 * np.asarray(pkg.THETA)
+    a = pkg.CooperativeController(dt=1e-3, theta0=theta, max_failures=1)
+    b = pkg.CooperativeController(dt=1e-3, theta0=K @ theta, max_failures=1)
+    o = _oracle(ref_model, dt=1e-3, theta0=K @ theta, max_failures=1,
+                xc0=ref_model.system.object_pose)
+    for name in ("theta_hat", "K", "Gamma", "gamma", "Gamma_rho", "theta_min", "theta_max"):
+        _close(getattr(a, name), getattr(b, name), 1e-10)
+    _close(a.theta_hat, o.theta_hat, 1e-14)
+    _close(a.K, o.K, 1e-10)
+    with pytest.raises(ValueError, match="theta0"):
+        pkg.CooperativeController(dt=1e-3, theta0=np.ones(5), max_failures=1)
+
+
+def _gcc() -> bool:
+    if CC is None:
+        return False
+    r = subprocess.run([CC, "--version"], capture_output=True, text=True)
+    return "gcc" in r.stdout.lower() or "free software foundation" in r.stdout.lower()
+
+
+@pytest.mark.skipif(not _gcc(), reason="needs gcc's -fopt-info")
+def test_c_loops_vectorise(generated, tmp_path):
+    """The parameter loops of the blocks of working actuators (those that form ``PY``) are
+    loops the compiler vectorises at -O3."""
+    src = generated / "dual_planar3_cooperative.c"
+    r = subprocess.run([CC, "-O3", "-std=c99", "-fopt-info-vec-optimized", "-c", str(src),
+                        "-I", str(generated), "-o", str(tmp_path / "c.o")],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    lines = src.read_text().splitlines()
+    loops = {int(m.group(1)) for m in re.finditer(rf"{src.name}:(\d+):\d+: optimized: loop "
+                                                  rf"vectorized", r.stderr)}
+    param = [n + 1 for n, line in enumerate(lines) if "for (p = 0; p < NP; ++p) {" in line
+             and any("PY_ = " in x for x in lines[n + 1:n + 10])]
+    assert len(param) == 8                          # 4 option variants in step and in rhs
+    assert set(param) <= loops, (sorted(set(param) - loops), r.stderr[-2000:])
