@@ -5,7 +5,8 @@ system: generate its package into a scratch directory (compiled, to choose the p
 nominal pose with the package's own ``E`` and ``ik``), write a C harness that initialises
 ``<system>_cooperative_state`` with the patterns of each bound and times
 ``<system>_cooperative_step`` on inputs that change every iteration, and, for comparison, the
-model functions the step evaluates (``E`` and ``task_regressor``). Best of five repeats of
+model functions the step evaluates (``E`` and ``task_base_regressor``: the controller runs on
+the task-space base parameters, ``p`` = the package's ``<SYSTEM>_CO_NP``). Best of five repeats of
 process CPU time (the machine may be shared),
 compiled with the package's flags (``-O3``) and, for comparison, with ``-march=native`` added.
 Figures only.
@@ -53,7 +54,7 @@ int main(void) {{
     long k, it; int i, rep; double best, t0, t;
     g.dt = 1e-3; g.sigma = 0.0; g.deadzone = 0.0; g.K_max = 4.0; g.cond_max = 1e3;
     for (i = 0; i < {nc}; ++i) {{ g.lam[i] = 5.0; g.K[i] = 10.0; }}
-    for (i = 0; i < {nm} * {p}; ++i) g.Gamma[i] = 1e-3;
+    for (i = 0; i < {nm} * {p}; ++i) g.Gamma[i] = 1e-3;   /* p: the base parameters */
     for (i = 0; i < {nm} * {nm}; ++i) g.Gamma_rho[i] = 1e-3;
     for (i = 0; i < {nm} * {nc}; ++i) g.gamma[i] = 1e-3;
     for (i = 0; i < {p}; ++i) {{ g.theta_min[i] = -1e9; g.theta_max[i] = 1e9; }}
@@ -87,7 +88,7 @@ _MODEL = """\
         t0 = now();
         for (k = 0; k < {iters}; ++k) {{
             xcd[k % {nc}] += 1e-9;
-            {robot}_E(xc, q, E); {robot}_task_regressor(xc, xcd, q, xcd, zero, Y);
+            {robot}_E(xc, q, E); {robot}_{regressor}(xc, xcd, q, xcd, zero, Y);
             sink = E[0] + Y[0];
         }}
         t = (now() - t0) / {iters}; if (t < best) best = t;
@@ -103,8 +104,9 @@ def _list(x) -> str:
 
 
 def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
-    """Rows ``[system, max_failures, patterns, state, step µs (package flags), step µs
-    (package flags and -march=native), model µs, target]``."""
+    """Rows ``[system, max_failures, patterns, p, state, step µs (package flags), step µs
+    (package flags and -march=native), model µs, target]`` (``p``: estimated parameters per
+    block, the base ones)."""
     import derive
     from reference import patterns as pat
 
@@ -113,13 +115,15 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
         out = Path(tmp) / system
         generate(model, out)
         pkg = codegen.load(out)
-        nm, nc, p = int(pkg.N_JOINTS), int(pkg.N_TASK), len(pkg.THETA)
+        cfg = pkg.CooperativeController._cfg          # the controller's sizes
+        nm, nc, p = int(cfg["nm"]), int(cfg["n_c"]), int(cfg["p"])
+        theta0 = pkg.CooperativeController.base_map @ np.asarray(pkg.THETA, dtype=float)
         xc = np.asarray(pkg.OBJECT_POSE, dtype=float)
         q = pkg.ik(xc)
         E = np.asarray(pkg.E(xc, q), dtype=float)
         src = _HEAD.format(robot=system, nc=nc, nm=nm, p=p, xc=_list(xc), q=_list(q),
-                           theta=_list(pkg.THETA))
-        sizes = {}
+                           theta=_list(theta0))
+        sizes = {"p": p}
         for mf in bounds:
             kept, _ = pat.select_patterns([E], mf, 1e3)
             masks = pat.pattern_masks(kept, nm)
@@ -128,7 +132,8 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
             steps = max(20, int((2e4 if not quick else 2e3) / nk))
             src += _CASE.format(robot=system, nk=nk, nm=nm, nc=nc, mf=mf, iters=steps,
                                 masks=_list(masks), store=nk * (nm * (p + nm + nc) + nm + 1))
-        src += _MODEL.format(robot=system, nc=nc, iters=2000 if quick else 20000)
+        src += _MODEL.format(robot=system, nc=nc, iters=2000 if quick else 20000,
+                             regressor=cfg["regressor"])
         (out / "bench_coop.c").write_text(src)
         names = c_sources(system, [controller_spec(law.name) for law in model.controller_laws()])
         times = {}
@@ -147,7 +152,7 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
     for mf in bounds:
         nk, state = sizes[mf]
         target = TARGETS_US.get((system, mf))
-        rows.append([system, mf, nk, state, f"{times[('step', mf)]:.1f}",
+        rows.append([system, mf, nk, sizes["p"], state, f"{times[('step', mf)]:.1f}",
                      f"{times[('stepnative', mf)]:.1f}", f"{model_us:.1f}",
                      "" if target is None else f"<= {target:g}"])
     return rows
@@ -170,9 +175,9 @@ def report(systems=tuple(BOUNDS), quick: bool = False) -> None:
     for name in systems:
         rows += bench_coop_c(name, BOUNDS.get(name, (1, 2)), quick)
     print("== Generated cooperative controller in C, us per step (best of 5, -O3); the model")
-    print("   functions E and task_regressor it evaluates, alone, for comparison\n")
-    _table(rows, ["system", "max_failures", "patterns", "state", "step", "step -march=native",
-                  "E + Y_x", "target"])
+    print("   functions E and task_base_regressor it evaluates, alone, for comparison\n")
+    _table(rows, ["system", "max_failures", "patterns", "p", "state", "step",
+                  "step -march=native", "E + Y_b", "target"])
 
 
 if __name__ == "__main__":

@@ -11,10 +11,11 @@ The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbo
 The C loops are printed for speed (docs/cooperative.md, "Generated code"): the regressor is
 copied once per evaluation into ``Yr`` laid out row by row (``Yr[c * NP + p]``), so that the
 parameter loop of a block reads every array contiguously over ``p``; the sums over the task
-coordinates are unrolled (``n_c`` is known when the code is printed); and what the parameter
-loop adds to the command goes to per-parameter partial sums ``u_raw_p[j * NP + p]``, added up
-once after the pattern loop, so that the loop carries no scalar reduction and compilers
-vectorise it. The block of a failed actuator ``j`` in pattern ``k`` (a zero row of ``P_k``)
+coordinates are unrolled (``n_c`` is known when the code is printed); the array elements a
+loop body reads are loaded first and the scalar gains and switches are locals (``g_sigma``);
+and what a block's loop adds to the command goes to partial sums (``u_raw_p[j * NP + p]`` for
+the parameter loop, likewise ``u_raw_i``, ``u_raw_c``), added up once after the pattern loop,
+so that the loops carry no scalar reduction and compilers vectorise them. The block of a failed actuator ``j`` in pattern ``k`` (a zero row of ``P_k``)
 runs the kernels with ``P = 0`` (only the leakage and the boxes remain).
 """
 
@@ -51,10 +52,10 @@ _C_ACCESS = {
 _BOUND = {"j": "NA", "i": "NA", "k": "nk", "c": "NC", "p": "NP"}
 #: Scalar gains and the switches are read into locals ``g_<name>`` once per evaluation (the
 #: loops then read no struct field the compiler must reload or test inside them).
-#: The letter of the long, vectorised loop, and the C array of the per-parameter partial sums
-#: of each accumulation target (indexed by the target's letter and ``p``).
-_VECTOR = "p"
-_PARTIAL = {"u_raw": ("u_raw_p", "j")}
+#: Accumulation targets summed through partial sums, with their letter: a block kernel's loop
+#: over ``x`` adds into ``<target>_<x>[j * <bound of x> + x]``, added up after the pattern loop
+#: (no scalar reduction in the loop, which compilers can then vectorise).
+_PARTIAL = {"u_raw": "j"}
 #: Parameter sizes: (C array length, letters of the numpy value).
 _SIZES = {"task": ("NC", "c"), "actuator": ("NA", "j"), "act_param": ("NA * NP", "jp"),
           "act_act": ("NA * NA", "ji"), "act_task": ("NA * NC", "jc"), "param": ("NP", "p"),
@@ -95,11 +96,14 @@ def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
     access = dict(_C_ACCESS)
     lines, pad = [], indent
     loops = [x for x in kernel.domain if x not in bound]
+    kept, hoisted = _hoisted(kernel, _kept(kernel, stores), loops)
+    for name, expr in hoisted:
+        lines.append(f"{pad}const double {name} = {_one_line(_CPrinter(access).doprint(expr))};")
+        access[name] = name
     for x in loops:
         lines.append(f"{pad}for ({x} = 0; {x} < {_BOUND[x]}; ++{x}) {{")
         pad += "    "
     stored = []
-    kept = _kept(kernel, stores)
     # array elements read outside the sums are loaded first, unconditionally: the formulas
     # then read locals (a clip's bound is no conditional load, the loop can be vectorised)
     produced = {name for name, _, _ in kept}
@@ -123,9 +127,10 @@ def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
             stored.append(f"{pad}{_C_ACCESS[stores[name]]} = {name}_;")
         if name in kernel.accumulate:
             target = kernel.accumulate[name]
-            if _VECTOR in loops:
-                arr, letter = _PARTIAL[target]
-                stored.append(f"{pad}{arr}[{letter} * NP + p] += {name}_;")
+            if len(loops) == 1 and target in _PARTIAL:
+                x = loops[0]
+                stored.append(f"{pad}{target}_{x}[{_PARTIAL[target]} * {_BOUND[x]} + {x}] "
+                              f"+= {name}_;")
             else:
                 stored.append(f"{pad}{_C_ACCESS[target]} += {name}_;")
     lines += stored
@@ -133,6 +138,34 @@ def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
         pad = pad[:-4]
         lines.append(f"{pad}}}")
     return lines
+
+
+def _hoisted(kernel, kept: list, loops: list):
+    """``(kept, hoisted)``: the product of the factors of a formula that do not depend on the
+    loop letters is computed once before the loop, as ``<output>_k`` (``hoisted``:
+    ``[(name, expr)]``), and the formula reads it (``-Γ w sa PY`` becomes ``dtheta_k Γ PY``
+    with ``dtheta_k = -w sa``)."""
+    from derive.cooperative_law import LETTERS
+
+    letters = dict(LETTERS)
+    for name, _, _ in kernel.outputs:
+        letters[name] = kernel.domain
+
+    def fixed(f):
+        return not any(x in letters.get(y.name, kernel.domain)
+                       for y in f.free_symbols for x in loops)
+
+    out, hoisted = [], []
+    for name, expr, over in kept:
+        if loops and not over and isinstance(expr, sp.Mul):
+            inv = [f for f in expr.args if fixed(f)]
+            if len(inv) >= 2:
+                h = f"{name}_k"
+                hoisted.append((h, sp.Mul(*inv)))
+                expr = sp.Symbol(h, real=True) * sp.Mul(*[f for f in expr.args
+                                                         if not fixed(f)])
+        out.append((name, expr, over))
+    return out, hoisted
 
 
 def _vanish(kernel, zero: dict):
@@ -268,9 +301,15 @@ def cooperative_context(law, robot: str) -> dict:
             "block_zero": sum((_c_variants(law, _zero_row(k_), st, "jk", "                ",
                                            counts) for k_ in (theta, rho, gain)), []),
             "command": _c_variants(law, command, st, "", "    ", counts)}
-    partial = [{"name": _PARTIAL[t][0], "target": t}
-               for t in sorted({t for k_ in law.kernels if _VECTOR in k_.domain
-                                for t in k_.accumulate.values()})]
+    partial = {}    # {target: its partial sums in the block kernels (domains jk + a letter)}
+    for k_ in (theta, rho, gain):
+        x = k_.domain.replace("j", "").replace("k", "")
+        for t in dict.fromkeys(k_.accumulate.values()):
+            if t in _PARTIAL:
+                partial.setdefault(t, []).append({
+                    "name": f"{t}_{x}", "letter": x, "size": f"NA * {_BOUND[x]}",
+                    "bound": _BOUND[x], "index": f"{_PARTIAL[t]} * {_BOUND[x]} + {x}"})
+    partial = [{"target": t, "sums": v} for t, v in partial.items()]
     for m in modes.values():   # the scalar gains and switches the mode's lines read
         text = "\n".join(line for lines in m.values() for line in lines)
         used = [f"g_{n} = g->{n}" for n in [p_.name for p_ in law.parameters

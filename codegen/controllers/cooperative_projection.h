@@ -6,7 +6,7 @@
  * coordinates). With h the healthy mask of the pattern (1 working, 0 failed) and E (NA x NC,
  * column-major, as the generated <system>_E returns it):
  *
- *     G = E^T diag(h) E,   mu = max(0, (l_max - cond_max l_min) / (cond_max - 1)),
+ *     G = E^T diag(h) E  (= E^T E less the failed rows' E_j^T E_j),   mu = max(0, (l_max - cond_max l_min) / (cond_max - 1)),
  *     P = diag(h) E (G + mu 1)^-1        (NA x NC, row-major)
  *
  * with l_min, l_max the extreme eigenvalues of G (l_min clamped at 0): mu = 0, the exact
@@ -22,7 +22,7 @@
 /* Inverse of the symmetric matrix A (NC x NC, row-major) by Cholesky; 0, or -1 when A is not
  * numerically positive definite. */
 static int coop_spd_inverse(const double *A, double *Ainv) {
-    double L[NC * NC], Linv[NC * NC];
+    double L[NC * NC], Linv[NC * NC], d[NC];   /* d: reciprocals of L's diagonal */
     int a, b, c;
     for (a = 0; a < NC; ++a) {
         for (b = 0; b <= a; ++b) {
@@ -31,8 +31,9 @@ static int coop_spd_inverse(const double *A, double *Ainv) {
             if (a == b) {
                 if (!(x > 1e-300)) return -1;
                 L[a * NC + a] = sqrt(x);
+                d[a] = 1.0 / L[a * NC + a];
             } else {
-                L[a * NC + b] = x / L[b * NC + b];
+                L[a * NC + b] = x * d[b];
             }
         }
         for (b = a + 1; b < NC; ++b) L[a * NC + b] = 0.0;
@@ -42,7 +43,7 @@ static int coop_spd_inverse(const double *A, double *Ainv) {
             double x = a == b ? 1.0 : 0.0;
             if (a < b) { Linv[a * NC + b] = 0.0; continue; }
             for (c = b; c < a; ++c) x -= L[a * NC + c] * Linv[c * NC + b];
-            Linv[a * NC + b] = x / L[a * NC + a];
+            Linv[a * NC + b] = x * d[a];
         }
     for (a = 0; a < NC; ++a)          /* A^-1 = L^-T L^-1 */
         for (b = 0; b <= a; ++b) {
@@ -93,18 +94,39 @@ static void coop_eig_range(const double *G, double *lo, double *hi) {
     }
 }
 
-/* P (NA x NC, row-major) of the pattern with healthy mask h; returns 1 when the guard damped
- * it (mu > 0), else 0. */
-static int coop_projection(const double *E, const double *h, double cond_max, double *P) {
-    double G[NC * NC], Ainv[NC * NC];
-    int a, b, j, guarded = 0;
+/* G0 = E^T E (NC x NC), the Gram matrix of the no-failure pattern. */
+static void coop_gram(const double *E, double *G0) {
+    int a, b, j;
     for (a = 0; a < NC; ++a)
         for (b = 0; b <= a; ++b) {
             double x = 0.0;
-            for (j = 0; j < NA; ++j) x += h[j] * E[j + NA * a] * E[j + NA * b];
-            G[a * NC + b] = x;
-            G[b * NC + a] = x;
+            for (j = 0; j < NA; ++j) x += E[j + NA * a] * E[j + NA * b];
+            G0[a * NC + b] = x;
+            G0[b * NC + a] = x;
         }
+}
+
+/* P (NA x NC, row-major) of the pattern with healthy mask h (0 or 1 each), from G0 of
+ * coop_gram less the rows of the failed actuators; returns 1 when the guard damped it
+ * (mu > 0), else 0. */
+static int coop_projection(const double *E, const double *G0, const double *h,
+                           double cond_max, double *P) {
+    double G[NC * NC], Ainv[NC * NC], Pc[NC * NA];   /* Pc: P column by column */
+    int a, b, j, guarded = 0, failed = 0;
+    for (j = 0; j < NA; ++j) failed += h[j] == 0.0;
+    if (2 * failed <= NA) {          /* few failed rows: take them out of G0 */
+        for (a = 0; a < NC * NC; ++a) G[a] = G0[a];
+        for (j = 0; j < NA; ++j)
+            if (h[j] == 0.0)
+                for (a = 0; a < NC; ++a)
+                    for (b = 0; b < NC; ++b) G[a * NC + b] -= E[j + NA * a] * E[j + NA * b];
+    } else {                         /* else sum the healthy ones */
+        for (a = 0; a < NC * NC; ++a) G[a] = 0.0;
+        for (j = 0; j < NA; ++j)
+            if (h[j] != 0.0)
+                for (a = 0; a < NC; ++a)
+                    for (b = 0; b < NC; ++b) G[a * NC + b] += E[j + NA * a] * E[j + NA * b];
+    }
     if (coop_spd_inverse(G, Ainv) == 0) {
         double fg = 0.0, fi = 0.0;
         for (a = 0; a < NC * NC; ++a) { fg += G[a] * G[a]; fi += Ainv[a] * Ainv[a]; }
@@ -123,12 +145,15 @@ static int coop_projection(const double *E, const double *h, double cond_max, do
         if (coop_spd_inverse(G, Ainv) != 0)
             for (a = 0; a < NC * NC; ++a) Ainv[a] = 0.0;   /* G = 0: no healthy actuator */
     }
-    for (j = 0; j < NA; ++j)
-        for (a = 0; a < NC; ++a) {
-            double x = 0.0;
-            for (b = 0; b < NC; ++b) x += Ainv[a * NC + b] * E[j + NA * b];
-            P[j * NC + a] = h[j] * x;
+    for (a = 0; a < NC; ++a) {       /* contiguous over j: E is column-major */
+        for (j = 0; j < NA; ++j) Pc[a * NA + j] = 0.0;
+        for (b = 0; b < NC; ++b) {
+            const double x = Ainv[a * NC + b];
+            for (j = 0; j < NA; ++j) Pc[a * NA + j] += x * E[j + NA * b];
         }
+    }
+    for (j = 0; j < NA; ++j)
+        for (a = 0; a < NC; ++a) P[j * NC + a] = h[j] * Pc[a * NA + j];
     return guarded;
 }
 
