@@ -116,7 +116,31 @@ def test_spatial_package_through_the_casadi_fallback(tmp_path, monkeypatch):
     pairs = [(pkg.E_dot(xc, xcd, q), rc.E_dot(s, xc, xcd, q)),
              (pkg.task_coriolis(xc, xcd, q), rc.task_coriolis(s, xc, xcd, q)),
              (pkg.task_regressor(xc, xcd, q, vx, vxd), rc.task_regressor(s, xc, xcd, q, vx, vxd)),
+             (pkg.task_base_regressor(xc, xcd, q, vx, vxd),
+              rc.task_regressor(s, xc, xcd, q, vx, vxd)[:, pkg.CooperativeController._cfg[
+                  "base_columns"]]),
              (pkg.task_forward_dynamics(xc, xcd, q, tau),
               rc.task_forward_dynamics(s, xc, xcd, q, tau))]
     for got, want in pairs:
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-10 * max(1, np.abs(want).max()))
+
+
+def test_base_regressor_is_the_independent_columns(package):
+    """task_base_regressor = the reference's Y_x at the independent columns, and with
+    theta_b = BASE_MAP theta it reproduces Y_x theta; the controller runs on those columns."""
+    import derive
+
+    pkg, s, _ = package
+    base = derive.load("dual_planar3").base
+    cols = list(base.independent)
+    assert pkg.CooperativeController._cfg["base_columns"] == cols
+    np.testing.assert_allclose(pkg.BASE_MAP, base.K, rtol=0, atol=1e-14)
+    for xc, xcd, q, rng in _states(s):
+        vx, vxd = rng.normal(size=3), rng.normal(size=3)
+        Y = rc.task_regressor(s, xc, xcd, q, vx, vxd)
+        Yb = pkg.task_base_regressor(xc, xcd, q, vx, vxd)
+        assert Yb.shape == (3, len(cols))
+        np.testing.assert_allclose(Yb, Y[:, cols], rtol=0, atol=1e-10 * max(1, np.abs(Y).max()))
+        theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
+        np.testing.assert_allclose(Yb @ (np.asarray(pkg.BASE_MAP) @ theta), Y @ theta,
+                                   rtol=0, atol=1e-10 * max(1, np.abs(Y @ theta).max()))

@@ -239,3 +239,39 @@ def test_default_boxes_and_sigma_hold_the_ideal_estimates():
     c.set_state(np.full(c.theta_hat.shape, 1e6), c.rho_hat, c.K_hat)
     c.step(np.zeros(3), np.zeros(3), None, *_refs(np.random.default_rng(0)))
     np.testing.assert_array_equal(c.theta_hat, np.broadcast_to(hi, c.theta_hat.shape))
+
+
+def test_base_parameters_run_the_same_law_in_fewer_parameters():
+    """The oracle on the base parameters (columns and map given as data): ``Y_b K θ = Y_x θ``
+    with the reference's own ``Y_x`` at closure states, so the commands at the initial
+    estimates (``θ̂_j1 = K θ_0``) are those of the oracle on the standard parameters."""
+    import derive
+    from reference.cooperative_controller import ReferenceSystemModel
+
+    model = derive.load("dual_planar3")
+    s, base = model.desc, model.base
+    cols, K = list(base.independent), base.K
+    ref = ReferenceSystemModel(s)
+    rng = np.random.default_rng(17)
+    states, q = [], None
+    for _ in range(4):
+        xc = s.object_pose + rng.uniform(-0.05, 0.05, 3)
+        q = ref.ik(xc, q)
+        states.append((xc, rng.normal(size=3) * 0.3, q))
+    for xc, xcd, q in states:
+        Y = ref.task_regressor(xc, xcd, q, rng.normal(size=3), rng.normal(size=3))
+        theta = s.theta * rng.uniform(0.5, 1.5, s.n_params)
+        np.testing.assert_allclose(Y[:, cols] @ (K @ theta), Y @ theta, rtol=0,
+                                   atol=1e-10 * np.abs(Y @ theta).max())
+    kw = dict(BARE, dt=1e-3, max_failures=1, xc0=s.object_pose, lam=4.0, K=20.0, Gamma=1e-3,
+              Gamma_rho=1.0, gamma=1.0, theta0=0.8 * s.theta)
+    std = NumpyCooperativeController(ref, **kw)
+    b = NumpyCooperativeController(ref, base_columns=cols, base_map=K, **kw)
+    assert b.theta_hat.shape == (6, std.N, len(cols)) and b.p < std.p
+    np.testing.assert_allclose(b.theta_hat[:, 0, :], np.tile(K @ kw["theta0"], (6, 1)))
+    for xc, xcd, q in states:
+        refs = (s.object_pose, np.zeros(3), np.zeros(3))
+        np.testing.assert_allclose(b.command(xc, xcd, q, *refs), std.command(xc, xcd, q, *refs),
+                                   rtol=1e-10, atol=1e-10)
+    with pytest.raises(ValueError, match="both"):
+        NumpyCooperativeController(ref, base_columns=cols, **kw)
