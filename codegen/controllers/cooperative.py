@@ -8,14 +8,16 @@ actuators ``j``, the command last) and as numpy code over whole arrays for the p
 fallback (run by ``cooperative_runtime.py``, copied into the package as ``_cooperative.py``).
 The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbol's letters.
 
-The C loops are printed for speed (docs/cooperative.md, "Generated code"): the regressor is
-copied once per evaluation into ``Yr`` laid out row by row (``Yr[c * NP + p]``), so that the
-parameter loop of a block reads every array contiguously over ``p``; the sums over the task
-coordinates are unrolled (``n_c`` is known when the code is printed); the array elements a
-loop body reads are loaded first and the scalar gains and switches are locals (``g_sigma``);
-and what a block's loop adds to the command goes to partial sums (``u_raw_p[j * NP + p]`` for
-the parameter loop, likewise ``u_raw_i``, ``u_raw_c``), added up once after the pattern loop,
-so that the loops carry no scalar reduction and compilers vectorise them. The block of a failed actuator ``j`` in pattern ``k`` (a zero row of ``P_k``)
+The C loops are printed for speed (docs/cooperative.md, "The generated controller"): the
+regressor is copied once per evaluation into ``Yr`` laid out row by row (``Yr[c * NP + p]``),
+so that the parameter loop of a block reads every array contiguously over ``p``; the sums over
+the task coordinates are unrolled (``n_c`` is known when the code is printed); the array
+elements a loop body reads are loaded first, factors that do not depend on the loop letter are
+multiplied before the loop, and the scalar gains and switches are locals (``g_sigma``, read
+once per evaluation); and what a block's loop adds to the command goes to partial sums
+(``u_raw_p[j * NP + p]`` for the parameter loop, likewise ``u_raw_i``, ``u_raw_c``), added up
+once after the pattern loop, so that the loops carry no scalar reduction and compilers
+vectorise them. The block of a failed actuator ``j`` in pattern ``k`` (a zero row of ``P_k``)
 runs the kernels with ``P = 0`` (only the leakage and the boxes remain).
 """
 
@@ -50,8 +52,6 @@ _C_ACCESS = {
     "dK": "dK[b * NC + c]",
 }
 _BOUND = {"j": "NA", "i": "NA", "k": "nk", "c": "NC", "p": "NP"}
-#: Scalar gains and the switches are read into locals ``g_<name>`` once per evaluation (the
-#: loops then read no struct field the compiler must reload or test inside them).
 #: Accumulation targets summed through partial sums, with their letter: a block kernel's loop
 #: over ``x`` adds into ``<target>_<x>[j * <bound of x> + x]``, added up after the pattern loop
 #: (no scalar reduction in the loop, which compilers can then vectorise).
@@ -89,9 +89,10 @@ def _indexed(access: dict, letter: str, n: int) -> dict:
 
 
 def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
-    """C lines of one kernel: loops over its letters not in ``bound``, its kept outputs as
+    """C lines of one kernel: the loop-invariant factors (:func:`_hoisted`), loops over its
+    letters not in ``bound``, the array elements the formulas read, its kept outputs as
     locals ``<name>_`` (sums over ``over`` unrolled, ``counts`` gives their lengths), then
-    their stores and accumulations (in the parameter loop into the partial sums
+    their stores and accumulations (in a block's loop into the partial sums
     :data:`_PARTIAL`)."""
     access = dict(_C_ACCESS)
     lines, pad = [], indent
@@ -116,7 +117,8 @@ def _c_kernel(kernel, stores, bound: str, indent: str, counts: dict) -> list:
     for name, expr, over in kept:
         if over:
             if len(over) != 1:
-                raise ValueError(f"kernel {kernel.domain}: sum over {over!r}, one letter expected")
+                raise ValueError(f"kernel {kernel.domain}: sum over {over!r}, one letter "
+                                 f"expected")
             code = " + ".join(_one_line(_CPrinter(_indexed(access, over, n)).doprint(expr))
                               for n in range(counts[over]))
         else:
