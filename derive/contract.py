@@ -41,7 +41,8 @@ class ControllerLaw:
     rhs : tuple of str
         Outputs of the continuous-time right-hand side.
     sizes : dict
-        ``n``, ``n_act``, ``p``, ``pb``, ``n_max``.
+        ``n``, ``n_act``, ``p``, ``pb``, ``n_max`` (the cooperative law: ``nm``, ``n_c``,
+        ``p`` the estimated base parameters, ``p_std``, ``base_columns``).
     actuators : tuple of int
         Actuators per joint.
     joint_of, m_of : tuple of int
