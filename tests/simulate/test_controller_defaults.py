@@ -19,13 +19,13 @@ def test_default_gains_follow_the_rule():
     m = np.repeat(robot.ACTUATORS, robot.ACTUATORS)
     d_eff = np.repeat(g["D_eff"], robot.ACTUATORS)
     kappa = g["kappa"]
-    assert kappa == pytest.approx(min(0.3e3, 0.7e3 / g["mu"]))
+    assert kappa == pytest.approx(min(0.45e3, 0.9e3 / g["mu"]))
     assert np.allclose(np.array(g["K"]) * m / d_eff, kappa)
-    assert g["lam"] == pytest.approx(kappa / 5)
+    assert g["lam"] == pytest.approx(kappa / 4)
     # step ratio at the reference motion is s_nom, split half and half
     y2 = np.repeat(g["Y2"], robot.ACTUATORS)
     s = 1e-3 * (np.array(g["Gamma"]) * y2 + np.array(g["gamma"])) * m / (kappa * d_eff)
-    assert np.allclose(s, 0.2)
+    assert np.allclose(s, 0.3)
     # effort limits where given, else the protective 5 x torque scale
     assert g["u_max"] == [40.0, 40.0, 20.0, 20.0] + [5 * g["torque_scale"][2]] * 2
     assert np.all(np.asarray(g["torque_scale"]) > 0)
@@ -33,7 +33,7 @@ def test_default_gains_follow_the_rule():
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):
         assert np.all(np.array(g["D_eff"]) <= 1 / np.diag(np.linalg.inv(robot.inertia(q)))
                       * (1 + 0.05))
-    # halving dt doubles the feedback bandwidth while the first bound is the active one
+    # halving dt doubles the feedback bandwidth (both bounds scale with 1 / dt)
     assert _gains(2e-3)["kappa"] == pytest.approx(kappa / 2)
 
 
