@@ -10,7 +10,7 @@ without the delayed velocity error in ``vd`` (``no-delay``) and with every robus
 off (:data:`OPTIONS`). Figures only, never
 pass/fail. Robots with one actuator per joint (panda) are simulated with two per joint, a
 stated simulation assumption (docs/controller_defaults.md). Run times on one core: the sweep
-about 2-4 min per robot with one reference and one draw; a 3600 s noisy run about 15 min
+about 3-6 min per robot at the defaults (24 runs of 30 s); a 3600 s noisy run about 15 min
 (planar3) to 30 min (7 joints), six per robot.
 """
 
