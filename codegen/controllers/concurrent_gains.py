@@ -32,11 +32,16 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["default_gains", "default_bounds", "RULE"]
+__all__ = ["default_gains", "default_bounds", "RULE", "RULE_NOISY"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, u_scale=5.0, vd_delay=1.0, samples=64, seed=0)
+
+#: Overrides of :data:`RULE` for velocity noise of the order of 1e-2 rad/s: a slower loop
+#: (the constants before issue 9), less accurate, without the noise-driven error bursts of
+#: the default at that level (docs/controller_defaults.md); ``default_gains(..., **RULE_NOISY)``.
+RULE_NOISY = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2)
 
 
 def _configurations(lower, upper, samples, rng):

@@ -10,7 +10,8 @@ on distinct joints.
 import numpy as np
 import pytest
 
-from codegen.controllers.concurrent_gains import default_bounds
+from codegen.controllers.concurrent_gains import RULE_NOISY, default_bounds
+from simulate.controllers import NumpyConcurrentController
 from simulate.gains import robot_defaults
 from simulate.noise import MeasurementNoise
 from simulate.robots import load_robot
@@ -63,11 +64,11 @@ def test_short_noisy_run_keeps_the_estimates_flat():
 
 def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 30 s in 10 s windows (generated plant):
-    with the defaults (``vd_delay = 1``) the estimates stay flat and inside the box, tracking
-    within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out to the
-    box (docs/controller_defaults.md)."""
-    from simulate.sweep import default_controller
-
+    with the default options (``vd_delay = 1``) the estimates stay flat and inside the box,
+    tracking within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out
+    to the box (docs/controller_defaults.md). With the rule's constants for noisy velocity
+    measurements (``RULE_NOISY``): with the default constants, a faster loop, this noise
+    level costs error bursts of 1e-2 rad (the bandwidth-noise trade-off of the docs)."""
     robot = load_robot("planar3")
     box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
                          robot_defaults(robot, 1e-3)["rule"]["torque_scale"])
@@ -75,7 +76,10 @@ def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     runs = {}
     for delay in (1.0, 0.0):
         def make(robot, acts, th0, dt, delay=delay):
-            return default_controller(robot, acts, th0, dt, vd_delay=delay)
+            opts = robot_defaults(robot, dt, acts, **RULE_NOISY)
+            opts.pop("rule")
+            opts["vd_delay"] = delay
+            return NumpyConcurrentController(robot.regressor, acts, th0, dt, **opts)
         runs[delay] = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3),
                                duration=30.0, window=10.0, make_controller=make)
     on, off = runs[1.0], runs[0.0]
