@@ -25,7 +25,8 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given;
 - ``vd_delay``: the regressor's ``vd`` takes the last step's velocity error, whose noise is
   independent of the current ``r`` (no noise bias in ``Y^T r``, docs/controller_defaults.md);
-- :func:`default_bounds`: projection boxes of the estimates from the nominal parameters.
+- :func:`default_bounds`: projection boxes of the estimates from the nominal parameters;
+- :data:`RULE_NOISY`: overrides for velocity noise of about 1e-2 rad/s (a slower loop).
 """
 
 from __future__ import annotations
