@@ -27,13 +27,16 @@ from simulate.sweep import format_rows, long_run, summarize, sweep
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
-#: ``make noise`` option sets: the defaults, the defaults without the delayed velocity error
-#: in ``vd``, and plain gradient adaptation (no sigma, no projection, no delay).
-#: ``step-0.2``: the defaults with the step-ratio cap at 0.2 instead of 0.4 (the cause of the
-#: error bursts at 1e-4 rad / 1e-2 rad/s, docs/controller_defaults.md).
-OPTIONS = {"defaults": {}, "no-delay": {"vd_delay": 0.0},
-           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
-           "step-0.2": {"step_limit": 0.2}}
+#: ``make noise`` option sets: ``(controller options, whether the rule is told the rate
+#: noise)``. ``defaults``: the defaults with the run's rate noise stated to the gain rule
+#: (``velocity_noise``, which picks the slower constants at 1e-2 rad/s); ``unstated``: the
+#: defaults without it (the faster constants at every level); ``no-delay``: the defaults
+#: without the delayed velocity error in ``vd``; ``off``: plain gradient adaptation (no sigma,
+#: no projection, no delay) with the noise stated (docs/controller_defaults.md).
+OPTIONS = {"defaults": ({}, True), "unstated": ({}, False),
+           "no-delay": ({"vd_delay": 0.0}, True),
+           "off": ({"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
+                   True)}
 
 
 def _robot(name: str, tmp: str):
@@ -58,7 +61,7 @@ def run_sweep(args) -> None:
             for label in args.options:
                 got = sweep(robot, duration=args.duration, references=args.references,
                             draws=args.draws, actuators=acts, seed=args.seed,
-                            backend=args.backend, package=package, options=OPTIONS[label])
+                            backend=args.backend, package=package, options=OPTIONS[label][0])
                 for r in got:
                     r["options"] = label
                 rows += got
@@ -103,8 +106,9 @@ def run_noise(args) -> None:
                               f"  max |p| {p:.3g}  max |e| {e:.3g}", flush=True)
                     out = long_run(robot, MeasurementNoise(q=sq, qd=sv, seed=1),
                                    duration=args.duration, window=args.window,
-                                   actuators=acts, options=OPTIONS[label], progress=show,
-                                   backend=args.backend, package=package)
+                                   actuators=acts, options=OPTIONS[label][0], progress=show,
+                                   backend=args.backend, package=package,
+                                   rule={"velocity_noise": sv} if OPTIONS[label][1] else None)
                     us = 1e6 * out["seconds"] / max(out["steps"], 1)
                     print(f"{name:8s} noise q {sq:.0e} qd {sv:.0e} options {label:8s} "
                           f"failure {out['failures']} ({out['backend']}, {us:.3g} us/step)")
@@ -137,7 +141,8 @@ def main(argv=None) -> int:
     n.add_argument("--window", type=float, default=600.0)
     n.add_argument("--levels", nargs="*", type=float, default=[],
                    help="position noise levels to run (default both: 1e-5 1e-4)")
-    n.add_argument("--options", nargs="*", choices=list(OPTIONS), default=list(OPTIONS))
+    n.add_argument("--options", nargs="*", choices=list(OPTIONS),
+                   default=["defaults", "unstated", "off"])
     n.add_argument("--backend", choices=("auto", "c", "python"), default="auto")
     args = ap.parse_args(argv)
     (run_sweep if args.what == "sweep" else run_noise)(args)

@@ -170,17 +170,17 @@ def package_for(name: str, actuators: Sequence[int], root=None):
     return _PACKAGES[key]
 
 
-def make_controller(package, robot, actuators, theta0, dt: float, **over):
+def make_controller(package, robot, actuators, theta0, dt: float, rule=None, **over):
     """The package's generated ``ConcurrentController`` with the simulator's defaults.
 
     The same options as :func:`simulate.sweep.default_controller` gives the numpy controller:
     :func:`simulate.gains.robot_defaults` at ``dt`` with ``over`` replacing entries (``None``
     turns an option off), passed to the generated class with ``defaults="law"`` so that
-    nothing else is filled in.
+    nothing else is filled in; ``rule`` overrides constants of the gain rule.
     """
     from .gains import robot_defaults
 
-    opts = robot_defaults(robot, dt, actuators)
+    opts = robot_defaults(robot, dt, actuators, **(rule or {}))
     opts.pop("rule")
     opts.update(over)
     n_act = int(sum(actuators))

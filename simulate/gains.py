@@ -115,7 +115,8 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     error in ``vd``, saturation (at the
     effort limits, else the protective limit) and the projection boxes. ``actuators``
     overrides the description's counts; ``rule`` overrides constants of
-    :data:`codegen.controllers.concurrent_gains.RULE`.
+    :data:`codegen.controllers.concurrent_gains.RULE` (``velocity_noise=...`` states the rate
+    noise, which selects the constants for noisy rates).
 
     Returns
     -------
@@ -133,5 +134,5 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
     out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit", "vd_delay")}
     out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
-    out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa")}
+    out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa", "noisy")}
     return out

@@ -77,9 +77,10 @@ def random_failures(robot, actuators, rng, count: int, t_range, stuck_fraction: 
             for i in sorted(chosen)]
 
 
-def default_controller(robot, actuators, theta0, dt, **over):
-    """:class:`NumpyConcurrentController` with the robot's defaults (``over`` overrides)."""
-    opts = robot_defaults(robot, dt, actuators)
+def default_controller(robot, actuators, theta0, dt, rule=None, **over):
+    """:class:`NumpyConcurrentController` with the robot's defaults (``over`` overrides;
+    ``rule`` overrides constants of the gain rule, e.g. ``{"velocity_noise": 1e-2}``)."""
+    opts = robot_defaults(robot, dt, actuators, **(rule or {}))
     opts.pop("rule")
     opts.update(over)
     return NumpyConcurrentController(robot.regressor, actuators, theta0, dt, **opts)
@@ -218,7 +219,7 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
              dt: float = 1e-3, failures=None, actuators=None, substeps: int = 1,
              make_controller: Optional[Callable] = None, seed: int = 0,
              progress: Optional[Callable] = None, options: Optional[dict] = None,
-             backend: str = "auto", package=None) -> dict:
+             backend: str = "auto", package=None, rule: Optional[dict] = None) -> dict:
     """One long noisy run: per window, ``max |theta_hat|``, ``max |p_hat|`` and ``max |e|``.
 
     Parameters
@@ -234,6 +235,9 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
         As for :func:`sweep`.
     progress : callable, optional
         Called after each window with ``(index, theta, p, e)``, that window's figures.
+    rule : dict, optional
+        Constants of the gain rule, e.g. ``{"velocity_noise": noise.qd}`` to state the rate
+        noise to the rule (docs/controller_defaults.md).
 
     Returns
     -------
@@ -255,11 +259,11 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
     theta0 = 0.7 * robot.theta_nominal
     if backend == "c":
         package = package or fastloop.package_for(robot.name, acts)
-        ctrl = fastloop.make_controller(package, robot, acts, theta0, dt, **options)
+        ctrl = fastloop.make_controller(package, robot, acts, theta0, dt, rule=rule, **options)
     else:
         plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
-        ctrl = (make_controller or default_controller)(
-            robot, acts, theta0, dt, **({} if make_controller else options))
+        ctrl = (make_controller(robot, acts, theta0, dt) if make_controller else
+                default_controller(robot, acts, theta0, dt, rule=rule, **options))
     out = {"theta": [], "p": [], "e": [], "failures": [e.as_dict() for e in failures],
            "backend": backend, "seconds": 0.0}
     q0, qd0, _ = traj(0.0)

@@ -82,6 +82,10 @@ class ConcurrentController:
         limits, projection boxes from the nominal parameters; docs/controller_defaults.md of
         failsafe-dyn). ``"law"``: the law's neutral values (every option off, unit gains; the
         plain update law, as the independent oracle takes it).
+    velocity_noise : float
+        Standard deviation of the measured joint rates (rad/s or m/s), 0 when not stated;
+        passed to :meth:`default_gains` (from about 3e-3 rad/s on it picks the rule's slower
+        constants for noisy rates, docs/controller_defaults.md of failsafe-dyn).
     **gains
         The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
         (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``deadzone``,
@@ -103,8 +107,9 @@ class ConcurrentController:
     PARAMETERS: dict = {}
 
     def __init__(self, theta0=None, use_base=False, theta_bounds=_UNSET, p_bounds=_UNSET,
-                 u_max=_UNSET, defaults="model", **gains):
+                 u_max=_UNSET, defaults="model", velocity_noise=0.0, **gains):
         cfg = self._cfg
+        self.velocity_noise = float(velocity_noise)
         self.use_base = bool(use_base)
         self.np = cfg["pb"] if self.use_base else cfg["p"]
         self._Gains, self._State = _struct_types(cfg)
@@ -162,7 +167,7 @@ class ConcurrentController:
         if not missing and not unset:
             return
         dt = gains.get("dt", self.PARAMETERS["dt"][1])
-        d = self.default_gains(dt)
+        d = self.default_gains(dt, velocity_noise=self.velocity_noise)
         if self.use_base:  # the rule's boxes are per standard parameter; its Gamma per actuator
             d["Gamma"] = np.asarray(d["Gamma"])[:, :1]
             d["theta_bounds"] = None

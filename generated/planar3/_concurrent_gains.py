@@ -26,18 +26,29 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given;
 - ``vd_delay``: the regressor's ``vd`` takes the last step's velocity error, whose noise is
   independent of the current ``r`` (no noise bias in ``Y^T r``, docs/controller_defaults.md);
-- :func:`default_bounds`: projection boxes of the estimates from the nominal parameters.
+- :func:`default_bounds`: projection boxes of the estimates from the nominal parameters;
+- ``velocity_noise``: the standard deviation of the measured joint rates (rad/s or m/s) the
+  caller states (0: not stated); at ``noisy_above`` or more the constants of
+  :data:`RULE_NOISY` replace those of :data:`RULE` (a slower loop and a tighter step-ratio
+  limit, docs/controller_defaults.md), except those the caller gives.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["default_gains", "default_bounds", "RULE"]
+__all__ = ["default_gains", "default_bounds", "RULE", "RULE_NOISY"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
-RULE = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2, f_p=0.5, step_limit=0.4,
-            motion=1.0, e_sigma=3e-5, u_scale=5.0, vd_delay=1.0, samples=64, seed=0)
+RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
+            motion=1.0, e_sigma=3e-5, u_scale=5.0, vd_delay=1.0, samples=64, seed=0,
+            velocity_noise=0.0, noisy_above=3e-3)
+
+#: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
+#: ``noisy_above`` (rad/s): a slower loop and the step-ratio limit at the nominal ratio, less
+#: accurate without noise, without the noise-driven error bursts of the faster constants at
+#: 1e-2 rad/s (docs/controller_defaults.md).
+RULE_NOISY = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2, step_limit=0.2)
 
 
 def _configurations(lower, upper, samples, rng):
@@ -77,13 +88,16 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
         joint-major), ``sigma`` (float), ``step_limit`` (float), ``u_max`` (list of ``M`` or
         ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``, ``torque_scale``
-        (per joint), ``mu``, ``kappa``.
+        (per joint), ``mu``, ``kappa``, and ``noisy`` (whether :data:`RULE_NOISY` applied).
     """
     c = dict(RULE)
     unknown = set(rule) - set(c)
     if unknown:
         raise ValueError(f"unknown rule constant(s) {sorted(unknown)}")
     c.update(rule)
+    noisy = bool(c["velocity_noise"] >= c["noisy_above"] > 0)
+    if noisy:  # the constants for noisy rate measurements, save those given
+        c.update({k: v for k, v in RULE_NOISY.items() if k not in rule})
     if not dt > 0:
         raise ValueError(f"dt must be positive, got {dt}")
     m = np.asarray(actuators, dtype=int)
@@ -125,7 +139,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
             "sigma": float(sigma), "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
-            "mu": float(mu), "kappa": float(kappa)}
+            "mu": float(mu), "kappa": float(kappa), "noisy": noisy}
 
 
 #: Parameter kinds whose every actuator share is non-negative (masses, diagonal inertias,

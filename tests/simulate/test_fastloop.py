@@ -73,10 +73,12 @@ def test_c_loop_follows_the_python_loop(setup, substeps, events):
 
 def test_c_loop_follows_the_numpy_controller(setup):
     """The C controller in the C loop against the independent numpy controller in the Python
-    loop, same options (robot_defaults): the same trajectory to near rounding."""
+    loop, same options (robot_defaults, told the rate noise of the run): the same trajectory
+    to near rounding."""
     robot, pkg, traj, x0 = setup
-    fast, _ = _both(setup, 1, duration=2.0)
-    ctrl = default_controller(robot, robot.actuators, 0.7 * robot.theta_nominal, DT)
+    rule = {"velocity_noise": _noise().qd}
+    fast, _ = _both(setup, 1, duration=2.0, rule=rule)
+    ctrl = default_controller(robot, robot.actuators, 0.7 * robot.theta_nominal, DT, rule=rule)
     plant = Plant(robot.make_dynamics(robot.theta_nominal), robot.actuators)
     res = simulate(plant, ctrl, traj, EVENTS, 2.0, DT, 1, x0=x0, noise=_noise())
     x = np.concatenate([res.q, res.qd], axis=1)
@@ -157,13 +159,16 @@ def test_sampled_reference_equals_the_pointwise_one():
 def test_long_run_and_sweep_give_the_same_figures_on_both_backends():
     robot = load_robot("planar3")
     runs = [long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3), duration=4.0,
-                     window=2.0, backend=b, options={"vd_delay": 0.0}) for b in ("c", "python")]
+                     window=2.0, backend=b, options={"vd_delay": 0.0},
+                     rule={"velocity_noise": 1e-2}) for b in ("c", "python")]
     assert runs[0]["backend"] == "c" and runs[1]["backend"] == "python"
     for key in ("theta", "p", "e"):
         assert np.allclose(runs[0][key], runs[1][key], rtol=1e-8), key
     rows = [sweep(robot, duration=2.0, references=1, draws=1, offsets=(0.05,), seed=1,
                   substeps=1, window=1.0, backend=b) for b in ("c", "python")]
+    # C controller in C against the numpy controller in Python: rounding differences grow
+    # along 2 s of closed loop from a 0.05 rad start (measured 3e-8 relative)
     for rc, rp in zip(*rows):
         for key in ("final_max", "peak_u", "theta_abs_max", "theta_norm_max", "p_abs_max"):
-            assert rc[key] == pytest.approx(rp[key], rel=1e-8), key
+            assert rc[key] == pytest.approx(rp[key], rel=1e-6), key
         assert rc["worst_joint"] == rp["worst_joint"] and rc["finite"] == rp["finite"]

@@ -10,7 +10,7 @@ on distinct joints.
 import numpy as np
 import pytest
 
-from codegen.controllers.concurrent_gains import default_bounds
+from codegen.controllers.concurrent_gains import RULE, RULE_NOISY, default_bounds
 from simulate.gains import robot_defaults
 from simulate.noise import MeasurementNoise
 from simulate.robots import load_robot
@@ -63,9 +63,10 @@ def test_short_noisy_run_keeps_the_estimates_flat():
 
 def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 30 s in 10 s windows (generated plant):
-    with the defaults (``vd_delay = 1``) the estimates stay flat and inside the box, tracking
-    within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out to the
-    box (docs/controller_defaults.md)."""
+    with the default options (``vd_delay = 1``) the estimates stay flat and inside the box,
+    tracking within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out
+    to the box (docs/controller_defaults.md). The rate noise is stated to the gain rule
+    (``velocity_noise``), which then takes its constants for noisy rates (``RULE_NOISY``)."""
     robot = load_robot("planar3")
     box = default_bounds(robot.theta_nominal, robot.param_names, robot.actuators,
                          robot_defaults(robot, 1e-3)["rule"]["torque_scale"])
@@ -73,10 +74,27 @@ def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     runs = {}
     for delay in (1.0, 0.0):
         runs[delay] = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3),
-                               duration=30.0, window=10.0, options={"vd_delay": delay})
+                               duration=30.0, window=10.0, options={"vd_delay": delay},
+                               rule={"velocity_noise": 1e-2})
     on, off = runs[1.0], runs[0.0]
     assert np.all(np.isfinite(on["theta"])) and np.all(np.isfinite(off["theta"]))
     assert max(on["theta"]) < 0.6 * face
     assert on["theta"][-1] <= 1.05 * on["theta"][-2]
     assert max(on["e"][1:]) < 2e-3
     assert max(off["theta"]) > 1.5 * max(on["theta"])
+
+
+def test_stated_rate_noise_selects_the_constants_for_noisy_rates():
+    """``velocity_noise`` at or above ``noisy_above`` applies ``RULE_NOISY`` (save what the
+    caller gives); below it, or unstated, the rule's own constants."""
+    robot = load_robot("planar3")
+    quiet = robot_defaults(robot, 1e-3)
+    low = robot_defaults(robot, 1e-3, velocity_noise=0.5 * RULE["noisy_above"])
+    noisy = robot_defaults(robot, 1e-3, velocity_noise=1e-2)
+    mixed = robot_defaults(robot, 1e-3, velocity_noise=1e-2, step_limit=0.35)
+    assert not quiet["rule"]["noisy"] and not low["rule"]["noisy"] and noisy["rule"]["noisy"]
+    assert low["lam"] == quiet["lam"] and low["step_limit"] == RULE["step_limit"]
+    assert noisy["step_limit"] == RULE_NOISY["step_limit"] and mixed["step_limit"] == 0.35
+    kappa = quiet["rule"]["kappa"]  # lambda = kappa / c_lam, kappa scales with c_K, c_loop
+    assert np.isclose(quiet["lam"], kappa / RULE["c_lam"])
+    assert noisy["lam"] < quiet["lam"] and np.all(np.asarray(noisy["K"]) < np.asarray(quiet["K"]))
