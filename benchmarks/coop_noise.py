@@ -49,7 +49,7 @@ def noisy_run(duration: float, window: float, q: float, qd: float, off: bool,
     res = simulate_coop(setup, c, "noise", lyapunov=False, window=window)
     return {"options": "off" if off else "defaults", "windows": res.windows,
             "finite": bool(res.finite), "wall_s": time.perf_counter() - t0,
-            "sigma": float(c.sigma), "stuck_Nm": 0.3 * float(peak[1])}
+            "sigma": float(getattr(c, "sigma", float("nan"))), "stuck_Nm": 0.3 * float(peak[1])}
 
 
 def _fmt(xs) -> str:

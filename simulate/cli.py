@@ -32,9 +32,11 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
-        sp.add_argument("--controller", choices=("auto", "numpy", "generated"), default="auto",
+        sp.add_argument("--controller", choices=("auto", "numpy", "oracle", "generated"),
+                        default="auto",
                         help="adaptive controller: the generated C one (auto: when the "
-                             "package exists) or the numpy reference")
+                             "package exists; a cooperating system's scenario "
+                             "`implementation`) or the numpy reference (numpy, oracle)")
 
     run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
     common(run)
@@ -123,7 +125,8 @@ def _campaign(args, sc) -> int:
     modes = campaign_modes(args)
     camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
                                max_patterns=args.max_patterns, modes=modes,
-                               fraction=args.fraction, impl=args.controller,
+                               fraction=args.fraction,
+                               impl="numpy" if args.controller == "oracle" else args.controller,
                                package_dir=args.package)
     return run_and_report(camp, sc.robot, args)
 
@@ -140,7 +143,8 @@ def main(argv=None) -> int:
             from .runner import run_scenario, summary_table
 
             doc = run_scenario(sc, args.out, progress=not args.no_progress,
-                               plots=not args.no_plots, impl=args.controller)
+                               plots=not args.no_plots,
+                               impl="numpy" if args.controller == "oracle" else args.controller)
             print(summary_table(doc))
             print(f"wrote {', '.join(doc['files'])}")
             return 0 if doc["adaptive"].get("final_window_ok", True) else 1

@@ -5,8 +5,9 @@ Two plants with the same interface (state ``y``, ``rhs(y, tau)``, ``measure(y) -
 
 :class:`TaskSpacePlant`
     The task-space dynamics ``D ẍ_c + C ẋ_c + g = Eᵀ τ`` (docs/cooperative.md), state
-    ``(x_c, ẋ_c)``; the joint positions come from inverse kinematics, warm-started at the last
-    solution.
+    ``(x_c, ẋ_c, q)`` with ``q̇ = E ẋ_c``, evaluated by the system's generated package
+    (compiled C) or the numpy reference; ``q`` is put back on the grasp closure by inverse
+    kinematics every few ticks.
 :class:`ClosedChainPlant`
     Independent of the task-space derivation: every arm's joint-space dynamics, the object's
     Newton–Euler equations and the grasp constraints with their constraint wrenches
@@ -129,53 +130,80 @@ def object_coordinates(system, T, near=None) -> np.ndarray:
 class TaskSpacePlant:
     """Task-space plant (module docstring).
 
+    State ``y = (x_c, ẋ_c, q)``: the joints are integrated along, ``q̇ = E(x_c, q) ẋ_c``, so
+    that every right-hand side costs one ``task_forward_dynamics`` and one ``E`` (no inverse
+    kinematics); :meth:`project` puts ``q`` back on the grasp closure by inverse kinematics
+    (warm-started) every ``reproject`` control ticks, which keeps the closure residual at the
+    solver's tolerance (RK4 drifts by about 1e-15 per step in between).
+
     Parameters
     ----------
     system : SystemDescription
     theta : (p,) array_like
         True parameters.
+    model : object, optional
+        ``E``, ``ik``, ``task_forward_dynamics``, ``task_inertia`` with the signatures of a
+        generated system package (which it usually is, compiled C); default the numpy
+        reference (``reference.cooperative_controller.ReferenceSystemModel``).
+    reproject : int
+        Control ticks between two projections.
     """
 
     kind = "task_space"
 
-    def __init__(self, system, theta):
-        from reference import cooperative as coop
-        self.system, self.c = system, coop
+    def __init__(self, system, theta, model=None, reproject: int = 50):
+        if model is None:
+            from reference.cooperative_controller import ReferenceSystemModel
+            model = ReferenceSystemModel(system)
+        self.system, self.model = system, model
         self.theta = np.asarray(theta, dtype=float)
         self.n_c, self.nm = system.n_c, system.n_joints
-        self._q = None
-
-    def _ik(self, xc):
-        self._q = np.asarray(self.c.ik(self.system, xc, self._q), dtype=float)
-        return self._q
+        self.reproject = max(int(reproject), 1)
+        self._ticks = 0
 
     def initial_state(self, xc, xcd) -> np.ndarray:
-        self._q = None
-        self._ik(xc)
-        return np.concatenate([xc, xcd])
+        self._ticks = 0
+        q = np.asarray(self.model.ik(xc), dtype=float)
+        return np.concatenate([xc, xcd, q])
+
+    def _split(self, y):
+        n = self.n_c
+        return y[:n], y[n:2 * n], y[2 * n:]
 
     def rhs(self, y, tau) -> np.ndarray:
-        xc, xcd = y[:self.n_c], y[self.n_c:]
-        xcdd = self.c.task_forward_dynamics(self.system, xc, xcd, self._ik(xc), tau, self.theta)
-        return np.concatenate([xcd, xcdd])
+        xc, xcd, q = self._split(y)
+        m = self.model
+        xcdd = np.asarray(m.task_forward_dynamics(xc, xcd, q, tau, self.theta), dtype=float)
+        qd = np.asarray(m.E(xc, q), dtype=float) @ xcd
+        return np.concatenate([xcd, xcdd, qd])
+
+    def project(self, y) -> np.ndarray:
+        """``y`` with ``q`` re-solved from ``x_c`` every :attr:`reproject` calls (one call per
+        control tick), else ``y`` itself."""
+        self._ticks += 1
+        if self._ticks % self.reproject:
+            return y
+        xc, xcd, q = self._split(y)
+        return np.concatenate([xc, xcd, np.asarray(self.model.ik(xc, q), dtype=float)])
 
     def measure(self, y):
-        xc, xcd = y[:self.n_c], y[self.n_c:]
-        return xc.copy(), xcd.copy(), self._ik(xc).copy()
+        xc, xcd, q = self._split(y)
+        return xc.copy(), xcd.copy(), q.copy()
 
     def inertia(self, xc, q):
-        return self.c.task_inertia(self.system, xc, q, self.theta)
+        return np.asarray(self.model.task_inertia(xc, q, self.theta), dtype=float)
 
     def internal_force(self, y, tau):
         return None
 
 
 class ClosedChainPlant:
-    """Closed-chain plant (module docstring); same parameters as :class:`TaskSpacePlant`."""
+    """Closed-chain plant (module docstring); same parameters as :class:`TaskSpacePlant`
+    (``model`` is not used: this plant evaluates only the reference)."""
 
     kind = "closed_chain"
 
-    def __init__(self, system, theta):
+    def __init__(self, system, theta, model=None):
         from reference import cooperative as coop
         from reference.cooperative_fast import FastSystem
         self.system, self.c = system, coop

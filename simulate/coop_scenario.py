@@ -8,7 +8,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
     plant: closed_chain          # closed_chain | task_space [closed_chain]
-    controller:                  # NumpyCooperativeController keywords; gains left out are
+    implementation: generated    # generated | oracle [generated], see below
+    controller:                  # CooperativeController keywords; gains left out are
       lam: 60                    #   computed from the system (docs/cooperative.md)
       K: [..]  Gamma: ..  Gamma_rho: ..  gamma: ..
       max_failures: 3  cond_max: 1000  K_max: 4
@@ -22,6 +23,12 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
     comparison: true             # also run the non-adaptive controller [true]
     noise: {q: 1e-5, qd: 1e-3, quantum: 0, seed: 1}   # measurement noise [none], see below
+
+``implementation``: ``generated`` runs the system's generated ``CooperativeController`` (compiled
+C; the package is ``generated/<system>`` or generated once into a cache, see
+:mod:`simulate.coop_package`); ``oracle`` runs the numpy reference controller
+``reference.cooperative_controller.NumpyCooperativeController`` on the numpy model functions,
+for comparison. Both take the same ``controller`` keywords.
 
 ``noise`` (:class:`simulate.noise.MeasurementNoise`): the controller reads, every tick, the
 object pose ``x_c + n_q`` and rate ``ẋ_c + n_qd`` (``q``, ``qd`` in m and rad, m/s and rad/s)
@@ -48,7 +55,7 @@ __all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "par
 
 _TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", "plant",
         "controller", "true_parameters", "initial_estimate", "trajectory", "initial_error",
-        "failures", "metrics", "comparison", "noise"}
+        "failures", "metrics", "comparison", "noise", "implementation"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
                "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights"}
 
@@ -75,6 +82,7 @@ class CoopScenario:
     base_dir: str = "."
     raw: dict = field(default_factory=dict)
     noise: Optional[MeasurementNoise] = None
+    implementation: str = "generated"
 
     def failures(self, arm_joints) -> list:
         """Failure events checked against the system's joint counts per arm."""
@@ -181,6 +189,10 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     failures = doc.get("failures") or []
     if not isinstance(failures, list):
         raise ScenarioError(source, "failures", "expected a list of failure events")
+    impl = doc.get("implementation", "generated")
+    if impl not in ("generated", "oracle"):
+        raise ScenarioError(source, "implementation",
+                            f"{impl!r} is not one of ('generated', 'oracle')")
     ie = doc.get("initial_error")
     noise = mapping_field(doc, "noise", source)
     bad = set(noise) - {"q", "qd", "quantum", "seed"}
@@ -200,7 +212,7 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
                         initial_error=None if ie is None else list(np.atleast_1d(ie)),
                         failures_spec=failures, metrics=metrics,
                         comparison=bool(doc.get("comparison", True)), base_dir=base_dir,
-                        raw=dict(doc), noise=noise)
+                        raw=dict(doc), noise=noise, implementation=impl)
 
 
 def load_coop_scenario(path: str) -> CoopScenario:

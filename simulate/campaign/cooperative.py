@@ -11,6 +11,10 @@ joint, 1-based). Run ``(pattern, sample)`` draws from its own seed
   a value uniform in ``±fraction · max_t |u*_j(t)|``, with ``u* = E (EᵀE)⁻¹ Y_x θ`` the
   failure-free minimum-norm joint torques along the reference (true parameters).
 
+The adaptive controller is the system's generated ``CooperativeController`` (compiled C) unless
+the scenario's ``implementation`` or ``impl`` asks for the numpy oracle; the generated package
+is shipped to the workers as for the concurrent kind (:mod:`simulate.campaign.shipping`).
+
 A run **re-converged** when its estimates stayed finite, the error returned below the
 threshold after the last failure (failures closer together than the re-convergence time need
 not each be followed by one), and every object coordinate's ``max |e_l|`` over the final
@@ -33,8 +37,6 @@ from .spec import Campaign, make_specs
 
 __all__ = ["CoopContext", "coop_pattern_label", "coop_peak_torque", "cooperative_campaign",
            "draw_failures", "run_failures", "prepare"]
-
-_GAIN_KEYS = ("lam", "K", "Gamma", "Gamma_rho", "gamma", "pattern_weights")
 
 
 def coop_pattern_label(pattern, arm_joints) -> str:
@@ -76,6 +78,10 @@ class CoopContext:
         Failure-time window (s).
     fraction : float
     modes : tuple of str
+    impl : str
+        ``"generated"`` or ``"oracle"``.
+    package : str or None
+        Name of the shipped generated package (``None`` for the oracle).
     """
 
     scenario: object
@@ -84,26 +90,20 @@ class CoopContext:
     t_range: tuple
     fraction: float
     modes: tuple
+    impl: str = "generated"
+    package: Optional[str] = None
 
 
-_GAINS: dict = {}
-
-
-def _gains(sc) -> dict:
-    """The controller's default gains for ``sc`` (computed once per process and scenario)."""
-    from ..cooperative import build_coop
-
-    key = (sc.source, sc.name, repr(sorted(sc.controller.items())), sc.duration, sc.dt)
-    if key not in _GAINS:
-        ctrl = build_coop(sc, events=[]).adaptive()
-        dg = ctrl.default_gains or {}
-        _GAINS[key] = {k: dg[k] for k in _GAIN_KEYS if k in dg and k not in sc.controller}
-    return _GAINS[key]
+def _prepared(ctx: CoopContext, packages: dict):
+    from ..cooperative import prepared
+    pdir = packages.get(ctx.package) if ctx.package else None
+    return prepared(ctx.scenario, ctx.impl, pdir)
 
 
 def prepare(ctx: CoopContext, packages: dict) -> None:
-    """Compute the default gains once in this worker process."""
-    _gains(ctx.scenario)
+    """Build the run's setup and controller once in this worker process (the shipped package's
+    C library compiles here)."""
+    _prepared(ctx, packages)
 
 
 def draw_failures(ctx: CoopContext, spec) -> list:
@@ -128,11 +128,11 @@ def run_failures(ctx: CoopContext, spec, failures: list, packages: dict) -> dict
     from ..cooperative import run_pattern
 
     sc = ctx.scenario
-    sc = replace(sc, controller={**_gains(sc), **sc.controller})
     pattern = [f["actuator"] - 1 for f in failures]
     modes = {f["mode"] for f in failures}
     m = run_pattern(sc, pattern, [f["time"] for f in failures],
-                    [f["value"] for f in failures], modes.pop() if modes else "stuck")
+                    [f["value"] for f in failures], modes.pop() if modes else "stuck",
+                    ctx.impl, packages.get(ctx.package) if ctx.package else None)
     last = m["segments"][-1]["reconverge_s"] if failures else m["initial_convergence_s"]
     ok = bool(m.get("final_window_ok")) and m["finite"] and last is not None
     return {"reconverged": ok, "reconverge_s": last,
@@ -152,7 +152,8 @@ def _definition(sc) -> dict:
 def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional[float] = None,
                          t_range=None, fraction: float = 0.5, modes: Sequence[str] = ("stuck",),
                          max_patterns: Optional[int] = None,
-                         patterns: Optional[Sequence] = None) -> Campaign:
+                         patterns: Optional[Sequence] = None,
+                         impl: Optional[str] = None) -> Campaign:
     """The campaign of the cooperative controller on a scenario (built on the client).
 
     Parameters
@@ -177,6 +178,8 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
     patterns : sequence of tuple, optional
         Explicit patterns (0-based arm-major actuator indices) instead of all admissible ones;
         each must be among the controller's.
+    impl : {"generated", "oracle"}, optional
+        Overrides the scenario's ``implementation``.
 
     Raises
     ------
@@ -184,6 +187,7 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
         Bad options or a pattern the controller does not carry.
     """
     from ..cooperative import build_coop
+    from .shipping import Package
 
     if duration is not None:
         sc = replace(sc, duration=float(duration))
@@ -192,8 +196,9 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
         raise ScenarioError("<command line>", "--samples", f"{samples} is not >= 1")
     if not 0 < fraction:
         raise ScenarioError("<command line>", "--fraction", f"{fraction} is not > 0")
-    setup = build_coop(sc, events=[])
+    setup = build_coop(sc, events=[], impl=impl)
     ctrl = setup.adaptive()
+    package = Package.from_dir(setup.package_dir) if setup.package_dir else None
     admissible = [tuple(p) for p in ctrl.patterns if p]
     if patterns is not None:
         want = [tuple(sorted(int(j) for j in p)) for p in patterns]
@@ -215,21 +220,20 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
     arm_joints = tuple(int(n) for n in setup.system.arm_joints)
     labels = [coop_pattern_label(p, arm_joints) for p in admissible]
     ctx = CoopContext(sc, arm_joints, tuple(float(x) for x in peak), t_range, float(fraction),
-                      tuple(modes))
-    dg = ctrl.default_gains or {}
-    _GAINS[(sc.source, sc.name, repr(sorted(sc.controller.items())), sc.duration, sc.dt)] = {
-        k: dg[k] for k in _GAIN_KEYS if k in dg and k not in sc.controller}
+                      tuple(modes), setup.impl, package.name if package else None)
     definition = {"kind": "cooperative", "robot": sc.robot, "scenario": _definition(sc),
                   "arm_joints": list(arm_joints), "samples": int(samples), "seed": int(seed),
                   "failure_time_range_s": list(t_range), "stuck_fraction_of_peak": float(fraction),
                   "modes": list(modes), "max_patterns": max_patterns,
-                  "patterns": len(admissible), "controller_patterns": ctrl.N,
+                  "patterns": len(admissible), "controller_patterns": len(ctrl.patterns),
                   "excluded_patterns": [list(p) for p, _ in ctrl.excluded_patterns],
-                  "controller_impl": "numpy", "controller_model": setup.model_backend,
+                  "controller_impl": setup.impl, "controller_model": setup.model_backend,
+                  "package_digest": package.digest if package else None,
                   "plant": sc.plant, "peak_actuator_torque": list(ctx.peak),
                   "threshold": float(sc.metrics.get("target", 1e-3))}
     coords = ("x", "y", "phi") if setup.system.task == "planar" else (
         "x", "y", "z", "roll", "pitch", "yaw")
     return Campaign("cooperative", definition, make_specs(admissible, labels, samples, seed),
-                    draw_failures, run_failures, ctx, packages=(), coordinates=coords,
+                    draw_failures, run_failures, ctx,
+                    packages=(package,) if package else (), coordinates=coords,
                     prepare=prepare)

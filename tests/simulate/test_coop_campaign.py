@@ -33,6 +33,9 @@ def test_two_patterns_on_one_worker_reconverge(tmp_path, scenario):
     camp = cooperative_campaign(scenario, seed=3, patterns=PATTERNS, t_range=(0.2, 0.6),
                                 fraction=0.5)
     assert camp.definition["controller_patterns"] == 42
+    # the generated controller, its package shipped to the worker
+    assert camp.definition["controller_impl"] == "generated"
+    assert camp.definition["package_digest"] and camp.packages[0].name == "dual_planar3"
     assert camp.coordinates == ("x", "y", "phi")
     cluster = LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
                            dashboard_address=None)

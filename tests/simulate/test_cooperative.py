@@ -180,16 +180,18 @@ def test_measurement_noise_reaches_the_controller():
 
 def test_short_noisy_run_keeps_estimates_in_the_default_boxes():
     """1.5 s with noise on x_c, its rate and q and one stuck actuator: the measured noise is
-    seen (the run differs from the noiseless one), estimates stay inside the default boxes,
-    tracking stays within 1e-3 (the long version: benchmarks/coop_noise.py)."""
+    seen (the run differs from the noiseless one), the oracle's estimates stay inside its
+    default boxes, tracking stays within 1e-3 with either controller (the long version:
+    benchmarks/coop_noise.py)."""
     from simulate.noise import MeasurementNoise
     sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
     sc = replace(sc, duration=1.5, failures_spec=[
         {"arm": 1, "joint": 2, "time": 0.3, "mode": "stuck", "value": 4.0}])
     noisy = replace(sc, noise=MeasurementNoise(1e-5, 1e-3, 0.0, 1))
     out = {}
-    for key, s in (("clean", sc), ("noisy", noisy)):
-        setup = build_coop(s)
+    for key, s, impl in (("clean", sc, "oracle"), ("noisy", noisy, "oracle"),
+                         ("generated", noisy, "generated")):
+        setup = build_coop(s, impl=impl)
         ctrl = setup.adaptive()
         res = simulate_coop(setup, ctrl, key, lyapunov=False, window=0.5)
         out[key] = (ctrl, res)
@@ -202,3 +204,53 @@ def test_short_noisy_run_keeps_estimates_in_the_default_boxes():
     assert np.all(np.abs(ctrl.K_hat) <= ctrl.K_max + 1e-9) and ctrl.sigma > 0
     assert max(res.windows["e"][1:]) < 1e-3
     assert res.windows["rho"][-1] < ctrl.p_bounds[1].max()
+    gen = out["generated"][1]
+    assert gen.finite and max(gen.windows["e"][1:]) < 1e-3
+    assert max(gen.windows["rho"]) < ctrl.p_bounds[1].max()
+
+
+def test_generated_and_oracle_controllers_run_alike():
+    """The scenario's `implementation` picks the controller; the generated one (compiled C)
+    and the numpy oracle close the same loop to the same errors on the task-space plant,
+    whose generated model functions integrate as the numpy reference's do."""
+    sc = _scenario(duration=0.5, substeps=1, plant="task_space", failures_spec=[
+        {"arm": 1, "joint": 2, "time": 0.2, "mode": "stuck", "value": 4.0}])
+    runs = {}
+    for impl in ("generated", "oracle"):
+        setup = build_coop(sc, impl=impl)
+        assert setup.impl == impl
+        ctrl = setup.adaptive()
+        runs[impl] = (setup, ctrl, simulate_coop(setup, ctrl, impl))
+    (gs, gc, g), (os_, oc, o) = runs["generated"], runs["oracle"]
+    assert gs.package is not None and os_.package is None
+    assert gc.patterns == oc.patterns
+    assert g.V is None and o.V is not None          # V needs the oracle's ideal estimates
+    np.testing.assert_allclose(g.e, o.e, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(g.u_cmd, o.u_cmd, rtol=1e-7, atol=1e-7)
+    np.testing.assert_allclose(g.theta_norm[-1], o.theta_norm[-1], rtol=1e-8)
+    assert g.failed[-1, 1] and np.all(g.u_act[-1, 1] == 4.0)
+
+
+def test_task_space_plant_keeps_the_grasps_closed():
+    """The task-space plant integrates q with q̇ = E ẋ_c and re-solves it from x_c every
+    `reproject` ticks: between projections q stays on the closure (IK of x_c) to 1e-9 rad."""
+    from simulate.coop_plant import TaskSpacePlant
+    from simulate.integrate import rk4_step
+    s = load_system("dual_planar3")
+    model = ReferenceSystemModel(s)
+    plant = TaskSpacePlant(s, s.theta, model, reproject=1000)
+    y = plant.initial_state(s.object_pose, np.array([0.05, -0.04, 0.1]))
+    tau = np.array([1.0, -2.0, 0.5, -1.0, 2.0, 0.3])
+    for k in range(200):
+        y = plant.project(rk4_step(lambda _t, z: plant.rhs(z, tau), 0.0, y, 1e-3))
+    xc, xcd, q = plant.measure(y)
+    np.testing.assert_allclose(q, model.ik(xc, q), atol=1e-9)
+    np.testing.assert_allclose(model.E(xc, q) @ xcd, (plant.rhs(y, tau))[6:], atol=1e-12)
+    assert not np.allclose(xc, s.object_pose, atol=1e-3)        # it did move
+
+
+def test_implementation_field_is_checked(tmp_path):
+    with pytest.raises(ScenarioError, match="implementation"):
+        coop_scenario_from_dict({"robot": "dual_planar3", "implementation": "fortran"},
+                                "i.yaml")
+    assert coop_scenario_from_dict({"robot": "dual_planar3"}).implementation == "generated"
