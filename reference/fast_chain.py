@@ -38,11 +38,8 @@ def _cross(a, b):
 
 def _xb(a, b):
     """Cross products along axis 0 of broadcastable ``(3, ...)`` arrays (no ``np.cross``)."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[0] = a[1] * b[2] - a[2] * b[1]
-    out[1] = a[2] * b[0] - a[0] * b[2]
-    out[2] = a[0] * b[1] - a[1] * b[0]
-    return out
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
 
 
 def _crm_batch(v, m):
@@ -180,6 +177,15 @@ class FastChain:
         return J, Jd, poses[-1] @ ch.tool
 
     # -- dynamics and tool kinematics ------------------------------------------------------------
+    def _inertias(self, links) -> np.ndarray:
+        """Link spatial inertias ``(n, 6, 6)`` of the parameters ``links`` (the last set's are
+        kept: a simulation calls with the same true parameters throughout)."""
+        key = np.asarray(links, dtype=float).tobytes()
+        if getattr(self, "_inertia_key", None) != key:
+            self._inertia_key = key
+            self._inertia = np.array([spatial_inertia(p) for p in links])
+        return self._inertia.copy()
+
     def dynamics(self, q, qd, theta):
         """``(D, h, J, Jdot_qd, T_tool)`` at ``(q, q̇)``.
 
@@ -203,7 +209,7 @@ class FastChain:
         # pass 0 with gravity (bias forces), pass 1 without (tool acceleration at qdd = 0)
         V, A = self._forward(Xs, np.stack([qd, qd], axis=1), np.zeros((self.n, 2)),
                              np.array([1.0, 0.0]))
-        Is = np.array([spatial_inertia(p) for p in links])
+        Is = self._inertias(links)
         n = self.n
         IV = np.einsum("iab,ib->ia", Is, V[:, :, 0])
         f = np.einsum("iab,ib->ia", Is, A[:, :, 0]) + _crf_batch(V[:, :, 0].T, IV.T).T

@@ -635,11 +635,12 @@ def campaign_cli(args, sc: CoopScenario) -> int:
     from .cli import campaign_modes, run_and_report
 
     modes = campaign_modes(args)
-    for opt in ("package", "plant", "regressor"):
+    for opt in ("plant", "regressor"):
         if getattr(args, opt, None):
             raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
                                 "cooperating system (the plant is the scenario's `plant`)")
     camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
                                 max_patterns=args.max_patterns, modes=modes,
-                                fraction=args.fraction, impl=_impl_option(args))
+                                fraction=args.fraction, impl=_impl_option(args),
+                                package_dir=getattr(args, "package", None))
     return run_and_report(camp, sc.robot, args)

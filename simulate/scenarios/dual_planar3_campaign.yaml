@@ -1,17 +1,22 @@
 # Campaign scenario of the two planar3 arms holding a bar (robots/dual_planar3.yaml), used by
 # `make campaign ROBOT=dual_planar3`: each run replaces `failures` by its pattern's draws.
-# Shorter than dual_planar3_default.yaml (6 s instead of 20 s) and started on the reference so
-# that 41 runs on the closed-chain plant fit on two cores; failures fall in the first 2 s.
+# Started on the reference; failures fall in [1.2, 3.6] s (0.1-0.3 of the duration). 12 s: the
+# slowest patterns (both shoulders stuck) need about 5.5 s after their last failure, so every
+# run is back within the target before the final 2 s window (docs/campaigns.md). The task-space
+# plant, evaluated by the generated package, costs about 0.3 s per simulated second against
+# about 5 s for the closed chain (the plant of `make sim`, dual_planar3_default.yaml).
 name: dual_planar3_campaign
 robot: dual_planar3
 description: >
-  6 s at 1 kHz on the closed-chain plant, estimates 30 % off, the bar started on its reference.
-  Failure times and stuck torques are drawn per run (docs/campaigns.md). Re-converged: max |e|
-  < 1e-3 (m and rad) on every object coordinate over the last 2 s.
-duration: 6.0
+  12 s at 1 kHz on the task-space plant, estimates 30 % off, the bar started on its reference,
+  the generated controller. Failure times and stuck torques are drawn per run
+  (docs/campaigns.md). Re-converged: max |e| < 1e-3 (m and rad) on every object coordinate over
+  the last 2 s.
+duration: 12.0
 control_rate: 1000      # Hz
 substeps: 1             # one RK4 step per control period
-plant: closed_chain
+plant: task_space
+implementation: generated
 controller:
   max_failures: 3
   cond_max: 1000.0
