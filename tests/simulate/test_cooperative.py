@@ -185,7 +185,7 @@ def test_short_noisy_run_keeps_estimates_in_the_default_boxes():
     benchmarks/coop_noise.py)."""
     from simulate.noise import MeasurementNoise
     sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
-    sc = replace(sc, duration=1.5, failures_spec=[
+    sc = replace(sc, duration=1.5, plant="closed_chain", failures_spec=[
         {"arm": 1, "joint": 2, "time": 0.3, "mode": "stuck", "value": 4.0}])
     noisy = replace(sc, noise=MeasurementNoise(1e-5, 1e-3, 0.0, 1))
     out = {}
