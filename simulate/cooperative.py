@@ -540,8 +540,9 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     thr = float(mc.get("threshold", 1e-3))
     window = float(mc.get("final_window", 2.0))
     target = float(mc.get("target", 1e-3))
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     adaptive = simulate_coop(setup, ctrl, "adaptive", progress=progress)
+    cpu = {"adaptive": time.process_time() - c1}
     results = {"adaptive": adaptive}
     info = controller_summary(ctrl)
     doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
@@ -556,14 +557,16 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
            "adaptive": coop_metrics(adaptive, thr, window, target),
            "runtime_s": {"setup": t_setup, "adaptive": time.perf_counter() - t1}}
     if sc.comparison:
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         fixed = simulate_coop(setup, setup.fixed(ctrl), "fixed", lyapunov=False,
                               progress=progress)
         doc["runtime_s"]["fixed"] = time.perf_counter() - t2
+        cpu["fixed"] = time.process_time() - c2
         doc["fixed"] = coop_metrics(fixed, thr, window, target)
         results["fixed"] = fixed
     doc["ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in doc["runtime_s"].items()
                                  if k != "setup"}
+    doc["cpu_ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in cpu.items()}
     os.makedirs(out_dir, exist_ok=True)
     files = []
     if plots:
@@ -597,7 +600,9 @@ def coop_summary(doc: dict) -> str:
     lines.append(f"target max|e| < {a['final_window']['target']} in the last {w:g} s: "
                  f"{'met' if a.get('final_window_ok') else 'NOT met'}; estimates "
                  f"{'finite' if a['finite'] else 'NOT finite'}")
-    lines.append("runtime: " + ", ".join(f"{k} {v:.1f} s" for k, v in doc["runtime_s"].items()))
+    lines.append("runtime: " + ", ".join(f"{k} {v:.1f} s" for k, v in doc["runtime_s"].items())
+                 + "; CPU per simulated s: " + ", ".join(
+                     f"{k} {v:.0f} ms" for k, v in doc.get("cpu_ms_per_simulated_s", {}).items()))
     return "\n".join(lines)
 
 
