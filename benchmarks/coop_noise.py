@@ -1,7 +1,7 @@
 """``make noise-coop``: the cooperative controller under measurement noise, defaults, options off.
 
 ``python -m benchmarks.coop_noise [--duration S] [--window S] [--levels Q ...] [--plant P]
-[--controller C] [--jobs J] [--json FILE]``: dual_planar3
+[--controller C] [--options O ...] [--jobs J] [--json FILE]``: dual_planar3
 (``simulate/scenarios/dual_planar3_campaign.yaml``: started on the reference, the generated
 controller), noise on ``x_c``, ``ẋ_c`` and ``q`` (docs/cooperative.md, "Bounded estimates under
 noise") at each level ``Q`` (m, rad on ``x_c`` and ``q``) with the matching rate noise
@@ -88,11 +88,14 @@ def main(argv=None) -> int:
                    help="std of x_c and q (m, rad); the rate noise is 100 Q [1e-5]")
     p.add_argument("--plant", default="task_space", choices=("closed_chain", "task_space"))
     p.add_argument("--controller", default="generated", choices=("generated", "oracle"))
+    p.add_argument("--options", nargs="+", default=("defaults", "off"),
+                   choices=("defaults", "off"), help="which runs per level [defaults off]")
     p.add_argument("--jobs", type=int, default=1, help="runs at once [1]")
     p.add_argument("--json", help="also write the figures to this file")
     a = p.parse_args(argv)
     args = [(a.duration, a.window, q, RATE_PER_POSITION * q, off, a.plant, 1, SCENARIO,
-             a.controller) for q in a.levels for off in (False, True)]
+             a.controller) for q in a.levels for off in (False, True)
+            if ("off" if off else "defaults") in a.options]
     if a.jobs > 1:
         with ProcessPoolExecutor(a.jobs) as pool:
             runs = list(pool.map(noisy_run, *zip(*args)))
