@@ -14,6 +14,8 @@ plots         PNG figures
 scenario      scenario YAML schema and checks
 runner        one scenario end to end
 campaign      failure campaigns on Dask: every admissible pattern, results store, report
+cooperative   closed-loop runs of cooperating arms (coop_scenario, coop_plant, coop_plots)
+coop_package  the generated package of a cooperating system, found or generated into a cache
 cli           ``python -m simulate run|campaign ROBOT``
 """
 
