@@ -49,7 +49,7 @@ from .coop_plant import PLANTS, CoopFailure
 from .errors import ScenarioError
 from .failures import FAILURE_MODES
 from .noise import MeasurementNoise
-from .scenario import mapping_field, positive_number
+from .scenario import failures_field, mapping_field, noise_field, positive_number
 
 __all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
 
@@ -186,23 +186,13 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
         if key not in ("threshold", "final_window", "target"):
             raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
         positive_number(metrics, key, None, source, "metrics.")
-    failures = doc.get("failures") or []
-    if not isinstance(failures, list):
-        raise ScenarioError(source, "failures", "expected a list of failure events")
+    failures = failures_field(doc, source)
     impl = doc.get("implementation", "generated")
     if impl not in ("generated", "oracle"):
         raise ScenarioError(source, "implementation",
                             f"{impl!r} is not one of ('generated', 'oracle')")
     ie = doc.get("initial_error")
-    noise = mapping_field(doc, "noise", source)
-    bad = set(noise) - {"q", "qd", "quantum", "seed"}
-    if bad:
-        raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
-                            "unknown noise option (expected q, qd, quantum, seed)")
-    try:
-        noise = MeasurementNoise(**noise) if noise else None
-    except (TypeError, ValueError) as exc:
-        raise ScenarioError(source, "noise", str(exc)) from exc
+    noise = noise_field(doc, source)
     return CoopScenario(name=str(name), robot=robot, source=source,
                         duration=positive_number(doc, "duration", 10.0, source), dt=1.0 / rate,
                         substeps=sub, plant=plant, controller=ctrl,

@@ -138,6 +138,28 @@ def mapping_field(doc, key, source) -> dict:
     return dict(val)
 
 
+def failures_field(doc, source) -> list:
+    """The scenario's ``failures`` list (empty when absent), unparsed."""
+    failures = doc.get("failures") or []
+    if not isinstance(failures, list):
+        raise ScenarioError(source, "failures", "expected a list of failure events")
+    return failures
+
+
+def noise_field(doc, source) -> Optional[MeasurementNoise]:
+    """The scenario's ``noise: {q, qd, quantum, seed}`` as a :class:`MeasurementNoise`, or
+    ``None`` when absent."""
+    noise = mapping_field(doc, "noise", source)
+    bad = set(noise) - {"q", "qd", "quantum", "seed"}
+    if bad:
+        raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
+                            "unknown noise option (expected q, qd, quantum, seed)")
+    try:
+        return MeasurementNoise(**noise) if noise else None
+    except (TypeError, ValueError) as exc:
+        raise ScenarioError(source, "noise", str(exc)) from exc
+
+
 def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Scenario:
     """Check a scenario mapping and return a :class:`Scenario`.
 
@@ -186,19 +208,9 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
         if key not in ("plant", "regressor") or val not in BACKENDS:
             raise ScenarioError(source, f"backends.{key}",
                                 f"{val!r}: expected plant/regressor in {BACKENDS}")
-    failures = doc.get("failures") or []
-    if not isinstance(failures, list):
-        raise ScenarioError(source, "failures", "expected a list of failure events")
+    failures = failures_field(doc, source)
     ie = doc.get("initial_error")
-    noise = mapping_field(doc, "noise", source)
-    bad = set(noise) - {"q", "qd", "quantum", "seed"}
-    if bad:
-        raise ScenarioError(source, f"noise.{sorted(bad)[0]}",
-                            "unknown noise option (expected q, qd, quantum, seed)")
-    try:
-        noise = MeasurementNoise(**noise) if noise else None
-    except (TypeError, ValueError) as exc:
-        raise ScenarioError(source, "noise", str(exc)) from exc
+    noise = noise_field(doc, source)
     return Scenario(name=str(name), robot=robot, source=source,
                     duration=positive_number(doc, "duration", 10.0, source), dt=1.0 / rate,
                     substeps=sub, controller=ctrl,
