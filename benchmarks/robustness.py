@@ -4,16 +4,15 @@
 [--duration 30] [--options defaults]`` prints, per robot, the worst final error without and
 with failures, the number of diverged runs, the peak torque and the largest estimates of the
 sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
-3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults no-delay off step-0.2]`` prints
-the per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels, with the
-defaults, without the delayed velocity error in ``vd`` (``no-delay``), with every robustness
-option off (``off``) and with the step-ratio cap at 0.2 instead of 0.4 (``step-0.2``), the
-sets of :data:`OPTIONS`. Figures only, never pass/fail. Robots with one actuator per joint
-(panda) are simulated with two per joint, a stated simulation assumption
-(docs/controller_defaults.md). The closed loop runs in C (:mod:`simulate.fastloop`,
-``--backend c``, the default when a compiler is there) or in Python (``--backend python``,
-100 times slower or more); the noise run ends with the table of docs/controller_defaults.md
-and the time per simulated step.
+3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
+per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
+option sets of :data:`OPTIONS` (``no-delay`` also available). Figures only, never pass/fail.
+Robots with one actuator per joint (panda) are simulated with two per joint, a stated
+simulation assumption (docs/controller_defaults.md). The closed loop runs in C
+(:mod:`simulate.fastloop`, ``--backend c``, the default when a compiler is there) or in
+Python (``--backend python``, 100 times slower or more); the noise run ends with the table of
+docs/controller_defaults.md and the time per simulated step. Run times: the sweep about a
+minute per robot in C; the noise benchmark about 10 minutes.
 """
 
 from __future__ import annotations

@@ -215,6 +215,25 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
     return rows
 
 
+def _feasible_stuck(robot, acts, traj, horizon: float) -> FailureEvent:
+    """One actuator stuck at 0.3 times its joint's peak gravity torque from 2 s, on the joint
+    of largest gravity torque among those whose other actuators can still carry the
+    reference's torque plus the stuck one within 90 % of their effort limits (sampled every
+    50 ms over ``horizon`` s; every joint with two or more actuators when none has limits)."""
+    g = peak_gravity(robot)
+    _, _, effort = robot_limits(robot.name, robot.n)
+    ts = np.arange(0.0, horizon, 0.05)
+    tau = np.array([robot.regressor(*(lambda r: (r[0], r[1], r[1], r[2]))(traj(t)))
+                    @ robot.theta_nominal for t in ts])
+    m = np.asarray(acts)
+    need = np.max(np.abs(tau) + 0.3 * g, axis=0)
+    ok = (m >= 2) & ~(np.isfinite(effort) & (need > 0.9 * (m - 1) * effort))
+    if not ok.any():
+        ok = m >= 2
+    i = int(np.argmax(np.where(ok, g, -1.0)))
+    return FailureEvent(joint=i + 1, actuator=1, time=2.0, mode="stuck", value=float(0.3 * g[i]))
+
+
 def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: float = 600.0,
              dt: float = 1e-3, failures=None, actuators=None, substeps: int = 1,
              make_controller: Optional[Callable] = None, seed: int = 0,
@@ -229,8 +248,9 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
     duration, window : float
         Run length and window length (s).
     failures : list of FailureEvent, optional
-        Default: one stuck actuator on the joint of largest gravity torque at 2 s, stuck at
-        0.3 times that torque.
+        Default: one stuck actuator at 2 s, stuck at 0.3 times its joint's peak gravity
+        torque, on the joint of largest gravity torque whose other actuators can carry the
+        reference's torque with it within their effort limits (:func:`_feasible_stuck`).
     make_controller, options, backend, package
         As for :func:`sweep`.
     progress : callable, optional
@@ -250,12 +270,9 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
     robot = dataclasses.replace(robot, actuators=acts)
     options = dict(options or {})
     backend = _backend(backend, robot, make_controller)
-    if failures is None:
-        g = peak_gravity(robot)
-        i = int(np.argmax(np.where(np.asarray(acts) >= 2, g, -1.0)))
-        failures = [FailureEvent(joint=i + 1, actuator=1, time=2.0, mode="stuck",
-                                 value=float(0.3 * g[i]))]
     traj = random_reference(robot, np.random.default_rng(seed))
+    if failures is None:
+        failures = [_feasible_stuck(robot, acts, traj, min(duration, 600.0))]
     theta0 = 0.7 * robot.theta_nominal
     if backend == "c":
         package = package or fastloop.package_for(robot.name, acts)
