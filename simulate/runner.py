@@ -46,8 +46,9 @@ class RunSetup:
     x0 : (2n,) ndarray
     gains : dict
         Controller gains and options: the robot's defaults at the scenario's rate
-        (:func:`simulate.gains.robot_defaults`, docs/controller_defaults.md) with the
-        scenario's ``controller`` keys overriding them.
+        (:func:`simulate.gains.robot_defaults`, docs/controller_defaults.md; told the rate
+        noise of the scenario's ``noise`` section) with the scenario's ``controller`` keys
+        overriding them.
     """
 
     scenario: Scenario
@@ -167,7 +168,8 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             raise ScenarioError(sc.source, "initial_error",
                                 f"has {err.size} entries, the robot has {robot.n} joints")
         q0 = q0 + err
-    gains = robot_defaults(robot, sc.dt)
+    gains = robot_defaults(robot, sc.dt,
+                           velocity_noise=sc.noise.qd if sc.noise is not None else 0.0)
     gains.pop("rule")
     gains.update(sc.controller)
     return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
