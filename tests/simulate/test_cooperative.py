@@ -212,14 +212,22 @@ def test_short_noisy_run_keeps_estimates_in_the_default_boxes():
 def test_generated_and_oracle_controllers_run_alike():
     """The scenario's `implementation` picks the controller; the generated one (compiled C)
     and the numpy oracle close the same loop to the same errors on the task-space plant,
-    whose generated model functions integrate as the numpy reference's do."""
+    whose generated model functions integrate as the numpy reference's do. The oracle is given
+    the generated controller's base columns and map, the parameterisation the generated one
+    runs on."""
     sc = _scenario(duration=0.5, substeps=1, plant="task_space", failures_spec=[
         {"arm": 1, "joint": 2, "time": 0.2, "mode": "stuck", "value": 4.0}])
+    from reference.cooperative_controller import NumpyCooperativeController
     runs = {}
     for impl in ("generated", "oracle"):
         setup = build_coop(sc, impl=impl)
         assert setup.impl == impl
         ctrl = setup.adaptive()
+        if impl == "oracle":  # on the generated controller's base parameters (data only)
+            gen = runs["generated"][1]
+            assert ctrl.base_columns is None  # the scenario's oracle: standard parameters
+            ctrl = NumpyCooperativeController(setup.model, base_columns=gen.base_columns,
+                                              base_map=gen.base_map, **setup._controller_kw())
         runs[impl] = (setup, ctrl, simulate_coop(setup, ctrl, impl))
     (gs, gc, g), (os_, oc, o) = runs["generated"], runs["oracle"]
     assert gs.package is not None and os_.package is None
