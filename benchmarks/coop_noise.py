@@ -29,13 +29,16 @@ from dataclasses import replace
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, "simulate", "scenarios", "dual_planar3_campaign.yaml")
-OFF = {"sigma": 0.0, "theta_bounds": None, "p_bounds": None}
+#: Option sets besides the defaults: ``off`` (σ-modification and projection boxes off; the
+#: delayed velocity error stays) and ``no-delay`` (``vd_delay = 0``, the rest the defaults).
+OPTIONS = {"defaults": {}, "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None},
+           "no-delay": {"vd_delay": 0.0}}
 KEYS = ("theta", "rho", "K", "theta_drift", "K_drift", "e")
 #: Rate noise per unit of position noise (1/s).
 RATE_PER_POSITION = 100.0
 
 
-def noisy_run(duration: float, window: float, q: float, qd: float, off: bool,
+def noisy_run(duration: float, window: float, q: float, qd: float, options: str,
               plant: str = "task_space", seed: int = 1, scenario: str = SCENARIO,
               impl: str = "generated") -> dict:
     """One run; ``{"options", "noise", "windows", "finite", "wall_s", "sigma", ...}``
@@ -46,7 +49,7 @@ def noisy_run(duration: float, window: float, q: float, qd: float, off: bool,
     from simulate.noise import MeasurementNoise
 
     sc = load_coop_scenario(scenario)
-    ctrl = {**sc.controller, **(OFF if off else {})}
+    ctrl = {**sc.controller, **OPTIONS[options]}
     sc = replace(sc, duration=float(duration), plant=plant, controller=ctrl,
                  noise=MeasurementNoise(q, qd, 0.0, seed))
     setup = build_coop(sc, events=[], impl=impl, progress=False)
@@ -56,10 +59,11 @@ def noisy_run(duration: float, window: float, q: float, qd: float, off: bool,
     t0 = time.perf_counter()
     res = simulate_coop(setup, c, "noise", lyapunov=False, window=window, estimate_every=10)
     wall = time.perf_counter() - t0
-    return {"options": "off" if off else "defaults", "noise": [q, qd], "windows": res.windows,
+    return {"options": options, "noise": [q, qd], "windows": res.windows,
             "finite": bool(res.finite), "wall_s": wall,
             "ms_per_simulated_s": 1e3 * wall / duration, "plant": plant, "controller": impl,
-            "sigma": float(getattr(c, "sigma", float("nan"))), "stuck_Nm": 0.3 * float(peak[1])}
+            "sigma": float(getattr(c, "sigma", float("nan"))),
+            "vd_delay": float(getattr(c, "vd_delay", float("nan"))), "stuck_Nm": 0.3 * float(peak[1])}
 
 
 def _fmt(xs) -> str:
@@ -73,8 +77,9 @@ def table(runs) -> str:
     lines = ["| noise q / qd | options | " + " | ".join(c for _, c in cols) + " |",
              "|---|---|" + "---|" * len(cols)]
     for r in runs:
-        opt = (f"defaults (σ = {r['sigma']:.2g}, boxes)" if r["options"] == "defaults"
-               else "off")
+        opt = {"defaults": f"defaults (σ = {r['sigma']:.2g}, boxes, vd_delay 1)",
+               "no-delay": f"vd_delay 0 (σ = {r['sigma']:.2g}, boxes)",
+               "off": "σ 0, no boxes, vd_delay 1"}[r["options"]]
         lines.append(f"| {r['noise'][0]:g} / {r['noise'][1]:g} | {opt} | "
                      + " | ".join(_fmt(r["windows"][k]) for k, _ in cols) + " |")
     return "\n".join(lines)
@@ -89,13 +94,12 @@ def main(argv=None) -> int:
     p.add_argument("--plant", default="task_space", choices=("closed_chain", "task_space"))
     p.add_argument("--controller", default="generated", choices=("generated", "oracle"))
     p.add_argument("--options", nargs="+", default=("defaults", "off"),
-                   choices=("defaults", "off"), help="which runs per level [defaults off]")
+                   choices=tuple(OPTIONS), help="which runs per level [defaults off]")
     p.add_argument("--jobs", type=int, default=1, help="runs at once [1]")
     p.add_argument("--json", help="also write the figures to this file")
     a = p.parse_args(argv)
-    args = [(a.duration, a.window, q, RATE_PER_POSITION * q, off, a.plant, 1, SCENARIO,
-             a.controller) for q in a.levels for off in (False, True)
-            if ("off" if off else "defaults") in a.options]
+    args = [(a.duration, a.window, q, RATE_PER_POSITION * q, o, a.plant, 1, SCENARIO,
+             a.controller) for q in a.levels for o in OPTIONS if o in a.options]
     if a.jobs > 1:
         with ProcessPoolExecutor(a.jobs) as pool:
             runs = list(pool.map(noisy_run, *zip(*args)))

@@ -112,6 +112,9 @@ PARAMETERS = (
                  "N m | N", _INF, "positive", "saturate", _INF),
     LawParameter("cond_max", "scalar", "online guard: bound on cond(Ebar_k^T Ebar_k)", "1",
                  1e3, "positive"),
+    LawParameter("vd_delay", "scalar",
+                 "weight of the last step's velocity error in vd (0: off, 1: delayed)", "1",
+                 1.0, "nonnegative", off=0.0),
     LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
 )
 
@@ -125,7 +128,8 @@ SIGNALS = (("xc", "task", "measured object pose", "m | rad"),
 #: Estimates: ``(name, letters, meaning)``.
 STATE = (("theta_hat", "jkp", "parameter estimates of actuator j in pattern block k"),
          ("rho_hat", "jki", "failure-torque estimates of actuator j in block k"),
-         ("K_hat", "jkc", "feedback gains of actuator j in block k"))
+         ("K_hat", "jkc", "feedback gains of actuator j in block k"),
+         ("ed_last", "c", "velocity error xcd - xcd_ref of the last step (m/s | rad/s)"))
 #: Results: ``(name, letters, meaning)``.
 OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
            ("theta_next", "jkp", "theta_hat after one Euler step, projected"),
@@ -140,19 +144,20 @@ LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
     "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
     "sigma": "", "deadzone": "", "theta_min": "p", "theta_max": "p", "p_min": "i",
-    "p_max": "i", "K_max": "", "u_max": "j", "dt": "",
-    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc",
+    "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
+    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
     "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",
     # kernel outputs
-    "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j", "u": "j",
+    "ed": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j", "u": "j",
     "PY": "jkp", "PE": "jki", "dtheta": "jkp", "drho": "jki", "dK": "jkc",
     "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
     "u_th": "jkp", "u_rho": "jki", "u_K": "jkc",
 }
 
 #: What one discrete step keeps: ``{output: state or result}``.
-STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat"}
+STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat",
+        "ed": "ed_last"}
 #: What the continuous-time right-hand side returns (the state is not changed).
 RHS = ("u", "dtheta", "drho", "dK")
 #: Outputs the glue reads after the kernel that computes them (kept in arrays).
@@ -162,10 +167,15 @@ INTERMEDIATE = (("r", "c"), ("v", "c"), ("vd", "c"), ("sa", "j"), ("u_raw", "j")
 def _kernels() -> tuple:
     s = {name: sym(name) for name in LETTERS}
     e = s["xc"] - s["xc_ref"]
-    ed = s["xcd"] - s["xcd_ref"]
-    task = Kernel("c", (("r", ed + s["lam"] * e, ""),
+    ed = s["ed"]
+    # delayed velocity error in vd (docs/cooperative.md, "Bounded estimates under noise"):
+    # vd_delay = 1 uses the last step's e_dot, whose noise is independent of this step's r;
+    # 0 is the law as written (the term vanishes)
+    task = Kernel("c", (("ed", s["xcd"] - s["xcd_ref"], ""),
+                        ("r", ed + s["lam"] * e, ""),
                         ("v", s["xcd_ref"] - s["lam"] * e, ""),
-                        ("vd", s["xcdd_ref"] - s["lam"] * ed, "")))
+                        ("vd", s["xcdd_ref"] - s["lam"] * (ed + s["vd_delay"]
+                                                          * (s["ed_last"] - ed)), "")))
     # s_j = E_(j) r, then the dead-zone: no adaptation while max |r_c| < deadzone (the
     # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)
     actuator = Kernel("j", (("s", s["E_j"] * s["r"], "c"),

@@ -24,6 +24,10 @@ default with the sizes of :func:`reference.cooperative_gains.default_robustness`
 (``theta_bounds=None``, ``p_bounds=None``, ``sigma=0`` turn them off); the box
 ``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
 ``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``.
+Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
+``v̇_x = xcdd_ref - λ (ė + w (ė_last - ė))`` takes the velocity error ``ė_last`` of the last
+:meth:`step` (0 before the first), whose measurement noise is independent of the current ``r``
+(docs/cooperative.md, "Bounded estimates under noise"); ``w = 0`` is the law as written.
 Discrete time (:meth:`step`): command from the current estimates, then one
 forward-Euler step of the update laws with the same ``E``, ``Y_x`` and ``r``; :meth:`rhs` is the
 continuous-time right-hand side.
@@ -192,6 +196,9 @@ class NumpyCooperativeController:
     deadzone : float
     u_max : float or (nm,) array_like, optional
         Command saturation (N m).
+    vd_delay : float
+        Weight ``w >= 0`` of the last step's velocity error in ``v̇_x`` (1, the default: the
+        last step's ``ė``; 0: off).
     base_columns : sequence of int, optional
         Run on the base parameters: the independent columns of ``Y_x`` (with ``base_map``).
         ``Gamma`` and ``theta_bounds`` are then in base coordinates (``p_b``), the default box
@@ -206,8 +213,8 @@ class NumpyCooperativeController:
                  reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
-                 sigma="auto", deadzone: float = 0.0, u_max=None, base_columns=None,
-                 base_map=None):
+                 sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
+                 base_columns=None, base_map=None):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
         self.nm = nm = int(model.N_JOINTS)
@@ -288,6 +295,9 @@ class NumpyCooperativeController:
         self.K_max = None if K_max is None else float(K_max) * self.K
         self.sigma = float(sigma)
         self.deadzone = float(deadzone)
+        if not float(vd_delay) >= 0:
+            raise ValueError(f"vd_delay = {vd_delay!r} must be non-negative")
+        self.vd_delay = float(vd_delay)
         self.u_max = None if u_max is None else np.broadcast_to(
             np.asarray(u_max, dtype=float), (nm,)).copy()
         self.guarded = np.zeros(N, dtype=bool)
@@ -303,6 +313,7 @@ class NumpyCooperativeController:
         self._K = np.zeros((nm, N, n_c))
         self._K[:, 0, :] = self.K
         self._K0 = self._K.copy()
+        self._ed_last = np.zeros(n_c)
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -333,6 +344,9 @@ class NumpyCooperativeController:
     # -- evaluation -----------------------------------------------------------------------------
     def _evaluate(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
         e, ed, r, vx, vxd = task_errors(self.lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref)
+        if self.vd_delay:
+            vxd = vxd - self.lam * self.vd_delay * (self._ed_last - ed)
+        self._ed = ed
         E = np.asarray(self.model.E(xc, q), dtype=float).reshape(self.nm, self.n_c)
         Y = np.asarray(self.model.task_regressor(xc, xcd, q, vx, vxd), dtype=float)
         if self.base_columns is not None:
@@ -399,6 +413,7 @@ class NumpyCooperativeController:
         self._theta += self.dt * th
         self._rho += self.dt * rh
         self._K += self.dt * kd
+        self._ed_last = self._ed
         if self.theta_bounds is not None:
             np.clip(self._theta, *self.theta_bounds, out=self._theta)
         if self.p_bounds is not None:

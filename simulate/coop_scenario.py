@@ -14,6 +14,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       K: [..]  Gamma: ..  Gamma_rho: ..  gamma: ..
       max_failures: 3  cond_max: 1000  K_max: 4
       theta_bounds: null  p_bounds: null  sigma: 0  deadzone: 0  u_max: null
+      vd_delay: 1                #   last tick's velocity error in the regressor (0: off)
     true_parameters: {scale: 1.0}              # or values: [...]
     initial_estimate: {scale: 0.7}             # or random: 0.3, seed: 1, or values
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases}   # of x_c (n_c rows)
@@ -57,7 +58,8 @@ _TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", 
         "controller", "true_parameters", "initial_estimate", "trajectory", "initial_error",
         "failures", "metrics", "comparison", "noise", "implementation"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
-               "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights"}
+               "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights",
+               "vd_delay"}
 
 
 @dataclass

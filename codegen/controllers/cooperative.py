@@ -43,8 +43,9 @@ _C_ACCESS = {
     "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
     "sigma": "g_sigma", "deadzone": "g_deadzone", "theta_min": "g->theta_min[p]",
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
-    "K_max": "g_K_max", "u_max": "g->u_max[j]", "dt": "g_dt",
+    "K_max": "g_K_max", "u_max": "g->u_max[j]", "vd_delay": "g_vd_delay", "dt": "g_dt",
     "theta_hat": "th[b * NP + p]", "rho_hat": "rh[b * NA + i]", "K_hat": "kh[b * NC + c]",
+    "ed_last": "s->ed_last[c]",
     "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Yr[c * NP + p]", "rmax": "rmax",
     "P": "P[j * NC + c]", "w": "wk", "first": "first",
     "r": "r[c]", "v": "v[c]", "vd": "vd[c]", "sa": "sa[j]", "u_raw": "u_raw[j]",
@@ -65,7 +66,8 @@ _SIZES = {"task": ("NC", "c"), "actuator": ("NA", "j"), "act_param": ("NA * NP",
 def _stores(law, mode: str) -> dict:
     """``{output: C lvalue symbol}`` of a mode (what its kernels must write)."""
     if mode == "step":
-        targets = {"theta_hat": "theta_hat", "rho_hat": "rho_hat", "K_hat": "K_hat", "u": "u"}
+        targets = {"theta_hat": "theta_hat", "rho_hat": "rho_hat", "K_hat": "K_hat", "u": "u",
+                   "ed_last": "ed_last"}
         stores = {o: targets[t] for o, t in law.step.items()}
     else:
         stores = {o: o for o in law.rhs}

@@ -94,6 +94,9 @@ class CooperativeController:
         σ-modification; ``"auto"`` (default): the rule's size; 0: off.
     deadzone : float
     u_max : float or (nm,) array_like, optional
+    vd_delay : float
+        Weight of the last step's velocity error in the regressor's ``v̇_x`` (1, the default:
+        the last step's ``ė``, whose noise is independent of the current ``r``; 0: off).
 
     Notes
     -----
@@ -115,7 +118,7 @@ class CooperativeController:
                  dt: float = 1e-3, max_failures=None, patterns=None, pattern_weights=None,
                  reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
-                 sigma="auto", deadzone: float = 0.0, u_max=None):
+                 sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0):
         base = __name__.rpartition(".")[0]
         pkg = sys.modules[base]
         pat = importlib.import_module(base + ".patterns")
@@ -170,7 +173,7 @@ class CooperativeController:
                              ("sigma", sigma)))
         if K_max is not None and not float(K_max) >= 1.0:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
-        for name, x in (("sigma", sigma), ("deadzone", deadzone)):
+        for name, x in (("sigma", sigma), ("deadzone", deadzone), ("vd_delay", vd_delay)):
             if not float(x) >= 0:
                 raise ValueError(f"{name} = {x!r} must be non-negative")
         inf = np.inf
@@ -189,7 +192,7 @@ class CooperativeController:
             "K_max": inf if K_max is None else float(K_max),
             "u_max": (np.full(nm, inf) if u_max is None else
                       _gain(u_max, (1, nm), "u_max")[0]),
-            "cond_max": self.cond_max, "dt": self.dt}
+            "cond_max": self.cond_max, "vd_delay": float(vd_delay), "dt": self.dt}
         self._values = values
         for name, v in values.items():
             setattr(self, name, v)
@@ -233,7 +236,7 @@ class CooperativeController:
             _fields_ = [("g", Gains), ("n_patterns", ctypes.c_int), ("guarded", ctypes.c_int),
                         ("boxed", ctypes.c_int), ("theta_hat", pd), ("rho_hat", pd),
                         ("K_hat", pd), ("h", pd),
-                        ("w", pd)]
+                        ("w", pd), ("ed_last", d * cfg["n_c"])]
 
         self._State = State
         self._state = State()
@@ -246,6 +249,7 @@ class CooperativeController:
             size = int(np.prod(shape))
             self._views[name] = self._store[a:a + size].reshape(shape)
             a += size
+        self._views["ed_last"] = np.ctypeslib.as_array(self._state.ed_last)
 
     def reset(self) -> None:
         """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, others 0)."""
@@ -283,6 +287,7 @@ class CooperativeController:
         v["K_hat"][:, 0, :] = self.K
         v["h"][:] = self.masks
         v["w"][:] = self.pattern_weights
+        v["ed_last"][:] = 0.0
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -366,7 +371,7 @@ class CooperativeController:
         """The law's outputs at the current state by the numpy kernels (fallback)."""
         pkg = self._pkg
         ns = {"numpy": np, "_al": _al, **dict(zip(_SIGNALS, sig)), **self._values}
-        for name in ("theta_hat", "rho_hat", "K_hat"):
+        for name in ("theta_hat", "rho_hat", "K_hat", "ed_last"):
             ns[name] = self._views[name].copy()
         ns["w"] = self.pattern_weights
         ns["first"] = (np.arange(self.N) == 0).astype(float)

@@ -94,7 +94,8 @@ def _options(ref_model, p):
                 max_failures=3, xc0=ref_model.system.object_pose,
                 cond_max=_cond_max(ref_model), theta_bounds=(-1e-3, 30.0),
                 p_bounds=(-np.full(6, 0.02), np.full(6, 0.03)), K_max=1.5, sigma=0.2,
-                deadzone=0.02, u_max=np.array([30.0, 20.0, 10.0, 30.0, 20.0, 10.0]))
+                deadzone=0.02, u_max=np.array([30.0, 20.0, 10.0, 30.0, 20.0, 10.0]),
+                vd_delay=0.6)
 
 
 def _states(ref_model, steps, seed=11):
@@ -292,13 +293,47 @@ def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
 def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
     """The loops specialised for the options off (no boxes, leakage, dead-zone, saturation)."""
     c, o = _pair(pkg, ref_model, theta_bounds=None, p_bounds=None, sigma=0.0, deadzone=0.0,
-                 u_max=None, K_max=None)
+                 u_max=None, K_max=None, vd_delay=0.0)
     _step_for_step(c, o, ref_model, steps=10, acting=False)
     xc, xcd, q, ref = next(_states(ref_model, 1, seed=6))
     u, *rates = c.rhs(xc, xcd, q, *ref)
     _close(u, o.command(xc, xcd, q, *ref))
     for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
         _close(a, b)
+
+
+@pytest.mark.skipif(CC is None, reason="no C compiler")
+@pytest.mark.parametrize("delay", [0.0, 1.0])
+def test_c_matches_the_oracle_with_and_without_the_delayed_velocity_error(pkg, ref_model,
+                                                                          delay):
+    """``vd_delay`` at 1 (the default) and 0 (off): C and oracle step for step, and the rhs
+    after some steps (which reads the last step's velocity error kept in the state)."""
+    c, o = _pair(pkg, ref_model, vd_delay=delay)
+    assert c.vd_delay == o.vd_delay == delay
+    _step_for_step(c, o, ref_model, steps=10)
+    xc, xcd, q, ref = next(_states(ref_model, 1, seed=12))
+    u, *rates = c.rhs(xc, xcd, q, *ref)
+    _close(u, o.command(xc, xcd, q, *ref))
+    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
+        _close(a, b)
+    c.reset()
+    o.reset()
+    _step_for_step(c, o, ref_model, steps=3, acting=False)   # reset clears the kept error
+
+
+def test_delayed_velocity_error_is_on_by_default_and_changes_the_estimates(pkg, ref_model):
+    """The package's default is ``vd_delay = 1``; with it the estimates after two steps differ
+    from those with the option off (the option reaches the compiled loops)."""
+    opts = _options(ref_model, len(pkg.BASE_PARAM_NAMES))
+    opts.pop("vd_delay")
+    on, off = pkg.CooperativeController(**opts), pkg.CooperativeController(**opts,
+                                                                            vd_delay=0.0)
+    assert on.vd_delay == 1.0
+    states = list(_states(ref_model, 3, seed=5))[1:]
+    for xc, xcd, q, ref in states:
+        on.step(xc, xcd, q, *ref)
+        off.step(xc, xcd, q, *ref)
+    assert np.max(np.abs(on.theta_hat - off.theta_hat)) > 1e-9
 
 
 def test_theta0_standard_or_base(pkg, ref_model):

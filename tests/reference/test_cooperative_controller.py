@@ -12,8 +12,9 @@ from reference.cooperative_controller import NumpyCooperativeController
 from tests.reference.toy_system import ToySystem
 
 
-#: The update law without the default projection and leakage (docs/cooperative.md).
-BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None)
+#: The update law without the default projection, leakage and delayed velocity error
+#: (docs/cooperative.md).
+BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0)
 
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
@@ -78,6 +79,46 @@ def test_blockwise_equals_dense_matrices():
     u = ctrl.step(xc, xcd, q, xr, xrd, xrdd)
     np.testing.assert_allclose(u, u_d, rtol=1e-12, atol=1e-10)
     np.testing.assert_allclose(ctrl.theta_hat, before + 1e-3 * th, rtol=1e-13, atol=1e-13)
+
+
+@pytest.mark.parametrize("delay", [1.0, 0.4])
+def test_delayed_velocity_error_is_a_shift_of_the_reference_acceleration(delay):
+    """``vd_delay = w``: ``v̇_x = xcdd_ref - λ (ė + w (ė_last - ė))``, with ``ė_last`` that of
+    the last step (0 before the first). ``xcdd_ref`` enters only through ``v̇_x``, so the
+    controller equals the one without the option fed ``xcdd_ref - λ w (ė_last - ė)``, in the
+    command, the rates and the step; after ``reset`` the kept error is 0 again."""
+    rng = np.random.default_rng(7)
+    model = _toy()
+    kw = dict(dt=1e-3, max_failures=3, Gamma=rng.uniform(0.5, 2, 2), Gamma_rho=2.0,
+              gamma=2.0, lam=[3.0, 4.0, 5.0], K=5.0, cond_max=1e12)
+    on = NumpyCooperativeController(model, **kw, vd_delay=delay)
+    off = NumpyCooperativeController(model, **kw, vd_delay=0.0)
+    lam = np.array([3.0, 4.0, 5.0])
+    for _ in range(2):
+        ed_last = np.zeros(3)
+        for _ in range(4):
+            xc, xcd, q = rng.normal(size=3), rng.normal(size=3), np.zeros(6)
+            xr, xrd, xrdd = _refs(rng)
+            ed = xcd - xrd
+            shifted = xrdd - lam * delay * (ed_last - ed)
+            np.testing.assert_allclose(on.command(xc, xcd, q, xr, xrd, xrdd),
+                                       off.command(xc, xcd, q, xr, xrd, shifted),
+                                       rtol=1e-12, atol=1e-12)
+            for a, b in zip(on.rhs(xc, xcd, q, xr, xrd, xrdd),
+                            off.rhs(xc, xcd, q, xr, xrd, shifted)):
+                np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(on.step(xc, xcd, q, xr, xrd, xrdd),
+                                       off.step(xc, xcd, q, xr, xrd, shifted),
+                                       rtol=1e-12, atol=1e-12)
+            np.testing.assert_allclose(on.theta_hat, off.theta_hat, rtol=1e-12, atol=1e-12)
+            ed_last = ed
+        on.reset()
+        off.reset()
+    # the option changes the result (the regressor depends on the acceleration)
+    args = (rng.normal(size=3), rng.normal(size=3), np.zeros(6), *_refs(rng))
+    assert np.max(np.abs(on.rhs(*args)[0] - off.rhs(*args)[0])) > 1e-6
+    with pytest.raises(ValueError, match="vd_delay"):
+        NumpyCooperativeController(model, **kw, vd_delay=-1.0)
 
 
 def test_initial_values_give_the_model_based_controller():
