@@ -8,9 +8,10 @@ noise") at each level ``Q`` (m, rad on ``x_c`` and ``q``) with the matching rate
 ``100 Q`` (m/s, rad/s: a 1 kHz difference of ``Q``-noisy positions, filtered), one actuator
 (arm 1 joint 2) stuck at 0.3 times its failure-free peak torque from 0.5 s. Printed per
 window: the largest ``|θ̂|``, ``|ρ̂|``, ``|K̂|`` entries, the drifts ``|θ̂ - θ̂(0)|`` and
-``|K̂ - K̂(0)|``, and ``max |e|``; with the default σ-modification and projection boxes and with
-them off (``sigma = 0``, ``theta_bounds = p_bounds = None``; the ``K̂`` box ``K_max`` stays),
-then one Markdown table. The estimates are read every 10 ms (the window maxima are over those
+``|K̂ - K̂(0)|``, and ``max |e|``; with the defaults (σ-modification, projection boxes, the
+delayed velocity error ``vd_delay = 1``), with them off (``off``: ``sigma = 0``,
+``theta_bounds = p_bounds = None``, ``vd_delay = 0``; the ``K̂`` box ``K_max`` stays) or with
+only the delay off (``no-delay``), then one Markdown table. The estimates are read every 10 ms (the window maxima are over those
 samples, ``max |e|`` over every tick). The default plant is the task-space one evaluated by the
 generated package (compiled C): the closed chain (``--plant closed_chain``) costs about 15 times
 as much per simulated second. ``--jobs`` runs that many at once (default 1: one core).
@@ -29,9 +30,11 @@ from dataclasses import replace
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, "simulate", "scenarios", "dual_planar3_campaign.yaml")
-#: Option sets besides the defaults: ``off`` (σ-modification and projection boxes off; the
-#: delayed velocity error stays) and ``no-delay`` (``vd_delay = 0``, the rest the defaults).
-OPTIONS = {"defaults": {}, "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None},
+#: Option sets besides the defaults: ``off`` (σ-modification, projection boxes and the delayed
+#: velocity error off; the ``K̂`` box stays) and ``no-delay`` (``vd_delay = 0``, the rest the
+#: defaults).
+OPTIONS = {"defaults": {},
+           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
            "no-delay": {"vd_delay": 0.0}}
 KEYS = ("theta", "rho", "K", "theta_drift", "K_drift", "e")
 #: Rate noise per unit of position noise (1/s).
@@ -79,7 +82,7 @@ def table(runs) -> str:
     for r in runs:
         opt = {"defaults": f"defaults (σ = {r['sigma']:.2g}, boxes, vd_delay 1)",
                "no-delay": f"vd_delay 0 (σ = {r['sigma']:.2g}, boxes)",
-               "off": "σ 0, no boxes, vd_delay 1"}[r["options"]]
+               "off": "off"}[r["options"]]
         lines.append(f"| {r['noise'][0]:g} / {r['noise'][1]:g} | {opt} | "
                      + " | ".join(_fmt(r["windows"][k]) for k, _ in cols) + " |")
     return "\n".join(lines)

@@ -26,6 +26,10 @@ rates
 ``−Γ Y_xᵀ P_k[j,:]ᵀ s_j``, ``Γρ E P_k[j,:]ᵀ s_j``, ``γ P_k[j,c] r_c s_j`` are
 ``−Γ s_j PY_jkp``, ``Γρ s_j PE_jki``, ``γ s_j P_k[j,c] r_c``: every estimate entry costs
 ``n_c`` multiply-adds and one update, and the ``nm × N p`` stacked matrix is never formed.
+The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
+(the default), the velocity error ``ė_last`` of the last step, kept in the state (``ed_last``,
+zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
+"Bounded estimates under noise").
 
 Kernels
 -------
