@@ -149,6 +149,15 @@ def _step_for_step(c, o, ref_model, steps=25, acting=True):
     return guarded, dz
 
 
+def _rhs_agrees(c, o, ref_model, seed: int) -> None:
+    """C's ``rhs`` at one random state equals the oracle's command and rates."""
+    xc, xcd, q, ref = next(_states(ref_model, 1, seed=seed))
+    u, *rates = c.rhs(xc, xcd, q, *ref)
+    _close(u, o.command(xc, xcd, q, *ref))
+    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
+        _close(a, b)
+
+
 @pytest.mark.skipif(CC is None, reason="no C compiler")
 def test_c_matches_the_oracle_with_every_option(pkg, ref_model):
     c, o = _pair(pkg, ref_model)
@@ -175,11 +184,7 @@ def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_model):
     assert c.backend == "numpy"
     guarded, dz = _step_for_step(c, o, ref_model, steps=12)
     assert guarded > 0 and dz > 0
-    xc, xcd, q, ref = next(_states(ref_model, 1, seed=4))
-    u, *rates = c.rhs(xc, xcd, q, *ref)
-    _close(u, o.command(xc, xcd, q, *ref))
-    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
-        _close(a, b)
+    _rhs_agrees(c, o, ref_model, seed=4)
 
 
 def test_default_gains_and_patterns_follow_the_reference_rule(pkg, ref_model):
@@ -282,11 +287,7 @@ def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
     c.set_state(*state)
     o.set_state(*state)
     _step_for_step(c, o, ref_model, steps=6)
-    xc, xcd, q, ref = next(_states(ref_model, 1, seed=9))
-    u, *rates = c.rhs(xc, xcd, q, *ref)
-    _close(u, o.command(xc, xcd, q, *ref))
-    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
-        _close(a, b)
+    _rhs_agrees(c, o, ref_model, seed=9)
 
 
 @pytest.mark.skipif(CC is None, reason="no C compiler")
@@ -295,11 +296,7 @@ def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
     c, o = _pair(pkg, ref_model, theta_bounds=None, p_bounds=None, sigma=0.0, deadzone=0.0,
                  u_max=None, K_max=None, vd_delay=0.0)
     _step_for_step(c, o, ref_model, steps=10, acting=False)
-    xc, xcd, q, ref = next(_states(ref_model, 1, seed=6))
-    u, *rates = c.rhs(xc, xcd, q, *ref)
-    _close(u, o.command(xc, xcd, q, *ref))
-    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
-        _close(a, b)
+    _rhs_agrees(c, o, ref_model, seed=6)
 
 
 @pytest.mark.skipif(CC is None, reason="no C compiler")
@@ -311,11 +308,7 @@ def test_c_matches_the_oracle_with_and_without_the_delayed_velocity_error(pkg, r
     c, o = _pair(pkg, ref_model, vd_delay=delay)
     assert c.vd_delay == o.vd_delay == delay
     _step_for_step(c, o, ref_model, steps=10)
-    xc, xcd, q, ref = next(_states(ref_model, 1, seed=12))
-    u, *rates = c.rhs(xc, xcd, q, *ref)
-    _close(u, o.command(xc, xcd, q, *ref))
-    for a, b in zip(rates, o.rhs(xc, xcd, q, *ref)):
-        _close(a, b)
+    _rhs_agrees(c, o, ref_model, seed=12)
     c.reset()
     o.reset()
     _step_for_step(c, o, ref_model, steps=3, acting=False)   # reset clears the kept error
