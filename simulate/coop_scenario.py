@@ -50,7 +50,8 @@ from .coop_plant import PLANTS, CoopFailure
 from .errors import ScenarioError
 from .failures import FAILURE_MODES
 from .noise import MeasurementNoise
-from .scenario import failures_field, mapping_field, noise_field, positive_number
+from .scenario import (failures_field, header_fields, mapping_field, noise_field,
+                       positive_number)
 
 __all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
 
@@ -150,20 +151,7 @@ def parse_coop_failures(spec, arm_joints, source: str = "<memory>",
 
 def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> CoopScenario:
     """Check a cooperative scenario mapping (:class:`ScenarioError` naming file and field)."""
-    if not isinstance(doc, dict):
-        raise ScenarioError(source, "", "a scenario must be a YAML mapping")
-    unknown = set(doc) - _TOP
-    if unknown:
-        raise ScenarioError(source, sorted(unknown)[0], f"unknown key(s) {sorted(unknown)}")
-    robot = doc.get("robot")
-    if not isinstance(robot, str) or not robot:
-        raise ScenarioError(source, "robot", "missing or not a string")
-    name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
-                               if source != "<memory>" else f"{robot}_scenario")
-    rate = positive_number(doc, "control_rate", 1000.0, source)
-    sub = doc.get("substeps", 4)
-    if not isinstance(sub, int) or sub < 1:
-        raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
+    robot, name, rate, sub = header_fields(doc, source, _TOP)
     plant = doc.get("plant", "closed_chain")
     if plant not in PLANTS:
         raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")

@@ -138,6 +138,26 @@ def mapping_field(doc, key, source) -> dict:
     return dict(val)
 
 
+def header_fields(doc, source, top) -> tuple:
+    """``(robot, name, control_rate, substeps)`` of a scenario mapping whose keys must be in
+    ``top`` (single arms and cooperating systems alike)."""
+    if not isinstance(doc, dict):
+        raise ScenarioError(source, "", "a scenario must be a YAML mapping")
+    unknown = set(doc) - set(top)
+    if unknown:
+        raise ScenarioError(source, sorted(unknown)[0], f"unknown key(s) {sorted(unknown)}")
+    robot = doc.get("robot")
+    if not isinstance(robot, str) or not robot:
+        raise ScenarioError(source, "robot", "missing or not a string")
+    name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
+                               if source != "<memory>" else f"{robot}_scenario")
+    rate = positive_number(doc, "control_rate", 1000.0, source)
+    sub = doc.get("substeps", 4)
+    if not isinstance(sub, int) or sub < 1:
+        raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
+    return robot, name, rate, sub
+
+
 def failures_field(doc, source) -> list:
     """The scenario's ``failures`` list (empty when absent), unparsed."""
     failures = doc.get("failures") or []
@@ -168,20 +188,7 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     ScenarioError
         Naming ``source`` and the offending field.
     """
-    if not isinstance(doc, dict):
-        raise ScenarioError(source, "", "a scenario must be a YAML mapping")
-    unknown = set(doc) - _TOP
-    if unknown:
-        raise ScenarioError(source, sorted(unknown)[0], f"unknown key(s) {sorted(unknown)}")
-    robot = doc.get("robot")
-    if not isinstance(robot, str) or not robot:
-        raise ScenarioError(source, "robot", "missing or not a string")
-    name = doc.get("name") or (os.path.splitext(os.path.basename(source))[0]
-                               if source != "<memory>" else f"{robot}_scenario")
-    rate = positive_number(doc, "control_rate", 1000.0, source)
-    sub = doc.get("substeps", 4)
-    if not isinstance(sub, int) or sub < 1:
-        raise ScenarioError(source, "substeps", f"{sub!r} must be an integer >= 1")
+    robot, name, rate, sub = header_fields(doc, source, _TOP)
     ctrl = mapping_field(doc, "controller", source)
     bad = set(ctrl) - _CONTROLLER
     if bad:
