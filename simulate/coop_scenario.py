@@ -48,7 +48,7 @@ import yaml
 
 from .coop_plant import PLANTS, CoopFailure
 from .errors import ScenarioError
-from .failures import FAILURE_MODES
+from .failures import check_event_keys, event_timing
 from .noise import MeasurementNoise
 from .scenario import (failures_field, header_fields, mapping_field, noise_field,
                        positive_number)
@@ -106,14 +106,7 @@ def parse_coop_failures(spec, arm_joints, source: str = "<memory>",
     events, seen = [], set()
     for k, item in enumerate(spec):
         f = f"{field}[{k}]"
-        if not isinstance(item, dict):
-            raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
-        unknown = set(item) - {"arm", "joint", "time", "mode", "value"}
-        if unknown:
-            raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
-        for key in ("arm", "joint", "time"):
-            if key not in item:
-                raise ScenarioError(source, f"{f}.{key}", "missing")
+        check_event_keys(item, f, source, ("arm", "joint"))
         arm, joint = item["arm"], item["joint"]
         if not isinstance(arm, int) or not 1 <= arm <= len(arm_joints):
             raise ScenarioError(source, f"{f}.arm", f"{arm!r} is not an arm 1..{len(arm_joints)}")
@@ -121,26 +114,7 @@ def parse_coop_failures(spec, arm_joints, source: str = "<memory>",
         if not isinstance(joint, int) or not 1 <= joint <= n:
             raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint 1..{n} of arm "
                                                       f"{arm}")
-        try:
-            time = float(item["time"])
-        except (TypeError, ValueError):
-            raise ScenarioError(source, f"{f}.time", f"{item['time']!r} is not a number")
-        if not np.isfinite(time) or time < 0:
-            raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
-        mode = item.get("mode", "stuck")
-        if mode not in FAILURE_MODES:
-            raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
-        value = item.get("value")
-        if mode == "stuck":
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ScenarioError(source, f"{f}.value", "a 'stuck' failure needs a numeric "
-                                                          f"value, got {value!r}")
-            if not np.isfinite(value):
-                raise ScenarioError(source, f"{f}.value", f"{value!r} is not finite")
-        elif value is not None:
-            raise ScenarioError(source, f"{f}.value", f"mode {mode!r} takes no value")
+        time, mode, value = event_timing(item, f, source)
         index = sum(arm_joints[:arm - 1]) + joint - 1
         if index in seen:
             raise ScenarioError(source, f, f"arm {arm} joint {joint} fails twice")

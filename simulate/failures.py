@@ -94,6 +94,47 @@ def check_admissible(events: Sequence[FailureEvent], actuators: Sequence[int],
                 f"m_i - 1 = {m - 1} may fail so that one healthy actuator remains")
 
 
+def check_event_keys(item, f: str, source: str, where: Sequence[str]) -> None:
+    """A failure entry ``f`` is a mapping of ``where`` keys (all required), ``time`` (required),
+    ``mode`` and ``value``, and nothing else (single arms and cooperating systems alike)."""
+    if not isinstance(item, dict):
+        raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
+    unknown = set(item) - {*where, "time", "mode", "value"}
+    if unknown:
+        raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
+    for key in (*where, "time"):
+        if key not in item:
+            raise ScenarioError(source, f"{f}.{key}", "missing")
+
+
+def event_timing(item, f: str, source: str) -> tuple:
+    """``(time, mode, value)`` of a failure entry ``f``: ``time`` finite and >= 0 (s), ``mode``
+    one of :data:`FAILURE_MODES` (default ``stuck``), ``value`` a finite torque (N m or N) for
+    ``stuck`` and absent otherwise (``None``)."""
+    try:
+        time = float(item["time"])
+    except (TypeError, ValueError):
+        raise ScenarioError(source, f"{f}.time", f"{item['time']!r} is not a number")
+    if not np.isfinite(time) or time < 0:
+        raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
+    mode = item.get("mode", "stuck")
+    if mode not in FAILURE_MODES:
+        raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
+    value = item.get("value")
+    if mode == "stuck":
+        if value is None:
+            raise ScenarioError(source, f"{f}.value", "a 'stuck' failure needs a value")
+        try:
+            value = float(value)
+        except (TypeError, ValueError):
+            raise ScenarioError(source, f"{f}.value", f"{value!r} is not a number")
+        if not np.isfinite(value):
+            raise ScenarioError(source, f"{f}.value", f"{value!r} is not finite")
+    elif value is not None:
+        raise ScenarioError(source, f"{f}.value", f"mode {mode!r} takes no value")
+    return time, mode, value
+
+
 def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
                    field: str = "failures") -> list:
     """Validate a scenario's failure list and return :class:`FailureEvent` objects.
@@ -127,14 +168,7 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
     events, seen = [], set()
     for k, item in enumerate(spec):
         f = f"{field}[{k}]"
-        if not isinstance(item, dict):
-            raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
-        unknown = set(item) - {"joint", "actuator", "time", "mode", "value"}
-        if unknown:
-            raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
-        for key in ("joint", "actuator", "time"):
-            if key not in item:
-                raise ScenarioError(source, f"{f}.{key}", "missing")
+        check_event_keys(item, f, source, ("joint", "actuator"))
         joint, act = item["joint"], item["actuator"]
         if not isinstance(joint, int) or not 1 <= joint <= n:
             raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint number 1..{n}")
@@ -142,27 +176,7 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
         if not isinstance(act, int) or not 1 <= act <= m:
             raise ScenarioError(source, f"{f}.actuator",
                                 f"{act!r} is not an actuator of joint {joint} (1..{m})")
-        try:
-            time = float(item["time"])
-        except (TypeError, ValueError):
-            raise ScenarioError(source, f"{f}.time", f"{item['time']!r} is not a number")
-        if not np.isfinite(time) or time < 0:
-            raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
-        mode = item.get("mode", "stuck")
-        if mode not in FAILURE_MODES:
-            raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
-        value = item.get("value")
-        if mode == "stuck":
-            if value is None:
-                raise ScenarioError(source, f"{f}.value", "a 'stuck' failure needs a value")
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ScenarioError(source, f"{f}.value", f"{value!r} is not a number")
-            if not np.isfinite(value):
-                raise ScenarioError(source, f"{f}.value", f"{value!r} is not finite")
-        elif value is not None:
-            raise ScenarioError(source, f"{f}.value", f"mode {mode!r} takes no value")
+        time, mode, value = event_timing(item, f, source)
         if (joint, act) in seen:
             raise ScenarioError(source, f, f"actuator ({joint}, {act}) fails twice")
         seen.add((joint, act))
