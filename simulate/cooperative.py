@@ -34,7 +34,7 @@ import numpy as np
 from .coop_plant import PLANTS, CoopInjector
 from .coop_scenario import CoopScenario, load_coop_scenario
 from .errors import ScenarioError
-from .integrate import rk4_step
+from .integrate import hold_period
 from .metrics import reconvergence_delay, segment_bounds, to_jsonable
 from .runner import write_metrics
 from .scenario import SCENARIO_DIR, resolve_parameters
@@ -379,17 +379,7 @@ def simulate_coop(setup: CoopSetup, controller, label: str = "", lyapunov: bool 
         if Fint is not None and k % 10 == 0:
             f = plant.internal_force(y, ua)
             Fint[k] = np.nan if f is None else f
-        for s_ in range(sc.substeps):
-            a, b = t + s_ * h, t + (s_ + 1) * h
-            while True:
-                inj.activate(a, prev, u)
-                tau = inj.apply(u)
-                stop = min(b, inj.next_time(a))
-                y = rk4_step(lambda _t, z: rhs(z, tau), a, y, stop - a)
-                prev = tau
-                if stop >= b - 1e-15:
-                    break
-                a = stop
+        y, prev = hold_period(rhs, inj, u, y, t, h, sc.substeps, prev)
         if bar is not None and (k + 1) % 200 == 0:
             bar.update(200)
     if bar is not None:

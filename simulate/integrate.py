@@ -29,7 +29,7 @@ from .failures import FailureInjector
 from .lyapunov import ideal_estimates, lyapunov
 from .plant import Plant
 
-__all__ = ["rk4_step", "integrate_fixed", "SimResult", "simulate"]
+__all__ = ["rk4_step", "integrate_fixed", "hold_period", "SimResult", "simulate"]
 
 
 def rk4_step(f: Callable, t: float, x: np.ndarray, h: float) -> np.ndarray:
@@ -102,6 +102,48 @@ class SimResult:
     label: str = ""
     theta_abs: Optional[np.ndarray] = None
     x_final: Optional[np.ndarray] = None
+
+
+def hold_period(rhs: Callable, injector, u, x, t: float, h: float, substeps: int, prev,
+                torque: Optional[Callable] = None):
+    """One control period of the zero-order hold: ``substeps`` RK4 steps of length ``h`` from
+    ``t``, each split at the failure instants inside it (docs/algorithms.md, section 7).
+
+    Parameters
+    ----------
+    rhs : callable
+        ``rhs(x, tau) -> dx/dt``.
+    injector : FailureInjector or CoopInjector
+        Turns the held command ``u`` into the applied actuator torques (``activate``,
+        ``apply``, ``next_time``).
+    u : (M,) ndarray
+        Held command.
+    x : ndarray
+        State at ``t``.
+    prev : (M,) ndarray or None
+        Torques applied before ``t`` (what a ``lock`` failure keeps).
+    torque : callable, optional
+        Applied actuator torques to the ``tau`` of ``rhs`` (e.g. summed per joint); identity
+        when left out.
+
+    Returns
+    -------
+    (x, prev)
+        State at ``t + substeps h`` and the torques applied last.
+    """
+    for s in range(substeps):
+        a, b = t + s * h, t + (s + 1) * h
+        while True:
+            injector.activate(a, prev, u)
+            applied = injector.apply(u)
+            tau = applied if torque is None else torque(applied)
+            stop = min(b, injector.next_time(a))
+            x = rk4_step(lambda _t, y: rhs(y, tau), a, x, stop - a)
+            prev = applied
+            if stop >= b - 1e-15:
+                break
+            a = stop
+    return x, prev
 
 
 def simulate(plant: Plant, controller, trajectory: Callable, events, duration: float,
@@ -193,19 +235,8 @@ def simulate(plant: Plant, controller, trajectory: Callable, events, duration: f
         th_norm[k] = np.linalg.norm(theta_before, axis=1)
         th_abs[k] = np.abs(theta_before).max(axis=1)
         p_log[k] = p_before
-        # integrate over [t, t + dt] on the sub-step grid, split at failure instants
-        for s in range(substeps):
-            a, b = t + s * h, t + (s + 1) * h
-            while True:
-                injector.activate(a, prev_applied, u)
-                applied = injector.apply(u)
-                tau = plant.joint_torque(applied)
-                stop = min(b, injector.next_time(a))
-                x = rk4_step(lambda _t, y: plant.rhs(y, tau), a, x, stop - a)
-                prev_applied = applied
-                if stop >= b - 1e-15:
-                    break
-                a = stop
+        x, prev_applied = hold_period(plant.rhs, injector, u, x, t, h, substeps, prev_applied,
+                                      plant.joint_torque)
         if bar is not None and (k + 1) % 200 == 0:
             bar.update(200)
     if bar is not None:
