@@ -178,11 +178,9 @@ def make_controller(package, robot, actuators, theta0, dt: float, rule=None, **o
     turns an option off), passed to the generated class with ``defaults="law"`` so that
     nothing else is filled in; ``rule`` overrides constants of the gain rule.
     """
-    from .gains import robot_defaults
+    from .gains import controller_options
 
-    opts = robot_defaults(robot, dt, actuators, **(rule or {}))
-    opts.pop("rule")
-    opts.update(over)
+    opts = controller_options(robot, dt, actuators, rule, over)
     n_act = int(sum(actuators))
     gamma_mat = np.asarray(opts["Gamma"], dtype=float)
     if gamma_mat.shape == (n_act,):

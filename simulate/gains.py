@@ -30,7 +30,7 @@ from codegen.controllers.concurrent_gains import default_bounds, default_gains
 
 from .plant import joint_of_actuator
 
-__all__ = ["suggest_gains", "loop_speed", "robot_defaults", "robot_limits"]
+__all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits"]
 
 
 def _samples(trajectory: Callable, duration: float, samples: int):
@@ -136,3 +136,13 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
     out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa", "noisy")}
     return out
+
+
+def controller_options(robot, dt: float, actuators=None, rule=None, over=None) -> dict:
+    """The controller keywords of :func:`robot_defaults` (without its ``"rule"`` figures),
+    ``rule`` overriding constants of the gain rule and ``over`` replacing options
+    (``None`` turns an option off)."""
+    opts = robot_defaults(robot, dt, actuators, **(rule or {}))
+    opts.pop("rule")
+    opts.update(over or {})
+    return opts

@@ -16,7 +16,7 @@ import numpy as np
 
 from .controllers import FixedController, NumpyConcurrentController, gain_matrix
 from .errors import ScenarioError
-from .gains import robot_defaults
+from .gains import controller_options
 from .integrate import SimResult, simulate
 from .metrics import compute_metrics, to_jsonable
 from .plant import Plant
@@ -168,10 +168,9 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             raise ScenarioError(sc.source, "initial_error",
                                 f"has {err.size} entries, the robot has {robot.n} joints")
         q0 = q0 + err
-    gains = robot_defaults(robot, sc.dt,
-                           velocity_noise=sc.noise.qd if sc.noise is not None else 0.0)
-    gains.pop("rule")
-    gains.update(sc.controller)
+    gains = controller_options(
+        robot, sc.dt, rule={"velocity_noise": sc.noise.qd if sc.noise is not None else 0.0},
+        over=sc.controller)
     return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
                     np.concatenate([q0, qd0]), gains)
 

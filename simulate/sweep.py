@@ -29,7 +29,7 @@ import numpy as np
 from . import fastloop
 from .controllers import NumpyConcurrentController
 from .failures import FailureEvent
-from .gains import robot_defaults, robot_limits
+from .gains import controller_options, robot_limits
 from .integrate import simulate
 from .noise import MeasurementNoise
 from .plant import Plant
@@ -80,9 +80,7 @@ def random_failures(robot, actuators, rng, count: int, t_range, stuck_fraction: 
 def default_controller(robot, actuators, theta0, dt, rule=None, **over):
     """:class:`NumpyConcurrentController` with the robot's defaults (``over`` overrides;
     ``rule`` overrides constants of the gain rule, e.g. ``{"velocity_noise": 1e-2}``)."""
-    opts = robot_defaults(robot, dt, actuators, **(rule or {}))
-    opts.pop("rule")
-    opts.update(over)
+    opts = controller_options(robot, dt, actuators, rule, over)
     return NumpyConcurrentController(robot.regressor, actuators, theta0, dt, **opts)
 
 
@@ -223,8 +221,11 @@ def _feasible_stuck(robot, acts, traj, horizon: float) -> FailureEvent:
     g = peak_gravity(robot)
     _, _, effort = robot_limits(robot.name, robot.n)
     ts = np.arange(0.0, horizon, 0.05)
-    tau = np.array([robot.regressor(*(lambda r: (r[0], r[1], r[1], r[2]))(traj(t)))
-                    @ robot.theta_nominal for t in ts])
+    tau = []
+    for t in ts:
+        q, qd, qdd = traj(t)
+        tau.append(robot.regressor(q, qd, qd, qdd) @ robot.theta_nominal)
+    tau = np.asarray(tau)
     m = np.asarray(acts)
     need = np.max(np.abs(tau) + 0.3 * g, axis=0)
     ok = (m >= 2) & ~(np.isfinite(effort) & (need > 0.9 * (m - 1) * effort))
