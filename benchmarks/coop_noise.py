@@ -34,7 +34,8 @@ SCENARIO = os.path.join(ROOT, "simulate", "scenarios", "dual_planar3_campaign.ya
 #: velocity error off; the ``K̂`` box stays) and ``no-delay`` (``vd_delay = 0``, the rest the
 #: defaults).
 OPTIONS = {"defaults": {},
-           "off": {"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
+           "off": {"sigma": 0.0, "theta_leak": 0.0, "theta_bounds": None, "p_bounds": None,
+                   "vd_delay": 0.0},
            "no-delay": {"vd_delay": 0.0}}
 KEYS = ("theta", "rho", "K", "theta_drift", "K_drift", "e")
 #: Rate noise per unit of position noise (1/s).

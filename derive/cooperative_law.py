@@ -29,7 +29,10 @@ rates
 The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
 (the default), the velocity error ``ė_last`` of the last step, kept in the state (``ed_last``,
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
-"Bounded estimates under noise").
+"Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
+(1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
+and towards zero in the others, ``ρ̂_jk`` at ``σ Γρ`` towards zero and ``K̂_jk`` at ``σ γ``
+towards ``K̂_jk(0)``; each is off at zero.
 
 Kernels
 -------
@@ -58,7 +61,7 @@ from .concurrent import LawParameter, _clip, sym
 from .contract import ControllerLaw
 
 __all__ = ["Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "LETTERS", "KERNELS",
-           "STEP", "RHS", "cooperative_law"]
+           "STEP", "RHS", "LEAKAGES", "cooperative_law"]
 
 _INF = float("inf")
 
@@ -98,8 +101,13 @@ PARAMETERS = (
     LawParameter("Gamma_rho", "act_act", "diagonal Gamma_rho_j of the rho_hat laws", "mixed",
                  1.0, "positive"),
     LawParameter("gamma", "act_task", "gamma_jl of the K_hat laws", "mixed", 1.0, "positive"),
-    LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
-                 "nonnegative", off=0.0),
+    LawParameter("sigma", "scalar", "sigma-modification leakage of rho_hat and K_hat (0: off)",
+                 "1", 0.0, "nonnegative", off=0.0),
+    LawParameter("theta_leak", "scalar",
+                 "leak rate of theta_hat towards theta_ref (no-failure block) or 0 (0: off)",
+                 "1/s", 0.0, "nonnegative", off=0.0),
+    LawParameter("theta_ref", "param", "leakage target of the no-failure block's theta_hat "
+                 "(its initial value)", "mixed", 0.0, ""),
     LawParameter("deadzone", "scalar", "no adaptation while max |r_l| < deadzone (0: off)",
                  "m/s | rad/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_jk", "mixed", -_INF,
@@ -147,7 +155,8 @@ OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
 LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
     "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
-    "sigma": "", "deadzone": "", "theta_min": "p", "theta_max": "p", "p_min": "i",
+    "sigma": "", "theta_leak": "", "theta_ref": "p", "deadzone": "", "theta_min": "p",
+    "theta_max": "p", "p_min": "i",
     "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
     "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
@@ -158,6 +167,11 @@ LETTERS = {
     "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
     "u_th": "jkp", "u_rho": "jki", "u_K": "jkc",
 }
+
+#: Options whose terms move the estimates of a block whose row of ``P_k`` is zero (a failed
+#: actuator's): with all of them at their ``off`` value and the estimates inside their boxes,
+#: such a block does not change and the C step skips it.
+LEAKAGES = ("sigma", "theta_leak")
 
 #: What one discrete step keeps: ``{output: state or result}``.
 STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat",
@@ -190,7 +204,8 @@ def _kernels() -> tuple:
     theta = Kernel("jkp", (
         ("PY", s["P"] * s["Y"], "c"),
         ("u_th", s["PY"] * s["theta_hat"], ""),
-        ("dtheta", -s["Gamma"] * w * (s["sa"] * s["PY"] + s["sigma"] * s["theta_hat"]), ""),
+        ("dtheta", -s["Gamma"] * w * s["sa"] * s["PY"]
+         - s["theta_leak"] * (s["theta_hat"] - s["first"] * s["theta_ref"]), ""),
         *((n, x, "") for n, x in _clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"],
                                        s["theta_min"], s["theta_max"]))),
         {"u_th": "u_raw"})

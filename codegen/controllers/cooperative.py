@@ -28,6 +28,8 @@ import re
 
 import sympy as sp
 
+from derive.cooperative_law import LEAKAGES
+
 from .concurrent import _c_number, _sympy_number
 from .kernels import _CPrinter, _NumpyPrinter, _one_line
 
@@ -41,7 +43,8 @@ _C_ACCESS = {
     "xcdd_ref": "xcdd_ref[c]",
     "lam": "g->lam[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
     "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
-    "sigma": "g_sigma", "deadzone": "g_deadzone", "theta_min": "g->theta_min[p]",
+    "sigma": "g_sigma", "theta_leak": "g_theta_leak", "theta_ref": "g->theta_ref[p]",
+    "deadzone": "g_deadzone", "theta_min": "g->theta_min[p]",
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
     "K_max": "g_K_max", "u_max": "g->u_max[j]", "vd_delay": "g_vd_delay", "dt": "g_dt",
     "theta_hat": "th[b * NP + p]", "rho_hat": "rh[b * NA + i]", "K_hat": "kh[b * NC + c]",
@@ -262,6 +265,11 @@ def _numpy_kernel(kernel) -> list:
     return out
 
 
+def _off(law, name: str) -> float:
+    """The ``off`` value of the law parameter ``name``."""
+    return next(p_.off for p_ in law.parameters if p_.name == name)
+
+
 def cooperative_context(law, robot: str) -> dict:
     """Template context from the cooperative :class:`derive.contract.ControllerLaw`.
 
@@ -272,7 +280,9 @@ def cooperative_context(law, robot: str) -> dict:
         standard ones), the parameter rows ``params`` (C declaration, length, validation), the
         printed C kernels per mode (``modes[mode][stage]``, stages ``task``, ``actuator``,
         ``block``, ``block_zero`` (a failed actuator's block) and ``command``), the partial-sum
-        arrays ``partial``, the model function names and ``py_config``.
+        arrays ``partial``, the C condition ``no_leakage`` (every option of
+        :data:`derive.cooperative_law.LEAKAGES` off: a failed actuator's block does not move
+        once boxed), the model function names and ``py_config``.
     """
     sz = law.sizes
     R = robot.upper()
@@ -334,6 +344,7 @@ def cooperative_context(law, robot: str) -> dict:
         "p_std": sz["p_std"],
         "guard": f"{R}_COOPERATIVE_H", "params": params, "switches": switches,
         "modes": modes, "partial": partial,
+        "no_leakage": " && ".join(f"g->{n} == {_c_number(_off(law, n))}" for n in LEAKAGES),
         "E": f"{robot}_{efn}", "regressor": f"{robot}_{yfn}",
         "py_config": {
             "nm": sz["nm"], "n_c": sz["n_c"], "p": sz["p"], "p_std": sz["p_std"],
