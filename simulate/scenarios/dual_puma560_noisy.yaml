@@ -1,0 +1,37 @@
+# Noisy variant of the default scenario of the two PUMA 560 arms holding a box
+# (robots/dual_puma560.yaml).
+# Two actuators fail, one on each arm, stuck at torques the controller is not told.
+name: dual_puma560_noisy
+robot: dual_puma560
+description: >
+  The default scenario with measurement noise on x_c, its rate and q, and encoder
+  quantisation of q.
+  8 s at 1 kHz on the closed-chain plant, max_failures = 2 (79 patterns). Arm 1 joint 2 sticks
+  at +10 N m from 2 s, arm 2 joint 5 at -1 N m from 4 s. The box starts off its reference,
+  the estimates 30 % off. Target: max |e| < 1e-3 (m and rad) over the last 2 s.
+duration: 8.0
+control_rate: 1000
+substeps: 1
+plant: closed_chain
+controller:
+  max_failures: 2
+  cond_max: 1000.0
+true_parameters: {scale: 1.0}
+initial_estimate: {scale: 0.7}
+trajectory:
+  type: sines
+  offsets: [0.59, -0.3, -0.28, 0.0, 0.0, 0.0]        # m, rad: the nominal pose of the box
+  amplitudes:  [[0.02, 0.01], [0.02, 0.01], [0.02, 0.01], [0.04, 0.02], [0.04, 0.02], [0.04, 0.02]]
+  frequencies: [[0.23, 0.61], [0.31, 0.73], [0.19, 0.53], [0.27, 0.67], [0.21, 0.59], [0.33, 0.71]]
+initial_error: [0.01, -0.01, 0.01, 0.02, -0.02, 0.02]
+failures:
+  - {arm: 1, joint: 2, time: 2.0, mode: stuck, value: 10.0}
+  - {arm: 2, joint: 5, time: 4.0, mode: stuck, value: -1.0}
+metrics: {threshold: 1.0e-3, final_window: 2.0, target: 1.0e-3}
+comparison: true
+noise:                  # what the controller reads (docs/cooperative.md, "Bounded estimates
+                        # under noise"): x_c + n_q, its rate + n_qd, q + n_q rounded
+  q: 1.0e-5             # m and rad, standard deviation on x_c and q
+  qd: 1.0e-3            # m/s and rad/s, on the rate of x_c
+  quantum: 6.0e-6       # rad, a 2^20-count encoder on q
+  seed: 1
