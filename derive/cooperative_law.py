@@ -107,7 +107,7 @@ PARAMETERS = (
                  "leak rate of theta_hat towards theta_ref (no-failure block) or 0 (0: off)",
                  "1/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_ref", "param", "leakage target of the no-failure block's theta_hat "
-                 "(its initial value)", "mixed", 0.0, ""),
+                 "(usually theta0 of init; the Python class sets it so)", "mixed", 0.0, ""),
     LawParameter("deadzone", "scalar", "no adaptation while max |r_l| < deadzone (0: off)",
                  "m/s | rad/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_jk", "mixed", -_INF,

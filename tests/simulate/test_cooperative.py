@@ -264,3 +264,50 @@ def test_implementation_field_is_checked(tmp_path):
         coop_scenario_from_dict({"robot": "dual_planar3", "implementation": "fortran"},
                                 "i.yaml")
     assert coop_scenario_from_dict({"robot": "dual_planar3"}).implementation == "generated"
+
+
+@pytest.mark.parametrize("system", ["dual_planar3", "dual_puma560"])
+def test_each_cooperative_scenario_has_a_noisy_variant(system):
+    """``<system>_noisy.yaml`` is the default scenario plus measurement noise."""
+    import os
+    base = load_coop_scenario(default_coop_scenario_path(system))
+    path = os.path.join(os.path.dirname(default_coop_scenario_path(system)), f"{system}_noisy.yaml")
+    noisy = load_coop_scenario(path)
+    assert base.noise is None or not base.noise.active
+    assert noisy.noise.active and noisy.noise.q == 1e-5 and noisy.noise.qd == 1e-3
+    assert noisy.noise.quantum == 6e-6
+    for f in ("robot", "duration", "dt", "plant", "controller", "trajectory", "initial_error",
+              "failures_spec", "initial_estimate", "true_parameters"):
+        assert getattr(noisy, f) == getattr(base, f), f
+
+
+def _leak_run(theta_leak, duration=40.0, window=10.0):
+    """dual_planar3 on the task-space plant, started on the reference, noise 1e-4 / 1e-2, one
+    stuck actuator; the largest |θ̂ − θ̂(0)| per window."""
+    from simulate.campaign.cooperative import coop_peak_torque
+    from simulate.cooperative import pattern_events
+    from simulate.noise import MeasurementNoise
+    sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
+    sc = replace(sc, duration=duration, controller={**sc.controller, "theta_leak": theta_leak},
+                 noise=MeasurementNoise(1e-4, 1e-2, 0.0, 1))
+    setup = build_coop(sc, events=[], impl="generated", progress=False)
+    peak = coop_peak_torque(setup)
+    setup.events = pattern_events((1,), [0.5], [0.3 * float(peak[1])], setup.system.arm_joints)
+    ctrl = setup.adaptive()
+    assert ctrl.theta_leak == theta_leak
+    res = simulate_coop(setup, ctrl, "leak", lyapunov=False, window=window, estimate_every=10)
+    assert res.finite and max(res.windows["e"][1:]) < 1e-3
+    return np.asarray(res.windows["theta_drift"])
+
+
+def test_theta_leak_makes_the_noise_driven_drift_settle():
+    """The short version of ``make noise-coop``: under noise 1e-4 / 1e-2 the θ̂ drift grows
+    linearly without the leak and settles with it. The test shortens the leak's time constant
+    to 10 s (the default is 100 s, benchmarks/coop_noise.py runs it for an hour) so that four
+    10 s windows show the difference."""
+    off = _leak_run(0.0)
+    on = _leak_run(0.1)
+    grow_off, grow_on = np.diff(off), np.diff(on)
+    assert np.all(grow_off > 0.5 * grow_off[0])          # steady growth without the leak
+    assert grow_on[-1] < 0.3 * grow_on[0] + 1e-12         # levelling off with it
+    assert on[-1] < 0.6 * off[-1]
