@@ -36,6 +36,8 @@ __all__ = ["ArmMount", "SystemDescription", "SystemError", "load_system", "is_sy
            "system_from_dict", "TASK_DIMENSION", "PITCH_SINGULAR_TOL", "object_frame"]
 
 _log = logging.getLogger("derive.system")
+#: Notices already logged in this process (each is logged once; all stay in ``notices``).
+_WARNED: set = set()
 
 #: Task-space dimension ``n_c`` (and the joint count of every arm) per task kind.
 TASK_DIMENSION = {"planar": 3, "spatial": 6}
@@ -444,7 +446,9 @@ def system_from_dict(doc, source: str = "<memory>",
             notice = (f"{source}: {f}: the actuator counts {list(desc.actuators)} of {desc.name} "
                       "are not used; in a cooperating system each joint has one actuator")
             notices.append(notice)
-            _log.warning(notice)
+            if notice not in _WARNED:     # once per process: a run loads its system often
+                _WARNED.add(notice)
+                _log.warning(notice)
         base = _pose(a.get("base"), source, f"{f}.base")
         grasp = _pose(a.get("grasp"), source, f"{f}.grasp")
         _distinct(base, [m.base for m in arms], i, source, "base")

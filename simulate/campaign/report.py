@@ -40,7 +40,9 @@ def summarize(rows: list, coordinates=()) -> dict:
     dict
         ``runs``, ``reconverged``, ``errors``, ``share``; ``by_failures``
         (``{n_failed: [runs, re-converged]}``), ``by_coordinate`` (list of ``[runs,
-        re-converged]`` per coordinate, runs with a failure on it), ``reconverge_s``
+        re-converged]`` per coordinate, runs with a failure on it), ``by_failed`` (``{label:
+        [runs, re-converged]}`` per failed joint, or per failed actuator ``A<arm>J<joint>`` of a
+        cooperating system) with ``failed_kind`` (``"joint"`` or ``"actuator"``), ``reconverge_s``
         (min/median/max over re-converged runs), ``worst`` (up to 10 rows: errors first, then
         by decreasing ``final_window_max``).
     """
@@ -56,6 +58,17 @@ def summarize(rows: list, coordinates=()) -> dict:
                 by_c[c - 1][0] += 1
                 by_c[c - 1][1] += int(r["reconverged"])
     times = [r["reconverge_s"] for r in rows if r["reconverged"] and r["reconverge_s"] is not None]
+    # cooperating systems fail actuators (arm, joint), not task coordinates: count those
+    coop = any("arm" in f for r in rows for f in r["failures"])
+    if coop:
+        by_a = defaultdict(lambda: [0, 0])
+        for r in rows:
+            for a in sorted({(f["arm"], f["joint"]) for f in r["failures"] if "arm" in f}):
+                by_a[a][0] += 1
+                by_a[a][1] += int(r["reconverged"])
+        by_failed = {f"A{a}J{j}": v for (a, j), v in sorted(by_a.items())}
+    else:
+        by_failed = {str(c): v for c, v in zip(coordinates or range(1, n_coord + 1), by_c)}
 
     def badness(r):
         return (r["status"] != "error", -(r["final_window_max"]
@@ -68,6 +81,7 @@ def summarize(rows: list, coordinates=()) -> dict:
             "share": ok / len(rows) if rows else None,
             "by_failures": {int(k): v for k, v in sorted(by_n.items())},
             "by_coordinate": by_c,
+            "by_failed": by_failed, "failed_kind": "actuator" if coop else "joint",
             "reconverge_s": ({"min": min(times), "median": float(np.median(times)),
                               "max": max(times)} if times else None),
             "worst": [{k: r[k] for k in ("pattern", "sample", "seed", "status", "error",
@@ -110,8 +124,9 @@ def _figures(rows, summary, coordinates, out_dir) -> list:
     save(fig, "share_by_failures.png")
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    _bar(ax, list(coordinates), summary["by_coordinate"],
-         "Share re-converged, runs with a failure on the joint", "")
+    bf = summary["by_failed"]
+    _bar(ax, list(bf), list(bf.values()),
+         f"Share re-converged, runs with a failure on the {summary['failed_kind']}", "")
     save(fig, "share_by_joint.png")
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
@@ -171,29 +186,31 @@ def write_report(store, out_dir: str, extra: dict = None) -> dict:
     summary = summarize(rows, coords)
     d = store.definition
     files = _figures(rows, summary, coords, out_dir)
+    unit = "m, rad" if summary["failed_kind"] == "actuator" else "rad"
     lines = [f"# Failure campaign: {d.get('robot', store.kind)} ({store.kind} controller)", "",
              f"{summary['reconverged']} of {summary['runs']} runs re-converged "
              f"({_fmt(100 * summary['share'] if summary['share'] is not None else None, '.1f')}"
              f" %); {summary['errors']} run(s) raised. {d.get('patterns', '?')} patterns x "
              f"{d.get('samples', '?')} sample(s), seed {d.get('seed')}, threshold "
-             f"{d.get('threshold')} rad; controller {d.get('controller_impl')}, plant "
+             f"{d.get('threshold')} {unit}; controller {d.get('controller_impl')}, plant "
              f"{d.get('plant')}.", "",
              "## Share re-converged", "",
              "| failed actuators | runs | re-converged | share |", "|---:|---:|---:|---:|"]
     for k, (n, ok) in summary["by_failures"].items():
         lines.append(f"| {k} | {n} | {ok} | {100 * ok / n:.1f} % |")
     lines += ["", "![share by failed actuators](share_by_failures.png)", "",
-              "| joint with a failure | runs | re-converged | share |", "|---|---:|---:|---:|"]
-    for c, (n, ok) in zip(coords, summary["by_coordinate"]):
+              f"| {summary['failed_kind']} with a failure | runs | re-converged | share |",
+              "|---|---:|---:|---:|"]
+    for c, (n, ok) in summary["by_failed"].items():
         lines.append(f"| {c} | {n} | {ok} | {_fmt(100 * ok / n if n else None, '.1f')} % |")
     rc = summary["reconverge_s"]
-    lines += ["", "![share by joint](share_by_joint.png)", "",
+    lines += ["", f"![share by {summary['failed_kind']}](share_by_joint.png)", "",
               "## Re-convergence time after the last failure", "",
               (f"min {rc['min']:.3f} s, median {rc['median']:.3f} s, max {rc['max']:.3f} s."
                if rc else "No run re-converged."), "",
               "![re-convergence times](reconvergence_times.png)", "",
               "## Worst runs", "",
-              "| pattern | sample | status | max \\|e\\| final window (rad) | re-converged after "
+              f"| pattern | sample | status | max \\|e\\| final window ({unit}) | re-converged after "
               "(s) | failures (time s, mode, value N m) |", "|---|---:|---|---:|---:|---|"]
     for w in summary["worst"]:
         fl = "; ".join((f"A{f['arm']}J{f['joint']}" if "arm" in f else

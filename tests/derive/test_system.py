@@ -108,9 +108,12 @@ def _tool_world(mount, q):
     return T @ np.array(mount.description.numeric().tool, dtype=float)
 
 
-def test_dual_planar3_by_hand(caplog):
+def test_dual_planar3_by_hand(caplog, monkeypatch):
+    import derive.system
+    monkeypatch.setattr(derive.system, "_WARNED", set())    # as in a fresh process
     with caplog.at_level(logging.WARNING, logger="derive.system"):
         s = load_system("dual_planar3")
+        again = load_system("dual_planar3")
     assert s.task == "planar" and s.n_c == 3 and s.n_arms == 2 and s.n_joints == 6
     assert s.max_failures == 3 and s.arm_joints == (3, 3)
     np.testing.assert_array_equal(s.gravity, [0, -9.81, 0])
@@ -126,7 +129,7 @@ def test_dual_planar3_by_hand(caplog):
     # one notice per arm: planar3 has two actuators per joint
     notices = [r.getMessage() for r in caplog.records]
     assert len(notices) == 2 and all("not used" in m and "\n" not in m for m in notices)
-    assert s.notices == tuple(notices)
+    assert s.notices == tuple(notices) == again.notices    # logged once, kept on every load
 
 
 def test_arm_gravity_is_the_system_gravity_in_the_arm_frame(tmp_path):

@@ -199,3 +199,24 @@ def test_summary_counts_by_failures_and_joint():
     worst = max(rows, key=lambda r: abs(r["metrics"]["total"]))
     assert s["worst"][0]["pattern"] == worst["pattern"]
     assert s["runs"] == 12 and s["share"] == sum(r["metrics"]["total"] > 0 for r in rows) / 12
+
+
+def test_summary_of_a_cooperative_campaign_counts_failed_actuators():
+    """Cooperating systems fail actuators ``A<arm>J<joint>``: the per-failure table counts
+    those, not the task coordinates (whose failure counts would all be zero)."""
+    def row(failed, ok):
+        return {"status": "ok", "error": None, "n_failed": len(failed), "reconverged": ok,
+                "reconverge_s": 0.5 if ok else None, "final_window_max": 1e-4,
+                "error_max": [1e-4, 1e-4, 1e-4], "failed_coordinates": [],
+                "failures": [{"arm": a, "joint": j, "time": 1.0, "mode": "stuck", "value": 1.0}
+                             for a, j in failed],
+                "pattern": "+".join(f"A{a}J{j}" for a, j in failed), "pattern_id": 0,
+                "sample": 0, "seed": 0}
+    rows = [row([(1, 2)], True), row([(1, 2), (2, 1)], False), row([(2, 3)], True)]
+    s = summarize(rows, ("x", "y", "phi"))
+    assert s["failed_kind"] == "actuator"
+    assert s["by_failed"] == {"A1J2": [2, 1], "A2J1": [1, 0], "A2J3": [1, 1]}
+    single = summarize([{**rows[0], "failures": [{"joint": 2, "actuator": 1, "time": 1.0,
+                                                  "mode": "stuck", "value": 1.0}]}], ("q1", "q2"))
+    assert single["failed_kind"] == "joint" and single["by_failed"] == {"q1": [0, 0],
+                                                                        "q2": [1, 1]}
