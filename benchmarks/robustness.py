@@ -7,8 +7,8 @@ sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [
 3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
 per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
 option sets of :data:`OPTIONS` (``no-delay`` also available). Figures only, never pass/fail.
-Robots with one actuator per joint (panda) are simulated with two per joint, a stated
-simulation assumption (docs/controller_defaults.md). The closed loop runs in C
+Robots with one actuator per joint (panda, scara_mdh) are simulated with two per joint, a
+stated simulation assumption (docs/controller_defaults.md). The closed loop runs in C
 (:mod:`simulate.fastloop`, ``--backend c``, the default when a compiler is there) or in
 Python (``--backend python``, 100 times slower or more); the noise run ends with the table of
 docs/controller_defaults.md and the time per simulated step. Run times: the sweep about a
@@ -24,7 +24,7 @@ import tempfile
 from simulate.noise import MeasurementNoise
 from simulate.sweep import format_rows, long_run, summarize, sweep
 
-ROBOTS = ("planar3", "puma560", "arm6", "panda")
+ROBOTS = ("planar3", "puma560", "arm6", "panda", "scara_mdh")
 NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
 #: ``make noise`` option sets: ``(controller options, whether the rule is told the rate
 #: noise)``. ``defaults``: the defaults with the run's rate noise stated to the gain rule
@@ -117,7 +117,7 @@ def run_noise(args) -> None:
                     results.append({"robot": name, "q": sq, "qd": sv, "options": label,
                                     "out": out})
     print(f"\n== noise: default gains, 1 kHz, theta0 = 0.7 theta, one stuck actuator, "
-          f"{args.duration:g} s; actuators per joint as simulated (panda: 2)\n")
+          f"{args.duration:g} s; actuators per joint as simulated (panda, scara_mdh: 2)\n")
     print(noise_table(results, args.window), flush=True)
 
 
