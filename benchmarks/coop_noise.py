@@ -11,9 +11,9 @@ noise") at each level ``Q`` (m, rad on ``x_c`` and ``q``) with the matching rate
 (arm 1 joint 2) stuck at 0.3 times its failure-free peak torque from 0.5 s. Printed per
 window: the largest ``|θ̂|``, ``|ρ̂|``, ``|K̂|`` entries, the drifts ``|θ̂ - θ̂(0)|`` and
 ``|K̂ - K̂(0)|``, and ``max |e|``; with the defaults (σ-modification, projection boxes, the
-delayed velocity error ``vd_delay = 1``, the leak ``theta_leak``), with them off (``off``:
-``sigma = theta_leak = 0``, ``theta_bounds = p_bounds = None``, ``vd_delay = 0``; the ``K̂``
-box ``K_max`` stays) or with
+delayed velocity error ``vd_delay = 1``, the leaks ``theta_leak`` and ``K_leak``), with them
+off (``off``: ``sigma = theta_leak = K_leak = 0``, ``theta_bounds = p_bounds = None``,
+``vd_delay = 0``; the ``K̂`` box ``K_max`` stays) or with
 only the delay off (``no-delay``), then one Markdown table. The estimates are read every 10 ms (the window maxima are over those
 samples, ``max |e|`` over every tick). The default plant is the task-space one evaluated by the
 generated package (compiled C): the closed chain (``--plant closed_chain``) costs about 15 times
@@ -41,8 +41,8 @@ SCENARIOS = {"dual_planar3": os.path.join(ROOT, "simulate", "scenarios",
 #: velocity error off; the ``K̂`` box stays) and ``no-delay`` (``vd_delay = 0``, the rest the
 #: defaults).
 OPTIONS = {"defaults": {},
-           "off": {"sigma": 0.0, "theta_leak": 0.0, "theta_bounds": None, "p_bounds": None,
-                   "vd_delay": 0.0},
+           "off": {"sigma": 0.0, "theta_leak": 0.0, "K_leak": 0.0, "theta_bounds": None,
+                   "p_bounds": None, "vd_delay": 0.0},
            "no-delay": {"vd_delay": 0.0}}
 KEYS = ("theta", "rho", "K", "theta_drift", "K_drift", "e")
 #: Rate noise per unit of position noise (1/s).
@@ -75,6 +75,7 @@ def noisy_run(duration: float, window: float, q: float, qd: float, options: str,
             "ms_per_simulated_s": 1e3 * wall / duration, "plant": plant, "controller": impl,
             "sigma": float(getattr(c, "sigma", float("nan"))),
             "theta_leak": float(getattr(c, "theta_leak", float("nan"))),
+            "K_leak": float(getattr(c, "K_leak", float("nan"))),
             "vd_delay": float(getattr(c, "vd_delay", float("nan"))), "stuck_Nm": 0.3 * float(peak[1])}
 
 
@@ -89,7 +90,8 @@ def table(runs) -> str:
     lines = ["| system | noise q / qd | options | " + " | ".join(c for _, c in cols) + " |",
              "|---|---|---|" + "---|" * len(cols)]
     for r in runs:
-        leak = f"σ = {r['sigma']:.2g}, theta_leak = {r['theta_leak']:.2g} 1/s, boxes"
+        leak = (f"σ = {r['sigma']:.2g}, theta_leak = {r['theta_leak']:.2g}, K_leak = "
+                f"{r['K_leak']:.2g} 1/s, boxes")
         opt = {"defaults": f"defaults ({leak}, vd_delay 1)",
                "no-delay": f"vd_delay 0 ({leak})", "off": "off"}[r["options"]]
         lines.append(f"| {r['system']} | {r['noise'][0]:g} / {r['noise'][1]:g} | {opt} | "
@@ -124,7 +126,8 @@ def main(argv=None) -> int:
           f"{a.window:g} s, arm 1 joint 2 stuck at 0.3 times its peak torque from 0.5 s")
     for r in runs:
         print(f"-- {r['system']}, noise {r['noise'][0]:g} / {r['noise'][1]:g}, {r['options']} "
-              f"(sigma {r['sigma']:.3g}, theta_leak {r['theta_leak']:.3g}), stuck at "
+              f"(sigma {r['sigma']:.3g}, theta_leak {r['theta_leak']:.3g}, K_leak "
+              f"{r['K_leak']:.3g}), stuck at "
               f"{r['stuck_Nm']:.3g} N m, finite {r['finite']}, wall {r['wall_s']:.0f} s "
               f"({r['ms_per_simulated_s']:.0f} ms per simulated s)")
         for k in KEYS:

@@ -31,8 +31,9 @@ The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` tak
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
 "Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
 (1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
-and towards zero in the others, ``ρ̂_jk`` at ``σ Γρ`` towards zero and ``K̂_jk`` at ``σ γ``
-towards ``K̂_jk(0)``; each is off at zero.
+and towards zero in the others, ``K̂_jk`` at the rate ``K_leak`` (1/s) towards ``K̂_jk(0)``
+(``K`` in the no-failure block, zero elsewhere) and ``ρ̂_jk`` at ``σ Γρ`` towards zero; each
+is off at zero.
 
 Kernels
 -------
@@ -101,13 +102,16 @@ PARAMETERS = (
     LawParameter("Gamma_rho", "act_act", "diagonal Gamma_rho_j of the rho_hat laws", "mixed",
                  1.0, "positive"),
     LawParameter("gamma", "act_task", "gamma_jl of the K_hat laws", "mixed", 1.0, "positive"),
-    LawParameter("sigma", "scalar", "sigma-modification leakage of rho_hat and K_hat (0: off)",
+    LawParameter("sigma", "scalar", "sigma-modification leakage of rho_hat (0: off)",
                  "1", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_leak", "scalar",
                  "leak rate of theta_hat towards theta_ref (no-failure block) or 0 (0: off)",
                  "1/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_ref", "param", "leakage target of the no-failure block's theta_hat "
                  "(usually theta0 of init; the Python class sets it so)", "mixed", 0.0, ""),
+    LawParameter("K_leak", "scalar",
+                 "leak rate of K_hat towards K (no-failure block) or 0 (0: off)", "1/s", 0.0,
+                 "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while max |r_l| < deadzone (0: off)",
                  "m/s | rad/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_jk", "mixed", -_INF,
@@ -155,7 +159,8 @@ OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
 LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
     "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
-    "sigma": "", "theta_leak": "", "theta_ref": "p", "deadzone": "", "theta_min": "p",
+    "sigma": "", "theta_leak": "", "theta_ref": "p", "K_leak": "", "deadzone": "",
+    "theta_min": "p",
     "theta_max": "p", "p_min": "i",
     "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
     "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
@@ -171,7 +176,7 @@ LETTERS = {
 #: Options whose terms move the estimates of a block whose row of ``P_k`` is zero (a failed
 #: actuator's): with all of them at their ``off`` value and the estimates inside their boxes,
 #: such a block does not change and the C step skips it.
-LEAKAGES = ("sigma", "theta_leak")
+LEAKAGES = ("sigma", "theta_leak", "K_leak")
 
 #: What one discrete step keeps: ``{output: state or result}``.
 STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat",
@@ -219,8 +224,8 @@ def _kernels() -> tuple:
     # K_hat(0) is K in the no-failure block (first = 1) and zero elsewhere
     gain = Kernel("jkc", (
         ("u_K", -s["P"] * s["K_hat"] * s["r"], ""),
-        ("dK", s["gamma"] * w * (s["sa"] * s["P"] * s["r"]
-                                 - s["sigma"] * (s["K_hat"] - s["first"] * s["K"])), ""),
+        ("dK", s["gamma"] * w * s["sa"] * s["P"] * s["r"]
+         - s["K_leak"] * (s["K_hat"] - s["first"] * s["K"]), ""),
         *((n, x, "") for n, x in _clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
         {"u_K": "u_raw"})

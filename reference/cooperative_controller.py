@@ -19,10 +19,11 @@ from ``θ̂_j1 = θ̂_0``, ``K̂_j1 = diag(K_D)``, every other block and every `
 
 State shapes: ``theta_hat (nm, N, p)``, ``rho_hat (nm, N, nm)``, ``K_hat (nm, N, n_c)``.
 Options: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``p_bounds``) onto boxes after
-each Euler step and leakages (``-theta_leak (θ̂ - θ̂(0))``, ``-σ Γρ ρ̂``, ``-σ γ (K̂ - K̂(0))``,
-``θ̂(0)`` and ``K̂(0)`` the initial estimates: zero but in the no-failure block), on by
-default with the sizes of :func:`reference.cooperative_gains.default_robustness`
-(``theta_bounds=None``, ``p_bounds=None``, ``sigma=0``, ``theta_leak=0`` turn them off); the box
+each Euler step and leakages (``-theta_leak (θ̂ - θ̂(0))``, ``-σ Γρ ρ̂``,
+``-K_leak (K̂ - K̂(0))``, ``θ̂(0)`` and ``K̂(0)`` the initial estimates: zero but in the
+no-failure block), on by default with the sizes of
+:func:`reference.cooperative_gains.default_robustness` (``theta_bounds=None``,
+``p_bounds=None``, ``sigma=0``, ``theta_leak=0``, ``K_leak=0`` turn them off); the box
 ``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
 ``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``.
 Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
@@ -192,11 +193,14 @@ class NumpyCooperativeController:
         so without it a large initial error can drive the gains past what the sampled loop
         tolerates. ``None`` disables it.
     sigma : float or "auto"
-        σ-modification of ``ρ̂`` (towards 0) and ``K̂`` (towards ``K̂(0)``); ``"auto"``
-        (default): the size of :func:`~reference.cooperative_gains.default_robustness`; 0: off.
+        σ-modification of ``ρ̂`` (towards 0); ``"auto"`` (default): the size of
+        :func:`~reference.cooperative_gains.default_robustness`; 0: off.
     theta_leak : float or "auto"
         Leak rate of ``θ̂`` (1/s, not scaled by ``Γ``) towards ``theta0`` in the no-failure
         block and towards 0 in the others; ``"auto"`` (default): the rule's ``1 / T_θ``; 0: off.
+    K_leak : float or "auto"
+        Leak rate of ``K̂`` (1/s, not scaled by ``γ``) towards ``K̂(0)``; ``"auto"`` (default):
+        the rule's ``1 / T_K``; 0: off.
     deadzone : float
     u_max : float or (nm,) array_like, optional
         Command saturation (N m).
@@ -218,7 +222,7 @@ class NumpyCooperativeController:
                  cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
                  sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
-                 base_columns=None, base_map=None, theta_leak="auto"):
+                 base_columns=None, base_map=None, theta_leak="auto", K_leak="auto"):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
         self.nm = nm = int(model.N_JOINTS)
@@ -276,20 +280,22 @@ class NumpyCooperativeController:
         self.Gamma = _gain(Gamma, (nm, p), "Gamma")[:, None, :] * w           # (nm, N, p)
         self.Gamma_rho = _gain(Gamma_rho, (nm, nm), "Gamma_rho")[:, None, :] * w
         self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
-        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak) if isinstance(v, str)]
+        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak, K_leak)
+                if isinstance(v, str)]
         if any(v != "auto" for v in auto):
-            raise ValueError(f"theta_bounds, p_bounds, sigma and theta_leak take values, "
-                             f"None/0 or 'auto', not {auto}")
+            raise ValueError(f"theta_bounds, p_bounds, sigma, theta_leak and K_leak take "
+                             f"values, None/0 or 'auto', not {auto}")
         self.default_robustness = None
         if auto:
             self.default_robustness = default_robustness(model, xs, qs, self.lam, u_max)
             if self.base_map is not None:
                 self.default_robustness["theta_bounds"] = base_box(
                     self.base_map, *self.default_robustness["theta_bounds"])
-            theta_bounds, p_bounds, sigma, theta_leak = (
+            theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
                 self.default_robustness[k] if isinstance(v, str) else v
                 for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
-                             ("sigma", sigma), ("theta_leak", theta_leak)))
+                             ("sigma", sigma), ("theta_leak", theta_leak),
+                             ("K_leak", K_leak)))
         self.theta_bounds = None if theta_bounds is None else tuple(
             np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
         self.p_bounds = None if p_bounds is None else tuple(
@@ -301,6 +307,9 @@ class NumpyCooperativeController:
         if not float(theta_leak) >= 0:
             raise ValueError(f"theta_leak = {theta_leak!r} must be non-negative")
         self.theta_leak = float(theta_leak)
+        if not float(K_leak) >= 0:
+            raise ValueError(f"K_leak = {K_leak!r} must be non-negative")
+        self.K_leak = float(K_leak)
         self.deadzone = float(deadzone)
         if not float(vd_delay) >= 0:
             raise ValueError(f"vd_delay = {vd_delay!r} must be non-negative")
@@ -386,7 +395,8 @@ class NumpyCooperativeController:
             th -= self.theta_leak * (self._theta - self._theta0)
         if self.sigma:
             rh -= self.sigma * self.Gamma_rho * self._rho
-            kd -= self.sigma * self.gamma * (self._K - self._K0)
+        if self.K_leak:
+            kd -= self.K_leak * (self._K - self._K0)
         return th, rh, kd
 
     def command(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:

@@ -189,7 +189,7 @@ def default_gains(model, theta0, xs, qs, masks, dt: float, cond_max: Optional[fl
 
 #: Constants of :func:`default_robustness` (docs/cooperative.md, "Bounded estimates under noise").
 ROBUST_RULE = {"theta_scale": 1.5, "theta_rel": 0.2, "theta_abs": 0.02, "p_scale": 2.0,
-               "e_sigma": 3e-5, "leak_time": 100.0}
+               "e_sigma": 3e-5, "leak_time": 100.0, "K_leak_time": 10.0}
 
 
 def peak_torques(model, theta, xs, qs) -> np.ndarray:
@@ -221,13 +221,19 @@ def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
     - ``sigma``: ``λ e_σ min_j ‖E_(j)‖ / max_i P_i``. At the leakage's equilibrium
       ``E P_k[j,:]ᵀ s_j = σ ρ̂_jk`` with ``s_j = E_(j) r`` and ``‖P_k Eᵀ‖ ≈ 1``, so
       ``|r| ≲ σ |ρ̂| / ‖E_(j)‖`` and the steady position error it causes stays near ``e_σ``
-      (m, rad) for ``|ρ̂| ≤ max P`` (``ρ̂`` and ``K̂`` leak at ``σ Γρ``, ``σ γ``);
+      (m, rad) for ``|ρ̂| ≤ max P`` (``ρ̂`` leaks at ``σ Γρ``);
     - ``theta_leak``: ``1 / T_θ`` (1/s), ``T_θ`` = ``leak_time``: every ``θ̂_jk`` relaxes towards
       its initial value (``θ̂(0)`` in the no-failure block, 0 elsewhere) with the time constant
       ``T_θ``, whatever ``Γ`` (whose entries, scaled to the regressor, are far too small for
       ``σ Γ`` to act within hours). ``T_θ`` is long against the adaptation (seconds along the
       reference) so the bias it adds stays small, and short against an operating shift so that
-      an estimate pushed by noise settles within minutes instead of drifting.
+      an estimate pushed by noise settles within minutes instead of drifting;
+    - ``K_leak``: ``1 / T_K`` (1/s), ``T_K`` = ``K_leak_time``: every ``K̂_jk`` relaxes towards
+      ``K̂(0)`` (``K_D`` in the no-failure block, 0 elsewhere). The ``K̂`` laws are quadratic in
+      ``r`` and integrate the noise variance; summed over the blocks, their drift raises the
+      loop gain past the sampled-loop limit (dual_puma560 at 1e-4 / 1e-2 diverged after 58 s
+      with the former ``σ γ``, a time constant of 1160 s there). Any ``K̂ > 0`` is an ideal
+      value, so pulling the gains back costs only the extra feedback they would have added.
 
     Parameters
     ----------
@@ -240,13 +246,14 @@ def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
     u_max : float or (nm,) array_like, optional
     **rule
         Overrides of :data:`ROBUST_RULE`: ``theta_scale`` (θs), ``theta_rel`` (θr),
-        ``theta_abs`` (θa), ``p_scale`` (ps), ``e_sigma`` (e_σ), ``leak_time`` (T_θ, s).
+        ``theta_abs`` (θa), ``p_scale`` (ps), ``e_sigma`` (e_σ), ``leak_time`` (T_θ, s),
+        ``K_leak_time`` (T_K, s).
 
     Returns
     -------
     dict
         ``theta_bounds`` ((p,), (p,)), ``p_bounds`` ((nm,), (nm,)), ``sigma`` (float),
-        ``theta_leak`` (float, 1/s), ``peak`` ((nm,) N m).
+        ``theta_leak``, ``K_leak`` (float, 1/s), ``peak`` ((nm,) N m).
     """
     bad = set(rule) - set(ROBUST_RULE)
     if bad:
@@ -267,10 +274,12 @@ def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
     e_row = min(float(np.min(np.linalg.norm(np.asarray(model.E(x[:, 0], q), dtype=float),
                                             axis=1))) for x, q in zip(xs, qs))
     sigma = float(np.min(lam)) * e_sigma * e_row / float(np.max(peak))
-    if not c["leak_time"] > 0:
-        raise ValueError(f"leak_time = {c['leak_time']!r} must be positive")
+    for key in ("leak_time", "K_leak_time"):
+        if not c[key] > 0:
+            raise ValueError(f"{key} = {c[key]!r} must be positive")
     return {"theta_bounds": (lo, hi), "p_bounds": (-pb, pb), "sigma": sigma,
-            "theta_leak": 1.0 / float(c["leak_time"]), "peak": peak}
+            "theta_leak": 1.0 / float(c["leak_time"]),
+            "K_leak": 1.0 / float(c["K_leak_time"]), "peak": peak}
 
 
 def base_box(base_map, lo, hi):

@@ -13,7 +13,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       lam: 60                    #   computed from the system (docs/cooperative.md)
       K: [..]  Gamma: ..  Gamma_rho: ..  gamma: ..
       max_failures: 3  cond_max: 1000  K_max: 4
-      theta_bounds: null  p_bounds: null  sigma: 0  theta_leak: 0  deadzone: 0  u_max: null
+      theta_bounds: null  p_bounds: null  sigma: 0  theta_leak: 0  K_leak: 0  deadzone: 0
+      u_max: null
       vd_delay: 1                #   last tick's velocity error in the regressor (0: off)
     true_parameters: {scale: 1.0}              # or values: [...]
     initial_estimate: {scale: 0.7}             # or random: 0.3, seed: 1, or values
@@ -60,7 +61,7 @@ _TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", 
         "failures", "metrics", "comparison", "noise", "implementation"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
                "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights",
-               "vd_delay", "theta_leak"}
+               "vd_delay", "theta_leak", "K_leak"}
 
 
 @dataclass

@@ -148,7 +148,7 @@ def controller_summary(ctrl) -> dict:
     """
     size = int(sum(np.asarray(getattr(ctrl, n)).size for n in ("theta_hat", "rho_hat", "K_hat")))
     gains = {}
-    for name in ("lam", "K", "Gamma", "Gamma_rho", "gamma", "sigma", "theta_leak"):
+    for name in ("lam", "K", "Gamma", "Gamma_rho", "gamma", "sigma", "theta_leak", "K_leak"):
         v = getattr(ctrl, name, None)
         if v is not None:
             v = np.asarray(v, dtype=float)

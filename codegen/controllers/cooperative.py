@@ -44,6 +44,7 @@ _C_ACCESS = {
     "lam": "g->lam[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
     "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
     "sigma": "g_sigma", "theta_leak": "g_theta_leak", "theta_ref": "g->theta_ref[p]",
+    "K_leak": "g_K_leak",
     "deadzone": "g_deadzone", "theta_min": "g->theta_min[p]",
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
     "K_max": "g_K_max", "u_max": "g->u_max[j]", "vd_delay": "g_vd_delay", "dt": "g_dt",

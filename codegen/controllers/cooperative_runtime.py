@@ -91,10 +91,13 @@ class CooperativeController:
     K_max : float or None
         Box ``|K̂_jkl| <= K_max K_l``; ``None`` turns it off.
     sigma : float or "auto"
-        σ-modification of ``ρ̂`` and ``K̂``; ``"auto"`` (default): the rule's size; 0: off.
+        σ-modification of ``ρ̂``; ``"auto"`` (default): the rule's size; 0: off.
     theta_leak : float or "auto"
         Leak rate of ``θ̂`` (1/s) towards ``theta0`` in the no-failure block and towards zero
         in the others; ``"auto"`` (default): the rule's size; 0: off.
+    K_leak : float or "auto"
+        Leak rate of ``K̂`` (1/s) towards ``K`` in the no-failure block and towards zero in the
+        others; ``"auto"`` (default): the rule's size; 0: off.
     deadzone : float
     u_max : float or (nm,) array_like, optional
     vd_delay : float
@@ -122,7 +125,7 @@ class CooperativeController:
                  reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
                  sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
-                 theta_leak="auto"):
+                 theta_leak="auto", K_leak="auto"):
         base = __name__.rpartition(".")[0]
         pkg = sys.modules[base]
         pat = importlib.import_module(base + ".patterns")
@@ -161,24 +164,26 @@ class CooperativeController:
         if pattern_weights is None:
             pattern_weights = np.ones(N)
         self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
-        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak) if isinstance(v, str)]
+        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak, K_leak)
+                if isinstance(v, str)]
         if any(v != "auto" for v in auto):
-            raise ValueError(f"theta_bounds, p_bounds, sigma and theta_leak take values, "
-                             f"None/0 or 'auto', not {auto}")
+            raise ValueError(f"theta_bounds, p_bounds, sigma, theta_leak and K_leak take "
+                             f"values, None/0 or 'auto', not {auto}")
         self.default_robustness = None
         if auto:  # the oracle's rule, copied verbatim as _cooperative_gains.py
             lam_c = _gain(lam, (1, n_c), "lam")[0]
             self.default_robustness = rule.default_robustness(pkg, xs, qs, lam_c, u_max)
             self.default_robustness["theta_bounds"] = rule.base_box(
                 self.base_map, *self.default_robustness["theta_bounds"])
-            theta_bounds, p_bounds, sigma, theta_leak = (
+            theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
                 self.default_robustness[k] if isinstance(v, str) else v
                 for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
-                             ("sigma", sigma), ("theta_leak", theta_leak)))
+                             ("sigma", sigma), ("theta_leak", theta_leak),
+                             ("K_leak", K_leak)))
         if K_max is not None and not float(K_max) >= 1.0:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
-        for name, x in (("sigma", sigma), ("theta_leak", theta_leak), ("deadzone", deadzone),
-                        ("vd_delay", vd_delay)):
+        for name, x in (("sigma", sigma), ("theta_leak", theta_leak), ("K_leak", K_leak),
+                        ("deadzone", deadzone), ("vd_delay", vd_delay)):
             if not float(x) >= 0:
                 raise ValueError(f"{name} = {x!r} must be non-negative")
         inf = np.inf
@@ -190,7 +195,8 @@ class CooperativeController:
             "Gamma_rho": _gain(Gamma_rho, (nm, nm), "Gamma_rho"),
             "gamma": _gain(gamma, (nm, n_c), "gamma"),
             "sigma": float(sigma), "theta_leak": float(theta_leak),
-            "theta_ref": self.theta0.copy(), "deadzone": float(deadzone),
+            "theta_ref": self.theta0.copy(), "K_leak": float(K_leak),
+            "deadzone": float(deadzone),
             "theta_min": np.broadcast_to(np.asarray(lo_t, dtype=float), (p,)).copy(),
             "theta_max": np.broadcast_to(np.asarray(hi_t, dtype=float), (p,)).copy(),
             "p_min": np.broadcast_to(np.asarray(lo_p, dtype=float), (nm,)).copy(),

@@ -95,7 +95,7 @@ def _options(ref_model, p):
                 cond_max=_cond_max(ref_model), theta_bounds=(-1e-3, 30.0),
                 p_bounds=(-np.full(6, 0.02), np.full(6, 0.03)), K_max=1.5, sigma=0.2,
                 deadzone=0.02, u_max=np.array([30.0, 20.0, 10.0, 30.0, 20.0, 10.0]),
-                vd_delay=0.6, theta_leak=0.7)
+                vd_delay=0.6, theta_leak=0.7, K_leak=0.9)
 
 
 def _states(ref_model, steps, seed=11):
@@ -277,10 +277,10 @@ def test_state_struct_layout(pkg, ref_model):
 
 @pytest.mark.skipif(CC is None, reason="no C compiler")
 def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
-    """sigma = theta_leak = 0: the C step skips the blocks of actuators a pattern counts as
-    failed once every estimate is boxed; the results stay those of the oracle, also after
-    set_state puts estimates outside the boxes."""
-    c, o = _pair(pkg, ref_model, sigma=0.0, theta_leak=0.0)
+    """sigma = theta_leak = K_leak = 0: the C step skips the blocks of actuators a pattern
+    counts as failed once every estimate is boxed; the results stay those of the oracle, also
+    after set_state puts estimates outside the boxes."""
+    c, o = _pair(pkg, ref_model, sigma=0.0, theta_leak=0.0, K_leak=0.0)
     _step_for_step(c, o, ref_model, steps=10)
     rng = np.random.default_rng(8)
     state = [x + rng.normal(size=x.shape) for x in (o.theta_hat, o.rho_hat, o.K_hat)]
@@ -294,7 +294,7 @@ def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
 def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
     """The loops specialised for the options off (no boxes, leakage, dead-zone, saturation)."""
     c, o = _pair(pkg, ref_model, theta_bounds=None, p_bounds=None, sigma=0.0, deadzone=0.0,
-                 u_max=None, K_max=None, vd_delay=0.0, theta_leak=0.0)
+                 u_max=None, K_max=None, vd_delay=0.0, theta_leak=0.0, K_leak=0.0)
     _step_for_step(c, o, ref_model, steps=10, acting=False)
     _rhs_agrees(c, o, ref_model, seed=6)
 

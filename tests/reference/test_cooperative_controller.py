@@ -14,7 +14,8 @@ from tests.reference.toy_system import ToySystem
 
 #: The update law without the default projection, leakage and delayed velocity error
 #: (docs/cooperative.md).
-BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0, theta_leak=0.0)
+BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0, theta_leak=0.0,
+            K_leak=0.0)
 
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
@@ -195,10 +196,10 @@ def test_options_saturation_deadzone_projection_sigma():
         c.step(*args)
     assert np.all(np.abs(c.theta_hat) <= 0.05) and np.all(np.abs(c.rho_hat) <= 1e-3)
     # the leakages alone (dead-zone on): theta_hat relaxes towards its initial value at the
-    # rate theta_leak (not scaled by Gamma), rho_hat towards zero at sigma Gamma_rho and K_hat
-    # towards K_hat(0) at sigma gamma
+    # rate theta_leak and K_hat towards K_hat(0) at K_leak (neither scaled by its gain),
+    # rho_hat towards zero at sigma Gamma_rho
     c = NumpyCooperativeController(model, deadzone=1e6, **{**base, "sigma": 1.0,
-                                                           "theta_leak": 3.0,
+                                                           "theta_leak": 3.0, "K_leak": 2.0,
                                                            "theta_bounds": None,
                                                            "p_bounds": None})
     rng = np.random.default_rng(4)
@@ -210,7 +211,7 @@ def test_options_saturation_deadzone_projection_sigma():
     np.testing.assert_allclose(c.rho_hat, rho * (1 - dt * 1.0 * c.Gamma_rho), rtol=1e-13)
     K0 = np.zeros_like(K)
     K0[:, 0, :] = c.K
-    clipped = np.clip(K0 + (K - K0) * (1 - dt * 1.0 * c.gamma), -c.K_max, c.K_max)
+    clipped = np.clip(K0 + (K - K0) * (1 - dt * 2.0), -c.K_max, c.K_max)
     np.testing.assert_allclose(c.K_hat, clipped, rtol=1e-13)
     assert np.any(th0[:, 0] != 0) and np.all(th0[:, 1:] == 0) and w.size == c.N
 
@@ -289,12 +290,15 @@ def test_default_boxes_and_sigma_hold_the_ideal_estimates():
     off = NumpyCooperativeController(model, **base, **BARE)
     assert off.theta_bounds is None and off.p_bounds is None and off.sigma == 0.0
     assert c.theta_leak == 1.0 / 100.0 and off.theta_leak == 0.0       # T_θ = 100 s
+    assert c.K_leak == 1.0 / 10.0 and off.K_leak == 0.0                # T_K = 10 s
     assert default_robustness(model, xs, qs, np.array([2.0]), leak_time=20.0)[
         "theta_leak"] == 1.0 / 20.0
     with pytest.raises(ValueError, match="auto"):
         NumpyCooperativeController(model, sigma="on", **base)
     with pytest.raises(ValueError, match="theta_leak"):
         NumpyCooperativeController(model, theta_leak=-1.0, **base)
+    with pytest.raises(ValueError, match="K_leak"):
+        NumpyCooperativeController(model, K_leak=-1.0, **base)
     # a drifting estimate stops at the face: set theta_hat outside, one step clips it
     c.set_state(np.full(c.theta_hat.shape, 1e6), c.rho_hat, c.K_hat)
     c.step(np.zeros(3), np.zeros(3), None, *_refs(np.random.default_rng(0)))

@@ -41,10 +41,11 @@ def test_lyapunov_derivative_on_the_system(model, failed):
     s = model.system
     rng = np.random.default_rng(len(failed))
     # the continuous-time law: without the delayed velocity error (a one-step delay, which
-    # tends to it as dt -> 0)
+    # tends to it as dt -> 0) and without leakage
     ctrl = NumpyCooperativeController(model, dt=1e-3, lam=3.0, K=[40.0, 50.0, 30.0], sigma=0.0,
-                                      Gamma=rng.uniform(0.5, 2, 70) * 1e-3, Gamma_rho=0.5,
-                                      gamma=0.2, xc0=s.object_pose, cond_max=1e6, vd_delay=0.0)
+                                      theta_leak=0.0, K_leak=0.0, Gamma=rng.uniform(0.5, 2, 70) * 1e-3,
+                                      Gamma_rho=0.5, gamma=0.2, xc0=s.object_pose, cond_max=1e6,
+                                      vd_delay=0.0)
     ctrl.set_state(ctrl.theta_hat + rng.normal(size=ctrl.theta_hat.shape) * 0.1,
                    rng.normal(size=ctrl.rho_hat.shape), ctrl.K_hat + rng.normal(
                        size=ctrl.K_hat.shape))
