@@ -31,8 +31,8 @@ The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` tak
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
 "Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
 (1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
-and towards zero in the others, ``K̂_jk`` at the rate ``K_leak`` (1/s) towards ``K̂_jk(0)``
-(``K`` in the no-failure block, zero elsewhere) and ``ρ̂_jk`` at ``σ Γρ`` towards zero; each
+and towards zero in the others, ``K̂_jk`` at the rate ``w_k K_leak`` (1/s, the pattern
+weight times ``K_leak``) towards ``K̂_jk(0)`` (``K`` in the no-failure block, zero elsewhere) and ``ρ̂_jk`` at ``σ Γρ`` towards zero; each
 is off at zero.
 
 Kernels
@@ -224,8 +224,8 @@ def _kernels() -> tuple:
     # K_hat(0) is K in the no-failure block (first = 1) and zero elsewhere
     gain = Kernel("jkc", (
         ("u_K", -s["P"] * s["K_hat"] * s["r"], ""),
-        ("dK", s["gamma"] * w * s["sa"] * s["P"] * s["r"]
-         - s["K_leak"] * (s["K_hat"] - s["first"] * s["K"]), ""),
+        ("dK", w * (s["gamma"] * s["sa"] * s["P"] * s["r"]
+                    - s["K_leak"] * (s["K_hat"] - s["first"] * s["K"])), ""),
         *((n, x, "") for n, x in _clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
         {"u_K": "u_raw"})

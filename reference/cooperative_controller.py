@@ -395,8 +395,8 @@ class NumpyCooperativeController:
             th -= self.theta_leak * (self._theta - self._theta0)
         if self.sigma:
             rh -= self.sigma * self.Gamma_rho * self._rho
-        if self.K_leak:
-            kd -= self.K_leak * (self._K - self._K0)
+        if self.K_leak:      # scaled by the pattern weights, as the gradient term
+            kd -= self.K_leak * self.pattern_weights[None, :, None] * (self._K - self._K0)
         return th, rh, kd
 
     def command(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:

@@ -196,13 +196,15 @@ def test_options_saturation_deadzone_projection_sigma():
         c.step(*args)
     assert np.all(np.abs(c.theta_hat) <= 0.05) and np.all(np.abs(c.rho_hat) <= 1e-3)
     # the leakages alone (dead-zone on): theta_hat relaxes towards its initial value at the
-    # rate theta_leak and K_hat towards K_hat(0) at K_leak (neither scaled by its gain),
-    # rho_hat towards zero at sigma Gamma_rho
+    # rate theta_leak and K_hat towards K_hat(0) at K_leak times the pattern weight (neither
+    # scaled by its gain), rho_hat towards zero at sigma Gamma_rho
+    rng = np.random.default_rng(4)
     c = NumpyCooperativeController(model, deadzone=1e6, **{**base, "sigma": 1.0,
                                                            "theta_leak": 3.0, "K_leak": 2.0,
                                                            "theta_bounds": None,
-                                                           "p_bounds": None})
-    rng = np.random.default_rng(4)
+                                                           "p_bounds": None,
+                                                           "pattern_weights": rng.uniform(
+                                                               0.2, 1.0, c.N)})
     th, rho, K = (x + rng.normal(size=x.shape) for x in (th0, c.rho_hat, c.K_hat))
     c.set_state(th, rho, K)
     c.step(*args)
@@ -211,9 +213,9 @@ def test_options_saturation_deadzone_projection_sigma():
     np.testing.assert_allclose(c.rho_hat, rho * (1 - dt * 1.0 * c.Gamma_rho), rtol=1e-13)
     K0 = np.zeros_like(K)
     K0[:, 0, :] = c.K
-    clipped = np.clip(K0 + (K - K0) * (1 - dt * 2.0), -c.K_max, c.K_max)
+    clipped = np.clip(K0 + (K - K0) * (1 - dt * 2.0 * w), -c.K_max, c.K_max)
     np.testing.assert_allclose(c.K_hat, clipped, rtol=1e-13)
-    assert np.any(th0[:, 0] != 0) and np.all(th0[:, 1:] == 0) and w.size == c.N
+    assert np.any(th0[:, 0] != 0) and np.all(th0[:, 1:] == 0) and np.ptp(w) > 0.1
 
 
 def test_bad_gains_are_rejected():
