@@ -267,12 +267,16 @@ def test_implementation_field_is_checked(tmp_path):
     assert coop_scenario_from_dict({"robot": "dual_planar3"}).implementation == "generated"
 
 
-@pytest.mark.parametrize("system", ["dual_planar3", "dual_puma560"])
-def test_each_cooperative_scenario_has_a_noisy_variant(system):
-    """``<system>_noisy.yaml`` is the default scenario plus measurement noise."""
+@pytest.mark.parametrize("system,purpose", [("dual_planar3", "default"),
+                                            ("dual_puma560", "default"),
+                                            ("dual_planar3", "campaign")])
+def test_each_cooperative_scenario_has_a_noisy_variant(system, purpose):
+    """``<system>_noisy.yaml`` is the default scenario plus measurement noise, and
+    ``<system>_campaign_noisy.yaml`` the campaign scenario."""
     import os
-    base = load_coop_scenario(default_coop_scenario_path(system))
-    path = os.path.join(os.path.dirname(default_coop_scenario_path(system)), f"{system}_noisy.yaml")
+    base = load_coop_scenario(default_coop_scenario_path(system, purpose))
+    stem = f"{system}_noisy" if purpose == "default" else f"{system}_{purpose}_noisy"
+    path = os.path.join(os.path.dirname(default_coop_scenario_path(system)), f"{stem}.yaml")
     noisy = load_coop_scenario(path)
     assert base.noise is None or not base.noise.active
     assert noisy.noise.active and noisy.noise.q == 1e-5 and noisy.noise.qd == 1e-3
