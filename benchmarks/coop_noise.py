@@ -62,7 +62,7 @@ def noisy_run(duration: float, window: float, q: float, qd: float, options: str,
     sc = load_coop_scenario(SCENARIOS[system])
     ctrl = {**sc.controller, **OPTIONS[options]}
     sc = replace(sc, duration=float(duration), plant=plant, controller=ctrl, initial_error=None,
-                 implementation="generated", noise=MeasurementNoise(q, qd, 0.0, seed))
+                 noise=MeasurementNoise(q, qd, 0.0, seed))
     setup = build_coop(sc, events=[], impl=impl, progress=False)
     peak = coop_peak_torque(setup)
     setup.events = pattern_events((1,), [0.5], [0.3 * float(peak[1])], setup.system.arm_joints)

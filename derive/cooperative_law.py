@@ -31,9 +31,9 @@ The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` tak
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
 "Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
 (1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
-and towards zero in the others, ``K̂_jk`` at the rate ``w_k K_leak`` (1/s, the pattern
-weight times ``K_leak``) towards ``K̂_jk(0)`` (``K`` in the no-failure block, zero elsewhere) and ``ρ̂_jk`` at ``σ Γρ`` towards zero; each
-is off at zero.
+and towards zero in the others, ``K̂_jk`` at the rate ``w_k K_leak`` (1/s, the pattern weight
+times ``K_leak``) towards ``K̂_jk(0)`` (``K`` in the no-failure block, zero elsewhere) and
+``ρ̂_jk`` at ``σ Γρ`` towards zero; each is off at zero.
 
 Kernels
 -------
@@ -160,9 +160,7 @@ LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
     "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
     "sigma": "", "theta_leak": "", "theta_ref": "p", "K_leak": "", "deadzone": "",
-    "theta_min": "p",
-    "theta_max": "p", "p_min": "i",
-    "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
+    "theta_min": "p", "theta_max": "p", "p_min": "i", "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
     "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
     "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",

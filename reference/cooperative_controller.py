@@ -52,7 +52,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from . import patterns as _pat
-from .cooperative_gains import base_box, default_gains, default_robustness, reference_samples
+from .cooperative_gains import (ROBUST_OPTIONS, default_gains, reference_samples,
+                                resolve_robustness)
 
 __all__ = ["NumpyCooperativeController", "ReferenceSystemModel", "task_errors",
            "DEFAULT_COND_MAX"]
@@ -199,8 +200,8 @@ class NumpyCooperativeController:
         Leak rate of ``θ̂`` (1/s, not scaled by ``Γ``) towards ``theta0`` in the no-failure
         block and towards 0 in the others; ``"auto"`` (default): the rule's ``1 / T_θ``; 0: off.
     K_leak : float or "auto"
-        Leak rate of ``K̂`` (1/s, not scaled by ``γ``) towards ``K̂(0)``; ``"auto"`` (default):
-        the rule's ``1 / T_K``; 0: off.
+        Leak rate of ``K̂`` (1/s, times the pattern weight, not scaled by ``γ``) towards
+        ``K̂(0)``; ``"auto"`` (default): the rule's ``1 / T_K``; 0: off.
     deadzone : float
     u_max : float or (nm,) array_like, optional
         Command saturation (N m).
@@ -280,22 +281,12 @@ class NumpyCooperativeController:
         self.Gamma = _gain(Gamma, (nm, p), "Gamma")[:, None, :] * w           # (nm, N, p)
         self.Gamma_rho = _gain(Gamma_rho, (nm, nm), "Gamma_rho")[:, None, :] * w
         self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
-        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak, K_leak)
-                if isinstance(v, str)]
-        if any(v != "auto" for v in auto):
-            raise ValueError(f"theta_bounds, p_bounds, sigma, theta_leak and K_leak take "
-                             f"values, None/0 or 'auto', not {auto}")
-        self.default_robustness = None
-        if auto:
-            self.default_robustness = default_robustness(model, xs, qs, self.lam, u_max)
-            if self.base_map is not None:
-                self.default_robustness["theta_bounds"] = base_box(
-                    self.base_map, *self.default_robustness["theta_bounds"])
-            theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
-                self.default_robustness[k] if isinstance(v, str) else v
-                for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
-                             ("sigma", sigma), ("theta_leak", theta_leak),
-                             ("K_leak", K_leak)))
+        robust, self.default_robustness = resolve_robustness(
+            model, xs, qs, self.lam, u_max, self.base_map,
+            {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "sigma": sigma,
+             "theta_leak": theta_leak, "K_leak": K_leak})
+        theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
+            robust[k] for k in ROBUST_OPTIONS)
         self.theta_bounds = None if theta_bounds is None else tuple(
             np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
         self.p_bounds = None if p_bounds is None else tuple(
@@ -304,15 +295,11 @@ class NumpyCooperativeController:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
         self.K_max = None if K_max is None else float(K_max) * self.K
         self.sigma = float(sigma)
-        if not float(theta_leak) >= 0:
-            raise ValueError(f"theta_leak = {theta_leak!r} must be non-negative")
-        self.theta_leak = float(theta_leak)
-        if not float(K_leak) >= 0:
-            raise ValueError(f"K_leak = {K_leak!r} must be non-negative")
-        self.K_leak = float(K_leak)
+        for name, x in (("theta_leak", theta_leak), ("K_leak", K_leak), ("vd_delay", vd_delay)):
+            if not float(x) >= 0:
+                raise ValueError(f"{name} = {x!r} must be non-negative")
+        self.theta_leak, self.K_leak = float(theta_leak), float(K_leak)
         self.deadzone = float(deadzone)
-        if not float(vd_delay) >= 0:
-            raise ValueError(f"vd_delay = {vd_delay!r} must be non-negative")
         self.vd_delay = float(vd_delay)
         self.u_max = None if u_max is None else np.broadcast_to(
             np.asarray(u_max, dtype=float), (nm,)).copy()

@@ -282,6 +282,40 @@ def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:
             "K_leak": 1.0 / float(c["K_leak_time"]), "peak": peak}
 
 
+#: The options :func:`default_robustness` sizes, as the controllers' keywords.
+ROBUST_OPTIONS = ("theta_bounds", "p_bounds", "sigma", "theta_leak", "K_leak")
+
+
+def resolve_robustness(model, xs, qs, lam, u_max, base_map, given: dict):
+    """The values of the :data:`ROBUST_OPTIONS` a controller runs with.
+
+    ``given`` maps each option to its keyword value: ``"auto"`` takes the size of
+    :func:`default_robustness` (the ``θ̂`` box mapped by :func:`base_box` when ``base_map`` is
+    given), any other value is kept as it is.
+
+    Returns
+    -------
+    (dict, dict or None)
+        The values by option, and the rule's :func:`default_robustness` (``None`` when no
+        option is ``"auto"``).
+
+    Raises
+    ------
+    ValueError
+        A string other than ``"auto"``.
+    """
+    auto = [v for v in given.values() if isinstance(v, str)]
+    if any(v != "auto" for v in auto):
+        raise ValueError(f"{', '.join(ROBUST_OPTIONS[:-1])} and {ROBUST_OPTIONS[-1]} take "
+                         f"values, None/0 or 'auto', not {auto}")
+    if not auto:
+        return dict(given), None
+    d = default_robustness(model, xs, qs, lam, u_max)
+    if base_map is not None:
+        d["theta_bounds"] = base_box(base_map, *d["theta_bounds"])
+    return {k: d[k] if isinstance(v, str) else v for k, v in given.items()}, d
+
+
 def base_box(base_map, lo, hi):
     """The box of ``θ_b = K θ`` over the box ``lo <= θ <= hi`` (interval image, per row).
 

@@ -96,8 +96,8 @@ class CooperativeController:
         Leak rate of ``θ̂`` (1/s) towards ``theta0`` in the no-failure block and towards zero
         in the others; ``"auto"`` (default): the rule's size; 0: off.
     K_leak : float or "auto"
-        Leak rate of ``K̂`` (1/s) towards ``K`` in the no-failure block and towards zero in the
-        others; ``"auto"`` (default): the rule's size; 0: off.
+        Leak rate of ``K̂`` (1/s, times the pattern weight) towards ``K`` in the no-failure
+        block and towards zero in the others; ``"auto"`` (default): the rule's size; 0: off.
     deadzone : float
     u_max : float or (nm,) array_like, optional
     vd_delay : float
@@ -164,22 +164,14 @@ class CooperativeController:
         if pattern_weights is None:
             pattern_weights = np.ones(N)
         self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
-        auto = [v for v in (theta_bounds, p_bounds, sigma, theta_leak, K_leak)
-                if isinstance(v, str)]
-        if any(v != "auto" for v in auto):
-            raise ValueError(f"theta_bounds, p_bounds, sigma, theta_leak and K_leak take "
-                             f"values, None/0 or 'auto', not {auto}")
-        self.default_robustness = None
-        if auto:  # the oracle's rule, copied verbatim as _cooperative_gains.py
-            lam_c = _gain(lam, (1, n_c), "lam")[0]
-            self.default_robustness = rule.default_robustness(pkg, xs, qs, lam_c, u_max)
-            self.default_robustness["theta_bounds"] = rule.base_box(
-                self.base_map, *self.default_robustness["theta_bounds"])
-            theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
-                self.default_robustness[k] if isinstance(v, str) else v
-                for k, v in (("theta_bounds", theta_bounds), ("p_bounds", p_bounds),
-                             ("sigma", sigma), ("theta_leak", theta_leak),
-                             ("K_leak", K_leak)))
+        lam = _gain(lam, (1, n_c), "lam")[0]
+        # the oracle's rule, copied verbatim as _cooperative_gains.py
+        robust, self.default_robustness = rule.resolve_robustness(
+            pkg, xs, qs, lam, u_max, self.base_map,
+            {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "sigma": sigma,
+             "theta_leak": theta_leak, "K_leak": K_leak})
+        theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
+            robust[k] for k in rule.ROBUST_OPTIONS)
         if K_max is not None and not float(K_max) >= 1.0:
             raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
         for name, x in (("sigma", sigma), ("theta_leak", theta_leak), ("K_leak", K_leak),
@@ -190,7 +182,7 @@ class CooperativeController:
         lo_t, hi_t = (-inf, inf) if theta_bounds is None else theta_bounds
         lo_p, hi_p = (-inf, inf) if p_bounds is None else p_bounds
         values = {
-            "lam": _gain(lam, (1, n_c), "lam")[0], "K": _gain(K, (1, n_c), "K")[0],
+            "lam": lam, "K": _gain(K, (1, n_c), "K")[0],
             "Gamma": _gain(Gamma, (nm, p), "Gamma"),
             "Gamma_rho": _gain(Gamma_rho, (nm, nm), "Gamma_rho"),
             "gamma": _gain(gamma, (nm, n_c), "gamma"),
