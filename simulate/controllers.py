@@ -17,7 +17,8 @@ from derive.description import actuator_table
 from reference.concurrent import (NumpyConcurrentController, _per_actuator, gain_matrix,
                                   joint_of_actuator, tracking_errors)
 
-__all__ = ["NumpyConcurrentController", "FixedController", "tracking_errors", "gain_matrix"]
+__all__ = ["NumpyConcurrentController", "FixedController", "tracking_errors", "gain_matrix",
+           "CONCURRENT_IMPLEMENTATIONS", "concurrent_controller", "controller_settings"]
 
 
 class FixedController:
@@ -76,3 +77,106 @@ class FixedController:
         return u
 
     step = command
+
+
+#: Adaptive controller implementations of a single-arm run: the generated package's
+#: ``ConcurrentController`` (compiled C) and the independent numpy oracle.
+CONCURRENT_IMPLEMENTATIONS = ("generated", "numpy")
+
+
+def concurrent_controller(impl: str, robot, theta0, dt: float, options: dict, package=None):
+    """The adaptive controller of a single-arm run, built from resolved options.
+
+    Every path that closes a single-arm loop (``simulate run``, the campaign on either
+    implementation, the sweep, the C loop, the noise benchmarks) builds its controller here,
+    from the options of :func:`simulate.gains.controller_options`; nothing else is filled in.
+
+    Parameters
+    ----------
+    impl : {"generated", "numpy"}
+        The generated package's ``ConcurrentController`` (with ``defaults="law"``: only the
+        given options) or :class:`NumpyConcurrentController`.
+    robot : RobotModel
+        Its ``regressor``, ``actuators`` and ``name`` (the package when none is given).
+    theta0 : (p,) array_like
+        Initial estimate (standard parameters).
+    dt : float
+        Control period (s).
+    options : dict
+        Controller keywords (``lam``, ``K``, ``Gamma``, ``gamma``, ``sigma``, ``step_limit``,
+        ``vd_delay``, ``u_max``, ``theta_bounds``, ``p_bounds``, ...); ``None`` values turn an
+        option off.
+    package : module, optional
+        The generated package (``"generated"`` only; default ``generated.<robot.name>``).
+
+    Raises
+    ------
+    LookupError
+        ``"generated"`` and no package with a ``ConcurrentController``.
+    ValueError
+        Options the implementation cannot take (a full ``Gamma`` matrix for the generated one)
+        or an unknown ``impl``.
+    """
+    theta0 = np.asarray(theta0, dtype=float)
+    if impl == "numpy":
+        return NumpyConcurrentController(robot.regressor, robot.actuators, theta0, dt,
+                                         **options)
+    if impl != "generated":
+        raise ValueError(f"controller implementation {impl!r} is not one of "
+                         f"{CONCURRENT_IMPLEMENTATIONS}")
+    if package is None:
+        from .robots import load_generated
+        package = load_generated(robot.name)
+    cls = getattr(package, "ConcurrentController", None) if package is not None else None
+    if cls is None:
+        raise LookupError(f"no generated package with a ConcurrentController for "
+                          f"{robot.name!r}")
+    kw = {k: v for k, v in options.items() if v is not None}
+    if "Gamma" in kw:
+        G = gain_matrix(kw["Gamma"], sum(robot.actuators), theta0.size)
+        if G.ndim != 2:
+            raise ValueError("the generated controller takes diagonal Gamma only")
+        kw["Gamma"] = G
+    return cls(theta0=theta0, dt=dt, defaults="law", **kw)
+
+
+def _bounds(b, shape):
+    if b is None:
+        return np.full(shape, -np.inf), np.full(shape, np.inf)
+    return tuple(np.broadcast_to(np.asarray(x, dtype=float), shape).copy() for x in b)
+
+
+def controller_settings(ctrl) -> dict:
+    """The gains, options and law settings of a concurrent controller of either implementation.
+
+    One normal form, so that controllers built by different paths can be compared: ``lam``
+    (n,), ``K``, ``gamma``, ``u_max`` (M,), ``Gamma`` (M, p) diagonal, ``theta_min``,
+    ``theta_max`` (M, p), ``p_min``, ``p_max`` (M,), ``sigma``, ``deadzone``, ``step_limit``,
+    ``vd_delay``, ``dt`` (floats); an option that is off reads as its neutral value (``inf``
+    limits, infinite boxes). Also ``theta_hat``, ``p_hat``: the current estimates.
+    """
+    M = int(np.asarray(ctrl.K).size)
+    theta_hat = np.asarray(ctrl.theta_hat, dtype=float)
+    p = theta_hat.shape[1]
+    out = {k: np.asarray(getattr(ctrl, k), dtype=float).copy() for k in ("lam", "K", "gamma")}
+    if isinstance(ctrl, NumpyConcurrentController):
+        G = np.asarray(ctrl.Gamma, dtype=float)
+        out["Gamma"] = G if G.ndim == 2 else np.einsum("kii->ki", G)
+        out["u_max"] = np.full(M, np.inf) if ctrl.u_max is None else ctrl.u_max.copy()
+        out["theta_min"], out["theta_max"] = _bounds(ctrl.theta_bounds, (M, p))
+        out["p_min"], out["p_max"] = _bounds(ctrl.p_bounds, (M,))
+        step_limit = np.inf if ctrl.step_limit is None else ctrl.step_limit
+    else:
+        on = dict(ctrl._on)
+        out["Gamma"] = np.asarray(ctrl.Gamma, dtype=float).reshape(M, p).copy()
+        out["u_max"] = (np.asarray(ctrl.u_max, dtype=float).copy() if on["saturate"]
+                        else np.full(M, np.inf))
+        out["theta_min"], out["theta_max"] = _bounds(
+            (ctrl.theta_min, ctrl.theta_max) if on["project_theta"] else None, (M, p))
+        out["p_min"], out["p_max"] = _bounds(
+            (ctrl.p_min, ctrl.p_max) if on["project_p"] else None, (M,))
+        step_limit = ctrl.step_limit if on["limit_step"] else np.inf
+    out.update(sigma=float(ctrl.sigma), deadzone=float(ctrl.deadzone),
+               step_limit=float(step_limit), vd_delay=float(ctrl.vd_delay or 0.0),
+               dt=float(ctrl.dt), theta_hat=theta_hat, p_hat=np.asarray(ctrl.p_hat, float))
+    return out

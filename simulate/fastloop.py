@@ -173,20 +173,18 @@ def package_for(name: str, actuators: Sequence[int], root=None):
 def make_controller(package, robot, actuators, theta0, dt: float, rule=None, **over):
     """The package's generated ``ConcurrentController`` with the simulator's defaults.
 
-    The same options as :func:`simulate.sweep.default_controller` gives the numpy controller:
-    :func:`simulate.gains.robot_defaults` at ``dt`` with ``over`` replacing entries (``None``
-    turns an option off), passed to the generated class with ``defaults="law"`` so that
-    nothing else is filled in; ``rule`` overrides constants of the gain rule.
+    :func:`simulate.gains.controller_options` at ``dt`` (``over`` replacing entries, ``None``
+    turning an option off; ``rule`` overriding constants of the gain rule), built by
+    :func:`simulate.controllers.concurrent_controller`: the options and builder of every other
+    single-arm path.
     """
+    from .controllers import concurrent_controller
     from .gains import controller_options
 
     opts = controller_options(robot, dt, actuators, rule, over)
-    n_act = int(sum(actuators))
-    gamma_mat = np.asarray(opts["Gamma"], dtype=float)
-    if gamma_mat.shape == (n_act,):
-        opts["Gamma"] = gamma_mat[:, None]
-    return package.ConcurrentController(theta0=np.asarray(theta0, dtype=float), dt=dt,
-                                        defaults="law", **opts)
+    if tuple(int(m) for m in actuators) != tuple(robot.actuators):
+        robot = dataclasses.replace(robot, actuators=tuple(int(m) for m in actuators))
+    return concurrent_controller("generated", robot, theta0, dt, opts, package)
 
 
 def sample_reference(trajectory: Callable, times: np.ndarray):

@@ -30,7 +30,8 @@ from codegen.controllers.concurrent_gains import default_bounds, default_gains
 
 from .plant import joint_of_actuator
 
-__all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits"]
+__all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits",
+           "scenario_options"]
 
 
 def _samples(trajectory: Callable, duration: float, samples: int):
@@ -146,3 +147,24 @@ def controller_options(robot, dt: float, actuators=None, rule=None, over=None) -
     opts.pop("rule")
     opts.update(over or {})
     return opts
+
+
+def scenario_options(sc, robot) -> dict:
+    """The controller options of a single-arm scenario's runs: the one place that decides them.
+
+    :func:`controller_options` at the scenario's rate, the rule told the rate noise of its
+    ``noise:`` section, the scenario's ``controller:`` keys replacing entries. ``simulate run``,
+    the campaign (either implementation) and :func:`simulate.runner.build` take them from here.
+
+    Parameters
+    ----------
+    sc : Scenario
+    robot : RobotModel
+
+    Returns
+    -------
+    dict
+        Keywords of :func:`simulate.controllers.concurrent_controller`'s ``options``.
+    """
+    noise = sc.noise.qd if sc.noise is not None else 0.0
+    return controller_options(robot, sc.dt, rule={"velocity_noise": noise}, over=sc.controller)

@@ -14,9 +14,10 @@ from typing import Optional
 
 import numpy as np
 
-from .controllers import FixedController, NumpyConcurrentController, gain_matrix
+from .controllers import (FixedController, NumpyConcurrentController,
+                          concurrent_controller)
 from .errors import ScenarioError
-from .gains import controller_options
+from .gains import scenario_options
 from .integrate import SimResult, simulate
 from .metrics import compute_metrics, to_jsonable
 from .plant import Plant
@@ -25,7 +26,7 @@ from .scenario import Scenario, resolve_parameters
 from .trajectories import make_trajectory
 
 __all__ = ["RunSetup", "build", "run_once", "run_scenario", "summary_table",
-           "generated_controller", "DEFAULT_THRESHOLD"]
+           "DEFAULT_THRESHOLD"]
 
 #: Default re-convergence threshold and final-window target (rad).
 DEFAULT_THRESHOLD = 1e-3
@@ -61,33 +62,33 @@ class RunSetup:
     x0: np.ndarray
     gains: Optional[dict] = None
 
-    def adaptive(self, impl: str = "auto"):
-        """A fresh adaptive controller with the scenario's gains.
+    def adaptive(self, impl: str = "auto", package=None):
+        """A fresh adaptive controller with the run's options (:attr:`options`).
 
         Parameters
         ----------
         impl : {"auto", "numpy", "generated"}
             :class:`NumpyConcurrentController` (the reference) or the generated package's
             ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only); ``"auto"`` takes
-            the generated one when the package exists and the gains fit it.
+            the generated one when the package exists and the options fit it.
+        package : module, optional
+            The generated package (default ``generated.<robot>``).
+
+        Both are built by :func:`simulate.controllers.concurrent_controller` from the same
+        options, so every implementation and every path runs the same gains and law.
         """
         sc = self.scenario
         if impl == "auto":
             try:
-                return generated_controller(self.robot.name, self.robot.actuators,
-                                            self.theta0, sc.dt, self.options)
+                return concurrent_controller("generated", self.robot, self.theta0, sc.dt,
+                                             self.options, package)
             except (LookupError, ValueError):
                 impl = "numpy"
         try:
-            if impl == "numpy":
-                return NumpyConcurrentController(self.robot.regressor, self.robot.actuators,
-                                                 self.theta0, sc.dt, **self.options)
-            if impl == "generated":
-                return generated_controller(self.robot.name, self.robot.actuators,
-                                            self.theta0, sc.dt, self.options)
+            return concurrent_controller(impl, self.robot, self.theta0, sc.dt, self.options,
+                                         package)
         except ValueError as exc:
             raise ScenarioError(sc.source, "controller", str(exc)) from exc
-        raise ValueError(f"controller implementation {impl!r} is not 'numpy' or 'generated'")
 
     @property
     def options(self) -> dict:
@@ -108,37 +109,6 @@ def write_metrics(doc: dict, out_dir: str) -> str:
         json.dump(doc, fh, indent=2, sort_keys=True)
         fh.write("\n")
     return path
-
-
-def generated_controller(robot: str, actuators, theta0, dt: float, gains: dict):
-    """The generated package's ``ConcurrentController`` with the scenario's gains and options.
-
-    The scenario's controller keys are the package's keywords (``lam``, ``K``, ``Gamma``,
-    ``gamma``, ``sigma``, ``deadzone``, ``theta_bounds``, ``p_bounds``, ``u_max``); those it
-    does not give take the package's defaults, which are the oracle's.
-
-    ``robot`` is a robot name (package ``generated.<robot>``) or a loaded package module.
-
-    Raises
-    ------
-    LookupError
-        No generated package (or no controller in it) for ``robot``.
-    ValueError
-        Gains the generated controller cannot take (a full ``Gamma`` matrix).
-    """
-    mod = load_generated(robot) if isinstance(robot, str) else robot
-    cls = getattr(mod, "ConcurrentController", None) if mod is not None else None
-    if cls is None:
-        raise LookupError(f"no generated package with a ConcurrentController for {robot!r}")
-    M, p = sum(actuators), np.asarray(theta0).size
-    kw = {k: v for k, v in gains.items() if v is not None}
-    if "Gamma" in kw:
-        G = gain_matrix(kw["Gamma"], M, p)
-        if G.ndim != 2:
-            raise ValueError("the generated controller takes diagonal Gamma only")
-        kw["Gamma"] = G
-    # the scenario's keys were merged over the robot's defaults already: take them as given
-    return cls(theta0=theta0, dt=dt, defaults="law", **kw)
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:
@@ -168,9 +138,7 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             raise ScenarioError(sc.source, "initial_error",
                                 f"has {err.size} entries, the robot has {robot.n} joints")
         q0 = q0 + err
-    gains = controller_options(
-        robot, sc.dt, rule={"velocity_noise": sc.noise.qd if sc.noise is not None else 0.0},
-        over=sc.controller)
+    gains = scenario_options(sc, robot)
     return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
                     np.concatenate([q0, qd0]), gains)
 

@@ -27,7 +27,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 
 from . import fastloop
-from .controllers import NumpyConcurrentController
+from .controllers import concurrent_controller
 from .failures import FailureEvent
 from .gains import controller_options, robot_limits
 from .integrate import simulate
@@ -81,7 +81,8 @@ def default_controller(robot, actuators, theta0, dt, rule=None, **over):
     """:class:`NumpyConcurrentController` with the robot's defaults (``over`` overrides;
     ``rule`` overrides constants of the gain rule, e.g. ``{"velocity_noise": 1e-2}``)."""
     opts = controller_options(robot, dt, actuators, rule, over)
-    return NumpyConcurrentController(robot.regressor, actuators, theta0, dt, **opts)
+    robot = dataclasses.replace(robot, actuators=tuple(int(m) for m in actuators))
+    return concurrent_controller("numpy", robot, theta0, dt, opts)
 
 
 def _backend(backend: str, robot, make_controller) -> str:

@@ -10,6 +10,16 @@ seed (:func:`~simulate.campaign.spec.run_seed`):
   failure-free model torque ``Y(q_ref, qd_ref, qd_ref, qdd_ref) theta`` along the reference;
 - the mode uniformly from ``modes`` (``stuck`` by default; ``lock``, ``float``).
 
+A run is **feasible** when, at every sample of the reference after each of its failures, the
+actuators of each joint that are still working can carry what the failed ones leave, within
+:data:`FEASIBLE_HEADROOM` of their limits: ``|tau_i(t) - d_i(t)| <= headroom * sum_j u_max,ij``
+over the working actuators, with ``tau_i`` the failure-free model torque along the reference
+(true parameters) and ``d_i`` what the failed actuators deliver (the stuck value; 0 when
+floating; for ``lock``, the healthy share ``tau_i(t_f) / m_i`` at the failure time, an
+estimate). A controller without a saturation makes every run feasible. The rest of the limit
+is headroom for the feedback. Infeasible runs are simulated and stored like the others, but the
+report counts them apart (:func:`infeasible_joints`).
+
 A run **re-converged** when its estimates stayed finite and, after its last failure, the
 tracking error fell below the scenario's threshold and stayed there: every joint's maximum
 ``|e_i|`` over the final window (``metrics.final_window``, default the last 2 s) is below the
@@ -31,13 +41,19 @@ import numpy as np
 from ..errors import ScenarioError
 from ..failures import FailureEvent
 from ..metrics import compute_metrics, to_jsonable
-from ..runner import DEFAULT_THRESHOLD, build, generated_controller, run_once
+from ..runner import DEFAULT_THRESHOLD, build, run_once
 from ..scenario import Scenario
 from .shipping import Package, package_cache_root
 from .spec import Campaign, make_specs
 
 __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
+           "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "run_controller",
+           "run_setup",
            "concurrent_campaign", "default_package_dir", "ConcurrentContext"]
+
+#: Share of the working actuators' limits that a feasible run's load may take (the rest is
+#: headroom for the feedback), see the module docstring.
+FEASIBLE_HEADROOM = 0.9
 
 
 def admissible_patterns(actuators: Sequence[int], include_empty: bool = False) -> list:
@@ -61,14 +77,78 @@ def pattern_label(pattern) -> str:
     return "+".join(f"J{j}A{a}" for j, a in pattern) or "none"
 
 
+def reference_torques(setup, samples: int = 400):
+    """Failure-free model torques along the reference: ``(times (S,), tau (S, n))``.
+
+    ``tau(t) = Y(q_ref, qd_ref, qd_ref, qdd_ref) theta_true`` (N m or N) at ``S`` times evenly
+    spread over the scenario's duration (s).
+    """
+    times = np.linspace(0.0, setup.scenario.duration, samples)
+    tau = np.empty((samples, setup.robot.n))
+    for k, t in enumerate(times):
+        q, qd, qdd = setup.trajectory(t)
+        tau[k] = setup.robot.regressor(q, qd, qd, qdd) @ setup.theta_true
+    return times, tau
+
+
 def peak_joint_torque(setup, samples: int = 400) -> np.ndarray:
     """``max_t |Y(q_ref, qd_ref, qd_ref, qdd_ref) theta_true|`` per joint (N m or N), ``(n,)``."""
-    peak = np.zeros(setup.robot.n)
-    for t in np.linspace(0.0, setup.scenario.duration, samples):
-        q, qd, qdd = setup.trajectory(t)
-        tau = setup.robot.regressor(q, qd, qd, qdd) @ setup.theta_true
-        peak = np.maximum(peak, np.abs(tau))
-    return peak
+    return np.max(np.abs(reference_torques(setup, samples)[1]), axis=0)
+
+
+def infeasible_joints(failures, times, tau, actuators, u_max,
+                      headroom: float = FEASIBLE_HEADROOM) -> list:
+    """Joints whose working actuators cannot carry the load the failures leave them.
+
+    Parameters
+    ----------
+    failures : list of dict
+        ``joint``, ``actuator`` (1-based), ``time`` (s), ``mode``, ``value`` (N m or N).
+    times : (S,) array_like
+        Reference sample times (s).
+    tau : (S, n) array_like
+        Failure-free model torques at ``times`` (N m or N), :func:`reference_torques`.
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+    u_max : (M,) array_like or None
+        Per-actuator limits (joint-major); ``None``: no limit, nothing infeasible.
+    headroom : float
+        Share of the working actuators' limits the load may take.
+
+    Returns
+    -------
+    list of int
+        1-based joints where the rule of the module docstring fails, ascending.
+    """
+    if u_max is None:
+        return []
+    times, tau = np.asarray(times, dtype=float), np.asarray(tau, dtype=float)
+    u_max = np.asarray(u_max, dtype=float)
+    first = np.concatenate([[0], np.cumsum(actuators)[:-1]]).astype(int)
+    bad = []
+    for joint in sorted({int(f["joint"]) for f in failures}):
+        i, m = joint - 1, int(actuators[joint - 1])
+        own = sorted((f for f in failures if int(f["joint"]) == joint), key=lambda f: f["time"])
+        for k, t in enumerate(times):
+            active = [f for f in own if f["time"] <= t]
+            if not active:
+                continue
+            delivered = sum(_delivered(f, times, tau[:, i], m) for f in active)
+            lost = {int(f["actuator"]) - 1 for f in active}
+            cap = sum(u_max[first[i] + j] for j in range(m) if j not in lost)
+            if abs(tau[k, i] - delivered) > headroom * cap:
+                bad.append(joint)
+                break
+    return bad
+
+
+def _delivered(failure, times, tau_i, m: int) -> float:
+    """Torque a failed actuator delivers after its failure (rule of the module docstring)."""
+    if failure["mode"] == "stuck":
+        return float(failure["value"])
+    if failure["mode"] == "lock":
+        return float(np.interp(failure["time"], times, tau_i)) / m
+    return 0.0
 
 
 def draw_events(pattern, rng, peak, t_range, fraction: float = 0.5,
@@ -103,6 +183,12 @@ class ConcurrentContext:
     modes : tuple of str
     trajectory_csv : bytes or None
         Content of a CSV trajectory file, shipped so that workers need not see the file.
+    ref_times : tuple of float
+        Reference sample times (s) of the feasibility rule.
+    ref_torque : tuple of tuple of float
+        Failure-free model torques at ``ref_times`` (N m or N), ``(S, n)``.
+    u_max : tuple of float or None
+        The controller's per-actuator limits (N m or N), ``None`` when it has none.
     """
 
     scenario: Scenario
@@ -113,6 +199,9 @@ class ConcurrentContext:
     fraction: float
     modes: tuple
     trajectory_csv: Optional[bytes] = None
+    ref_times: tuple = ()
+    ref_torque: tuple = ()
+    u_max: Optional[tuple] = None
 
 
 def default_package_dir(robot: str) -> Path:
@@ -140,12 +229,10 @@ def _robot_and_package(sc: Scenario, package_dir: Optional[str]):
     return _LOADED[key]
 
 
-def _controller(setup, mod, impl: str):
-    if impl == "generated":
-        sc = setup.scenario
-        return generated_controller(mod, setup.robot.actuators, setup.theta0, sc.dt,
-                                    sc.controller)
-    return setup.adaptive("numpy")
+def run_controller(setup, mod, impl: str):
+    """The controller of one campaign run: :meth:`simulate.runner.RunSetup.adaptive`, the same
+    options as ``simulate run`` on the scenario (``mod``: the shipped package)."""
+    return setup.adaptive(impl, package=mod)
 
 
 def _csv_path(sc: Scenario) -> Optional[Path]:
@@ -182,6 +269,15 @@ def draw_failures(ctx: ConcurrentContext, spec) -> list:
     return [e.as_dict() for e in events]
 
 
+def run_setup(ctx: ConcurrentContext, failures: list, packages: dict):
+    """``(RunSetup, controller)`` of one run on a worker: the scenario with the run's failures
+    and the controller :func:`run_controller` builds for it."""
+    sc = _worker_scenario(ctx)
+    robot, mod = _robot_and_package(sc, packages.get(ctx.package) if ctx.package else None)
+    setup = build(sc, robot, [FailureEvent(**f) for f in failures])
+    return setup, run_controller(setup, mod, ctx.impl)
+
+
 def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) -> dict:
     """Simulate one run; the result fields of :data:`~simulate.campaign.spec.RESULT_FIELDS`.
 
@@ -190,11 +286,9 @@ def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) ->
     FloatingPointError
         The plant state became non-finite.
     """
-    sc = _worker_scenario(ctx)
-    robot, mod = _robot_and_package(sc, packages.get(ctx.package) if ctx.package else None)
-    events = [FailureEvent(**f) for f in failures]
-    setup = build(sc, robot, events)
-    res = run_once(setup, _controller(setup, mod, ctx.impl), lyapunov=False)
+    setup, ctrl = run_setup(ctx, failures, packages)
+    sc, robot = setup.scenario, setup.robot
+    res = run_once(setup, ctrl, lyapunov=False)
     bad = ~(np.all(np.isfinite(res.q), axis=1) & np.all(np.isfinite(res.qd), axis=1))
     if np.any(bad):
         t_bad = float(res.t[np.flatnonzero(bad)[0]])
@@ -204,10 +298,12 @@ def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) ->
     last = m["segments"][-1]["reconverge_s"]
     fw = m["final_window"]["max_all"]
     ok = last is not None and m["estimates"]["finite"] and fw is not None and fw < thr
+    bad = infeasible_joints(failures, ctx.ref_times, ctx.ref_torque, robot.actuators, ctx.u_max)
+    m["infeasible_joints"] = bad
     return {"reconverged": bool(ok), "reconverge_s": last, "final_window_max": fw,
             "error_max": list(m["final_window"]["max"]),
             "failed_coordinates": sorted({f["joint"] for f in failures}),
-            "metrics": to_jsonable(m)}
+            "feasible": not bad, "metrics": to_jsonable(m)}
 
 
 def _definition(sc: Scenario) -> dict:
@@ -266,7 +362,7 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
     setup = build(sc, robot)
     if impl in ("auto", "generated"):
         try:
-            _controller(setup, mod, "generated")
+            run_controller(setup, mod, "generated")
             impl = "generated"
         except (LookupError, ValueError, AttributeError, TypeError) as exc:
             if impl == "generated":
@@ -278,7 +374,11 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                                                               "generated or numpy")
     if impl == "numpy":
         setup.adaptive("numpy")  # bad gains: ScenarioError now, not on every worker
-    peak = peak_joint_torque(setup)
+    ref_times, ref_torque = reference_torques(setup)
+    peak = np.max(np.abs(ref_torque), axis=0)
+    u_max = setup.options.get("u_max")
+    u_max = None if u_max is None else tuple(
+        float(x) for x in np.broadcast_to(np.asarray(u_max, dtype=float), (sum(robot.actuators),)))
     t_range = tuple(float(x) for x in t_range) if t_range else (0.1 * sc.duration,
                                                                  0.45 * sc.duration)
     patterns = admissible_patterns(robot.actuators)
@@ -291,7 +391,8 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
     csv_bytes = csv.read_bytes() if csv is not None else None   # build() has read it already
     ctx = ConcurrentContext(sc, package.name if package else None, impl,
                             tuple(float(x) for x in peak), t_range, float(fraction),
-                            tuple(modes), csv_bytes)
+                            tuple(modes), csv_bytes, tuple(float(t) for t in ref_times),
+                            tuple(tuple(float(x) for x in row) for row in ref_torque), u_max)
     definition = {"kind": "concurrent", "robot": sc.robot, "scenario": _definition(sc),
                   "actuators": list(robot.actuators), "samples": int(samples),
                   "seed": int(seed), "failure_time_range_s": list(t_range),
@@ -303,6 +404,8 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                   "trajectory_csv_digest": (hashlib.sha256(csv_bytes).hexdigest()
                                             if csv_bytes is not None else None),
                   "peak_joint_torque": list(ctx.peak),
+                  "feasibility": {"headroom": FEASIBLE_HEADROOM,
+                                  "u_max": list(u_max) if u_max is not None else None},
                   "threshold": float(sc.metrics.get("threshold", DEFAULT_THRESHOLD))}
     return Campaign("concurrent", definition, make_specs(patterns, labels, samples, seed),
                     draw_failures, run_pattern, ctx,

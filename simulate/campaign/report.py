@@ -28,17 +28,19 @@ import numpy as np
 __all__ = ["summarize", "write_report", "campaign_table"]
 
 
-def _share(rows) -> float:
-    return sum(r["reconverged"] for r in rows) / len(rows) if rows else float("nan")
-
-
 def summarize(rows: list, coordinates=()) -> dict:
     """Aggregates of the stored rows (plain data).
+
+    Runs the kind's sampler marked infeasible (``feasible`` false: the remaining actuators
+    cannot carry the load within their limits, ``docs/campaigns.md``) are counted apart: the
+    share and every breakdown are over the feasible runs.
 
     Returns
     -------
     dict
-        ``runs``, ``reconverged``, ``errors``, ``share``; ``by_failures``
+        ``runs`` (all), ``feasible``, ``infeasible``, ``infeasible_reconverged``,
+        ``reconverged`` (feasible runs that re-converged), ``errors``, ``share``
+        (``reconverged / feasible``); ``by_failures``
         (``{n_failed: [runs, re-converged]}``), ``by_coordinate`` (list of ``[runs,
         re-converged]`` per coordinate, runs with a failure on it), ``by_failed`` (``{label:
         [runs, re-converged]}`` per failed joint, or per failed actuator ``A<arm>J<joint>`` of a
@@ -47,6 +49,8 @@ def summarize(rows: list, coordinates=()) -> dict:
         by decreasing ``final_window_max``).
     """
     n_coord = len(coordinates) or max((len(r["error_max"]) for r in rows), default=0)
+    infeasible = [r for r in rows if not r.get("feasible", True)]
+    every, rows = rows, [r for r in rows if r.get("feasible", True)]
     by_n = defaultdict(lambda: [0, 0])
     by_c = [[0, 0] for _ in range(n_coord)]
     for r in rows:
@@ -74,19 +78,20 @@ def summarize(rows: list, coordinates=()) -> dict:
         return (r["status"] != "error", -(r["final_window_max"]
                                           if r["final_window_max"] is not None else math.inf))
 
-    worst = sorted(rows, key=badness)[:10]
+    worst = sorted(every, key=badness)[:10]
     ok = sum(r["reconverged"] for r in rows)
-    return {"runs": len(rows), "reconverged": ok,
-            "errors": sum(r["status"] == "error" for r in rows),
+    return {"runs": len(every), "feasible": len(rows), "infeasible": len(infeasible),
+            "infeasible_reconverged": sum(r["reconverged"] for r in infeasible),
+            "reconverged": ok, "errors": sum(r["status"] == "error" for r in every),
             "share": ok / len(rows) if rows else None,
             "by_failures": {int(k): v for k, v in sorted(by_n.items())},
             "by_coordinate": by_c,
             "by_failed": by_failed, "failed_kind": "actuator" if coop else "joint",
             "reconverge_s": ({"min": min(times), "median": float(np.median(times)),
                               "max": max(times)} if times else None),
-            "worst": [{k: r[k] for k in ("pattern", "sample", "seed", "status", "error",
-                                         "final_window_max", "reconverge_s", "failures")}
-                      for r in worst]}
+            "worst": [{**{k: r[k] for k in ("pattern", "sample", "seed", "status", "error",
+                                            "final_window_max", "reconverge_s", "failures")},
+                       "feasible": r.get("feasible", True)} for r in worst]}
 
 
 def _bar(ax, labels, counts, title, xlabel):
@@ -188,9 +193,10 @@ def write_report(store, out_dir: str, extra: dict = None) -> dict:
     files = _figures(rows, summary, coords, out_dir)
     unit = "m, rad" if summary["failed_kind"] == "actuator" else "rad"
     lines = [f"# Failure campaign: {d.get('robot', store.kind)} ({store.kind} controller)", "",
-             f"{summary['reconverged']} of {summary['runs']} runs re-converged "
+             f"{summary['reconverged']} of {summary['feasible']} feasible runs re-converged "
              f"({_fmt(100 * summary['share'] if summary['share'] is not None else None, '.1f')}"
-             f" %); {summary['errors']} run(s) raised. {d.get('patterns', '?')} patterns x "
+             f" %); {summary['errors']} run(s) raised; {_infeasible_text(summary)}. "
+             f"{d.get('patterns', '?')} patterns x "
              f"{d.get('samples', '?')} sample(s), seed {d.get('seed')}, threshold "
              f"{d.get('threshold')} {unit}; controller {d.get('controller_impl')}, plant "
              f"{d.get('plant')}.", "",
@@ -218,6 +224,7 @@ def write_report(store, out_dir: str, extra: dict = None) -> dict:
                        + (f" {f['value']:+.3g}" if f.get("value") is not None else "")
                        for f in w["failures"] if "joint" in f)
         status = w["status"] if w["status"] == "ok" else f"error: {w['error']}"
+        status += "" if w.get("feasible", True) else " (infeasible)"
         lines.append(f"| {w['pattern']} | {w['sample']} | {status.replace('|', '/')} | "
                      f"{_fmt(w['final_window_max'])} | {_fmt(w['reconverge_s'], '.3f')} | "
                      f"{fl} |")
@@ -237,14 +244,24 @@ def write_report(store, out_dir: str, extra: dict = None) -> dict:
     return {**doc, "files": files}
 
 
+def _infeasible_text(summary: dict) -> str:
+    n = summary.get("infeasible", 0)
+    if not n:
+        return "no run infeasible"
+    return (f"{n} run(s) infeasible by the sampler's rule, not counted "
+            f"({summary.get('infeasible_reconverged', 0)} of them re-converged anyway)")
+
+
 def campaign_table(summary: dict) -> str:
     """A few lines for the terminal: the worst runs and the share."""
-    lines = [f"{'pattern':<28} {'status':<6} {'max|e| final (rad)':>18} {'re-conv (s)':>11}"]
+    lines = [f"{'pattern':<28} {'status':<10} {'max|e| final (rad)':>18} {'re-conv (s)':>11}"]
     for w in summary["worst"]:
-        lines.append(f"{w['pattern']:<28} {w['status']:<6} {_fmt(w['final_window_max']):>18} "
+        status = w["status"] if w.get("feasible", True) else w["status"] + " (inf.)"
+        lines.append(f"{w['pattern']:<28} {status:<10} {_fmt(w['final_window_max']):>18} "
                      f"{_fmt(w['reconverge_s'], '.3f'):>11}")
     d = summary["definition"]
-    lines.append(f"{d.get('robot')}: {summary['reconverged']}/{summary['runs']} runs "
+    lines.append(f"{d.get('robot')}: {summary['reconverged']}/{summary['feasible']} feasible runs "
                  f"re-converged ({100 * (summary['share'] or 0):.1f} %), {summary['errors']} "
-                 f"error(s), {d.get('patterns')} patterns x {d.get('samples')} sample(s)")
+                 f"error(s), {_infeasible_text(summary)}; {d.get('patterns')} patterns x "
+                 f"{d.get('samples')} sample(s)")
     return "\n".join(lines)

@@ -30,9 +30,11 @@ __all__ = ["RunSpec", "Campaign", "run_seed", "make_specs", "RESULT_FIELDS", "de
 #: ``reconverged`` (bool), ``reconverge_s`` (s after the last failure, or None),
 #: ``final_window_max`` (max over coordinates of ``error_max``), ``error_max`` (per tracked
 #: coordinate: max ``|e_i|`` over the final window), ``failed_coordinates`` (1-based indices of
-#: the coordinates that lost an actuator) and ``metrics`` (every other figure, JSON-able).
+#: the coordinates that lost an actuator), ``feasible`` (bool: the kind's rule found the drawn
+#: failures within what the remaining actuators can carry; such a run that does not re-converge
+#: is not counted as the controller's failure) and ``metrics`` (every other figure, JSON-able).
 RESULT_FIELDS = ("reconverged", "reconverge_s", "final_window_max", "error_max",
-                 "failed_coordinates", "metrics")
+                 "failed_coordinates", "feasible", "metrics")
 
 
 def run_seed(campaign_seed: int, label: str, sample: int) -> int:

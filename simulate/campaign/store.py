@@ -15,7 +15,9 @@ Tables
 ``runs``
     ``run_key`` (primary key, ``"<pattern label>#<sample>"``), ``idx``, ``pattern_id``,
     ``pattern`` (label), ``n_failed``, ``sample``, ``seed``, ``status`` (``"ok"`` or
-    ``"error"``), ``error`` (exception type and message), ``reconverged`` (0/1),
+    ``"error"``), ``error`` (exception type and message), ``feasible`` (0/1: the kind's sampler found
+    the drawn failures within what the remaining actuators can carry; error rows count as
+    feasible), ``reconverged`` (0/1),
     ``reconverge_s``, ``final_window_max``, ``failures`` (JSON list: joint, actuator, time (s),
     mode, value (N m)), ``failed_coordinates``, ``error_max`` (JSON lists), ``metrics`` (JSON,
     every figure of the run), ``wall_s`` (s, the run on its worker), ``worker`` (address),
@@ -37,7 +39,7 @@ from .spec import RunSpec, definition_digest
 __all__ = ["ResultStore", "COLUMNS"]
 
 COLUMNS = ("run_key", "idx", "pattern_id", "pattern", "n_failed", "sample", "seed", "status",
-           "error", "reconverged", "reconverge_s", "final_window_max", "failures",
+           "error", "feasible", "reconverged", "reconverge_s", "final_window_max", "failures",
            "failed_coordinates", "error_max", "metrics", "wall_s", "worker", "finished_at")
 _JSON = ("failures", "failed_coordinates", "error_max", "metrics")
 #: Rows of runs lost with their workers (rerun by --resume).
@@ -49,7 +51,7 @@ CREATE TABLE IF NOT EXISTS runs (
     run_key TEXT PRIMARY KEY, idx INTEGER NOT NULL, pattern_id INTEGER NOT NULL,
     pattern TEXT NOT NULL, n_failed INTEGER NOT NULL, sample INTEGER NOT NULL,
     seed INTEGER NOT NULL, status TEXT NOT NULL CHECK (status IN ('ok', 'error')),
-    error TEXT, reconverged INTEGER NOT NULL, reconverge_s REAL, final_window_max REAL,
+    error TEXT, feasible INTEGER NOT NULL DEFAULT 1, reconverged INTEGER NOT NULL, reconverge_s REAL, final_window_max REAL,
     failures TEXT NOT NULL, failed_coordinates TEXT NOT NULL, error_max TEXT NOT NULL,
     metrics TEXT NOT NULL, wall_s REAL NOT NULL, worker TEXT NOT NULL,
     finished_at REAL NOT NULL);
@@ -105,6 +107,10 @@ class ResultStore:
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
             self._db.executescript(_SCHEMA)
+            cols = {r[1] for r in self._db.execute("PRAGMA table_info(runs)")}
+            if "feasible" not in cols:  # a store written before the column existed
+                self._db.execute("ALTER TABLE runs ADD COLUMN feasible INTEGER NOT NULL "
+                                 "DEFAULT 1")
         except sqlite3.DatabaseError as exc:
             raise ScenarioError(path, "results store", f"is not a results store ({exc})") \
                 from exc
@@ -169,7 +175,8 @@ class ResultStore:
         """
         failures = _clean(row.get("failures") or [])
         values = (spec.key, spec.index, spec.pattern_id, spec.label, len(failures), spec.sample,
-                  spec.seed, row["status"], row.get("error"), int(bool(row.get("reconverged"))),
+                  spec.seed, row["status"], row.get("error"), int(bool(row.get("feasible", True))),
+                  int(bool(row.get("reconverged"))),
                   _num(row.get("reconverge_s")), _num(row.get("final_window_max")),
                   json.dumps(failures), json.dumps(_clean(row.get("failed_coordinates") or [])),
                   json.dumps(_clean(row.get("error_max") or [])),
@@ -191,6 +198,7 @@ class ResultStore:
             for k in _JSON:
                 r[k] = json.loads(r[k])
             r["reconverged"] = bool(r["reconverged"])
+            r["feasible"] = bool(r["feasible"])
             out.append(r)
         return out
 
