@@ -17,6 +17,7 @@ GENFLAGS ?=
 WORKERS ?=
 SCHEDULER ?=
 RESUME ?=
+MAX_PATTERNS ?=
 
 .PHONY: gen test bench sim campaign sweep noise noise-coop venv clean
 
@@ -69,7 +70,7 @@ campaign: $(STAMP)
 	$(PY) -m simulate campaign $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) \
 	    $(if $(SAMPLES),--samples $(SAMPLES)) $(if $(OUT),--out $(OUT)) \
 	    $(if $(WORKERS),--workers $(WORKERS)) $(if $(SCHEDULER),--scheduler $(SCHEDULER)) \
-	    $(if $(RESUME),--resume)
+	    $(if $(RESUME),--resume) $(if $(MAX_PATTERNS),--max-patterns $(MAX_PATTERNS))
 
 clean:
 	rm -rf generated/*/build .pytest_cache

@@ -116,7 +116,8 @@ def run_and_report(camp, robot: str, args) -> int:
     if lost:
         print(f"{lost} run(s) not stored ({doc['engine']['first_problem']}); rerun with "
               f"--resume to run them", file=sys.stderr)
-    return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1
+    # every run stored, and every feasible one re-converged (infeasible runs: docs/campaigns.md)
+    return 0 if doc["reconverged"] == doc["feasible"] and doc["runs"] == len(camp.specs) else 1
 
 
 def _campaign(args, sc) -> int:

@@ -220,3 +220,32 @@ def test_summary_of_a_cooperative_campaign_counts_failed_actuators():
                                                   "mode": "stuck", "value": 1.0}]}], ("q1", "q2"))
     assert single["failed_kind"] == "joint" and single["by_failed"] == {"q1": [0, 0],
                                                                         "q2": [1, 1]}
+
+
+def test_summary_counts_infeasible_runs_apart(tmp_path):
+    """A run the sampler marked infeasible is stored with the flag and left out of the share
+    and of every breakdown; the report says how many there were."""
+    camp = campaign_toy.toy_campaign(samples=2)
+    rows = []
+    with ResultStore(str(tmp_path / "r.sqlite"), camp.kind, camp.definition,
+                     camp.coordinates) as st:
+        for k, spec in enumerate(camp.specs):
+            f = campaign_toy.draw(camp.context, spec)
+            res = {**campaign_toy.run(camp.context, spec, f, {}), "feasible": k % 3 != 0}
+            st.add(spec, {**res, "status": "ok", "error": None, "failures": f, "wall_s": 0.0})
+        rows = st.rows()
+        from simulate.campaign import write_report
+        doc = write_report(st, str(tmp_path))
+    assert [r["feasible"] for r in rows] == [k % 3 != 0 for k in range(len(rows))]
+    s = summarize(rows, camp.coordinates)
+    good = [r for r in rows if r["feasible"]]
+    bad = [r for r in rows if not r["feasible"]]
+    assert s["runs"] == len(rows) and s["feasible"] == len(good) and s["infeasible"] == len(bad)
+    assert s["reconverged"] == sum(r["reconverged"] for r in good)
+    assert s["infeasible_reconverged"] == sum(r["reconverged"] for r in bad)
+    assert s["share"] == s["reconverged"] / len(good)
+    assert sum(n for n, _ in s["by_failures"].values()) == len(good)
+    assert doc["infeasible"] == len(bad)
+    text = (tmp_path / "report.md").read_text()
+    assert f"of {len(good)} feasible runs re-converged" in text
+    assert f"{len(bad)} run(s) infeasible" in text

@@ -131,3 +131,17 @@ def test_coop_run_and_campaign_build_one_controller():
         np.testing.assert_array_equal(np.asarray(getattr(run, name)),
                                       np.asarray(getattr(worker, name)), err_msg=name)
 
+
+
+def test_campaign_command_reconverges_on_planar3(tmp_path, capsys):
+    """The README's ``make campaign ROBOT=planar3`` as the command line runs it, cut to two
+    patterns of 6 s on one worker: exit status 0 and both runs re-converged."""
+    from simulate.cli import main
+
+    out = tmp_path / "camp"
+    status = main(["campaign", "planar3", "--max-patterns", "2", "--duration", "6",
+                   "--workers", "1", "--no-progress", "--out", str(out)])
+    text = capsys.readouterr().out
+    assert status == 0, text
+    assert "planar3: 2/2 feasible runs re-converged (100.0 %)" in text
+    assert "controller generated" in (out / "report.md").read_text()
