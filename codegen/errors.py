@@ -65,6 +65,9 @@ def stage_of(exc: BaseException, default: str) -> str:
 def paragraph(robot: str, stage: str, exc: BaseException) -> str:
     """The error paragraph (wrapped at 100 columns, no blank line inside).
 
+    Lines break at spaces only: a file path or any other long word stays whole, so that it can
+    be copied from the terminal.
+
     Input errors (``ValueError`` subclasses such as ``DescriptionError``) get the advice of
     the description stage wherever they were found; everything else the advice of its stage.
     """
@@ -75,4 +78,4 @@ def paragraph(robot: str, stage: str, exc: BaseException) -> str:
         "description", "derivation") else _ADVICE.get(stage, "")
     text = (f"error: robot {robot!r}: {stage} failed ({type(exc).__name__}): "
             f"{message.rstrip('.')}. {advice}")
-    return textwrap.fill(text, 100)
+    return textwrap.fill(text, 100, break_long_words=False, break_on_hyphens=False)

@@ -174,3 +174,15 @@ def test_keyword_robot_name_in_yaml_is_a_description_error(capsys, tmp_path):
     assert cli.main(["gen", str(path), "--name", "lam", "--no-compile",
                      "--out", str(tmp_path / "out")]) == 0
     assert (tmp_path / "out" / "lam.h").is_file()
+
+
+def test_paths_in_the_paragraph_are_never_broken(capsys, tmp_path):
+    """A long file path (with hyphens) stays on one line, so it can be copied."""
+    deep = tmp_path / ("a-very-long-directory-name-with-hyphens-" * 3) / "robot-description"
+    deep.mkdir(parents=True)
+    bad = deep / "negative-mass.urdf"
+    bad.write_bytes((BAD / "negative_mass.urdf").read_bytes())
+    status = cli.main(["gen", str(bad), "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert status == 2
+    assert any(str(bad) in line for line in err.splitlines()), err
