@@ -14,8 +14,8 @@ import sys
 import tempfile
 import time
 
-from derive.loaders import load_description
-from derive.model import Model
+from derive.arm import load_description
+from derive.arm.model import Model
 
 from .c_bench import bench_c
 from .campaign_bench import bench_campaign

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import time
 
-from derive.loaders import load_description
-from derive.model import Model
+from derive.arm import load_description
+from derive.arm.model import Model
 
 __all__ = ["bench_derivation"]
 

@@ -41,7 +41,7 @@ OPTIONS = {"defaults": ({}, True), "unstated": ({}, False),
 def _robot(name: str, tmp: str):
     """The robot on its generated package with the simulated actuator counts (generated
     under ``tmp`` unless ``generated/<name>`` has them): ``(robot, actuators, package)``."""
-    from derive.loaders import load_description
+    from derive.arm import load_description
     from simulate import fastloop, robots
 
     acts = tuple(max(2, m) for m in load_description(name).actuators)

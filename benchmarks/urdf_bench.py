@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from derive.loaders import LoadOptions, load_description
-from derive.model import Model
+from derive.arm import LoadOptions, load_description
+from derive.arm.model import Model
 
 from .c_bench import bench_c
 

@@ -60,7 +60,7 @@ def _fail(robot: str, stage: str, exc: BaseException) -> int:
 
 
 def _options(args):
-    from derive.loaders import LoadOptions
+    from derive.sources import LoadOptions
 
     return LoadOptions(name=args.name, base=args.base, tip=args.tip,
                        urdf_friction=not args.no_urdf_friction, keep_angles=args.keep_angles,

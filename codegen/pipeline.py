@@ -281,7 +281,7 @@ def _context(robot: str, functions, meta: dict, controllers=()) -> dict:
 def _joint_limits(meta: dict) -> list:
     """Per joint ``{"name", "effort", "velocity"}`` from the metadata, 0.0 where not given.
 
-    ``meta["limits"]`` is one dict per joint (``derive.specs.build_metadata``); anything else
+    ``meta["limits"]`` is one dict per joint (``derive.arm.specs.build_metadata``); anything else
     gives no limits.
     """
     per_joint = meta["limits"]

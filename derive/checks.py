@@ -36,7 +36,6 @@ __all__ = [
     "rotation_from_rpy",
     "transform_from_xyz_rpy",
     "check_identifier",
-    "sanitize_identifier",
     "check_inertial",
     "show",
 ]
@@ -192,11 +191,6 @@ def check_identifier(name, source: str, field: str) -> str:
         raise DescriptionError(source, field, f"{show(name)} is not usable as a name: "
                                               f"{problem}{hint}")
     return name
-
-
-def sanitize_identifier(text: str) -> str:
-    """Arbitrary text made a usable name (:func:`derive.names.sanitize`)."""
-    return sanitize(text)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1,6 +1,6 @@
 """What a model hands to code generation, besides its function specs (derive/program.py).
 
-A model kind (a serial manipulator :class:`derive.model.Model`, a cooperating system, ...)
+A model kind (a serial manipulator :class:`derive.arm.model.Model`, a cooperating system, ...)
 gives code generation (see ``codegen/model.py`` for the protocol):
 
 - its function specs (:class:`derive.program.FunctionSpec`),
@@ -28,11 +28,11 @@ class ControllerLaw:
         Controller name (``"concurrent"``), the key of its code-generation spec
         (``codegen.controllers.CONTROLLERS``).
     parameters : tuple
-        Gains and options in struct order (e.g. :data:`derive.concurrent.PARAMETERS`).
+        Gains and options in struct order (e.g. :data:`derive.arm.law.PARAMETERS`).
     kernels : tuple
-        The formulas, in evaluation order (e.g. :data:`derive.concurrent.KERNELS`).
+        The formulas, in evaluation order (e.g. :data:`derive.arm.law.KERNELS`).
     signals, state, outputs, intermediate : tuple
-        Names (and sizes) of the kernels' symbols, see :mod:`derive.concurrent`.
+        Names (and sizes) of the kernels' symbols, see :mod:`derive.arm.law`.
     regressors : tuple of (str, int)
         Model functions the law evaluates between its kernels, with their column counts:
         ``(("regressor", p), ("base_regressor", pb))``.

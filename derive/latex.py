@@ -1,32 +1,26 @@
-"""LaTeX and Markdown renderings of a derived model, for people to read.
-
-Small terms are printed fully expanded and collected by parameter. Terms that would be too long
-stay in program form: a list of intermediate variables ``x_k`` followed by the elements, which
-is how the derivation computes them anyway. Symbols print as ``q_{1}``, ``\\dot{q}_{1}``,
-``m_{2}``, ``I_{xx,2}``; kinematic constants keep their description names.
+"""LaTeX pieces shared by the renderings of both model kinds (:mod:`derive.arm.latex`,
+:mod:`derive.system.latex`): tidy printing, trigonometric reduction, element names, escaping.
 """
 
 from __future__ import annotations
 
 import sympy as sp
 
-__all__ = ["render_tex", "render_markdown", "term_blocks"]
-
-#: An element whose expansion exceeds this many operations switches its matrix to program form.
-EXPAND_LIMIT = 120
+__all__ = ["tidy", "to_latex", "reduce_trig", "sym_latex", "tex_escape"]
 
 
-def _tidy(expr):
+def tidy(expr):
     """Print integral floats as integers (``1.0*m`` -> ``m``)."""
     reps = {f: sp.Integer(int(f)) for f in expr.atoms(sp.Float) if float(f).is_integer()}
     return expr.xreplace(reps) if reps else expr
 
 
-def _latex(expr, names) -> str:
-    return sp.latex(_tidy(expr), symbol_names=names, mul_symbol="dot")
+def to_latex(expr, names) -> str:
+    """LaTeX of ``expr`` with the symbol names ``names`` and a centred dot for products."""
+    return sp.latex(tidy(expr), symbol_names=names, mul_symbol="dot")
 
 
-def _reduce_trig(e, qs):
+def reduce_trig(e, qs):
     """Remainder of ``e`` modulo ``sin^2 q_i + cos^2 q_i - 1``: Pythagorean pairs cancel.
 
     ``e`` is treated as a polynomial in ``sin q_i, cos q_i``; the generators form a Groebner
@@ -49,151 +43,11 @@ def _reduce_trig(e, qs):
     return sp.expand(r.xreplace(back))
 
 
-def _sym_latex(name: str, i: int, j: int | None) -> str:
+def sym_latex(name: str, i: int, j: int | None) -> str:
+    """The element ``(i, j)`` (0-based; ``j`` None for a vector) of ``name``: ``D_{1,2}``."""
     return f"{name}_{{{i + 1}{',' + str(j + 1) if j is not None else ''}}}"
 
 
-def _expanded_elements(matrix, theta, qs, limit):
-    out = []
-    for idx in range(len(matrix)):
-        e = matrix[idx]
-        if e == 0:
-            out.append(None)
-            continue
-        e = _reduce_trig(_tidy(e), qs)
-        if e == 0:
-            out.append(None)
-            continue
-        e = sp.collect(e, theta)
-        if sp.count_ops(e) > limit:
-            return None
-        out.append(e)
-    return out
-
-
-def term_blocks(model):
-    """Per derived term a dict ``{title, symbol, rows, cols, elements, intermediates}``.
-
-    ``elements`` is a list of ``(i, j, expr)`` for the non-zero entries; ``intermediates`` the
-    ``(symbol, expr)`` assignments they use (empty when fully expanded).
-    """
-    d = model.display
-    sym = model.symbols
-    theta = list(sym.theta)
-    small = model.n <= 3
-    terms = [("Inertia matrix", "D", sp.Matrix(d.D)),
-             ("Coriolis matrix (Christoffel)", "C", sp.Matrix(d.C)),
-             ("Gravity vector", "g", sp.Matrix(d.g)),
-             ("Regressor", "Y", d.Y)]
-    inputs = [("q", sym.q), ("qd", sym.qd), ("v", sym.v), ("vd", sym.vd), ("theta", theta)]
-    blocks = []
-    for title, name, M in terms:
-        elems = (_expanded_elements(model._expanded(name), theta, sym.q, EXPAND_LIMIT)
-                 if small else None)
-        if elems is not None:
-            entries = [(i // M.cols, i % M.cols, e) for i, e in enumerate(elems) if e is not None]
-            inter = []
-        else:
-            prog = d.program(inputs, [(name, M)])
-            Mo = prog.outputs[0][1]
-            entries = [(i // Mo.cols, i % Mo.cols, Mo[i]) for i in range(len(Mo)) if Mo[i] != 0]
-            inter = list(prog.assignments)
-        blocks.append({"title": title, "symbol": name, "rows": M.rows, "cols": M.cols,
-                       "elements": entries, "intermediates": inter})
-    return blocks
-
-
-def _param_rows(model):
-    names = model.symbols.latex_names
-    rows = []
-    for s, val in zip(model.symbols.theta, model.theta_nominal):
-        rows.append((names[s], f"{val:.6g}"))
-    return rows
-
-
-def _base_rows(model):
-    names = model.symbols.latex_names
-    out = []
-    for nm, e in zip(model.base.names, model.base_params):
-        out.append((nm, _latex(e, names)))
-    return out
-
-
-def _header_facts(model):
-    desc = model.desc
-    conv = {"standard": "standard DH", "modified": "modified DH (Craig)",
-            "urdf": "URDF"}.get(desc.convention, desc.convention)
-    src = desc.source.replace("\\", "/").rsplit("/", 1)[-1]
-    return conv, src
-
-
-def render_tex(model) -> str:
-    """A standalone LaTeX document (``amsmath``, ``longtable``) with all derived terms."""
-    names = model.symbols.latex_names
-    conv, src = _header_facts(model)
-    L = [r"\documentclass[10pt]{article}",
-         r"\usepackage[margin=2cm]{geometry}",
-         r"\usepackage{amsmath,amssymb,longtable}",
-         r"\allowdisplaybreaks",
-         rf"\title{{Dynamic model of \texttt{{{_tex_escape(model.name)}}}}}",
-         r"\date{}",
-         r"\begin{document}", r"\maketitle",
-         rf"Description \texttt{{{_tex_escape(src)}}}, {model.n} joints, {conv}. "
-         r"Model: $D(q)\ddot q + C(q,\dot q)\dot q + g(q) = \tau$, "
-         r"$Y(q,\dot q,v,\dot v)\,\theta = D\dot v + C v + g$.",
-         r"\section*{Parameters}",
-         r"\begin{longtable}{ll}", r"parameter & nominal value \\ \hline"]
-    for lat, val in _param_rows(model):
-        L.append(rf"${lat}$ & {val} \\")
-    L += [r"\end{longtable}", r"\section*{Base parameters}", r"\begin{align*}"]
-    for nm, e in _base_rows(model):
-        L.append(rf"\theta_{{b}}[\mathrm{{{_tex_escape(nm)}}}] &= {e} \\")
-    L.append(r"\end{align*}")
-    for blk in term_blocks(model):
-        L.append(rf"\section*{{{blk['title']} ${blk['symbol']}$ "
-                 rf"(${blk['rows']}\times{blk['cols']}$)}}")
-        if blk["intermediates"]:
-            L.append(r"Intermediate variables:")
-            L.append(r"\begin{align*}")
-            for s, e in blk["intermediates"]:
-                L.append(rf"{_latex(s, names)} &= {_latex(e, names)} \\")
-            L.append(r"\end{align*}")
-        L.append(r"Non-zero elements:")
-        L.append(r"\begin{align*}")
-        for i, j, e in blk["elements"]:
-            jj = None if blk["cols"] == 1 else j
-            L.append(rf"{_sym_latex(blk['symbol'], i, jj)} &= {_latex(e, names)} \\")
-        L.append(r"\end{align*}")
-    L.append(r"\end{document}")
-    return "\n".join(L) + "\n"
-
-
-def render_markdown(model) -> str:
-    """Markdown with ``$$`` math blocks: the same content as :func:`render_tex`."""
-    names = model.symbols.latex_names
-    conv, src = _header_facts(model)
-    L = [f"# Dynamic model of `{model.name}`", "",
-         f"Description `{src}`, {model.n} joints, {conv}.", "",
-         "$$D(q)\\ddot q + C(q,\\dot q)\\dot q + g(q) = \\tau, \\qquad "
-         "Y(q,\\dot q,v,\\dot v)\\,\\theta = D\\dot v + C v + g$$", "",
-         "## Parameters", "", "| parameter | nominal value |", "|---|---|"]
-    for lat, val in _param_rows(model):
-        L.append(f"| ${lat}$ | {val} |")
-    L += ["", "## Base parameters", ""]
-    for nm, e in _base_rows(model):
-        L += [f"$$\\theta_{{b}}[\\mathrm{{{_tex_escape(nm)}}}] = {e}$$", ""]
-    for blk in term_blocks(model):
-        L += [f"## {blk['title']} ${blk['symbol']}$ (${blk['rows']}\\times{blk['cols']}$)", ""]
-        if blk["intermediates"]:
-            L += ["Intermediate variables:", ""]
-            for s, e in blk["intermediates"]:
-                L += [f"$${_latex(s, names)} = {_latex(e, names)}$$", ""]
-        L += ["Non-zero elements:", ""]
-        for i, j, e in blk["elements"]:
-            jj = None if blk["cols"] == 1 else j
-            L += [f"$${_sym_latex(blk['symbol'], i, jj)} = {_latex(e, names)}$$", ""]
-    return "\n".join(L).rstrip("\n") + "\n"
-
-
-def _tex_escape(s: str) -> str:
+def tex_escape(s: str) -> str:
+    """Text for LaTeX: underscores escaped."""
     return s.replace("_", r"\_")

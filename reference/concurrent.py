@@ -1,7 +1,7 @@
 """Independent numpy implementation of the concurrent-actuation controller (docs/algorithms.md).
 
 This is the test oracle of the generated controller (whose law is defined once, in
-:mod:`derive.concurrent`) and the simulator's "numpy" controller. It shares no code with the
+:mod:`derive.arm.law`) and the simulator's "numpy" controller. It shares no code with the
 symbolic path: plain numpy on any regressor callable ``Y(q, qd, v, vd) -> (n, np)``.
 
 Joint ``i`` has ``m_i`` actuators, ``M = sum m_i`` in all, numbered joint-major. With the errors

@@ -1,6 +1,6 @@
 """Numeric reference for cooperating systems: arms rigidly holding one object (numpy only).
 
-The oracle of the symbolic task-space model (derive/taskspace.py) and the plants of the
+The oracle of the symbolic task-space model (derive/system/model.py) and the plants of the
 simulation. Built on :mod:`reference.spatial` and :mod:`reference.kinematics`; it reads only the
 plain data of a :class:`~derive.system.SystemDescription` and shares no code with derive/.
 Definitions in docs/cooperative.md.

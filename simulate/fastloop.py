@@ -153,8 +153,8 @@ def package_for(name: str, actuators: Sequence[int], root=None):
     if key not in _PACKAGES:
         import codegen
         from codegen.pipeline import generate
-        from derive.loaders import load_description
-        from derive.model import Model
+        from derive.arm import load_description
+        from derive.arm.model import Model
 
         if root is None:
             root = tempfile.mkdtemp(prefix="fastloop-packages-")

@@ -97,7 +97,7 @@ def robot_limits(name: str, n: int):
     """``(lower, upper, effort)`` per joint from the robot's description (``nan``: none)."""
     lower, upper, effort = np.full(n, -np.inf), np.full(n, np.inf), np.full(n, np.nan)
     try:
-        from derive.loaders import load_description
+        from derive.arm import load_description
         desc = load_description(name)
     except Exception:  # noqa: BLE001 - no description: no limits
         return lower, upper, effort

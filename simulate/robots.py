@@ -160,14 +160,14 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto",
     gen = package if package is not None else _generated(name)
     desc = derive_model = None
     try:
-        from derive.loaders import load_description
+        from derive.arm import load_description
         desc = load_description(name)
     except Exception as exc:  # noqa: BLE001 - any loader failure means "not available"
         if gen is None:
             raise LookupError(f"robot {name!r}: no generated package and no description "
                               f"({exc})") from exc
     if desc is not None:
-        from derive.model import Model
+        from derive.arm.model import Model
         derive_model = Model(desc)
     if regressor == "auto":
         regressor = "generated" if gen is not None else "model"

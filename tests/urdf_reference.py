@@ -1,4 +1,4 @@
-"""An independent numeric reading of URDF files, for checking derive/urdf.py.
+"""An independent numeric reading of URDF files, for checking derive/arm/urdf.py.
 
 Shares no code with derive/: the XML is read with ``xml.etree``, transforms and inertias are
 built with numpy from the raw numbers (no angle snapping, no sympy), and the result is a

@@ -96,7 +96,7 @@ COOPERATIVE = ControllerSpec(
     doc="Adaptive failure-pattern controller of the arms holding the object (see "
         "{robot}_cooperative.h); u = ctrl.step(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref).",
     summary="adaptive failure-pattern controller of the cooperating arms (state struct and "
-            "loops; the law's formulas printed from derive/cooperative_law.py)",
+            "loops; the law's formulas printed from derive/system/law.py)",
     helpers=(("controllers/cooperative_projection.h", "cooperative_projection.h"),
              ("../reference/patterns.py", "patterns.py"),
              ("../reference/cooperative_gains.py", "_cooperative_gains.py")),

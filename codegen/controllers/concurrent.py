@@ -1,6 +1,6 @@
 """Template context of the concurrent-actuation controller (docs/algorithms.md §4-6).
 
-The law is defined once, in :mod:`derive.concurrent`, as kernels (scalar formulas per joint,
+The law is defined once, in :mod:`derive.arm.law`, as kernels (scalar formulas per joint,
 per actuator, per estimate entry). Here they are printed twice by
 :mod:`codegen.controllers.kernels`: as the loop bodies of the C controller
 (``c/concurrent.c.j2``; the template holds the state struct, validation and the loops over the

@@ -1,6 +1,6 @@
 """Template context of the cooperative failure-pattern controller (docs/cooperative.md).
 
-The law is defined once, in :mod:`derive.cooperative_law`, as kernels over index letters
+The law is defined once, in :mod:`derive.system.law`, as kernels over index letters
 (``j`` actuator, ``i`` actuator column, ``k`` pattern, ``c`` task coordinate, ``p`` parameter).
 Here each kernel is printed twice: as C loops (``c/cooperative.c.j2`` places them: the task
 and actuator kernels first, the block kernels inside its loops over patterns ``k`` and
@@ -28,7 +28,7 @@ import re
 
 import sympy as sp
 
-from derive.cooperative_law import LEAKAGES
+from derive.system.law import LEAKAGES
 
 from .concurrent import _c_number, _sympy_number
 from .kernels import _CPrinter, _NumpyPrinter, _one_line
@@ -153,7 +153,7 @@ def _hoisted(kernel, kept: list, loops: list):
     loop letters is computed once before the loop, as ``<output>_k`` (``hoisted``:
     ``[(name, expr)]``), and the formula reads it (``-Γ w sa PY`` becomes ``dtheta_k Γ PY``
     with ``dtheta_k = -w sa``)."""
-    from derive.cooperative_law import LETTERS
+    from derive.system.law import LETTERS
 
     letters = dict(LETTERS)
     for name, _, _ in kernel.outputs:
@@ -244,7 +244,7 @@ def _numpy_kernel(kernel) -> list:
     """``[(name, numpy expression, sum axes)]``: each output over the axes
     ``domain + over`` (summed over the trailing ``over`` axes), and the accumulations as
     ``(target, expression, axes)`` summing the output over the letters the target lacks."""
-    from derive.cooperative_law import LETTERS
+    from derive.system.law import LETTERS
 
     letters = dict(LETTERS)
     out = []
@@ -282,7 +282,7 @@ def cooperative_context(law, robot: str) -> dict:
         printed C kernels per mode (``modes[mode][stage]``, stages ``task``, ``actuator``,
         ``block``, ``block_zero`` (a failed actuator's block) and ``command``), the partial-sum
         arrays ``partial``, the C condition ``no_leakage`` (every option of
-        :data:`derive.cooperative_law.LEAKAGES` off: a failed actuator's block does not move
+        :data:`derive.system.law.LEAKAGES` off: a failed actuator's block does not move
         once boxed), the model function names and ``py_config``.
     """
     sz = law.sizes

@@ -1,4 +1,4 @@
-"""Print a controller law's kernels (derive/concurrent.py) as C loop bodies and numpy code.
+"""Print a controller law's kernels (derive/arm/law.py) as C loop bodies and numpy code.
 
 Index conventions of the kernels: joint ``i``, actuator ``a`` (with ``i = joint_of[a]``),
 estimate entry ``k``. A symbol's size says how it is indexed (``joint`` by ``i``, ``actuator``
@@ -73,7 +73,7 @@ def c_kernel(kernel, sizes: dict, base: dict, stores: dict) -> list:
 
     Parameters
     ----------
-    kernel : derive.concurrent.Kernel
+    kernel : derive.arm.law.Kernel
     sizes : dict
         ``{symbol name: size kind}`` of every symbol.
     base : dict

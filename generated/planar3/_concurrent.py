@@ -9,7 +9,7 @@ evaluates the law's kernels printed as numpy code (``config["kernels"]``, from t
 definition the C loops were printed from) around the package's regressor, which then comes
 from the CasADi fallback (so the fallback needs casadi for the regressor, numpy for the law).
 No formula of the law is written here: see docs/algorithms.md of failsafe-dyn and
-``derive/concurrent.py``, where it is defined.
+``derive/arm/law.py``, where it is defined.
 """
 
 from __future__ import annotations

@@ -46,7 +46,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     return 0;
 }
 
-/* One discrete step: the law's kernels (derive/concurrent.py) with their results stored into
+/* One discrete step: the law's kernels (derive/arm/law.py) with their results stored into
  * the state; the commands use the estimates before the step. */
 int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,

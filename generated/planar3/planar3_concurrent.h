@@ -7,7 +7,7 @@
  * actuator, failed or not, commands u_ij = Y_i theta_hat_ij + p_hat_ij - K_ij r_i and adapts
  * its estimates theta_hat_ij, p_hat_ij; the law, its options and its discrete step are
  * specified in docs/algorithms.md of failsafe-dyn (its formulas are printed from the one
- * definition in derive/concurrent.py). It evaluates planar3_regressor (standard
+ * definition in derive/arm/law.py). It evaluates planar3_regressor (standard
  * parameters) or planar3_base_regressor (base parameters) of planar3.h.
  *
  * Estimates: row a of theta_hat (row-major, PLANAR3_CC_NP = 30 per row) is

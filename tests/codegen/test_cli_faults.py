@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from codegen import build, cli, emit, pipeline, render, sympy_to_casadi
-from derive.model import Model
+from derive.arm.model import Model
 
 ROOT = Path(__file__).resolve().parents[2]
 PENDULUM = ROOT / "tests" / "data" / "urdf_ros" / "2dof_planar.urdf"
@@ -63,7 +63,7 @@ def test_description_fault_bad_file(capsys, previous):
 
 
 def test_description_fault_inside_the_loader(capsys, previous, monkeypatch):
-    monkeypatch.setattr("derive.urdf.description_from_urdf", _boom)
+    monkeypatch.setattr("derive.arm.urdf.description_from_urdf", _boom)
     assert "injected fault" in _check(capsys, previous, "description")
 
 

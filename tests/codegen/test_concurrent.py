@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 import codegen
-from derive.loaders import load_description
+from derive.arm import load_description
 from reference import spatial as ref
 from reference.concurrent import NumpyConcurrentController, tracking_errors
 

@@ -12,8 +12,8 @@ import pytest
 
 import codegen
 from codegen.pipeline import generate
-from derive.loaders import load_description
-from derive.model import Model
+from derive.arm import load_description
+from derive.arm.model import Model
 from reference import spatial as ref
 from tests.reference.random_robots import random_theta
 from tests.shipped import SHIPPED_ROBOTS

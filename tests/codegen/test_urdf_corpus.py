@@ -21,8 +21,8 @@ import xacro
 
 import codegen
 from codegen import cli, emit
-from derive.loaders import LoadOptions, load_description
-from derive.model import Model
+from derive.arm import LoadOptions, load_description
+from derive.arm.model import Model
 from reference import kinematics as ref_kin
 from reference import spatial as ref
 from tests.urdf_reference import read_urdf_chain
@@ -50,7 +50,7 @@ def _urdf_text(path: Path) -> str:
     """The URDF of a corpus file; xacro files expanded by the xacro library directly."""
     if path.suffix != ".xacro":
         return path.read_text()
-    # $(find demo_description) by plain text substitution, independent of derive/xacro_loader
+    # $(find demo_description) by plain text substitution, independent of derive/arm/xacro.py
     text = path.read_text().replace("$(find demo_description)",
                                     str(PACKAGES / "demo_description"))
     tmp = path.with_name(".expanded_" + path.name)

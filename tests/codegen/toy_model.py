@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from derive.concurrent import concurrent_law
+from derive.arm.law import concurrent_law
 from derive.contract import PackageMetadata
 from derive.program import Arg, FunctionSpec, ProgramBuilder
 

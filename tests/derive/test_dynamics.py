@@ -19,8 +19,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import derive
-from derive.loaders import load_description
-from derive.model import Model
+from derive.arm import load_description
+from derive.arm.model import Model
 from reference import spatial as ref
 from reference.finite_diff import gradient
 from tests.reference.random_robots import random_theta, robots

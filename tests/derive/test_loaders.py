@@ -18,8 +18,8 @@ from jsonschema import Draft202012Validator
 
 from derive.checks import parse_expression
 from derive.description import DescriptionError, rpy_matrix, standard_params_from_com
-from derive.loaders import (ROBOTS_DIR, LoadOptions, available_robots, description_from_dict,
-                            load_description)
+from derive.arm.description import description_from_dict, load_description
+from derive.sources import ROBOTS_DIR, LoadOptions, available_robots
 from derive.schema import DH_SCHEMA, URDF_WRAPPER_SCHEMA
 from tests.shipped import SHIPPED_ROBOTS
 
@@ -196,7 +196,7 @@ def test_urdf_merged_fixed_point_masses():
 
 
 def test_urdf_off_axis_joint_rotates_about_its_axis(caplog, capsys):
-    with caplog.at_level(logging.INFO, logger="derive.urdf"):
+    with caplog.at_level(logging.INFO, logger="derive.arm.urdf"):
         desc = load_description(URDF / "off_axis.urdf")
     assert "unknown_extension_tag" in caplog.text and capsys.readouterr().err == ""
     assert desc.name == "off_axis_test"
@@ -238,7 +238,7 @@ def test_arm6_wrapper_and_bare_urdf():
 
 
 def test_wrapper_tip_on_a_branched_tree_locks_the_other_branch(caplog):
-    with caplog.at_level(logging.INFO, logger="derive.urdf"):
+    with caplog.at_level(logging.INFO, logger="derive.arm.urdf"):
         desc = load_description(URDF / "branched_tip.yaml")
     assert "'jb' is off the chain" in caplog.text
     assert desc.source.endswith("branched_tip.yaml")

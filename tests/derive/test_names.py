@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from codegen import emit
 from derive.checks import check_identifier as derive_check
 from derive.description import DescriptionError
-from derive.loaders import LoadOptions, load_description
+from derive.arm import LoadOptions, load_description
 from derive.names import check_identifier, is_identifier, sanitize
 
 CORPUS = Path(__file__).resolve().parents[1] / "data" / "urdf_ros"

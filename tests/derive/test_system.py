@@ -12,7 +12,7 @@ from jsonschema import Draft202012Validator
 
 import derive
 from derive.description import DescriptionError, InputError, rpy_matrix
-from derive.loaders import load_description
+from derive.arm import load_description
 from derive.schema import SYSTEM_SCHEMA
 from derive.system import is_system_file, load_system
 from tests.shipped import ROBOTS_DIR, SHIPPED_SYSTEMS
@@ -109,8 +109,8 @@ def _tool_world(mount, q):
 
 
 def test_dual_planar3_by_hand(caplog, monkeypatch):
-    import derive.system
-    monkeypatch.setattr(derive.system, "_WARNED", set())    # as in a fresh process
+    import derive.system.description
+    monkeypatch.setattr(derive.system.description, "_WARNED", set())    # as in a fresh process
     with caplog.at_level(logging.WARNING, logger="derive.system"):
         s = load_system("dual_planar3")
         again = load_system("dual_planar3")

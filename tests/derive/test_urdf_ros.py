@@ -14,8 +14,8 @@ import pytest
 import sympy as sp
 
 from derive.description import DescriptionError
-from derive.loaders import LoadOptions, load_description
-from derive.model import Model
+from derive.arm import LoadOptions, load_description
+from derive.arm.model import Model
 from reference import spatial as ref
 
 CORPUS = Path(__file__).resolve().parents[1] / "data" / "urdf_ros"

@@ -19,8 +19,8 @@ import time
 
 import sympy as sp
 
-from .dynamics import ldlt_solve
-from .program import Program, ProgramBuilder
+from derive.dynamics import ldlt_solve
+from derive.program import Program, ProgramBuilder
 
 __all__ = ["inline", "SystemDerivation"]
 

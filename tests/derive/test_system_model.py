@@ -14,7 +14,7 @@ import derive
 import reference.cooperative as rc
 from reference.kinematics import tool_jacobian
 from derive.system import system_from_dict
-from derive.taskspace import SystemModel
+from derive.system.model import SystemModel
 from tests.shipped import ROBOTS_DIR, SHIPPED_SYSTEMS
 
 logging.getLogger("derive.system").setLevel(logging.ERROR)
@@ -73,7 +73,7 @@ def test_symbolic_model_matches_the_reference(s):
 
 
 def test_specs_name_the_programs_inputs_and_outputs():
-    from derive.system_specs import SYSTEM_SPEC_ORDER
+    from derive.system.specs import SYSTEM_SPEC_ORDER
 
     model = derive.load("dual_planar3")
     specs = model.function_specs()

@@ -3,7 +3,7 @@
 Built from the arms' display derivations (kinematic symbols kept) with every arm's joint and
 parameter symbols renamed to the system's (``q1 ... q_nm``, ``arm<i>_<name>``), the joint rates
 replaced by ``E_i xcd``, and ``E_i = J_i^-1 A_i`` as an explicit 3x3 solve. Nothing is
-simplified; the code-generation path is :mod:`derive.system_programs`, not these matrices.
+simplified; the code-generation path is :mod:`derive.system.programs`, not these matrices.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ class ArmDisplay:
     -----
     ``C_bar_i = E^T C_i E + E^T D_i Edot`` is not built here: written out with ``E`` as an
     explicit solve it has about 10^7 operations for a planar3 pair. It exists in program form
-    (:mod:`derive.system_programs`).
+    (:mod:`derive.system.programs`).
     """
 
     def __init__(self, model, i: int):

@@ -104,7 +104,7 @@ def _parse_error(root, source: str, exc) -> DescriptionError:
 def parse_urdf(path: Path, source: str, package_paths=()):
     """Parse a URDF or xacro file: ``(urdf_parser_py Robot, lxml root element)``.
 
-    Files ending in ``.xacro`` are expanded first (:mod:`derive.xacro_loader`, ``$(find pkg)``
+    Files ending in ``.xacro`` are expanded first (:mod:`derive.arm.xacro`, ``$(find pkg)``
     and ``package://`` resolved from ``package_paths``); line numbers then refer to the
     expanded document.
 
@@ -115,7 +115,7 @@ def parse_urdf(path: Path, source: str, package_paths=()):
         line number where known.
     """
     if Path(path).suffix.lower() == ".xacro":
-        from derive.xacro_loader import expand
+        from derive.arm.xacro import expand
 
         data = expand(Path(path), source, package_paths)
     else:
@@ -395,7 +395,7 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
         Keep angles near a multiple of pi/2 as written (:mod:`derive.angles`).
     package_paths : sequence of path-like
         Directories holding ROS packages, for ``$(find pkg)`` and ``package://`` in xacro
-        files (:mod:`derive.xacro_loader`).
+        files (:mod:`derive.arm.xacro`).
 
     Raises
     ------

@@ -7,8 +7,8 @@ N. Matrices are stored column-major in the generated C (CasADi convention).
 from __future__ import annotations
 
 
-from .contract import PackageMetadata
-from .program import Arg, FunctionSpec
+from derive.contract import PackageMetadata
+from derive.program import Arg, FunctionSpec
 
 __all__ = ["build_specs", "build_metadata", "SPEC_ORDER"]
 
@@ -62,7 +62,7 @@ def build_specs(model) -> list:
 
 def build_metadata(model) -> PackageMetadata:
     """The package metadata of the model (names, nominal values, base parameters)."""
-    from .symbols import param_latex
+    from derive.symbols import param_latex
 
     desc = model.desc
     base = model.base

@@ -18,12 +18,12 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
-from .base_params import BaseParameters, find_base_parameters
-from .description import RobotDescription
-from .dynamics import Recursion, joint_extras, ldlt_solve
-from .kinematics import Chain
-from .program import Program, ProgramBuilder
-from .symbols import RobotSymbols, make_symbols
+from derive.base_params import BaseParameters, find_base_parameters
+from derive.description import RobotDescription
+from derive.dynamics import Recursion, joint_extras, ldlt_solve
+from derive.kinematics import Chain
+from derive.program import Program, ProgramBuilder
+from derive.symbols import RobotSymbols, make_symbols
 
 __all__ = ["Model"]
 
@@ -93,7 +93,7 @@ class Model:
     Parameters
     ----------
     desc : RobotDescription
-        As loaded by :func:`derive.loaders.load_description`.
+        As loaded by :func:`derive.arm.description.load_description`.
 
     Attributes
     ----------
@@ -267,8 +267,8 @@ class Model:
 
     # -- code generation contract -------------------------------------------------------------
     def function_specs(self) -> list:
-        """Function specs in generation order (see :mod:`derive.specs`)."""
-        from .specs import build_specs
+        """Function specs in generation order (see :mod:`derive.arm.specs`)."""
+        from derive.arm.specs import build_specs
 
         return build_specs(self)
 
@@ -278,25 +278,25 @@ class Model:
 
     @cached_property
     def _concurrent_law(self):
-        from .concurrent import concurrent_law
+        from derive.arm.law import concurrent_law
 
         return concurrent_law(self.desc.actuators, len(self.params), self.base.count)
 
     def metadata(self):
         """Facts about the model for generated files (:class:`derive.contract.PackageMetadata`)."""
-        from .specs import build_metadata
+        from derive.arm.specs import build_metadata
 
         return build_metadata(self)
 
     def latex_tex(self) -> str:
         """Standalone LaTeX document with the derived terms."""
-        from .latex import render_tex
+        from derive.arm.latex import render_tex
 
         return render_tex(self)
 
     def latex_markdown(self) -> str:
         """Markdown with math blocks (renders on common code hosts)."""
-        from .latex import render_markdown
+        from derive.arm.latex import render_markdown
 
         return render_markdown(self)
 

@@ -7,7 +7,7 @@
 
 The model is built from straight-line programs (:mod:`derive.program`):
 
-- each arm's own :class:`~derive.model.Model`, with the mount folded into its base and the
+- each arm's own :class:`~derive.arm.model.Model`, with the mount folded into its base and the
   system's gravity, gives ``J_i, Jdot_i`` (rows of the task), ``D_i, C_i, g_i`` and the
   Slotine-Li regressor ``Y_i``;
 - the object is the last link of a virtual chain (planar: slide x, slide y, turn z; spatial:
@@ -15,7 +15,7 @@ The model is built from straight-line programs (:mod:`derive.program`):
   coordinates (after the fixed permutation of the spatial angles);
 - ``A_i(x_c)`` and ``Adot_i(x_c, xcd)`` are one small program over the task coordinates.
 
-``E_i = J_i^-1 A_i`` is never inverted symbolically: :mod:`derive.system_programs` composes
+``E_i = J_i^-1 A_i`` is never inverted symbolically: :mod:`derive.system.programs` composes
 all of them into one straight-line program whose linear solves are unrolled ``LDL^T``
 factorisations, and :meth:`SystemModel.evaluate` evaluates those programs with numpy.
 """
@@ -28,11 +28,11 @@ from functools import cached_property
 import numpy as np
 import sympy as sp
 
-from .description import Joint, RobotDescription, rot_x, rot_z
-from .checks import rot_y
-from .model import Model
-from .program import ProgramBuilder
-from .system import SystemDescription
+from derive.checks import rot_y
+from derive.description import Joint, RobotDescription, rot_x, rot_z
+from derive.program import ProgramBuilder
+from derive.arm.model import Model
+from derive.system.description import SystemDescription
 
 __all__ = ["SystemModel"]
 
@@ -191,7 +191,7 @@ class SystemModel:
                                                            self.q[k0:k0 + am.n])))
 
     def _display(self, i: int):
-        from .system_display import arm_display
+        from derive.system.display import arm_display
 
         return arm_display(self, i)
 
@@ -258,14 +258,14 @@ class SystemModel:
         return self._object_term("g")
 
     def latex_markdown(self) -> str:
-        """Markdown with math blocks (see :mod:`derive.system_latex`)."""
-        from .system_latex import render_system_markdown
+        """Markdown with math blocks (see :mod:`derive.system.latex`)."""
+        from derive.system.latex import render_system_markdown
 
         return render_system_markdown(self)
 
     def latex_tex(self) -> str:
-        """Standalone LaTeX document (see :mod:`derive.system_latex`)."""
-        from .system_latex import render_system_tex
+        """Standalone LaTeX document (see :mod:`derive.system.latex`)."""
+        from derive.system.latex import render_system_tex
 
         return render_system_tex(self)
 
@@ -314,14 +314,14 @@ class SystemModel:
     # -- straight-line programs (code generation) -------------------------------------------
     @cached_property
     def derivation(self):
-        """The :class:`~derive.system_programs.SystemDerivation` (built once)."""
-        from .system_programs import SystemDerivation
+        """The :class:`~derive.system.programs.SystemDerivation` (built once)."""
+        from derive.system.programs import SystemDerivation
 
         return SystemDerivation(self)
 
     @cached_property
     def programs(self) -> dict:
-        """Programs by generated-function name (signatures in :mod:`derive.system_specs`)."""
+        """Programs by generated-function name (signatures in :mod:`derive.system.specs`)."""
         d, y = self.derivation, self.symbols
         M = sp.Matrix
         xc, xcd, q, th = ("xc", y["xc"]), ("xcd", y["xcd"]), ("q", y["q"]), ("theta", y["theta"])
@@ -364,8 +364,8 @@ class SystemModel:
         """
         import time
 
-        from .base_params import LEADER_PRIORITY, base_parameters_from_samples
-        from .system import _ArmKinematics, _solve_ik, object_frame
+        from derive.base_params import LEADER_PRIORITY, base_parameters_from_samples
+        from derive.system.ik import ArmKinematics, object_frame, solve_ik
 
         t0 = time.perf_counter()
         s = self.desc
@@ -373,7 +373,7 @@ class SystemModel:
         rng = np.random.default_rng(0)
         count = max(40, int(np.ceil(4 * s.n_params / s.n_c)))
         amp = np.array([0.05] * (s.n_c // 2) + [0.1] * (s.n_c - s.n_c // 2))
-        kins = [_ArmKinematics(a.base, a.description) for a in s.arms]
+        kins = [ArmKinematics(a.base, a.description) for a in s.arms]
         seeds = [a.q0 if a.q0 is not None else np.zeros(a.n) for a in s.arms]
         rows = []
         for _ in range(count):
@@ -381,7 +381,7 @@ class SystemModel:
             To = object_frame(s.task, xc)
             q = []
             for k, (kin, mount) in enumerate(zip(kins, s.arms)):
-                qk, res = _solve_ik(kin, To @ mount.grasp, self.rows, [seeds[k]])
+                qk, res = solve_ik(kin, To @ mount.grasp, self.rows, [seeds[k]])
                 if res > 1e-9:
                     raise ValueError(f"{s.name}: no closure near the nominal pose for the base "
                                      f"parameters (residual {res:.3g})")
@@ -400,21 +400,21 @@ class SystemModel:
         return base
 
     def function_specs(self) -> list:
-        """Function specs in generation order (see :mod:`derive.system_specs`)."""
-        from .system_specs import build_system_specs
+        """Function specs in generation order (see :mod:`derive.system.specs`)."""
+        from derive.system.specs import build_system_specs
 
         return build_system_specs(self)
 
     def controller_laws(self) -> list:
-        """Generated controllers of the system: the cooperative law (derive/cooperative_law.py)."""
-        from .cooperative_law import cooperative_law
+        """Generated controllers of the system: the cooperative law (derive/system/law.py)."""
+        from derive.system.law import cooperative_law
 
         d = self.desc
         return [cooperative_law(d.n_joints, d.n_c, d.n_params, self.base.independent)]
 
     def metadata(self):
         """The :class:`~derive.contract.PackageMetadata` of the system's package."""
-        from .system_specs import build_system_metadata
+        from derive.system.specs import build_system_metadata
 
         return build_system_metadata(self)
 

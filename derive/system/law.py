@@ -58,8 +58,8 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from .concurrent import LawParameter, _clip, sym
-from .contract import ControllerLaw
+from derive.contract import ControllerLaw
+from derive.law import LawParameter, clip, sym
 
 __all__ = ["Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "LETTERS", "KERNELS",
            "STEP", "RHS", "LEAKAGES", "cooperative_law"]
@@ -209,14 +209,14 @@ def _kernels() -> tuple:
         ("u_th", s["PY"] * s["theta_hat"], ""),
         ("dtheta", -s["Gamma"] * w * s["sa"] * s["PY"]
          - s["theta_leak"] * (s["theta_hat"] - s["first"] * s["theta_ref"]), ""),
-        *((n, x, "") for n, x in _clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"],
+        *((n, x, "") for n, x in clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"],
                                        s["theta_min"], s["theta_max"]))),
         {"u_th": "u_raw"})
     rho = Kernel("jki", (
         ("PE", s["P"] * s["E_i"], "c"),
         ("u_rho", -s["PE"] * s["rho_hat"], ""),
         ("drho", s["Gamma_rho"] * w * (s["sa"] * s["PE"] - s["sigma"] * s["rho_hat"]), ""),
-        *((n, x, "") for n, x in _clip("rho_next", s["rho_hat"] + s["dt"] * s["drho"],
+        *((n, x, "") for n, x in clip("rho_next", s["rho_hat"] + s["dt"] * s["drho"],
                                        s["p_min"], s["p_max"]))),
         {"u_rho": "u_raw"})
     # K_hat(0) is K in the no-failure block (first = 1) and zero elsewhere
@@ -224,10 +224,10 @@ def _kernels() -> tuple:
         ("u_K", -s["P"] * s["K_hat"] * s["r"], ""),
         ("dK", w * (s["gamma"] * s["sa"] * s["P"] * s["r"]
                     - s["K_leak"] * (s["K_hat"] - s["first"] * s["K"])), ""),
-        *((n, x, "") for n, x in _clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
+        *((n, x, "") for n, x in clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
         {"u_K": "u_raw"})
-    command = Kernel("j", tuple((n, x, "") for n, x in _clip("u", s["u_raw"], -s["u_max"],
+    command = Kernel("j", tuple((n, x, "") for n, x in clip("u", s["u_raw"], -s["u_max"],
                                                               s["u_max"])))
     return task, actuator, theta, rho, gain, command
 

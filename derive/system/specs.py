@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .contract import PackageMetadata
-from .program import Arg, FunctionSpec
+from derive.contract import PackageMetadata
+from derive.program import Arg, FunctionSpec
 
 __all__ = ["build_system_specs", "build_system_metadata", "SYSTEM_SPEC_ORDER"]
 
@@ -21,7 +21,7 @@ SYSTEM_SPEC_ORDER = ("E", "E_dot", "task_inertia", "task_coriolis", "task_gravit
 
 
 def build_system_specs(model) -> list:
-    """The :class:`FunctionSpec` list of a :class:`~derive.taskspace.SystemModel`."""
+    """The :class:`FunctionSpec` list of a :class:`~derive.system.model.SystemModel`."""
     s = model.desc
     nc, nm, p, pb = s.n_c, s.n_joints, s.n_params, model.base.count
     coords = "x, y, phi" if s.task == "planar" else "x, y, z, roll, pitch, yaw"
@@ -73,7 +73,7 @@ def build_system_specs(model) -> list:
 
 def build_system_metadata(model) -> PackageMetadata:
     """The package record of a system: its joints arm-major, the task-space base parameters."""
-    from .system_latex import latex_names
+    from derive.system.latex import latex_names
 
     s, base = model.desc, model.base
     names = latex_names(model)

@@ -1,6 +1,6 @@
 """LaTeX and Markdown renderings of a cooperating system's model, for people to read.
 
-The same layout as a single robot's (:mod:`derive.latex`): the composition of the task-space
+The same layout as a single robot's (:mod:`derive.arm.latex`): the composition of the task-space
 terms, the parameters, then per term its non-zero elements, fully expanded when small (the
 closure maps ``A_i``, the object's ``D_o, C_o, g_o``) and otherwise named by their definition
 (each arm's own terms are in that arm's generated ``model.md``).
@@ -8,8 +8,8 @@ closure maps ``A_i``, the object's ``D_o, C_o, g_o``) and otherwise named by the
 
 from __future__ import annotations
 
-from .latex import _latex, _reduce_trig, _sym_latex, _tex_escape, _tidy
-from .symbols import param_latex
+from derive.latex import reduce_trig, sym_latex, tex_escape, tidy, to_latex
+from derive.symbols import param_latex
 
 __all__ = ["system_term_blocks", "render_system_tex", "render_system_markdown", "latex_names"]
 
@@ -44,14 +44,17 @@ def latex_names(model) -> dict:
 def _elements(M, qs):
     out = []
     for idx in range(len(M)):
-        e = _reduce_trig(_tidy(M[idx]), qs)
+        e = reduce_trig(tidy(M[idx]), qs)
         if e != 0:
             out.append((idx // M.cols, idx % M.cols, e))
     return out
 
 
 def system_term_blocks(model) -> list:
-    """Per term ``{title, symbol, rows, cols, elements}`` (see :func:`derive.latex.term_blocks`)."""
+    """Per term ``{title, symbol, rows, cols, elements}``.
+
+    As :func:`derive.arm.latex.term_blocks` for one arm.
+    """
     s = model.desc
     angles = [model.xc[2]] if s.task == "planar" else list(model.xc[3:])
     blocks = []
@@ -93,7 +96,7 @@ def render_system_markdown(model) -> str:
         L += [f"## {blk['title']} ${blk['symbol']}$ (${blk['rows']}\\times{blk['cols']}$)", ""]
         for i, j, e in blk["elements"]:
             jj = None if blk["cols"] == 1 else j
-            L += [f"$${_sym_latex(blk['symbol'], i, jj)} = {_latex(e, names)}$$", ""]
+            L += [f"$${sym_latex(blk['symbol'], i, jj)} = {to_latex(e, names)}$$", ""]
     return "\n".join(L).rstrip("\n") + "\n"
 
 
@@ -103,10 +106,10 @@ def render_system_tex(model) -> str:
     src, arms, coords = _facts(model)
     L = [r"\documentclass[10pt]{article}", r"\usepackage[margin=2cm]{geometry}",
          r"\usepackage{amsmath,amssymb,longtable}", r"\allowdisplaybreaks",
-         rf"\title{{Task-space model of \texttt{{{_tex_escape(model.name)}}}}}", r"\date{}",
+         rf"\title{{Task-space model of \texttt{{{tex_escape(model.name)}}}}}", r"\date{}",
          r"\begin{document}", r"\maketitle",
-         rf"System \texttt{{{_tex_escape(src)}}}: {s.n_arms} arms "
-         rf"({_tex_escape(arms.replace('`', ''))}) holding one object, {s.task} task "
+         rf"System \texttt{{{tex_escape(src)}}}: {s.n_arms} arms "
+         rf"({tex_escape(arms.replace('`', ''))}) holding one object, {s.task} task "
          rf"$x_c = {coords}$.", r"\begin{align*}",
          r"D(x_c)\ddot x_c + C(x_c,\dot x_c)\dot x_c + g(x_c) &= E^\top \tau \\"]
     L += [rf"&{line} \\" for line in _COMPOSITION]
@@ -120,7 +123,7 @@ def render_system_tex(model) -> str:
               rf"(${blk['rows']}\times{blk['cols']}$)}}", r"\begin{align*}"]
         for i, j, e in blk["elements"]:
             jj = None if blk["cols"] == 1 else j
-            L.append(rf"{_sym_latex(blk['symbol'], i, jj)} &= {_latex(e, names)} \\")
+            L.append(rf"{sym_latex(blk['symbol'], i, jj)} &= {to_latex(e, names)} \\")
         L.append(r"\end{align*}")
     L.append(r"\end{document}")
     return "\n".join(L) + "\n"

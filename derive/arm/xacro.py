@@ -11,7 +11,7 @@ math). Two ROS look-ups are replaced for the duration of one expansion (docs/urd
 
 Anything else ROS-specific is left to the library. Mesh file names stay as written (meshes
 are ignored by the loaders). The library prints warnings on stderr; they are logged by the
-``derive.xacro_loader`` logger at INFO level instead.
+``derive.arm.xacro`` logger at INFO level instead.
 """
 
 from __future__ import annotations

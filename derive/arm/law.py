@@ -60,49 +60,14 @@ Adding an option
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional
 
 import sympy as sp
 
-from .contract import ControllerLaw
+from derive.contract import ControllerLaw
+from derive.law import LawParameter, clip, sym
 
-__all__ = ["LawParameter", "Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "KERNELS",
-           "INTERMEDIATE", "STEP", "RHS", "SIZES", "sym", "concurrent_law"]
-
-
-@dataclass(frozen=True)
-class LawParameter:
-    """One gain or option of the law: a C struct field and a Python keyword.
-
-    Attributes
-    ----------
-    name : str
-        Symbol, C struct field and Python keyword name.
-    size : {"joint", "actuator", "estimate", "param", "scalar"}
-        ``n``, ``n_act``, ``n_act * NP`` (row-major, one row per actuator), ``NP`` or 1 values.
-    doc, units : str
-        Meaning and units, for the C header and the docs.
-    default : float
-        Default of the Python class (the C caller sets every field it uses).
-    check : {"positive", "nonnegative", ""}
-        Validity condition of the values in use (checked by the C ``init`` and in Python).
-    switch : str, optional
-        Name of the C ``int`` field that turns the option on; while it is 0 the law uses
-        ``off`` instead of the field.
-    off : float, optional
-        The value that makes the law behave as without the option (``inf`` for bounds, 0 for
-        a leakage). The generated C specialises its loops on it: on the switch, or, for a
-        scalar without switch, on the value being ``off``.
-    """
-
-    name: str
-    size: str
-    doc: str
-    units: str
-    default: float
-    check: str = ""
-    switch: Optional[str] = None
-    off: Optional[float] = None
+__all__ = ["Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "KERNELS", "INTERMEDIATE",
+           "STEP", "RHS", "SIZES", "concurrent_law"]
 
 
 @dataclass(frozen=True)
@@ -189,27 +154,6 @@ STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r", "ed": 
 RHS = ("u", "dtheta", "dp")
 
 
-def sym(name: str) -> sp.Symbol:
-    """The scalar symbol of a signal, state, parameter or kernel output."""
-    return sp.Symbol(name, real=True)
-
-
-def _clip(name: str, x, lo, hi) -> tuple:
-    """Kernel outputs for ``name = min(max(x, lo), hi)``, as two selections.
-
-    ``name_raw = x``, ``name_lo = lo if name_raw < lo else name_raw``, ``name = hi if name_lo >
-    hi else name_lo``: the temporaries ``_raw`` and ``_lo`` are local to the kernel. Written as
-    comparisons, which compile to branch-free selections in the C loops (``fmin``/``fmax``
-    are library calls), and built unevaluated (sympy would try to decide them).
-    """
-    raw, low = sym(f"{name}_raw"), sym(f"{name}_lo")
-    return ((f"{name}_raw", x),
-            (f"{name}_lo", sp.Piecewise((lo, sp.StrictLessThan(raw, lo, evaluate=False)),
-                                        (raw, True), evaluate=False)),
-            (name, sp.Piecewise((hi, sp.StrictGreaterThan(low, hi, evaluate=False)),
-                                (low, True), evaluate=False)))
-
-
 def _kernels() -> tuple:
     s = {name: sym(name) for name in
          [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
@@ -241,7 +185,7 @@ def _kernels() -> tuple:
     low = sp.And(sp.LessThan(u_raw, -s["u_max"], evaluate=False),
                  sp.StrictGreaterThan(s["r"], 0, evaluate=False), evaluate=False)
     actuator = Kernel("actuator", (
-        *_clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
+        *clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
         ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"])),
         # step-ratio limit of the sampled update (docs/controller_defaults.md): the Euler step
         # is dt * min(1, step_limit / ratio); step_limit = inf leaves it dt
@@ -250,11 +194,11 @@ def _kernels() -> tuple:
                            (s["dt"] * s["step_limit"] / ratio,
                             sp.StrictGreaterThan(ratio, s["step_limit"], evaluate=False)),
                            (s["dt"], True), evaluate=False)),
-        *_clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
+        *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
         ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])),
-        *_clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
+        *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),
     ))
     return joint, dot, actuator, estimate
@@ -274,7 +218,7 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
     p, pb : int
         Columns of the model's ``regressor`` and ``base_regressor``.
     """
-    from .description import actuator_table
+    from derive.description import actuator_table
 
     acts = tuple(int(m) for m in actuators)
     joint_of, m_of = actuator_table(acts)
