@@ -76,6 +76,35 @@ _BINARY = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
 _FUNCTIONS = {"sqrt": sp.sqrt}
 
 
+def _build(node, symbols: Mapping[str, sp.Symbol], fail) -> sp.Expr:
+    """The sympy value of an :mod:`ast` node of :func:`parse_expression`; ``fail(why)`` raises."""
+    if isinstance(node, ast.Expression):
+        return _build(node.body, symbols, fail)
+    if isinstance(node, ast.Constant) and type(node.value) in (int, float):
+        if isinstance(node.value, float) and not math.isfinite(node.value):
+            fail(f"non-finite number {node.value}")
+        return exact_number(node.value)
+    if isinstance(node, ast.Name):
+        if node.id == "pi":
+            return sp.pi
+        if node.id in symbols:
+            return symbols[node.id]
+        declared = ", ".join(symbols) or "none"
+        fail(f"name {node.id!r} is not declared in 'symbols' (declared: {declared})")
+    if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
+        left, right = _build(node.left, symbols, fail), _build(node.right, symbols, fail)
+        if isinstance(node.op, ast.Pow) and not (right.is_number and abs(right) <= 64):
+            fail(f"exponent {right} is not a number of magnitude <= 64")
+        return _BINARY[type(node.op)](left, right)
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        operand = _build(node.operand, symbols, fail)
+        return -operand if isinstance(node.op, ast.USub) else operand
+    if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
+            and node.func.id in _FUNCTIONS and len(node.args) == 1 and not node.keywords):
+        return _FUNCTIONS[node.func.id](_build(node.args[0], symbols, fail))
+    fail(f"unsupported construct {ast.unparse(node)!r}")
+
+
 def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
                      field: str) -> sp.Expr:
     """Parse an arithmetic expression over ``pi``, ``sqrt`` and the declared ``symbols``.
@@ -100,37 +129,10 @@ def parse_expression(text: str, symbols: Mapping[str, sp.Symbol], source: str,
     def fail(why: str):
         raise DescriptionError(source, field, f"{why} in expression {show(text)}")
 
-    def build(node):
-        if isinstance(node, ast.Expression):
-            return build(node.body)
-        if isinstance(node, ast.Constant) and type(node.value) in (int, float):
-            if isinstance(node.value, float) and not math.isfinite(node.value):
-                fail(f"non-finite number {node.value}")
-            return exact_number(node.value)
-        if isinstance(node, ast.Name):
-            if node.id == "pi":
-                return sp.pi
-            if node.id in symbols:
-                return symbols[node.id]
-            declared = ", ".join(symbols) or "none"
-            fail(f"name {node.id!r} is not declared in 'symbols' (declared: {declared})")
-        if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-            left, right = build(node.left), build(node.right)
-            if isinstance(node.op, ast.Pow) and not (right.is_number and abs(right) <= 64):
-                fail(f"exponent {right} is not a number of magnitude <= 64")
-            return _BINARY[type(node.op)](left, right)
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
-            operand = build(node.operand)
-            return -operand if isinstance(node.op, ast.USub) else operand
-        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                and node.func.id in _FUNCTIONS and len(node.args) == 1 and not node.keywords):
-            return _FUNCTIONS[node.func.id](build(node.args[0]))
-        fail(f"unsupported construct {ast.unparse(node)!r}")
-
     if len(text) > 1000:
         fail("more than 1000 characters")
     try:
-        expr = build(ast.parse(text.strip(), mode="eval"))
+        expr = _build(ast.parse(text.strip(), mode="eval"), symbols, fail)
     except DescriptionError:
         raise
     except (SyntaxError, ValueError, OverflowError):  # ValueError: too long integer literals

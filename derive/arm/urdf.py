@@ -358,6 +358,59 @@ def _per_joint(option, names: list, key: str, source: str, default):
     return [option.get(n, default) for n in names]
 
 
+def _bodies(tree: _Tree, chain: list, convert: _Converter) -> tuple:
+    """The moving joints of ``chain`` with their merged bodies: ``([(joint, params, pre)], X)``.
+
+    ``pre`` is the transform from the previous body frame (or the base) to the joint; fixed
+    links are merged into the body before them; ``X`` is the last body frame -> the tip.
+    """
+    bodies, X = [], sp.eye(4)  # X: current body frame (or base) -> current link frame
+    for j in chain:
+        T = X * convert.origin(j.origin)
+        if j.type == "fixed":
+            X = T
+            if bodies:
+                convert.merge(j.child, X, bodies[-1][1])
+            continue
+        if j.type not in _MOVING:
+            raise tree.error("joint", j.name, ".type", f"joint {j.name!r} has type {j.type!r}; "
+                             "only revolute, continuous, prismatic and fixed are supported")
+        if j.mimic is not None:
+            raise tree.error("joint", j.name, ".mimic", f"joint {j.name!r} mimics joint "
+                             f"{j.mimic.joint!r}; mimic joints are not supported")
+        bodies.append((j, np.zeros(10), T))
+        X = sp.eye(4)
+        convert.merge(j.child, X, bodies[-1][1], driver=j.name)
+    return bodies, X
+
+
+def _joints(tree: _Tree, bodies: list, actuators, friction, urdf_friction: bool,
+            options_source: str) -> tuple:
+    """The :class:`Joint` records of ``bodies`` with their actuator counts and extras."""
+    names = [j.name for j, _, _ in bodies]
+    counts = _per_joint(actuators, names, "actuators", options_source, 1)
+    extras = _per_joint(friction or None, names, "friction", options_source, {})
+    if urdf_friction:
+        extras = [{**_dynamics(j, tree), **extra} for (j, _, _), extra in zip(bodies, extras)]
+    return tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
+                       post=sp.eye(4), inertial=tuple(float(v) for v in params),
+                       extras={k: extra[k] for k in EXTRA_PARAM_KINDS if k in extra},
+                       actuators=int(count), limits=_limits(j, tree))
+                 for (j, params, pre), count, extra in zip(bodies, counts, extras))
+
+
+def _robot_name(tree: _Tree, name: Optional[str], options_source: str, notices: list) -> str:
+    """The given ``name`` checked, or the URDF robot name made an identifier (noted)."""
+    if name:
+        return check_identifier(name, options_source, "name")
+    written = tree.root_element.get("name", "")
+    robot_name = sanitize(written)
+    if robot_name != written:
+        notices.append(f"robot name {written!r} is not usable as an identifier; using "
+                       f"{robot_name!r} (--name NAME chooses another)")
+    return robot_name
+
+
 def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[str] = None,
                           notes: str = "", base_link: Optional[str] = None,
                           tip_link: Optional[str] = None, gravity=None, actuators=None,
@@ -414,48 +467,16 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     chain = tree.chain(base, tip, options_source)
     snap = AngleSnapper(keep=keep_angles)
     convert = _Converter(tree, {j.name for j in chain}, inertia_check == "physical", snap)
-    bodies, X = [], sp.eye(4)  # X: current body frame (or base) -> current link frame
-    for j in chain:
-        T = X * convert.origin(j.origin)
-        if j.type == "fixed":
-            X = T
-            if bodies:
-                convert.merge(j.child, X, bodies[-1][1])
-            continue
-        if j.type not in _MOVING:
-            raise tree.error("joint", j.name, ".type", f"joint {j.name!r} has type {j.type!r}; "
-                             "only revolute, continuous, prismatic and fixed are supported")
-        if j.mimic is not None:
-            raise tree.error("joint", j.name, ".mimic", f"joint {j.name!r} mimics joint "
-                             f"{j.mimic.joint!r}; mimic joints are not supported")
-        bodies.append((j, np.zeros(10), T))
-        X = sp.eye(4)
-        convert.merge(j.child, X, bodies[-1][1], driver=j.name)
+    bodies, X = _bodies(tree, chain, convert)
     if not bodies:
         raise DescriptionError(options_source, "tip_link" if tip_link else "", "no moving joints "
                                f"between base link {base!r} and tip link {tip!r}")
-    names = [j.name for j, _, _ in bodies]
-    counts = _per_joint(actuators, names, "actuators", options_source, 1)
-    extras = _per_joint(friction or None, names, "friction", options_source, {})
-    if urdf_friction:
-        extras = [{**_dynamics(j, tree), **extra} for (j, _, _), extra in zip(bodies, extras)]
-    joints = tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
-                         post=sp.eye(4), inertial=tuple(float(v) for v in params),
-                         extras={k: extra[k] for k in EXTRA_PARAM_KINDS if k in extra},
-                         actuators=int(count), limits=_limits(j, tree))
-                   for (j, params, pre), count, extra in zip(bodies, counts, extras))
+    joints = _joints(tree, bodies, actuators, friction, urdf_friction, options_source)
     g = tuple(float(v) for v in (gravity if gravity is not None else (0.0, 0.0, -9.81)))
     if not all(math.isfinite(v) for v in g):
         raise DescriptionError(options_source, "gravity", f"gravity must be finite, got {g}")
     notices = []
-    if name:
-        robot_name = check_identifier(name, options_source, "name")
-    else:
-        written = tree.root_element.get("name", "")
-        robot_name = sanitize(written)
-        if robot_name != written:
-            notices.append(f"robot name {written!r} is not usable as an identifier; using "
-                           f"{robot_name!r} (--name NAME chooses another)")
+    robot_name = _robot_name(tree, name, options_source, notices)
     if convert.locked:
         notices.append(f"joints off the chain {base} -> {tip} locked at 0 and merged into "
                        f"their bodies: {', '.join(convert.locked)}")

@@ -76,25 +76,9 @@ class SystemDerivation:
         self.symbols = sym = model.symbols
         xc, xcd, vx, vxd, q, tau, theta = (sym[k] for k in
                                            ("xc", "xcd", "vx", "vxd", "q", "tau", "theta"))
-        nc = s.n_c
         cl = inline(b, model.closure_program, {"xc": xc, "xcd": xcd})
         rows = model.rows
-        P = sp.eye(nc)[model.perm, :]
-        perm = lambda v: list(P * sp.Matrix(v))  # noqa: E731 - q_o = P xc
-        om = model.object_model
-        n_obj = 10 * (nc - 1)
-        t_obj = [sp.Integer(0)] * n_obj + list(theta[-10:])
-        obj = {}
-        for name, args in (("inertia", {"q": perm(xc), "theta": t_obj}),
-                           ("coriolis", {"q": perm(xc), "qd": perm(xcd), "theta": t_obj}),
-                           ("gravity", {"q": perm(xc), "theta": t_obj})):
-            obj[name] = next(iter(inline(b, om.program(name), args).values()))
-        Yo = P.T * inline(b, om.program("regressor"), {"q": perm(xc), "qd": perm(xcd),
-                                                        "v": perm(vx), "vd": perm(vxd)})["Y"]
-        Yo = Yo[:, n_obj:].applyfunc(b.bind)
-        D = P.T * obj["inertia"] * P
-        C = P.T * obj["coriolis"] * P
-        g = P.T * obj["gravity"]
+        D, C, g, Yo = self._object_terms(model)
         Ycols = []
         self.E, self.Edot, self.poses, self.tools, self.J = [], [], [], [], []
         xcd_m, vx_m, vxd_m = sp.Matrix(xcd), sp.Matrix(vx), sp.Matrix(vxd)
@@ -133,6 +117,30 @@ class SystemDerivation:
         rhs = (Et * sp.Matrix(tau) - self.C * xcd_m - self.g).applyfunc(b.bind)
         self.xcdd = sp.Matrix(ldlt_solve(b, self.D.tolist(), list(rhs)))
         model.timings["system programs"] = time.perf_counter() - t0
+
+    def _object_terms(self, model) -> tuple:
+        """The object's ``D_o, C_o, g_o`` and regressor columns ``Y_o`` in the task coordinates.
+
+        The object chain's coordinates are the task coordinates permuted, ``q_o = P x_c``; its
+        parameters are zero but for the last link's 10 (the object's).
+        """
+        b, sym = self.b, self.symbols
+        xc, xcd, vx, vxd, theta = (sym[k] for k in ("xc", "xcd", "vx", "vxd", "theta"))
+        nc = model.desc.n_c
+        P = sp.eye(nc)[model.perm, :]
+        perm = lambda v: list(P * sp.Matrix(v))  # noqa: E731 - q_o = P xc
+        om = model.object_model
+        n_obj = 10 * (nc - 1)
+        t_obj = [sp.Integer(0)] * n_obj + list(theta[-10:])
+        obj = {}
+        for name, args in (("inertia", {"q": perm(xc), "theta": t_obj}),
+                           ("coriolis", {"q": perm(xc), "qd": perm(xcd), "theta": t_obj}),
+                           ("gravity", {"q": perm(xc), "theta": t_obj})):
+            obj[name] = next(iter(inline(b, om.program(name), args).values()))
+        Yo = P.T * inline(b, om.program("regressor"), {"q": perm(xc), "qd": perm(xcd),
+                                                        "v": perm(vx), "vd": perm(vxd)})["Y"]
+        Yo = Yo[:, n_obj:].applyfunc(b.bind)
+        return P.T * obj["inertia"] * P, P.T * obj["coriolis"] * P, P.T * obj["gravity"], Yo
 
     def program(self, inputs: list, outputs: list) -> Program:
         """A pruned program of this derivation (inputs as ``[(name, symbol list)]``)."""
