@@ -7,8 +7,8 @@ copy of the pattern machinery (``patterns.py``) and of the default-gain rule
 (``_cooperative_gains.py``), both copied from the project's ``reference/``. The class chooses
 the patterns and gains when it is built, then runs ``<system>_cooperative_step`` / ``_rhs`` of
 the C library; without a C compiler it evaluates the law's kernels printed as numpy code
-(``config["kernels"]``, from the definition the C loops were printed from, derive/
-cooperative_law.py of failsafe-dyn). No formula of the law is written here; see
+(``config["kernels"]``, from the definition the C loops were printed from, derive/system/
+law.py of failsafe-dyn). No formula of the law is written here; see
 docs/cooperative.md of failsafe-dyn.
 """
 
