@@ -51,6 +51,7 @@ class BaseParameters:
 
     @property
     def count(self) -> int:
+        """Number of base parameters."""
         return len(self.independent)
 
     def expressions(self, theta_symbols) -> list:

@@ -231,6 +231,7 @@ class Joint:
 
     @property
     def is_revolute(self) -> bool:
+        """Whether the joint turns (else it slides)."""
         return self.type == "revolute"
 
 

@@ -112,6 +112,7 @@ class Model:
     # -- basic facts ---------------------------------------------------------------------------
     @property
     def name(self) -> str:
+        """The robot's name (a C identifier)."""
         return self.desc.name
 
     @property
@@ -126,6 +127,7 @@ class Model:
 
     @property
     def param_names(self) -> list:
+        """Names of the standard parameters, in the order of :attr:`theta_nominal`."""
         return [s.name for s in self.symbols.theta]
 
     @property

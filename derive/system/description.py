@@ -84,6 +84,7 @@ class ArmMount:
 
     @property
     def n(self) -> int:
+        """Number of joints of the arm."""
         return self.description.n
 
 

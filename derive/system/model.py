@@ -93,6 +93,7 @@ class SystemModel:
     # -- facts ------------------------------------------------------------------------------------
     @property
     def name(self) -> str:
+        """The system's name (a C identifier)."""
         return self.desc.name
 
     @property
@@ -102,10 +103,12 @@ class SystemModel:
 
     @property
     def param_names(self) -> list:
+        """Names of the system parameters (:attr:`SystemDescription.param_names`)."""
         return self.desc.param_names
 
     @property
     def theta_nominal(self) -> np.ndarray:
+        """Nominal system parameters (p,): the arms' standard vectors, then the object's."""
         return self.desc.theta
 
     # -- the pieces -------------------------------------------------------------------------------
