@@ -12,7 +12,7 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from codegen import build
+from runtime import build
 from codegen.controllers import controller_spec
 from codegen.pipeline import c_sources, generate
 

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 import codegen
-from codegen import build
+from runtime import build
 from codegen.pipeline import c_sources, generate
 from codegen.controllers import controller_spec
 
@@ -108,7 +108,7 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
     (package flags and -march=native), model µs, target]`` (``p``: estimated parameters per
     block, the base ones)."""
     import derive
-    from reference import patterns as pat
+    from runtime import patterns as pat
 
     model = derive.load(system)
     with tempfile.TemporaryDirectory(prefix="bench-coop-") as tmp:

@@ -2,9 +2,10 @@
 
 Modules: :mod:`~codegen.model` (what a model kind provides), :mod:`~codegen.emit` (CasADi C),
 :mod:`~codegen.controllers` (one spec per generated controller), :mod:`~codegen.render`
-(Jinja), :mod:`~codegen.build` (compiler), :mod:`~codegen.runtime` (ctypes loading),
-:mod:`~codegen.pipeline` (``generate(model, out_dir)``), :mod:`~codegen.cli`
-(``python -m codegen gen ROBOT``). How to add a model kind or a controller:
+(Jinja), :mod:`~codegen.pipeline` (``generate(model, out_dir)``), :mod:`~codegen.cli`
+(``python -m codegen gen ROBOT``). What a package carries beside its generated files (ctypes
+loading, the compiler helpers :mod:`runtime.build`, the controllers' Python classes) is the
+project's ``runtime/`` package, copied whole into each package as ``_runtime/``. How to add a model kind or a controller:
 docs/algorithms.md, section "Adding a model kind or a controller".
 """
 

@@ -19,8 +19,6 @@ from . import errors
 
 __all__ = ["main"]
 
-EXIT_BAD_INPUT = errors.EXIT_FAILURE
-
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m codegen",
@@ -72,7 +70,9 @@ def _gen(args) -> int:
     t0 = time.perf_counter()
     try:
         import derive
-        from . import build, pipeline
+        from runtime import build
+
+        from . import pipeline
 
         model = derive.load(args.robot, _options(args))
     except Exception as exc:  # DescriptionError and anything else met while reading

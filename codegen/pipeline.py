@@ -11,13 +11,15 @@ leaves the previous output untouched.
 Files of a package for robot ``r``::
 
     r.h  r.c  r_api.c  Makefile  CMakeLists.txt  example.c      C library and build files
-    __init__.py  _runtime.py  _build.py                         Python package
+    __init__.py  _runtime/                                      Python package
     r_functions.casadi                                          CasADi fallback (no compiler)
     params.json  model.tex  model.md  README.md                 data and documentation
 
 plus, for each controller the model lists (``model.controller_laws()``), the files of its
 :class:`codegen.controllers.ControllerSpec` (C controller with the law's kernels printed into
-it, Python runtime). The model is anything satisfying :class:`codegen.model.GeneratableModel`.
+it). ``_runtime/`` is the project's ``runtime/`` folder copied whole (:func:`runtime_files`):
+library loading, the build helpers, the controllers' Python classes and what they use. The
+model is anything satisfying :class:`codegen.model.GeneratableModel`.
 """
 
 from __future__ import annotations
@@ -32,11 +34,14 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
-from . import build, emit, errors, render
+from runtime import build
+
+from . import emit, errors, render
 from .controllers import controller_spec
 from .model import GeneratableModel, check_metadata
 
-__all__ = ["generate", "check_metadata", "package_files", "c_sources", "RESERVED_NAMES"]
+__all__ = ["generate", "check_metadata", "package_files", "c_sources", "runtime_files",
+           "RESERVED_NAMES", "RUNTIME_DIR", "RUNTIME_PACKAGE"]
 
 _TEMPLATES = (  # (template, output name pattern)
     ("c/robot.h.j2", "{robot}.h"),
@@ -47,7 +52,10 @@ _TEMPLATES = (  # (template, output name pattern)
     ("python/__init__.py.j2", "__init__.py"),
     ("docs/README.md.j2", "README.md"),
 )
-_VERBATIM = (("runtime.py", "_runtime.py"), ("build.py", "_build.py"))
+#: The project's ``runtime/`` folder, copied whole into every package as :data:`RUNTIME_PACKAGE`.
+RUNTIME_DIR = Path(build.__file__).resolve().parent
+#: Name of the runtime subpackage inside a generated package.
+RUNTIME_PACKAGE = "_runtime"
 #: Module-level names of the generated ``__init__.py`` that a function may not take (the
 #: controllers' class names are reserved as well).
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
@@ -67,6 +75,17 @@ def c_sources(robot: str, controllers=()) -> list:
     """
     return [f"{robot}.c", f"{robot}_api.c"] + [
         pattern.format(robot=robot) for c in controllers for pattern in c.c_sources]
+
+
+def runtime_files() -> list:
+    """The files of :data:`RUNTIME_DIR` a package carries (Python modules and C headers).
+
+    Returns
+    -------
+    list of pathlib.Path
+        Sorted by name.
+    """
+    return sorted(f for f in RUNTIME_DIR.iterdir() if f.is_file() and f.suffix in (".py", ".h"))
 
 
 def _check_functions(functions, p: int, reserved) -> None:
@@ -137,6 +156,7 @@ def generate(model: GeneratableModel, out_dir, *, compile_check: bool = True,
     try:
         os.chmod(tmp, 0o755)  # mkdtemp makes it private
         for name in sorted(files):
+            (tmp / name).parent.mkdir(parents=True, exist_ok=True)
             (tmp / name).write_bytes(files[name])
         if compile_check:
             with _stage(progress, "compile check"):
@@ -166,15 +186,10 @@ def package_files(robot: str, functions, meta: dict, latex: dict, laws=()) -> di
         for template, pattern in spec.templates:
             name = pattern.format(robot=robot)
             out[name] = render.render(template, name, **ctx, ctl=ctl["ctl"]).encode()
-    here = Path(__file__).resolve().parent
-    verbatim = list(_VERBATIM) + [(spec.runtime, f"{spec.module}.py")
-                                  for spec, _ in controllers if spec.runtime]
-    verbatim += [helper for spec, _ in controllers for helper in spec.helpers]
-    for src, name in verbatim:
-        text = (here / src).read_text(encoding="utf-8")
-        # a helper may come from outside codegen/ (the reference's gain rule): named from the root
-        origin = os.path.normpath(f"codegen/{src}").replace(os.sep, "/")
-        out[name] = (render.header_comment(name, origin) + text).encode()
+    for f in runtime_files():
+        name = f"{RUNTIME_PACKAGE}/{f.name}"
+        out[name] = (render.header_comment(name, f"runtime/{f.name}")
+                     + f.read_text(encoding="utf-8")).encode()
     out["params.json"] = (json.dumps(meta, sort_keys=True, indent=2) + "\n").encode()
     for name, text in sorted(latex.items()):
         source = f"the symbolic model of {robot} (derive)"

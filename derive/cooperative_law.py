@@ -43,7 +43,7 @@ letters (an inner loop); an output listed in ``accumulate`` is added into the na
 (whose letters are a subset of the domain: the sum over the missing letters). Between the
 ``actuator`` kernel and the block kernels the glue evaluates the model (``E``, ``Y``), the
 largest ``|r_c|`` (``rmax``), and the projections ``P_k`` with the online guard
-(:mod:`reference.patterns`, docs/cooperative.md "Online guard"; numeric linear algebra, not a
+(:mod:`runtime.patterns`, docs/cooperative.md "Online guard"; numeric linear algebra, not a
 formula of the law). The block kernels (domains ``jkp``, ``jki``, ``jkc``) run for one pattern
 ``k`` and one actuator ``j`` at a time in C.
 
@@ -81,11 +81,15 @@ class Kernel:
     accumulate : dict
         ``{output: array}``: the output is added into the array (zero before the first
         kernel that adds to it).
+    name : str
+        What the kernel computes (``"task"``, ``"actuator"``, ``"theta"``, ``"rho"``,
+        ``"gain"``, ``"command"``); code generation and the generated glue find kernels by it.
     """
 
     domain: str
     outputs: tuple
     accumulate: dict = field(default_factory=dict)
+    name: str = ""
 
 
 #: Gains and options, in the order of the C struct. Sizes: ``task`` (n_c), ``actuator``
@@ -196,13 +200,14 @@ def _kernels() -> tuple:
                         ("r", ed + s["lam"] * e, ""),
                         ("v", s["xcd_ref"] - s["lam"] * e, ""),
                         ("vd", s["xcdd_ref"] - s["lam"] * (ed + s["vd_delay"]
-                                                          * (s["ed_last"] - ed)), "")))
+                                                          * (s["ed_last"] - ed)), "")),
+                  name="task")
     # s_j = E_(j) r, then the dead-zone: no adaptation while max |r_c| < deadzone (the
     # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)
     actuator = Kernel("j", (("s", s["E_j"] * s["r"], "c"),
                             ("sa", sp.Piecewise((sp.Integer(0), sp.StrictLessThan(
                                 s["rmax"], s["deadzone"], evaluate=False)), (s["s"], True),
-                                evaluate=False), "")))
+                                evaluate=False), "")), name="actuator")
     w = s["w"]
     theta = Kernel("jkp", (
         ("PY", s["P"] * s["Y"], "c"),
@@ -211,14 +216,14 @@ def _kernels() -> tuple:
          - s["theta_leak"] * (s["theta_hat"] - s["first"] * s["theta_ref"]), ""),
         *((n, x, "") for n, x in _clip("theta_next", s["theta_hat"] + s["dt"] * s["dtheta"],
                                        s["theta_min"], s["theta_max"]))),
-        {"u_th": "u_raw"})
+        {"u_th": "u_raw"}, name="theta")
     rho = Kernel("jki", (
         ("PE", s["P"] * s["E_i"], "c"),
         ("u_rho", -s["PE"] * s["rho_hat"], ""),
         ("drho", s["Gamma_rho"] * w * (s["sa"] * s["PE"] - s["sigma"] * s["rho_hat"]), ""),
         *((n, x, "") for n, x in _clip("rho_next", s["rho_hat"] + s["dt"] * s["drho"],
                                        s["p_min"], s["p_max"]))),
-        {"u_rho": "u_raw"})
+        {"u_rho": "u_raw"}, name="rho")
     # K_hat(0) is K in the no-failure block (first = 1) and zero elsewhere
     gain = Kernel("jkc", (
         ("u_K", -s["P"] * s["K_hat"] * s["r"], ""),
@@ -226,14 +231,15 @@ def _kernels() -> tuple:
                     - s["K_leak"] * (s["K_hat"] - s["first"] * s["K"])), ""),
         *((n, x, "") for n, x in _clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
-        {"u_K": "u_raw"})
+        {"u_K": "u_raw"}, name="gain")
     command = Kernel("j", tuple((n, x, "") for n, x in _clip("u", s["u_raw"], -s["u_max"],
-                                                              s["u_max"])))
+                                                              s["u_max"])), name="command")
     return task, actuator, theta, rho, gain, command
 
 
-#: The law, kernel by kernel, in evaluation order: ``c`` (errors), ``j`` (``s``, dead-zone),
-#: the block kernels ``jkp``, ``jki``, ``jkc``, then ``j`` (saturated command).
+#: The law, kernel by kernel, in evaluation order: ``task`` over ``c`` (errors), ``actuator``
+#: over ``j`` (``s``, dead-zone), the block kernels ``theta`` (``jkp``), ``rho`` (``jki``),
+#: ``gain`` (``jkc``), then ``command`` over ``j`` (saturated command).
 KERNELS = _kernels()
 
 

@@ -3,7 +3,8 @@
 The oracle of the symbolic task-space model (derive/taskspace.py) and the plants of the
 simulation. Built on :mod:`reference.spatial` and :mod:`reference.kinematics`; it reads only the
 plain data of a :class:`~derive.system.SystemDescription` and shares no code with derive/.
-Definitions in docs/cooperative.md.
+Its inverse kinematics runs the project's one solver, :func:`runtime.kinematics.solve_arm_ik`
+(on this module's own tool poses and Jacobians). Definitions in docs/cooperative.md.
 
 Conventions
 -----------
@@ -41,6 +42,8 @@ from itertools import combinations
 
 import numpy as np
 
+from runtime.kinematics import IK_TOL, solve_arm_ik
+
 from .chain import NumericChain, as_chain, skew
 from .kinematics import cross, tool_jacobian, tool_jacobian_dot, tool_pose
 from .spatial import crba, gravity_torque, rnea
@@ -52,7 +55,6 @@ __all__ = ["object_pose", "grasp_poses", "ik", "E", "E_dot", "task_inertia", "ta
 
 #: ``|cos(pitch)|`` below which the spatial coordinates are singular (ValueError).
 SINGULAR_COS = 1e-6
-_IK_TOL = 1e-12
 
 
 class _Data:
@@ -182,48 +184,6 @@ def grasp_poses(system, xc) -> np.ndarray:
     return np.array([To @ np.asarray(a.grasp) for a in system.arms])
 
 
-def _rotvec(R) -> np.ndarray:
-    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    s, c = 0.5 * np.linalg.norm(w), 0.5 * (np.trace(R) - 1.0)
-    if s < 1e-9:
-        if c > 0:
-            return 0.5 * w
-        B = 0.5 * (R + np.eye(3))
-        k = int(np.argmax(np.diag(B)))
-        return math.pi * B[:, k] / math.sqrt(max(B[k, k], 1e-300))
-    return math.atan2(s, c) / (2.0 * s) * w
-
-
-def _arm_ik(ch, target, rows, seeds, iterations=200):
-    best_q, best = None, math.inf
-    for q in seeds:
-        q, lam = np.array(q, dtype=float), 1e-6
-
-        def err_of(qq):
-            T = tool_pose(ch, qq)
-            return np.concatenate([target[:3, 3] - T[:3, 3], _rotvec(target[:3, :3] @ T[:3, :3].T)])
-
-        e = err_of(q)
-        for _ in range(iterations):
-            if np.linalg.norm(e[rows]) < _IK_TOL:
-                break
-            J = tool_jacobian(ch, q)[rows]
-            dq = np.linalg.solve(J.T @ J + lam * np.eye(ch.n), J.T @ e[rows])
-            e2 = err_of(q + dq)
-            if np.linalg.norm(e2[rows]) < np.linalg.norm(e[rows]):
-                q, e, lam = q + dq, e2, max(lam / 10.0, 1e-14)
-            else:
-                lam *= 10.0
-                if lam > 1e6:
-                    break
-        res = float(np.linalg.norm(e))
-        if res < best:
-            best_q, best = q, res
-        if res < 1e-10:
-            break
-    return best_q, best
-
-
 def ik(system, xc, q0=None) -> np.ndarray:
     """Joint positions closing every grasp at ``xc`` (Levenberg-Marquardt per arm).
 
@@ -254,10 +214,10 @@ def ik(system, xc, q0=None) -> np.ndarray:
             seeds.append(_vec(q0, system.n_joints, "q0")[sl])
         seeds.append(np.zeros(ch.n) if mount.q0 is None else np.asarray(mount.q0, dtype=float))
         seeds += [rng.uniform(-math.pi, math.pi, ch.n) for _ in range(20)]
-        q, res = _arm_ik(ch, targets[i], d.rows, seeds[:1])
-        if res > 1e-10:
-            q, res = _arm_ik(ch, targets[i], d.rows, seeds)
-        if res > 1e-10:
+        q, res = solve_arm_ik(lambda qq, ch=ch: tool_pose(ch, qq),
+                              lambda qq, ch=ch: tool_jacobian(ch, qq)[d.rows], targets[i],
+                              d.rows, seeds)
+        if res > IK_TOL:
             raise ValueError(f"arm {i + 1} ({mount.description.name}) cannot reach its grasp at "
                              f"xc = {np.round(np.asarray(xc, dtype=float), 6).tolist()} "
                              f"(residual {res:.3g} m/rad)")

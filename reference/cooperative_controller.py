@@ -1,7 +1,7 @@
 """Numpy oracle of the cooperative failure-compensation controller (docs/cooperative.md).
 
 Notation: ``m`` arms of ``n = n_c`` joints, one actuator per joint, ``nm`` actuators numbered
-arm-major; ``N`` failure patterns (:mod:`reference.patterns`), the no-failure one first, with
+arm-major; ``N`` failure patterns (:mod:`runtime.patterns`), the no-failure one first, with
 projections ``P_k`` ``(nm, n_c)``; ``E`` ``(nm, n_c)``; ``Y_x`` the ``(n_c, p)`` task-space
 regressor.
 With ``e = x_c - xc_ref``, ``r = ė + λ e``, ``v_x = xcd_ref - λ e``, ``v̇_x = xcdd_ref - λ ė`` and
@@ -22,7 +22,7 @@ Options: projection of ``θ̂`` (``theta_bounds``) and ``ρ̂`` (``p_bounds``) o
 each Euler step and leakages (``-theta_leak (θ̂ - θ̂(0))``, ``-σ Γρ ρ̂``,
 ``-K_leak (K̂ - K̂(0))``, ``θ̂(0)`` and ``K̂(0)`` the initial estimates: zero but in the
 no-failure block), on by default with the sizes of
-:func:`reference.cooperative_gains.default_robustness` (``theta_bounds=None``,
+:func:`runtime.cooperative_gains.default_robustness` (``theta_bounds=None``,
 ``p_bounds=None``, ``sigma=0``, ``theta_leak=0``, ``K_leak=0`` turn them off); the box
 ``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
 ``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``.
@@ -51,9 +51,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from . import patterns as _pat
-from .cooperative_gains import (ROBUST_OPTIONS, default_gains, reference_samples,
-                                resolve_robustness)
+from runtime import patterns as _pat
+from runtime.cooperative_options import resolve_options
 
 __all__ = ["NumpyCooperativeController", "ReferenceSystemModel", "task_errors",
            "DEFAULT_COND_MAX"]
@@ -123,22 +122,6 @@ def task_errors(lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref):
     return e, ed, ed + lam * e, xcd_ref - lam * e, xcdd_ref - lam * ed
 
 
-def _gain(value, shape, name: str) -> np.ndarray:
-    """Broadcast a positive gain: scalar, per actuator ``(nm,)``, per component, or full."""
-    a = np.asarray(value, dtype=float)
-    nm, last = shape
-    if a.ndim == 1 and a.shape[0] == nm and nm != last:
-        a = a[:, None]
-    try:
-        out = np.broadcast_to(a, shape).copy()
-    except ValueError:
-        raise ValueError(f"{name} of shape {a.shape} fits neither a scalar, ({nm},) per "
-                         f"actuator, ({last},) per component nor ({nm}, {last})")
-    if not np.all(np.isfinite(out)) or np.any(out <= 0):
-        raise ValueError(f"{name} must be finite and positive")
-    return out
-
-
 class NumpyCooperativeController:
     """Adaptive failure compensation for arms holding one object (plain numpy oracle).
 
@@ -166,7 +149,7 @@ class NumpyCooperativeController:
         Positive factor ``w_k`` on all three gains in the blocks of pattern ``k`` (a block-diagonal
         ``Γ_j`` is as good for the Lyapunov argument as a uniform one). Given gains default to
         ``w = 1``; with default gains ``w_k`` evens out the patterns' loop speeds (see
-        :func:`reference.cooperative_gains.default_gains`). Every gain left out comes from that
+        :func:`runtime.cooperative_gains.default_gains`). Every gain left out comes from that
         function.
     max_failures : int, optional
         Default the system's (``nm - n_c``).
@@ -181,12 +164,12 @@ class NumpyCooperativeController:
     xc0, q0 : array_like, optional
         Nominal pose and the inverse-kinematics start along the reference.
     cond_max : float
-        Exclusion bound along the reference and online guard (:mod:`reference.patterns`).
+        Exclusion bound along the reference and online guard (:mod:`runtime.patterns`).
     theta_bounds, p_bounds : (lo, hi), "auto" or None
         Projection boxes of ``θ̂`` (scalars or ``(p,)``) and of the failure-torque estimates
         ``ρ̂`` (scalars or ``(nm,)``; the project's name for the box of the offset-like
         estimates, ``p̂`` in the concurrent controller), applied to every block; ``"auto"``
-        (default): the boxes of :func:`~reference.cooperative_gains.default_robustness`;
+        (default): the boxes of :func:`~runtime.cooperative_gains.default_robustness`;
         ``None``: off.
     K_max : float or None
         Projection of every ``K̂`` entry onto ``[-K_max K_D,l, K_max K_D,l]`` (the ideal values
@@ -195,7 +178,7 @@ class NumpyCooperativeController:
         tolerates. ``None`` disables it.
     sigma : float or "auto"
         σ-modification of ``ρ̂`` (towards 0); ``"auto"`` (default): the size of
-        :func:`~reference.cooperative_gains.default_robustness`; 0: off.
+        :func:`~runtime.cooperative_gains.default_robustness`; 0: off.
     theta_leak : float or "auto"
         Leak rate of ``θ̂`` (1/s, not scaled by ``Γ``) towards ``theta0`` in the no-failure
         block and towards 0 in the others; ``"auto"`` (default): the rule's ``1 / T_θ``; 0: off.
@@ -211,7 +194,7 @@ class NumpyCooperativeController:
     base_columns : sequence of int, optional
         Run on the base parameters: the independent columns of ``Y_x`` (with ``base_map``).
         ``Gamma`` and ``theta_bounds`` are then in base coordinates (``p_b``), the default box
-        the image of the standard one (:func:`~reference.cooperative_gains.base_box`).
+        the image of the standard one (:func:`~runtime.cooperative_gains.base_box`).
     base_map : (p_b, p) array_like, optional
         ``K`` of ``θ_b = K θ`` (identity on ``base_columns``).
     """
@@ -247,62 +230,25 @@ class NumpyCooperativeController:
                 raise ValueError(f"theta0 has {theta0.size} entries, not {p_std} or {pb}")
         self.theta0 = theta0
         self.p = p = self.theta0.size
-        self.dt = float(dt)
-        self.cond_max = float(cond_max)
-        if not self.cond_max > 1.0:
-            raise ValueError(f"cond_max = {cond_max!r} must exceed 1")
-        self.max_failures = nm - n_c if max_failures is None else int(max_failures)
-        xs, qs = reference_samples(model, reference, reference_duration, xc0, q0)
-        self.reference_xc = xs[:, :, 0]
-        E_s = [np.asarray(model.E(x, q), dtype=float) for x, q in zip(xs[:, :, 0], qs)]
-        kept, excluded = _pat.select_patterns(E_s, self.max_failures, self.cond_max, patterns)
-        self.patterns = kept
-        self.excluded_patterns = excluded
-        self.masks = _pat.pattern_masks(kept, nm)
-        self.N = N = len(kept)
-        need = [lam, K, Gamma, Gamma_rho, gamma]
-        if any(g is None for g in need):
-            self.default_gains = default_gains(model, theta_std, xs, qs, self.masks,
-                                               self.dt, self.cond_max,
-                                               columns=self.base_columns)
-            lam, K, Gamma, Gamma_rho, gamma = (
-                self.default_gains[k] if g is None else g
-                for k, g in zip(("lam", "K", "Gamma", "Gamma_rho", "gamma"), need))
-            if pattern_weights is None:
-                pattern_weights = self.default_gains["pattern_weights"]
-        else:
-            self.default_gains = None
-        if pattern_weights is None:
-            pattern_weights = np.ones(N)
-        self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
-        self.lam = _gain(lam, (1, n_c), "lam")[0]
-        self.K = _gain(K, (1, n_c), "K")[0]
+        o = resolve_options(
+            model, theta_std, self.base_map, self.base_columns, p, dt=dt, cond_max=cond_max,
+            max_failures=max_failures, patterns=patterns, pattern_weights=pattern_weights,
+            reference=reference, reference_duration=reference_duration, xc0=xc0, q0=q0,
+            lam=lam, K=K, Gamma=Gamma, Gamma_rho=Gamma_rho, gamma=gamma,
+            theta_bounds=theta_bounds, p_bounds=p_bounds, sigma=sigma, theta_leak=theta_leak,
+            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay)
+        for name in ("dt", "cond_max", "max_failures", "patterns", "excluded_patterns", "masks",
+                     "N", "default_gains", "pattern_weights", "lam", "K", "default_robustness",
+                     "theta_bounds", "p_bounds", "sigma", "theta_leak", "K_leak", "deadzone",
+                     "vd_delay", "u_max"):
+            setattr(self, name, o[name])
+        self.reference_xc = o["xs"][:, :, 0]
+        N = self.N
         w = self.pattern_weights[None, :, None]
-        self.Gamma = _gain(Gamma, (nm, p), "Gamma")[:, None, :] * w           # (nm, N, p)
-        self.Gamma_rho = _gain(Gamma_rho, (nm, nm), "Gamma_rho")[:, None, :] * w
-        self.gamma = _gain(gamma, (nm, n_c), "gamma")[:, None, :] * w
-        robust, self.default_robustness = resolve_robustness(
-            model, xs, qs, self.lam, u_max, self.base_map,
-            {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "sigma": sigma,
-             "theta_leak": theta_leak, "K_leak": K_leak})
-        theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
-            robust[k] for k in ROBUST_OPTIONS)
-        self.theta_bounds = None if theta_bounds is None else tuple(
-            np.broadcast_to(np.asarray(b, dtype=float), (p,)) for b in theta_bounds)
-        self.p_bounds = None if p_bounds is None else tuple(
-            np.broadcast_to(np.asarray(b, dtype=float), (nm,)) for b in p_bounds)
-        if K_max is not None and not float(K_max) >= 1.0:
-            raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
-        self.K_max = None if K_max is None else float(K_max) * self.K
-        self.sigma = float(sigma)
-        for name, x in (("theta_leak", theta_leak), ("K_leak", K_leak), ("vd_delay", vd_delay)):
-            if not float(x) >= 0:
-                raise ValueError(f"{name} = {x!r} must be non-negative")
-        self.theta_leak, self.K_leak = float(theta_leak), float(K_leak)
-        self.deadzone = float(deadzone)
-        self.vd_delay = float(vd_delay)
-        self.u_max = None if u_max is None else np.broadcast_to(
-            np.asarray(u_max, dtype=float), (nm,)).copy()
+        self.Gamma = o["Gamma"][:, None, :] * w                              # (nm, N, p)
+        self.Gamma_rho = o["Gamma_rho"][:, None, :] * w
+        self.gamma = o["gamma"][:, None, :] * w
+        self.K_max = None if o["K_max"] is None else o["K_max"] * self.K
         self.guarded = np.zeros(N, dtype=bool)
         self.reset()
 

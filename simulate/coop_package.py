@@ -7,8 +7,8 @@ committed under ``generated/``, so :func:`system_package` looks in this order:
 1. ``generated/<system>`` when it exists, has ``CooperativeController`` and matches the
    description (same ``N_JOINTS`` and ``THETA``): what ``make gen ROBOT=<system>`` wrote;
 2. the cache ``<package_cache_root()>/systems/<key>/<system>``, where ``key`` is a digest of the
-   system file, its arms' description files and the sources of ``derive/``, ``codegen/`` and
-   the ``reference/`` files a package copies (so a code change regenerates);
+   system file, its arms' description files, the sources of ``derive/`` and ``codegen/`` and
+   the ``runtime/`` folder every package carries (so a code change regenerates);
 3. otherwise it generates the package into that cache (a few seconds, with a note on standard
    error) and loads it from there. Nothing is written under ``generated/``.
 
@@ -30,8 +30,9 @@ from .robots import GENERATED_DIR
 __all__ = ["system_package", "load_package", "package_key", "cached_package_dir"]
 
 _ROOT = Path(__file__).resolve().parents[1]
-#: Source trees and files whose content enters the cache key.
-_SOURCES = ("derive", "codegen", "reference/patterns.py", "reference/cooperative_gains.py")
+#: Source trees whose content enters the cache key: the generator, and ``runtime/``, which a
+#: package carries whole.
+_SOURCES = ("derive", "codegen", "runtime")
 _LOADED: dict = {}
 
 

@@ -157,7 +157,7 @@ def controller_summary(ctrl) -> dict:
             "excluded_patterns": [{"pattern": list(p), "cond": c}
                                   for p, c in ctrl.excluded_patterns],
             "state_size": size, "gains": gains,
-            "backend": str(getattr(ctrl, "backend", "numpy"))}
+            "backend": ctrl.backend() if hasattr(ctrl, "backend") else "numpy"}
 
 
 _MODEL_API = ("E", "task_regressor", "task_inertia", "task_forward_dynamics", "ik", "THETA",
@@ -232,7 +232,7 @@ def build_coop(sc: CoopScenario, events=None, impl: Optional[str] = None,
         except ValueError as exc:
             raise ScenarioError(sc.source, "trajectory", f"at t = {t:g} s: {exc}") from exc
     if events:
-        from reference.patterns import PatternError, check_pattern
+        from runtime.patterns import PatternError, check_pattern
         try:
             q = model.ik(traj(0.0)[0])
             check_pattern(model.E(traj(0.0)[0], q), [e.index for e in events],

@@ -1,7 +1,7 @@
 """The closed loop of :func:`simulate.integrate.simulate`, run in C for long concurrent runs.
 
 :func:`run` integrates N control periods entirely in compiled code (``fastloop.c`` next to this
-module, built on first use with the compiler helpers of :mod:`codegen.build`): the generated
+module, built on first use with the compiler helpers of :mod:`runtime.build`): the generated
 concurrent controller of a robot's package (``<robot>_concurrent_step`` on the state struct
 of a ``ConcurrentController`` of that package, so exactly the generated controller with the
 gains it was constructed with), the zero-order-hold command, the RK4 plant with ``substeps``
@@ -83,7 +83,7 @@ class _Loop(ctypes.Structure):
 
 def c_available() -> bool:
     """Whether a C compiler is there to build the loop (``$CC`` or ``cc``)."""
-    from codegen import build
+    from runtime import build
     try:
         build.find_compiler()
     except build.CompilerNotFound:
@@ -101,12 +101,12 @@ def library() -> ctypes.CDLL:
 
     Raises
     ------
-    codegen.build.CompilerNotFound, codegen.build.CompileError
+    runtime.build.CompilerNotFound, runtime.build.CompileError
     """
     global _LIB
     if _LIB is not None:
         return _LIB
-    from codegen import build
+    from runtime import build
     flags = list(build.CFLAGS) + list(_EXTRA_FLAGS)
     digest = hashlib.sha256(SOURCE.read_bytes() + "\0".join(flags).encode()).hexdigest()
     out_dir = _cache_root() / f"fastloop-{digest[:16]}"
@@ -249,7 +249,7 @@ def _ptr(a: np.ndarray):
 def _configure(package, controller, actuators, events, dt, substeps, theta_true, quantum):
     lib = package._LIB
     lib.load()
-    if lib.backend != "c" or controller.backend != "c":
+    if lib.backend() != "c" or controller.backend() != "c":
         raise RuntimeError(f"{lib.robot}: the fast loop needs the compiled library")
     cfg = controller._cfg
     n, n_act = int(cfg["n"]), int(cfg["n_act"])

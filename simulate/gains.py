@@ -1,6 +1,6 @@
 """Controller gains: the robot's defaults, and suggestions along a given reference.
 
-:func:`robot_defaults` applies the default rule of :mod:`codegen.controllers.concurrent_gains`
+:func:`robot_defaults` applies the default rule of :mod:`runtime.concurrent_gains`
 (docs/controller_defaults.md) to a simulated robot; the shipped scenarios use it.
 :func:`suggest_gains` is the older trajectory-based suggestion, kept for studies:
 
@@ -26,7 +26,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from codegen.controllers.concurrent_gains import default_bounds, default_gains
+from runtime.concurrent_gains import default_bounds, default_gains
 
 from .plant import joint_of_actuator
 
@@ -111,12 +111,12 @@ def robot_limits(name: str, n: int):
 def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
-    The rule of :mod:`codegen.controllers.concurrent_gains` (docs/controller_defaults.md) on
+    The rule of :mod:`runtime.concurrent_gains` (docs/controller_defaults.md) on
     the nominal model: gains, sigma-modification, the step-ratio limit, the delayed velocity
     error in ``vd``, saturation (at the
     effort limits, else the protective limit) and the projection boxes. ``actuators``
     overrides the description's counts; ``rule`` overrides constants of
-    :data:`codegen.controllers.concurrent_gains.RULE` (``velocity_noise=...`` states the rate
+    :data:`runtime.concurrent_gains.RULE` (``velocity_noise=...`` states the rate
     noise, which selects the constants for noisy rates).
 
     Returns

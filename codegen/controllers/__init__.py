@@ -35,13 +35,10 @@ class ControllerSpec:
     c_sources : tuple of str
         Output patterns of the C files to compile into the library.
     runtime : str or None
-        Python source under ``codegen/`` copied verbatim into the package as ``module``
-        (``None``: a C-only controller, no Python class).
-    helpers : tuple of (str, str)
-        Further ``(source under codegen/, package file name)`` copied verbatim (modules the
-        runtime imports, e.g. the default-gain rule).
+        Module of the project's ``runtime/`` that defines the Python class (``"concurrent"``;
+        ``None``: a C-only controller, no Python class).
     module : str
-        Package module name of the runtime (``"_concurrent"``); it defines
+        The same module as the package imports it (``"_runtime.concurrent"``); it defines
         ``make_controller_class(library, config, theta_nominal, base_map)``.
     class_name : str
         Name of the class in the package namespace.
@@ -63,7 +60,6 @@ class ControllerSpec:
     readme: str
     doc: str
     summary: str
-    helpers: tuple = ()
 
 
 CONCURRENT = ControllerSpec(
@@ -72,15 +68,14 @@ CONCURRENT = ControllerSpec(
                ("c/concurrent.c.j2", "{robot}_concurrent.c")),
     context=concurrent_context,
     c_sources=("{robot}_concurrent.c",),
-    runtime="controllers/concurrent_runtime.py",
-    module="_concurrent",
+    runtime="concurrent",
+    module="_runtime.concurrent",
     class_name="ConcurrentController",
     readme="docs/concurrent.md.j2",
     doc="Adaptive failure-compensation controller of the concurrently actuated joints "
         "(see {robot}_concurrent.h); u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref).",
     summary="adaptive failure-compensation controller of the concurrently actuated joints "
             "(state struct and glue; the law is in the generated functions)",
-    helpers=(("controllers/concurrent_gains.py", "_concurrent_gains.py"),),
 )
 
 COOPERATIVE = ControllerSpec(
@@ -89,17 +84,14 @@ COOPERATIVE = ControllerSpec(
                ("c/cooperative.c.j2", "{robot}_cooperative.c")),
     context=cooperative_context,
     c_sources=("{robot}_cooperative.c",),
-    runtime="controllers/cooperative_runtime.py",
-    module="_cooperative",
+    runtime="cooperative",
+    module="_runtime.cooperative",
     class_name="CooperativeController",
     readme="docs/cooperative.md.j2",
     doc="Adaptive failure-pattern controller of the arms holding the object (see "
         "{robot}_cooperative.h); u = ctrl.step(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref).",
     summary="adaptive failure-pattern controller of the cooperating arms (state struct and "
             "loops; the law's formulas printed from derive/cooperative_law.py)",
-    helpers=(("controllers/cooperative_projection.h", "cooperative_projection.h"),
-             ("../reference/patterns.py", "patterns.py"),
-             ("../reference/cooperative_gains.py", "_cooperative_gains.py")),
 )
 
 #: Controller specs by law name.

@@ -5,8 +5,8 @@ per actuator, per estimate entry). Here they are printed twice by
 :mod:`codegen.controllers.kernels`: as the loop bodies of the C controller
 (``c/concurrent.c.j2``; the template holds the state struct, validation and the loops over the
 index ranges, no formulas) and as numpy code for the package's fallback (the ``py_config``
-rendered into ``__init__.py`` and run by ``concurrent_runtime.py``, copied into the package as
-``_concurrent.py``).
+rendered into ``__init__.py`` and run by ``runtime/concurrent.py``, which every package carries
+in its ``_runtime``).
 """
 
 from __future__ import annotations

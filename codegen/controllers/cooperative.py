@@ -5,7 +5,8 @@ The law is defined once, in :mod:`derive.cooperative_law`, as kernels over index
 Here each kernel is printed twice: as C loops (``c/cooperative.c.j2`` places them: the task
 and actuator kernels first, the block kernels inside its loops over patterns ``k`` and
 actuators ``j``, the command last) and as numpy code over whole arrays for the package's
-fallback (run by ``cooperative_runtime.py``, copied into the package as ``_cooperative.py``).
+fallback (run by ``runtime/cooperative.py``, which finds each kernel by its name; every package
+carries it in its ``_runtime``).
 The C layout of every symbol is :data:`_C_ACCESS`; the numpy layout is the symbol's letters.
 
 The C loops are printed for speed (docs/cooperative.md, "The generated controller"): the
@@ -61,6 +62,8 @@ _BOUND = {"j": "NA", "i": "NA", "k": "nk", "c": "NC", "p": "NP"}
 #: over ``x`` adds into ``<target>_<x>[j * <bound of x> + x]``, added up after the pattern loop
 #: (no scalar reduction in the loop, which compilers can then vectorise).
 _PARTIAL = {"u_raw": "j"}
+#: The law's kernels by name (derive/cooperative_law.py), as the C template places them.
+_KERNELS = ("task", "actuator", "theta", "rho", "gain", "command")
 #: Parameter sizes: (C array length, letters of the numpy value).
 _SIZES = {"task": ("NC", "c"), "actuator": ("NA", "j"), "act_param": ("NA * NP", "jp"),
           "act_act": ("NA * NA", "ji"), "act_task": ("NA * NC", "jc"), "param": ("NP", "p"),
@@ -303,7 +306,8 @@ def cooperative_context(law, robot: str) -> dict:
             "ref": f"g->{prm.name}" if n else f"&g->{prm.name}", "count": count,
             "switch": prm.switch,
             "off": None if prm.off is None else _c_number(prm.off)})
-    task, actuator, theta, rho, gain, command = law.kernels
+    by_name = {k_.name: k_ for k_ in law.kernels}
+    task, actuator, theta, rho, gain, command = (by_name[n] for n in _KERNELS)
     counts = {"c": sz["n_c"], "i": sz["nm"], "j": sz["nm"]}
     modes = {}
     for mode in ("step", "rhs"):
@@ -353,7 +357,7 @@ def cooperative_context(law, robot: str) -> dict:
             "parameters": py_params,
             "switches": [s_["name"] for s_ in switches],
             "step": dict(law.step), "rhs": list(law.rhs),
-            "kernels": [{"domain": k_.domain, "outputs": _numpy_kernel(k_)}
+            "kernels": [{"name": k_.name, "domain": k_.domain, "outputs": _numpy_kernel(k_)}
                         for k_ in law.kernels]},
     }
 

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import pytest
 
-from codegen import build, cli, emit, pipeline, render, sympy_to_casadi
+from codegen import cli, emit, pipeline, render, sympy_to_casadi
+from runtime import build
 from derive.model import Model
 
 ROOT = Path(__file__).resolve().parents[2]

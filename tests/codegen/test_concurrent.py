@@ -132,7 +132,7 @@ def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
     if options == "every":
         options = _every_option(0.7 * pkg.THETA)
     c, r = _controllers(pkg, ref_regressor, options)
-    assert c.backend == "c"
+    assert c.backend() == "c"
     active = _agree(c, r, 30, seed=1)
     if "deadzone" in options:
         assert active["deadzone"] > 0
@@ -145,7 +145,7 @@ def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
 def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_regressor):
     options = _every_option(0.7 * fallback_pkg.THETA)
     c, r = _controllers(fallback_pkg, ref_regressor, options)
-    assert c.backend == "casadi"
+    assert c.backend() == "casadi"
     active = _agree(c, r, 30, seed=5)
     assert active["deadzone"] > 0 and active["saturation"] > 0
     assert active["windup"] > 0 and active["step_limit"] > 0

@@ -25,7 +25,7 @@ import codegen
 import derive
 from codegen import pipeline
 from derive.system import load_system
-from reference import patterns as pat
+from runtime import patterns as pat
 from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
 
 logging.getLogger("derive.system").setLevel(logging.ERROR)
@@ -161,7 +161,7 @@ def _rhs_agrees(c, o, ref_model, seed: int) -> None:
 @pytest.mark.skipif(CC is None, reason="no C compiler")
 def test_c_matches_the_oracle_with_every_option(pkg, ref_model):
     c, o = _pair(pkg, ref_model)
-    assert c.backend == "c"
+    assert c.backend() == "c"
     assert c.patterns == o.patterns and len(c.patterns) == 42
     guarded, dz = _step_for_step(c, o, ref_model)
     assert guarded > 0 and dz > 0                  # the guard and the dead-zone acted
@@ -181,7 +181,7 @@ def test_c_rhs_matches_the_oracle(pkg, ref_model):
 
 def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_model):
     c, o = _pair(fallback_pkg, ref_model)
-    assert c.backend == "numpy"
+    assert c.backend() == "numpy"
     guarded, dz = _step_for_step(c, o, ref_model, steps=12)
     assert guarded > 0 and dz > 0
     _rhs_agrees(c, o, ref_model, seed=4)
@@ -269,7 +269,7 @@ int main(void) {
 
 def test_state_struct_layout(pkg, ref_model):
     c, _ = _pair(pkg, ref_model)
-    if c.backend == "c":
+    if c.backend() == "c":
         size = getattr(pkg._LIB._cdll, "dual_planar3_cooperative_state_size")
         size.restype = ctypes.c_long
         assert size() == ctypes.sizeof(c._State)

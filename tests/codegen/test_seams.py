@@ -90,7 +90,7 @@ def test_a_second_controller_plugs_in_without_changing_the_pipeline(probe_regist
     assert "a probe controller" in (out / "README.md").read_text()
     if CC is None:
         pytest.skip("no C compiler")
-    from codegen import build
+    from runtime import build
 
     lib = build.build_shared(out, "toy2", pipeline.c_sources(
         "toy2", [controllers.controller_spec(n) for n in ("concurrent", "probe")]))

@@ -9,7 +9,7 @@ import pytest
 
 import derive
 import reference.cooperative as rc
-from codegen.runtime import rotation_vector, solve_ik
+from runtime.kinematics import rotation_vector, solve_ik
 from reference.kinematics import tool_pose
 
 logging.getLogger("derive.system").setLevel(logging.ERROR)

@@ -7,7 +7,7 @@ closed-chain system is exercised in tests/simulate/test_cooperative.py.
 import numpy as np
 import pytest
 
-from reference import patterns as pt
+from runtime import patterns as pt
 from reference.cooperative_controller import NumpyCooperativeController
 from tests.reference.toy_system import ToySystem
 
@@ -269,7 +269,7 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
 def test_default_boxes_and_sigma_hold_the_ideal_estimates():
     """On by default, sized from the nominal parameters: θ and 0 (the ideal values of every
     block) inside the θ̂ box; ρ̂ box at u_max when given; each option switchable."""
-    from reference.cooperative_gains import default_robustness, peak_torques, reference_samples
+    from runtime.cooperative_gains import default_robustness, peak_torques, reference_samples
     model = _toy(seed=2)
     base = dict(dt=1e-3, lam=2.0, K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0, cond_max=1e12,
                 max_failures=1)

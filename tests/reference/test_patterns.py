@@ -5,7 +5,7 @@ from math import comb
 import numpy as np
 import pytest
 
-from reference import patterns as pt
+from runtime import patterns as pt
 
 
 def _E(nm=6, n_c=3, seed=0):

@@ -5,7 +5,7 @@ import pytest
 
 import generated.planar3 as robot
 from simulate.controllers import NumpyConcurrentController
-from codegen.controllers.concurrent_gains import default_bounds, default_gains
+from runtime.concurrent_gains import default_bounds, default_gains
 from simulate.noise import MeasurementNoise
 
 

@@ -10,7 +10,7 @@ on distinct joints.
 import numpy as np
 import pytest
 
-from codegen.controllers.concurrent_gains import RULE, RULE_NOISY, default_bounds
+from runtime.concurrent_gains import RULE, RULE_NOISY, default_bounds
 from simulate.gains import robot_defaults
 from simulate.noise import MeasurementNoise
 from simulate.robots import load_robot

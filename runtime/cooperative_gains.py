@@ -23,6 +23,8 @@ acceleration probe, the larger of the two norms.
 
 :func:`default_robustness` sizes the default projection boxes and σ-modification from the
 nominal parameters and the reference (docs/cooperative.md, "Bounded estimates under noise").
+Part of ``runtime/`` (numpy only; every generated system package carries it in its
+``_runtime``), so the generated controller and the oracle of ``reference/`` use one rule.
 """
 
 from __future__ import annotations

@@ -1,28 +1,37 @@
 """Python side of the generated cooperative failure-pattern controller.
 
-Copied verbatim into every generated system package as ``_cooperative.py``; it depends on
-numpy, the package's model functions (``E``, ``task_base_regressor``, ``task_regressor``,
-``task_inertia``, ``ik``), its
-copy of the pattern machinery (``patterns.py``) and of the default-gain rule
-(``_cooperative_gains.py``), both copied from the project's ``reference/``. The class chooses
-the patterns and gains when it is built, then runs ``<system>_cooperative_step`` / ``_rhs`` of
-the C library; without a C compiler it evaluates the law's kernels printed as numpy code
-(``config["kernels"]``, from the definition the C loops were printed from, derive/
-cooperative_law.py of failsafe-dyn). No formula of the law is written here; see
-docs/cooperative.md of failsafe-dyn.
+Part of ``runtime/``, which every generated system package carries as its subpackage
+``_runtime``; it depends on numpy, the package's model functions (``E``,
+``task_base_regressor``, ``task_regressor``, ``task_inertia``, ``ik``), the keyword resolution
+(:mod:`.cooperative_options`: pattern selection by :mod:`.patterns`, default gains by
+:mod:`.cooperative_gains`, the rules the numpy oracle of failsafe-dyn's ``reference/`` uses
+too) and the ctypes binding (:mod:`.binding`). The class chooses the patterns and gains when
+it is built, then runs ``<system>_cooperative_step`` / ``_rhs`` of the C library; without a C
+compiler it evaluates the law's kernels printed as numpy code (``config["kernels"]``, each
+with the name the law gives it, from the definition the C loops were printed from, derive/
+cooperative_law.py of failsafe-dyn), with the model and the projections evaluated after the
+kernels :data:`_AFTER` names. No formula of the law is written here; see docs/cooperative.md
+of failsafe-dyn.
 """
 
 from __future__ import annotations
 
 import ctypes
-import importlib
 import sys
 
 import numpy as np
 
+from . import patterns as pat
+from .binding import StepFunctions, gains_struct
+from .cooperative_options import resolve_options
+
 __all__ = ["CooperativeController", "make_controller_class"]
 
 _SIGNALS = ("xc", "xcd", "q", "xc_ref", "xcd_ref", "xcdd_ref")
+#: What the numpy fallback evaluates after the kernel of each name (derive/cooperative_law.py
+#: of failsafe-dyn names them): the model after the task errors, the projections after the
+#: actuator kernel (its ``s_j = E_(j) r`` needs ``E``; the blocks need ``P``).
+_AFTER = {"task": "_model", "actuator": "_projections"}
 
 
 def _al(x, have: str, want: str):
@@ -32,22 +41,6 @@ def _al(x, have: str, want: str):
     x = np.transpose(x, [have.index(a) for a in present])
     it = iter(x.shape)
     return x.reshape([next(it) if a in have else 1 for a in want])
-
-
-def _gain(value, shape, name: str) -> np.ndarray:
-    """A positive gain: scalar, per actuator ``(nm,)``, per component, or the full shape."""
-    a = np.asarray(value, dtype=float)
-    nm, last = shape
-    if a.ndim == 1 and a.shape[0] == nm and nm != last:
-        a = a[:, None]
-    try:
-        out = np.broadcast_to(a, shape).copy()
-    except ValueError:
-        raise ValueError(f"{name} of shape {a.shape} fits neither a scalar, ({nm},) per "
-                         f"actuator, ({last},) per component nor ({nm}, {last})") from None
-    if not np.all(np.isfinite(out)) or np.any(out <= 0):
-        raise ValueError(f"{name} must be finite and positive")
-    return out
 
 
 class CooperativeController:
@@ -126,77 +119,38 @@ class CooperativeController:
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
                  sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
                  theta_leak="auto", K_leak="auto"):
-        base = __name__.rpartition(".")[0]
-        pkg = sys.modules[base]
-        pat = importlib.import_module(base + ".patterns")
-        rule = importlib.import_module(base + "._cooperative_gains")
-        self._pkg, self._pat = pkg, pat
+        pkg = sys.modules[__name__.rpartition(".")[0].rpartition(".")[0]]
+        self._pkg = pkg
         cfg = self._cfg
         self.nm, self.n_c, self.p = nm, n_c, p = cfg["nm"], cfg["n_c"], cfg["p"]
         self.p_std = cfg["p_std"]
         self.base_columns = list(cfg["base_columns"])
         self.theta0, theta_std = self._initial_estimate(theta0)
-        self.dt = float(dt)
-        self.cond_max = float(cond_max)
-        if not self.cond_max > 1.0:
-            raise ValueError(f"cond_max = {cond_max!r} must exceed 1")
-        if not self.dt > 0:
-            raise ValueError(f"dt = {dt!r} must be positive")
-        self.max_failures = nm - n_c if max_failures is None else int(max_failures)
         if xc0 is None and reference is None:
             xc0 = pkg.OBJECT_POSE
-        xs, qs = rule.reference_samples(pkg, reference, reference_duration, xc0, q0)
-        E_s = [np.asarray(pkg.E(x, q), dtype=float) for x, q in zip(xs[:, :, 0], qs)]
-        self.patterns, self.excluded_patterns = pat.select_patterns(
-            E_s, self.max_failures, self.cond_max, patterns)
-        self.masks = pat.pattern_masks(self.patterns, nm)
-        self.N = N = len(self.patterns)
-        given = [lam, K, Gamma, Gamma_rho, gamma]
-        self.default_gains = None
-        if any(g is None for g in given):
-            d = self.default_gains = rule.default_gains(pkg, theta_std, xs, qs, self.masks,
-                                                        self.dt, self.cond_max,
-                                                        columns=self.base_columns)
-            lam, K, Gamma, Gamma_rho, gamma = (d[k] if g is None else g for k, g in zip(
-                ("lam", "K", "Gamma", "Gamma_rho", "gamma"), given))
-            if pattern_weights is None:
-                pattern_weights = d["pattern_weights"]
-        if pattern_weights is None:
-            pattern_weights = np.ones(N)
-        self.pattern_weights = _gain(pattern_weights, (1, N), "pattern_weights")[0]
-        lam = _gain(lam, (1, n_c), "lam")[0]
-        # the oracle's rule, copied verbatim as _cooperative_gains.py
-        robust, self.default_robustness = rule.resolve_robustness(
-            pkg, xs, qs, lam, u_max, self.base_map,
-            {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "sigma": sigma,
-             "theta_leak": theta_leak, "K_leak": K_leak})
-        theta_bounds, p_bounds, sigma, theta_leak, K_leak = (
-            robust[k] for k in rule.ROBUST_OPTIONS)
-        if K_max is not None and not float(K_max) >= 1.0:
-            raise ValueError(f"K_max = {K_max!r} must be at least 1 (or None)")
-        for name, x in (("sigma", sigma), ("theta_leak", theta_leak), ("K_leak", K_leak),
-                        ("deadzone", deadzone), ("vd_delay", vd_delay)):
-            if not float(x) >= 0:
-                raise ValueError(f"{name} = {x!r} must be non-negative")
+        o = resolve_options(
+            pkg, theta_std, self.base_map, self.base_columns, p, dt=dt, cond_max=cond_max,
+            max_failures=max_failures, patterns=patterns, pattern_weights=pattern_weights,
+            reference=reference, reference_duration=reference_duration, xc0=xc0, q0=q0,
+            lam=lam, K=K, Gamma=Gamma, Gamma_rho=Gamma_rho, gamma=gamma,
+            theta_bounds=theta_bounds, p_bounds=p_bounds, sigma=sigma, theta_leak=theta_leak,
+            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay)
+        for name in ("dt", "cond_max", "max_failures", "patterns", "excluded_patterns", "masks",
+                     "N", "default_gains", "pattern_weights", "default_robustness"):
+            setattr(self, name, o[name])
         inf = np.inf
-        lo_t, hi_t = (-inf, inf) if theta_bounds is None else theta_bounds
-        lo_p, hi_p = (-inf, inf) if p_bounds is None else p_bounds
-        values = {
-            "lam": lam, "K": _gain(K, (1, n_c), "K")[0],
-            "Gamma": _gain(Gamma, (nm, p), "Gamma"),
-            "Gamma_rho": _gain(Gamma_rho, (nm, nm), "Gamma_rho"),
-            "gamma": _gain(gamma, (nm, n_c), "gamma"),
-            "sigma": float(sigma), "theta_leak": float(theta_leak),
-            "theta_ref": self.theta0.copy(), "K_leak": float(K_leak),
-            "deadzone": float(deadzone),
-            "theta_min": np.broadcast_to(np.asarray(lo_t, dtype=float), (p,)).copy(),
-            "theta_max": np.broadcast_to(np.asarray(hi_t, dtype=float), (p,)).copy(),
-            "p_min": np.broadcast_to(np.asarray(lo_p, dtype=float), (nm,)).copy(),
-            "p_max": np.broadcast_to(np.asarray(hi_p, dtype=float), (nm,)).copy(),
-            "K_max": inf if K_max is None else float(K_max),
-            "u_max": (np.full(nm, inf) if u_max is None else
-                      _gain(u_max, (1, nm), "u_max")[0]),
-            "cond_max": self.cond_max, "vd_delay": float(vd_delay), "dt": self.dt}
+        lo_t, hi_t = (np.full(p, -inf), np.full(p, inf)) if o["theta_bounds"] is None \
+            else o["theta_bounds"]
+        lo_p, hi_p = (np.full(nm, -inf), np.full(nm, inf)) if o["p_bounds"] is None \
+            else o["p_bounds"]
+        values = {name: o[name] for name in ("lam", "K", "Gamma", "Gamma_rho", "gamma",
+                                             "sigma", "theta_leak")}
+        values.update({
+            "theta_ref": self.theta0.copy(), "K_leak": o["K_leak"], "deadzone": o["deadzone"],
+            "theta_min": lo_t, "theta_max": hi_t, "p_min": lo_p, "p_max": hi_p,
+            "K_max": inf if o["K_max"] is None else o["K_max"],
+            "u_max": np.full(nm, inf) if o["u_max"] is None else o["u_max"],
+            "cond_max": self.cond_max, "vd_delay": o["vd_delay"], "dt": self.dt})
         self._values = values
         for name, v in values.items():
             setattr(self, name, v)
@@ -227,13 +181,7 @@ class CooperativeController:
         d, cfg = ctypes.c_double, self._cfg
         n = {"task": cfg["n_c"], "actuator": cfg["nm"], "act_param": cfg["nm"] * cfg["p"],
              "act_act": cfg["nm"] ** 2, "act_task": cfg["nm"] * cfg["n_c"], "param": cfg["p"]}
-        fields = [(s_, ctypes.c_int) for s_ in cfg["switches"]]
-        fields += [(prm["name"], d if prm["size"] == "scalar" else d * n[prm["size"]])
-                   for prm in cfg["parameters"]]
-
-        class Gains(ctypes.Structure):
-            _fields_ = fields
-
+        Gains = gains_struct(cfg["parameters"], cfg["switches"], n)
         pd = ctypes.POINTER(d)
 
         class State(ctypes.Structure):
@@ -270,7 +218,7 @@ class CooperativeController:
         lib = self._library
         if lib is not None:
             lib.load()
-        if lib is not None and lib.backend == "c":
+        if lib is not None and lib.backend() == "c":
             init = getattr(lib._cdll, f"{lib.robot}_cooperative_init")
             init.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
                              ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_long]
@@ -319,7 +267,6 @@ class CooperativeController:
             self._views[name][:] = np.asarray(x, dtype=float).reshape(self._views[name].shape)
         self._state.boxed = 0   # the C step may skip blocks only once it has boxed them
 
-    @property
     def backend(self) -> str:
         """``"c"`` (the compiled controller) or ``"numpy"`` (the printed kernels)."""
         if self._c is None:
@@ -331,23 +278,13 @@ class CooperativeController:
         lib = self._library
         lib.load()
         self._in = np.zeros((6, max(self.nm, self.n_c)))
-        if lib.backend != "c":
-            self._kernels = [[(o, compile(code, f"<{o}>", "eval"), axes)
-                              for o, code, axes in k["outputs"]] for k in self._cfg["kernels"]]
+        if lib.backend() != "c":
+            self._kernels = [(k["name"], [(o, compile(code, f"<{o}>", "eval"), axes)
+                                          for o, code, axes in k["outputs"]])
+                             for k in self._cfg["kernels"]]
             self._c = False
             return
-        cd, robot = lib._cdll, lib.robot
-        step = getattr(cd, f"{robot}_cooperative_step")
-        step.argtypes = [ctypes.c_void_p] * 8
-        step.restype = ctypes.c_int
-        rhs = getattr(cd, f"{robot}_cooperative_rhs")
-        rhs.argtypes = [ctypes.c_void_p] * 11
-        rhs.restype = ctypes.c_int
-        size = getattr(cd, f"{robot}_cooperative_state_size")
-        size.restype = ctypes.c_long
-        if size() != ctypes.sizeof(self._State):
-            raise RuntimeError(f"{robot}: controller state layout differs from the library")
-        self._c = (step, rhs)
+        self._c = StepFunctions(lib, "cooperative", self._State, 8, 11)
 
     def _signals(self, args):
         sizes = (self.n_c, self.n_c, self.nm, self.n_c, self.n_c, self.n_c)
@@ -364,38 +301,41 @@ class CooperativeController:
             self._bind()
         if not self._c:
             return False
-        status = self._c[which](ctypes.addressof(self._state), *[a.ctypes.data for a in sig],
-                                *[o.ctypes.data for o in outputs])
-        if status != 0:
-            raise RuntimeError(f"{self._library.robot}: controller returned status {status}")
+        self._c.call(which, self._state, [a.ctypes.data for a in sig + list(outputs)])
         self.guarded = int(self._state.guarded) if which == 0 else self.guarded
         return True
 
     def _law_outputs(self, sig) -> dict:
         """The law's outputs at the current state by the numpy kernels (fallback)."""
-        pkg = self._pkg
         ns = {"numpy": np, "_al": _al, **dict(zip(_SIGNALS, sig)), **self._values}
         for name in ("theta_hat", "rho_hat", "K_hat", "ed_last"):
             ns[name] = self._views[name].copy()
         ns["w"] = self.pattern_weights
         ns["first"] = (np.arange(self.N) == 0).astype(float)
         ns["u_raw"] = np.zeros(self.nm)
-        for n, outputs in enumerate(self._kernels):
+        for kernel, outputs in self._kernels:
             for name, code, axes in outputs:
                 val = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
                 ns[name] = np.sum(val, axis=tuple(axes)) if axes else val
-            if n == 0:   # the model between the task and actuator kernels
-                E = np.asarray(pkg.E(ns["xc"], ns["q"]), dtype=float)
-                ns["E_j"] = ns["E_i"] = E
-                ns["Y"] = np.asarray(getattr(pkg, self._cfg["regressor"])(
-                    ns["xc"], ns["xcd"], ns["q"], ns["v"], ns["vd"]), dtype=float)
-                ns["rmax"] = float(np.max(np.abs(ns["r"])))
-            elif n == 1:  # the projections with the online guard
-                P, _, guarded = self._pat.projections(E, self.masks, self.cond_max)
-                ns["P"] = P
-                ns["guarded"] = int(np.sum(guarded))
+            after = _AFTER.get(kernel)
+            if after is not None:
+                getattr(self, after)(ns)
         ns["u"] = np.broadcast_to(ns["u"], (self.nm,)).copy()
         return ns
+
+    def _model(self, ns: dict) -> None:
+        """``E`` (as ``E_j``, ``E_i``), the base regressor ``Y`` and ``rmax`` into ``ns``."""
+        pkg = self._pkg
+        ns["E_j"] = ns["E_i"] = np.asarray(pkg.E(ns["xc"], ns["q"]), dtype=float)
+        ns["Y"] = np.asarray(getattr(pkg, self._cfg["regressor"])(
+            ns["xc"], ns["xcd"], ns["q"], ns["v"], ns["vd"]), dtype=float)
+        ns["rmax"] = float(np.max(np.abs(ns["r"])))
+
+    def _projections(self, ns: dict) -> None:
+        """The projections ``P`` with the online guard (count in ``guarded``) into ``ns``."""
+        P, _, guarded = pat.projections(ns["E_j"], self.masks, self.cond_max)
+        ns["P"] = P
+        ns["guarded"] = int(np.sum(guarded))
 
     def step(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref) -> np.ndarray:
         """Commands ``(nm,)`` (N m, arm-major) at the current estimates, then one Euler step.
@@ -439,8 +379,29 @@ class CooperativeController:
 
 
 def make_controller_class(library, config: dict, theta_nominal, base_map):
-    """A :class:`CooperativeController` subclass bound to one generated system package."""
+    """A :class:`CooperativeController` subclass bound to one generated system package.
+
+    Parameters
+    ----------
+    library : Library
+        The package's library.
+    config : dict
+        The plain-data description rendered into the package's ``__init__.py``: sizes, base
+        columns, regressor name, parameter table, switches and the named numpy kernels.
+    theta_nominal : (p_std,) array_like
+        The package's ``THETA``.
+    base_map : (p, p_std) array_like
+        The package's ``BASE_MAP``.
+
+    Returns
+    -------
+    type
+        ``CooperativeController`` of the package, documented like its base class.
+    """
+    doc = (f"{library.robot}: adaptive failure compensation for its {config['nm']} actuators "
+           f"holding one object ({config['n_c']} task coordinates).\n\n"
+           + CooperativeController.__doc__.split("\n", 1)[1].lstrip("\n"))
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 base_map=np.asarray(base_map, dtype=float))
+                 base_map=np.asarray(base_map, dtype=float), __doc__=doc)
     return type("CooperativeController", (CooperativeController,), attrs)

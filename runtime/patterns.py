@@ -22,7 +22,9 @@ argument is untouched. If the active pattern is the guarded one, ``Ē_kᵀ P_k =
 which acts as a bounded disturbance, and ``V̇ ≤ 0`` is lost for as long as the guard acts (tracking
 then degrades gracefully instead of the estimates diverging).
 
-Everything here is plain numpy, batched over patterns: ``masks`` is ``(N, nm)``.
+Everything here is plain numpy, batched over patterns: ``masks`` is ``(N, nm)``. Part of
+``runtime/`` (every generated system package carries it in its ``_runtime``), used alike by the
+generated ``CooperativeController`` and the numpy oracle of ``reference/``.
 """
 
 from __future__ import annotations
