@@ -13,7 +13,7 @@ parameters ``THETA``, in the order of ``PARAM_NAMES``.
 
 import numpy as _np
 
-from . import _runtime
+from ._runtime import library as _library
 
 __all__ = [
     "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "EFFORT_LIMITS", "VELOCITY_LIMITS",
@@ -40,9 +40,9 @@ JOINT_NAMES = ("q1", "q2", "q3")
 #: Number of actuators driving each joint.
 ACTUATORS = (2, 2, 2)
 #: Effort limit of each joint (N m | N), inf where the description gives none (read-only).
-EFFORT_LIMITS = _runtime.frozen_array([float('inf'), float('inf'), float('inf')])
+EFFORT_LIMITS = _library.frozen_array([float('inf'), float('inf'), float('inf')])
 #: Velocity limit of each joint (rad/s | m/s), inf where none is given (read-only).
-VELOCITY_LIMITS = _runtime.frozen_array([float('inf'), float('inf'), float('inf')])
+VELOCITY_LIMITS = _library.frozen_array([float('inf'), float('inf'), float('inf')])
 #: Names of the standard dynamic parameters, in the order of ``theta``.
 PARAM_NAMES = (
     "m_1",
@@ -77,7 +77,7 @@ PARAM_NAMES = (
     "Izz_3",
 )
 #: Nominal standard parameters (read-only).
-THETA = _runtime.frozen_array([
+THETA = _library.frozen_array([
     3.0,  # m_1
     -1.5,  # mx_1
     0.0,  # my_1
@@ -122,7 +122,7 @@ BASE_PARAM_NAMES = (
     "Izz_3R",
 )
 #: ``theta_b = BASE_MAP @ theta``, shape (9, 30) (read-only).
-BASE_MAP = _runtime.frozen_array([
+BASE_MAP = _library.frozen_array([
     [1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -175,7 +175,7 @@ _SIGNATURES = {
 }
 #: C sources of the library, in compile order.
 _C_SOURCES = ['planar3.c', 'planar3_api.c', 'planar3_concurrent.c']
-_LIB = _runtime.Library(__file__, ROBOT, _SIGNATURES, _C_SOURCES)
+_LIB = _library.Library(__file__, ROBOT, _SIGNATURES, _C_SOURCES)
 
 
 def base_params(theta=THETA):
@@ -185,7 +185,7 @@ def base_params(theta=THETA):
 
 def backend():
     """``"c"`` (compiled library via ctypes) or ``"casadi"`` (fallback); loads on first use."""
-    return _LIB.backend
+    return _LIB.backend()
 
 
 _fk = _LIB.function("fk")
@@ -392,7 +392,7 @@ def base_regressor(q, qd, v, vd):
 
 
 
-from ._concurrent import make_controller_class as _make_concurrent  # noqa: E402
+from ._runtime.concurrent import make_controller_class as _make_concurrent  # noqa: E402
 
 #: Adaptive failure-compensation controller of the concurrently actuated joints (see
 #: planar3_concurrent.h); u = ctrl.step(q, qd, q_ref, qd_ref, qdd_ref).

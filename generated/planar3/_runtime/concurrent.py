@@ -1,22 +1,29 @@
-# generated from codegen/controllers/concurrent_runtime.py, do not edit
+# generated from runtime/concurrent.py, do not edit
 """Python side of the generated concurrent-actuation controller.
 
-Copied verbatim into every generated package as ``_concurrent.py``; it depends on numpy and the
-package's ``_runtime`` only. :class:`ConcurrentController` owns a state struct laid out, like the
-C header, from the law's parameter table (``config["parameters"]``). With the compiled library
-it calls ``<robot>_concurrent_step`` / ``_rhs`` of the C controller. Without a C compiler it
-evaluates the law's kernels printed as numpy code (``config["kernels"]``, from the same
-definition the C loops were printed from) around the package's regressor, which then comes
-from the CasADi fallback (so the fallback needs casadi for the regressor, numpy for the law).
-No formula of the law is written here: see docs/algorithms.md of failsafe-dyn and
-``derive/concurrent.py``, where it is defined.
+Part of ``runtime/``, which every generated package carries as its subpackage ``_runtime``; it
+depends on numpy, the package's library (:mod:`.library`), the ctypes binding
+(:mod:`.binding`) and the default-gain rule (:mod:`.concurrent_gains`) only.
+:class:`ConcurrentController` owns a state struct laid out, like the C header, from the law's
+parameter table (``config["parameters"]``). With the compiled library it calls
+``<robot>_concurrent_step`` / ``_rhs`` of the C controller. Without a C compiler it evaluates
+the law's kernels printed as numpy code (``config["kernels"]``, from the same definition the C
+loops were printed from) around the package's regressor, which then comes from the CasADi
+fallback (so the fallback needs casadi for the regressor, numpy for the law). No formula of
+the law is written here: see docs/algorithms.md of failsafe-dyn and ``derive/concurrent.py``,
+where it is defined.
 """
 
 from __future__ import annotations
 
 import ctypes
+import json
+import os
 
 import numpy as np
+
+from . import concurrent_gains as gains_rule
+from .binding import StepFunctions, gains_struct
 
 __all__ = ["ConcurrentController", "make_controller_class"]
 
@@ -35,12 +42,7 @@ def _struct_types(cfg: dict):
     """``(Gains, State)`` ctypes structures, field for field as in ``<robot>_concurrent.h``."""
     d = ctypes.c_double
     size = _sizes(cfg)
-    fields = [("use_base", ctypes.c_int)] + [(s, ctypes.c_int) for s in cfg["switches"]]
-    for prm in cfg["parameters"]:
-        fields.append((prm["name"], d if prm["size"] == "scalar" else d * size[prm["size"]]))
-
-    class Gains(ctypes.Structure):
-        _fields_ = fields
+    Gains = gains_struct(cfg["parameters"], cfg["switches"], size, flags=("use_base",))
 
     class State(ctypes.Structure):
         _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
@@ -181,7 +183,7 @@ class ConcurrentController:
     def default_gains(cls, dt, **rule) -> dict:
         """The robot's default gains and options at the control period ``dt`` (s).
 
-        The rule of the package's ``_concurrent_gains.py`` (docs/controller_defaults.md of
+        The rule of :mod:`.concurrent_gains` (docs/controller_defaults.md of
         failsafe-dyn) on the nominal model, the joint ranges and effort limits of
         ``params.json`` and the actuator counts; ``rule`` overrides its constants. For the
         standard parameters (``use_base=False``).
@@ -193,13 +195,6 @@ class ConcurrentController:
             ``step_limit``, ``vd_delay``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
             ``p_bounds`` and ``dt``; ``ConcurrentController(**defaults)`` uses them all.
         """
-        import json
-        import os
-
-        try:
-            from . import _concurrent_gains as gains_rule  # inside a generated package
-        except ImportError:
-            from . import concurrent_gains as gains_rule  # codegen/controllers
         cfg = cls._cfg
         with open(os.path.join(cls._library.package_dir, "params.json"), encoding="utf-8") as fh:
             meta = json.load(fh)
@@ -292,7 +287,6 @@ class ConcurrentController:
         """Filtered tracking error ``r`` (n,) of the last step."""
         return self._view(self._state.r).copy()
 
-    @property
     def backend(self) -> str:
         """``"c"`` (compiled glue and law) or ``"casadi"`` (serialized law functions)."""
         if self._c is None:
@@ -305,7 +299,7 @@ class ConcurrentController:
         lib.load()
         n = self._cfg["n"]
         self._in = np.zeros((5, n))
-        if lib.backend != "c":
+        if lib.backend() != "c":
             name = self._cfg["regressors"][1 if self.use_base else 0]
             self._regressor = lib.function(name)
             self._kernels = [(k["domain"], [(o, compile(code, f"<{o}>", "eval"))
@@ -313,20 +307,8 @@ class ConcurrentController:
                              for k in self._cfg["kernels"]]
             self._c = False
             return
-        cd = lib._cdll
-        robot = lib.robot
-        step = getattr(cd, f"{robot}_concurrent_step")
-        step.argtypes = [ctypes.c_void_p] * 7
-        step.restype = ctypes.c_int
-        rhs = getattr(cd, f"{robot}_concurrent_rhs")
-        rhs.argtypes = [ctypes.c_void_p] * 9
-        rhs.restype = ctypes.c_int
-        size = getattr(cd, f"{robot}_concurrent_state_size")
-        size.restype = ctypes.c_long
-        if size() != ctypes.sizeof(self._State):
-            raise RuntimeError(f"{robot}: controller state layout differs from the library")
         self._addr = [self._in[k].ctypes.data for k in range(5)]
-        self._c = (step, rhs)
+        self._c = StepFunctions(lib, "concurrent", self._State, 7, 9)
 
     def _law_outputs(self, signals):
         """The law's outputs at the current state, by the numpy kernels (fallback).
@@ -369,10 +351,7 @@ class ConcurrentController:
             return False
         for k, x in enumerate(signals):
             self._in[k] = x
-        status = self._c[which](ctypes.addressof(self._state), *self._addr,
-                                *[o.ctypes.data for o in outputs])
-        if status != 0:
-            raise RuntimeError(f"{self._library.robot}: controller returned status {status}")
+        self._c.call(which, self._state, self._addr + [o.ctypes.data for o in outputs])
         return True
 
     def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
@@ -402,12 +381,29 @@ class ConcurrentController:
 def make_controller_class(library, config: dict, theta_nominal, base_map):
     """A :class:`ConcurrentController` subclass bound to one generated package.
 
-    ``config`` is the plain-data description rendered into the package's ``__init__.py``:
-    sizes, actuators, law function names, switches and the parameter table.
+    Parameters
+    ----------
+    library : Library
+        The package's library.
+    config : dict
+        The plain-data description rendered into the package's ``__init__.py``: sizes,
+        actuators, law function names, switches and the parameter table.
+    theta_nominal : (p,) array_like
+        The package's ``THETA``.
+    base_map : (pb, p) array_like
+        The package's ``BASE_MAP``.
+
+    Returns
+    -------
+    type
+        ``ConcurrentController`` of the package, documented like its base class.
     """
     params = {p["name"]: (p["size"], float(p["default"]), p["check"], p["switch"])
               for p in config["parameters"]}
+    doc = (f"{library.robot}: adaptive failure-compensation controller of its "
+           f"{config['n']} joints, {config['n_act']} actuators.\n\n"
+           + ConcurrentController.__doc__.split("\n", 1)[1].lstrip("\n"))
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params)
+                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params, __doc__=doc)
     return type("ConcurrentController", (ConcurrentController,), attrs)

@@ -1,8 +1,8 @@
-# generated from codegen/build.py, do not edit
+# generated from runtime/build.py, do not edit
 """Compile a generated package's C sources into a shared library.
 
-Standard library only: this module is also copied verbatim into every generated package (as
-``_build.py``) so that a package builds itself on first use without the repository.
+Standard library only: the code generator uses it, and every generated package carries it in
+its ``_runtime`` so that a package builds itself on first use without the repository.
 
 The library of robot ``r`` is ``build/lib<r>.so`` inside the package, made in one compiler call
 from the C sources the package lists (``<r>.c`` with the CasADi functions, ``<r>_api.c`` with

@@ -1,8 +1,8 @@
-# generated from codegen/controllers/concurrent_gains.py, do not edit
+# generated from runtime/concurrent_gains.py, do not edit
 """Default gains of the concurrent controller from a robot's nominal model and control period.
 
-Numpy only, no project imports: every generated package carries a verbatim copy of this module
-(``_concurrent_gains.py``, behind ``ConcurrentController.default_gains(dt)``) and the simulator
+Numpy only, no project imports: every generated package carries this module in its
+``_runtime`` (behind ``ConcurrentController.default_gains(dt)``) and the simulator
 uses it through :func:`simulate.gains.robot_defaults`, so the rule is the same in simulation
 and on the robot. The rule and its reasoning are in
 docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
