@@ -1,8 +1,9 @@
 """Shared pytest configuration: hypothesis profiles and the golden-update switch.
 
-``--update-golden`` regenerates the committed golden packages (``generated/<robot>``) in place
-instead of comparing them with a fresh generation (tests/codegen/test_pipeline.py); review and
-commit the result.
+``--update-golden`` regenerates the committed golden packages (``generated/<robot>``) and the C
+sources and headers of the cooperating systems' packages (``tests/data/golden/<system>``) in
+place instead of comparing them with a fresh generation (tests/codegen/test_pipeline.py);
+review and commit the result.
 
 Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``; default ``"ci"`` when
 ``CI`` is set, as in the CI job, else ``"default"``):
@@ -28,5 +29,6 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", _DEFAULT_PROFILE))
 
 def pytest_addoption(parser):
     parser.addoption("--update-golden", action="store_true", default=False,
-                     help="regenerate the committed generated/<robot> packages instead of "
-                          "comparing them with a fresh generation")
+                     help="regenerate the committed generated/<robot> packages and "
+                          "tests/data/golden/<system> C sources instead of comparing them "
+                          "with a fresh generation")

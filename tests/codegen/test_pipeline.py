@@ -28,11 +28,10 @@ def _committed_packages() -> list:
 
 
 GOLDEN = _committed_packages()
-EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "_build.py",
-            "_runtime.py", "example.c", "model.md", "model.tex", "params.json", "{r}.c", "{r}.h",
-            "{r}_api.c", "{r}_functions.casadi", "_concurrent.py", "_concurrent_gains.py",
-            "{r}_concurrent.c",
-            "{r}_concurrent.h"]
+EXPECTED = ["CMakeLists.txt", "Makefile", "README.md", "__init__.py", "example.c", "model.md",
+            "model.tex", "params.json", "{r}.c", "{r}.h", "{r}_api.c", "{r}_functions.casadi",
+            "{r}_concurrent.c", "{r}_concurrent.h"] + [
+    f"_runtime/{f.name}" for f in pipeline.runtime_files()]
 
 
 @pytest.fixture(scope="module")
@@ -50,8 +49,11 @@ def test_generate_writes_the_package(toy, tmp_path):
     stages = []
     files = pipeline.generate(toy, tmp_path / "toy2", compile_check=False,
                               progress=lambda s, t: stages.append(s))
-    names = sorted(f.name for f in files)
+    names = sorted(f.relative_to(tmp_path / "toy2").as_posix() for f in files)
     assert names == sorted(e.format(r="toy2") for e in EXPECTED)
+    for f in pipeline.runtime_files():  # the runtime folder copied whole, behind its header
+        copied = (tmp_path / "toy2" / "_runtime" / f.name).read_text().split("\n", 1)[1]
+        assert copied == f.read_text(), f.name
     assert stages == ["specs", "casadi", "C", "latex", "render"]
     assert not (tmp_path / "toy2" / "build").exists()
     assert [p.name for p in tmp_path.iterdir()] == ["toy2"]  # no temporary directories left
@@ -182,6 +184,41 @@ def test_committed_package_is_up_to_date(robot, tmp_path, request):
     pkg = codegen.load(golden_dir)
     assert pkg.ROBOT == robot and pkg.inverse_dynamics(*[[0.0] * pkg.N_JOINTS] * 3).shape == (
         pkg.N_JOINTS,)
+
+
+#: Cooperating systems whose package's C sources and headers are held byte for byte in
+#: tests/data/golden/<system>/ (their packages are generated on demand, not committed).
+GOLDEN_C = ["dual_planar3"]
+
+
+def _c_files(d: Path) -> dict:
+    """``{name: bytes}`` of the C sources and headers of a package directory (not its
+    ``_runtime/``, a copy of the project's ``runtime/``)."""
+    return {p.name: p.read_bytes() for p in sorted(d.iterdir())
+            if p.is_file() and p.suffix in (".c", ".h")}
+
+
+@pytest.mark.parametrize("system", GOLDEN_C)
+def test_system_c_sources_match_the_golden(system, tmp_path, request):
+    """tests/data/golden/<system> holds the system package's C and headers; `pytest
+    --update-golden` rewrites them."""
+    import derive
+
+    golden_dir = ROOT / "tests" / "data" / "golden" / system
+    pipeline.generate(derive.load(system), tmp_path / system, compile_check=False)
+    fresh = _c_files(tmp_path / system)
+    if request.config.getoption("--update-golden"):
+        golden_dir.mkdir(parents=True, exist_ok=True)
+        for old in _c_files(golden_dir):
+            (golden_dir / old).unlink()
+        for name, data in fresh.items():
+            (golden_dir / name).write_bytes(data)
+    golden = _c_files(golden_dir)
+    stale = sorted(k for k in fresh.keys() | golden.keys() if fresh.get(k) != golden.get(k))
+    assert not stale, (f"tests/data/golden/{system} differs from a fresh generation in {stale}; "
+                       f"first difference:\n"
+                       f"{first_difference(tmp_path / system, golden_dir, stale)}"
+                       f"run `pytest --update-golden` and commit the result")
 
 
 # -- early checks -----------------------------------------------------------------------------

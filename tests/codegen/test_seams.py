@@ -82,8 +82,9 @@ def probe_registered(monkeypatch, tmp_path):
 def test_a_second_controller_plugs_in_without_changing_the_pipeline(probe_registered,
                                                                     tmp_path):
     out = tmp_path / "pkg" / "toy2"
-    files = {f.name for f in pipeline.generate(_ToyWithProbe(), out, compile_check=False)}
-    assert {"toy2_probe.c", "toy2_concurrent.c", "_concurrent.py"} <= files
+    files = {f.relative_to(out).as_posix()
+             for f in pipeline.generate(_ToyWithProbe(), out, compile_check=False)}
+    assert {"toy2_probe.c", "toy2_concurrent.c", "_runtime/concurrent.py"} <= files
     assert "toy2_probe.c" in (out / "Makefile").read_text()
     assert "toy2_probe.c" in (out / "CMakeLists.txt").read_text()
     assert "'toy2_probe.c'" in (out / "__init__.py").read_text()
