@@ -6,6 +6,8 @@ after any leading ones), then one ``double`` or ``double[size]`` field per param
 table's order. Their C entry points are the same too: ``<robot>_<controller>_step`` and
 ``_rhs`` take the state's address and array addresses and return 0 on success, and
 ``_state_size`` gives ``sizeof`` of the state, which must equal the Python struct's.
+:class:`CompiledController` is what both controller classes share on top: which backend runs,
+binding on first use; :func:`bound_class` makes the class of one package.
 Numpy and the standard library only.
 """
 
@@ -13,7 +15,7 @@ from __future__ import annotations
 
 import ctypes
 
-__all__ = ["gains_struct", "StepFunctions"]
+__all__ = ["gains_struct", "StepFunctions", "CompiledController", "bound_class"]
 
 
 def gains_struct(parameters, switches, sizes: dict, flags=()):
@@ -95,3 +97,51 @@ class StepFunctions:
         status = self.functions[which](ctypes.addressof(state), *addresses)
         if status != 0:
             raise RuntimeError(f"{self.robot}: controller returned status {status}")
+
+
+class CompiledController:
+    """Mixin of the generated controller classes: the backend, bound on first use.
+
+    A subclass sets :attr:`FALLBACK` and defines ``_bind()``, which sets ``self._c`` to a
+    :class:`StepFunctions` (compiled library) or ``False`` (fallback); ``self._c`` is ``None``
+    until then.
+    """
+
+    #: Name of the backend without the compiled library.
+    FALLBACK = "numpy"
+    _c = None
+
+    def backend(self) -> str:
+        """``"c"`` (the compiled controller) or :attr:`FALLBACK` (the printed kernels in numpy);
+        loads the library on first use."""
+        return "c" if self._compiled() else self.FALLBACK
+
+    def _compiled(self) -> bool:
+        """Whether the compiled controller runs (binding it on first use)."""
+        if self._c is None:
+            self._bind()
+        return bool(self._c)
+
+    def _bind(self) -> None:
+        raise NotImplementedError
+
+
+def bound_class(base: type, summary: str, attrs: dict) -> type:
+    """The subclass of a controller class bound to one package, named and documented like it.
+
+    Parameters
+    ----------
+    base : type
+        ``ConcurrentController`` or ``CooperativeController``.
+    summary : str
+        First line of the docstring (the package's robot and sizes); the rest is the base
+        class's (parameters, notes).
+    attrs : dict
+        Class attributes (configuration, library, nominal parameters).
+
+    Returns
+    -------
+    type
+    """
+    doc = summary + "\n\n" + (base.__doc__ or "").split("\n", 1)[-1].lstrip("\n")
+    return type(base.__name__, (base,), {**attrs, "__doc__": doc, "__module__": base.__module__})

@@ -22,7 +22,7 @@ import os
 import numpy as np
 
 from . import concurrent_gains as gains_rule
-from .binding import StepFunctions, gains_struct
+from .binding import CompiledController, StepFunctions, bound_class, gains_struct
 
 __all__ = ["ConcurrentController", "make_controller_class"]
 
@@ -60,7 +60,7 @@ def _broadcast(value, shape, name):
             from None
 
 
-class ConcurrentController:
+class ConcurrentController(CompiledController):
     """Adaptive failure-compensation controller for concurrently actuated joints.
 
     Parameters
@@ -105,6 +105,9 @@ class ConcurrentController:
     _library = None
     _theta_nominal = None
     _base_map = None
+    #: Backend without the compiled library: the law's kernels in numpy around the CasADi
+    #: regressor.
+    FALLBACK = "casadi"
     #: ``{name: (size, default, check, switch)}`` of the law's parameters.
     PARAMETERS: dict = {}
 
@@ -286,12 +289,6 @@ class ConcurrentController:
         """Filtered tracking error ``r`` (n,) of the last step."""
         return self._view(self._state.r).copy()
 
-    def backend(self) -> str:
-        """``"c"`` (compiled glue and law) or ``"casadi"`` (serialized law functions)."""
-        if self._c is None:
-            self._bind()
-        return "c" if self._c else "casadi"
-
     # -- stepping --------------------------------------------------------------------------
     def _bind(self):
         lib = self._library
@@ -344,9 +341,7 @@ class ConcurrentController:
         return u, full[0], p_next, full[1], dp, ns["r"].copy(), ns["ed"].copy()
 
     def _call(self, which, signals, outputs):
-        if self._c is None:
-            self._bind()
-        if not self._c:
+        if not self._compiled():
             return False
         for k, x in enumerate(signals):
             self._in[k] = x
@@ -400,9 +395,8 @@ def make_controller_class(library, config: dict, theta_nominal, base_map):
     params = {p["name"]: (p["size"], float(p["default"]), p["check"], p["switch"])
               for p in config["parameters"]}
     doc = (f"{library.robot}: adaptive failure-compensation controller of its "
-           f"{config['n']} joints, {config['n_act']} actuators.\n\n"
-           + ConcurrentController.__doc__.split("\n", 1)[1].lstrip("\n"))
+           f"{config['n']} joints, {config['n_act']} actuators.")
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params, __doc__=doc)
-    return type("ConcurrentController", (ConcurrentController,), attrs)
+                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params)
+    return bound_class(ConcurrentController, doc, attrs)

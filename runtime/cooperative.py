@@ -22,7 +22,7 @@ import sys
 import numpy as np
 
 from . import patterns as pat
-from .binding import StepFunctions, gains_struct
+from .binding import CompiledController, StepFunctions, bound_class, gains_struct
 from .cooperative_options import resolve_options
 
 __all__ = ["CooperativeController", "make_controller_class"]
@@ -43,7 +43,7 @@ def _al(x, have: str, want: str):
     return x.reshape([next(it) if a in have else 1 for a in want])
 
 
-class CooperativeController:
+class CooperativeController(CompiledController):
     """Adaptive failure compensation for the arms of a cooperating system (docs/cooperative.md).
 
     Parameters
@@ -267,12 +267,6 @@ class CooperativeController:
             self._views[name][:] = np.asarray(x, dtype=float).reshape(self._views[name].shape)
         self._state.boxed = 0   # the C step may skip blocks only once it has boxed them
 
-    def backend(self) -> str:
-        """``"c"`` (the compiled controller) or ``"numpy"`` (the printed kernels)."""
-        if self._c is None:
-            self._bind()
-        return "c" if self._c else "numpy"
-
     # -- evaluation ------------------------------------------------------------------------
     def _bind(self):
         lib = self._library
@@ -297,9 +291,7 @@ class CooperativeController:
         return out
 
     def _call(self, which, sig, outputs):
-        if self._c is None:
-            self._bind()
-        if not self._c:
+        if not self._compiled():
             return False
         self._c.call(which, self._state, [a.ctypes.data for a in sig + list(outputs)])
         self.guarded = int(self._state.guarded) if which == 0 else self.guarded
@@ -399,9 +391,8 @@ def make_controller_class(library, config: dict, theta_nominal, base_map):
         ``CooperativeController`` of the package, documented like its base class.
     """
     doc = (f"{library.robot}: adaptive failure compensation for its {config['nm']} actuators "
-           f"holding one object ({config['n_c']} task coordinates).\n\n"
-           + CooperativeController.__doc__.split("\n", 1)[1].lstrip("\n"))
+           f"holding one object ({config['n_c']} task coordinates).")
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 base_map=np.asarray(base_map, dtype=float), __doc__=doc)
-    return type("CooperativeController", (CooperativeController,), attrs)
+                 base_map=np.asarray(base_map, dtype=float))
+    return bound_class(CooperativeController, doc, attrs)
