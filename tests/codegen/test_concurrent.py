@@ -281,3 +281,10 @@ def test_invalid_gains_are_refused(pkg, bad):
 def test_unknown_option_is_refused(pkg):
     with pytest.raises(TypeError, match="saturation"):
         pkg.ConcurrentController(saturation=3.0)
+
+
+def test_the_bound_class_is_documented_and_backend_is_a_method(pkg):
+    cls = pkg.ConcurrentController
+    assert cls.__name__ == "ConcurrentController" and cls.__doc__.startswith("planar3: ")
+    assert "Parameters" in cls.__doc__ and "theta0" in cls.__doc__
+    assert pkg.backend() == cls().backend() == "c"

@@ -369,3 +369,27 @@ def test_c_loops_vectorise(generated, tmp_path):
              and any("PY_ = " in x for x in lines[n + 1:n + 10])]
     assert len(param) == 8                          # 4 option variants in step and in rhs
     assert set(param) <= loops, (sorted(set(param) - loops), r.stderr[-2000:])
+
+
+def test_the_bound_class_is_documented_and_finds_kernels_by_name(pkg):
+    cls = pkg.CooperativeController
+    assert cls.__name__ == "CooperativeController"
+    assert cls.__doc__.startswith("dual_planar3: ") and "Gamma_rho" in cls.__doc__
+    names = [k["name"] for k in cls._cfg["kernels"]]
+    assert names == ["task", "actuator", "theta", "rho", "gain", "command"]
+
+
+@pytest.mark.parametrize("bad", [{"dt": 0.0}, {"cond_max": 1.0}, {"K_max": 0.5},
+                                 {"sigma": -1.0}, {"deadzone": -0.1}, {"vd_delay": -1.0},
+                                 {"u_max": -1.0}, {"theta_leak": "fast"},
+                                 {"Gamma": np.ones((2, 2))}, {"pattern_weights": np.zeros(42)}])
+def test_one_keyword_resolution_for_the_class_and_the_oracle(pkg, ref_model, bad):
+    """The generated class and the oracle resolve their keywords by one function
+    (runtime/cooperative_options.py): the same values are refused with the same message."""
+    opts = _options(ref_model, len(pkg.BASE_PARAM_NAMES))
+    opts.update(bad)
+    with pytest.raises(ValueError) as generated:
+        pkg.CooperativeController(**opts)
+    with pytest.raises(ValueError) as oracle:
+        _oracle(ref_model, **opts)
+    assert str(generated.value) == str(oracle.value)

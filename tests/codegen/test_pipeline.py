@@ -186,6 +186,25 @@ def test_committed_package_is_up_to_date(robot, tmp_path, request):
         pkg.N_JOINTS,)
 
 
+def test_runtime_imports_numpy_and_the_standard_library_only():
+    """runtime/ (copied whole into every package) imports numpy, the standard library and
+    itself (relatively); casadi only lazily, for the fallback."""
+    import ast
+
+    allowed = set(sys.stdlib_module_names) | {"numpy", "casadi"}
+    for f in pipeline.runtime_files():
+        if f.suffix != ".py":
+            continue
+        for node in ast.walk(ast.parse(f.read_text())):
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                names = [node.module]
+            else:
+                continue
+            assert all(n.split(".")[0] in allowed for n in names), (f.name, names)
+
+
 #: Cooperating systems whose package's C sources and headers are held byte for byte in
 #: tests/data/golden/<system>/ (their packages are generated on demand, not committed).
 GOLDEN_C = ["dual_planar3"]

@@ -37,7 +37,7 @@ import numpy as np
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "base_box", "ROBUST_RULE"]
+           "peak_torques", "base_box", "resolve_robustness", "ROBUST_RULE", "ROBUST_OPTIONS"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
