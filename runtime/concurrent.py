@@ -372,7 +372,7 @@ class ConcurrentController(CompiledController):
         return u, dth.reshape(na, nmax)[:, :self.np].copy(), dp
 
 
-def make_controller_class(library, config: dict, theta_nominal, base_map):
+def make_controller_class(library, config: dict, theta_nominal, base_map, package=None):
     """A :class:`ConcurrentController` subclass bound to one generated package.
 
     Parameters
@@ -386,6 +386,8 @@ def make_controller_class(library, config: dict, theta_nominal, base_map):
         The package's ``THETA``.
     base_map : (pb, p) array_like
         The package's ``BASE_MAP``.
+    package : module, optional
+        The package itself (not used: the controller calls the library's functions).
 
     Returns
     -------

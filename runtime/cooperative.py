@@ -17,7 +17,6 @@ of failsafe-dyn.
 from __future__ import annotations
 
 import ctypes
-import sys
 
 import numpy as np
 
@@ -110,6 +109,8 @@ class CooperativeController(CompiledController):
     _cfg: dict = {}
     _library = None
     _theta_nominal = None
+    #: The generated package (its model functions), set by :func:`make_controller_class`.
+    _pkg = None
     #: ``(p, p_std)`` ``K`` of ``θ_b = K θ`` (the package's ``BASE_MAP``).
     base_map = None
 
@@ -119,8 +120,7 @@ class CooperativeController(CompiledController):
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
                  sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
                  theta_leak="auto", K_leak="auto"):
-        pkg = sys.modules[__name__.rpartition(".")[0].rpartition(".")[0]]
-        self._pkg = pkg
+        pkg = self._pkg
         cfg = self._cfg
         self.nm, self.n_c, self.p = nm, n_c, p = cfg["nm"], cfg["n_c"], cfg["p"]
         self.p_std = cfg["p_std"]
@@ -370,7 +370,7 @@ class CooperativeController(CompiledController):
             raise LookupError(f"pattern {key} is not among the controller's patterns") from None
 
 
-def make_controller_class(library, config: dict, theta_nominal, base_map):
+def make_controller_class(library, config: dict, theta_nominal, base_map, package):
     """A :class:`CooperativeController` subclass bound to one generated system package.
 
     Parameters
@@ -384,6 +384,9 @@ def make_controller_class(library, config: dict, theta_nominal, base_map):
         The package's ``THETA``.
     base_map : (p, p_std) array_like
         The package's ``BASE_MAP``.
+    package : module
+        The package itself: the model the class evaluates (``E``, ``task_base_regressor``,
+        ``task_inertia``, ``task_regressor``, ``ik``, ``OBJECT_POSE``).
 
     Returns
     -------
@@ -394,5 +397,5 @@ def make_controller_class(library, config: dict, theta_nominal, base_map):
            f"holding one object ({config['n_c']} task coordinates).")
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 base_map=np.asarray(base_map, dtype=float))
+                 base_map=np.asarray(base_map, dtype=float), _pkg=package)
     return bound_class(CooperativeController, doc, attrs)

@@ -39,7 +39,8 @@ class ControllerSpec:
         ``None``: a C-only controller, no Python class).
     module : str
         The same module as the package imports it (``"_runtime.concurrent"``); it defines
-        ``make_controller_class(library, config, theta_nominal, base_map)``.
+        ``make_controller_class(library, config, theta_nominal, base_map, package)``
+        (``package``: the generated package's module, whose functions the class may call).
     class_name : str
         Name of the class in the package namespace.
     readme : str or None

@@ -11,6 +11,8 @@ Every function takes one state (1-D arrays) or a batch of N states (arrays of sh
 parameters ``THETA``, in the order of ``PARAM_NAMES``.
 """
 
+import sys as _sys
+
 import numpy as _np
 
 from ._runtime import library as _library
@@ -534,4 +536,5 @@ _CONCURRENT_CONFIG = {'n': 3,
                               ('theta_next',
                                'numpy.select([numpy.greater(theta_next_lo, theta_max),True], '
                                '[theta_max,theta_next_lo], default=numpy.nan)')]}]}
-ConcurrentController = _make_concurrent(_LIB, _CONCURRENT_CONFIG, THETA, BASE_MAP)
+ConcurrentController = _make_concurrent(_LIB, _CONCURRENT_CONFIG, THETA, BASE_MAP,
+                                        _sys.modules[__name__])
