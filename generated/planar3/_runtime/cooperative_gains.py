@@ -1,3 +1,4 @@
+# generated from runtime/cooperative_gains.py, do not edit
 """Default gains of the cooperative controller, computed from the system and its patterns.
 
 The rule (docs/cooperative.md, "Default gains"): with ``D`` the task-space inertia at the initial
@@ -23,6 +24,8 @@ acceleration probe, the larger of the two norms.
 
 :func:`default_robustness` sizes the default projection boxes and σ-modification from the
 nominal parameters and the reference (docs/cooperative.md, "Bounded estimates under noise").
+Part of ``runtime/`` (numpy only; every generated system package carries it in its
+``_runtime``), so the generated controller and the oracle of ``reference/`` use one rule.
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ import numpy as np
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "base_box", "ROBUST_RULE"]
+           "peak_torques", "base_box", "resolve_robustness", "ROBUST_RULE", "ROBUST_OPTIONS"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
