@@ -68,7 +68,7 @@ int dual_planar3_cooperative_init(dual_planar3_cooperative_state *s,
     return 0;
 }
 
-/* One discrete step: the law's kernels (derive/cooperative_law.py) with the Euler step stored
+/* One discrete step: the law's kernels (derive/system/law.py) with the Euler step stored
  * into the estimates; the commands use the estimates before the step. */
 int dual_planar3_cooperative_step(dual_planar3_cooperative_state *s, const double *xc,
     const double *xcd, const double *q, const double *xc_ref, const double *xcd_ref,

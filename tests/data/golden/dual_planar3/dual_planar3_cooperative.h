@@ -7,7 +7,7 @@
  * rho_hat_jk, K_hat_jk) and commands u_j = sum_k P_k[j,:] (Y theta_hat_jk - E^T rho_hat_jk -
  * K_hat_jk o r); the law, its options and its discrete step are specified in
  * docs/cooperative.md of failsafe-dyn (the formulas are printed from the one definition in
- * derive/cooperative_law.py). It evaluates dual_planar3_E and dual_planar3_task_base_regressor of
+ * derive/system/law.py). It evaluates dual_planar3_E and dual_planar3_task_base_regressor of
  * dual_planar3.h and computes the projections P_k from E at the measured state in every call
  * (with the online guard of cond(Ebar_k^T Ebar_k) <= cond_max).
  *
