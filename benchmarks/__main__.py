@@ -19,26 +19,17 @@ from derive.model import Model
 
 from .c_bench import bench_c
 from .campaign_bench import bench_campaign
-from . import coop_c_bench, coop_controller_bench
+from . import cooperative_c_bench, cooperative_controller_bench
 from .derive_bench import bench_derivation
 from .py_bench import bench_python
 from .urdf_bench import FUNCTIONS as URDF_FUNCTIONS
 from .urdf_bench import bench_urdf
 from .system_bench import GEN_TARGETS, SYSTEMS, bench_generation, bench_system
+from .table import print_table
 
 ROBOTS = ("planar3", "puma560", "arm6", "panda")
 C_TARGETS = {"inverse_dynamics": 150, "regressor": 250, "inertia": 120, "coriolis": 400,
              "concurrent_step": 1000}
-
-
-def _table(rows, header):
-    widths = [max(len(str(r[i])) for r in rows + [header]) for i in range(len(header))]
-    line = "  ".join(h.ljust(w) for h, w in zip(header, widths))
-    print(line)
-    print("-" * len(line))
-    for r in rows:
-        print("  ".join(str(c).ljust(w) for c, w in zip(r, widths)))
-    print()
 
 
 def main(argv=None) -> int:
@@ -64,7 +55,7 @@ def main(argv=None) -> int:
                      f"{st['C']:.2f}", f"{st['forward dynamics']:.2f}",
                      f"{st['regressor']:.2f}", f"{st['base parameters']:.2f}",
                      f"{r['total_s']:.2f}", r["ops_tau"], r["ops_Y"]])
-    _table(rows, ["robot", "n", "p", "pb", "load", "kin+tau+g+D", "C", "fwd dyn", "Y",
+    print_table(rows, ["robot", "n", "p", "pb", "load", "kin+tau+g+D", "C", "fwd dyn", "Y",
                   "base", "total", "ops(Y theta)", "ops(Y)"])
 
     print("== Generated C, ns per call (best of 5, -O3)")
@@ -77,7 +68,7 @@ def main(argv=None) -> int:
     fns = list(next(iter(c_results.values()))[1].keys())
     rows = [[fn] + [f"{c_results[r][1].get(fn, float('nan')):.0f}" for r in args.robots]
             for fn in fns]
-    _table(rows, ["function"] + list(args.robots))
+    print_table(rows, ["function"] + list(args.robots))
 
     print("== UR5 from a ROS-style URDF (right angles as written, or taken as exact) beside the "
           "same arm as a DH table")
@@ -85,7 +76,7 @@ def main(argv=None) -> int:
     u = bench_urdf(iters=iters)
     rows = [[fn] + [f"{u[v]['ops'][fn]} / {u[v]['ns'][fn]:.0f}" for v in u]
             for fn in URDF_FUNCTIONS]
-    _table(rows, ["function"] + list(u))
+    print_table(rows, ["function"] + list(u))
 
     print("== Python per-call cost of inverse_dynamics (us)")
     print("   target: overhead <= 3 us for a 6-joint arm\n")
@@ -96,7 +87,7 @@ def main(argv=None) -> int:
                          number=2_000 if args.quick else 20_000)
         rows.append([name, f"{r['package_us']:.2f}", f"{r['overhead_us']:.2f}",
                      f"{r['casadi_function_us']:.2f}", f"{r['batch_per_state_us']:.3f}"])
-    _table(rows, ["robot", "package call", "overhead", "casadi.Function", "batched per state"])
+    print_table(rows, ["robot", "package call", "overhead", "casadi.Function", "batched per state"])
 
     print("== End-to-end `make gen` (derivation, generation, compilation), s; target <= 20 s\n")
     rows = []
@@ -106,7 +97,7 @@ def main(argv=None) -> int:
             subprocess.run([sys.executable, "-m", "codegen", "gen", name, "--out",
                             os.path.join(tmp, name)], check=True, capture_output=True)
             rows.append([name, f"{time.perf_counter() - t0:.1f}"])
-    _table(rows, ["robot", "seconds"])
+    print_table(rows, ["robot", "seconds"])
     bench_campaign(quick=args.quick)
 
     print("== Cooperating systems: load (with reachability IK) and derivation of every program")
@@ -118,15 +109,15 @@ def main(argv=None) -> int:
         rows.append([name, f"{r['load_s']:.2f}", f"{r['derive_s']:.2f}",
                      f"{big} {r['assignments'][big]}", f"{r['ref_task_fd_ms']:.2f}",
                      f"{r['ref_closed_chain_ms']:.2f}", f"{r['programs_eval_ms']:.2f}"])
-    _table(rows, ["system", "load", "derive", "largest program", "ref task fwd dyn",
+    print_table(rows, ["system", "load", "derive", "largest program", "ref task fwd dyn",
                   "ref closed chain", "programs (numpy)"])
 
     print("== `make gen` of the cooperating systems, s; targets "
           + ", ".join(f"{k} <= {v}" for k, v in GEN_TARGETS.items()) + "\n")
-    _table([[name, f"{bench_generation(name):.1f}"] for name in SYSTEMS], ["system", "seconds"])
+    print_table([[name, f"{bench_generation(name):.1f}"] for name in SYSTEMS], ["system", "seconds"])
 
-    coop_c_bench.report(quick=args.quick)
-    coop_controller_bench.main([])
+    cooperative_c_bench.report(quick=args.quick)
+    cooperative_controller_bench.main([])
     return 0
 
 

@@ -15,10 +15,12 @@ import tempfile
 import time
 from dataclasses import replace
 
+from simulate.arm.scenario import default_scenario_path, load_scenario
 from simulate.campaign import Campaign, make_specs, run_campaign
 from simulate.campaign.concurrent import concurrent_campaign
 from simulate.campaign.engine import open_client
-from simulate.scenario import default_scenario_path, load_scenario
+
+from .table import print_table
 
 __all__ = ["bench_campaign", "noop_draw", "noop_run"]
 
@@ -89,7 +91,7 @@ def bench_campaign(duration: float = 5.0, puma_patterns: int = 24, quick: bool =
         per = doc["engine"]["elapsed_s"] / m * 2
         mean_run = out["planar3_1"]["mean_run_s"]
         out["noop_per_task_s"] = per
-    _print(rows, ["workers", "runs/s", "mean run (ms)", "overhead/task (ms)", "overhead (%)",
+    print_table(rows, ["workers", "runs/s", "mean run (ms)", "overhead/task (ms)", "overhead (%)",
                   "wall incl. start (s)"])
     print(f"no-op tasks, 2 workers: {per * 1e3:.2f} ms of worker time per task = "
           f"{100 * per / mean_run:.2f} % of a mean planar3 run\n")
@@ -111,13 +113,3 @@ def bench_campaign(duration: float = 5.0, puma_patterns: int = 24, quick: bool =
           f"{per_run * 728 / 60:.1f} min (multiprocessing before: 51.6 s for the same subset, "
           f"about 26 min for 728, see docs/campaigns.md)\n")
     return out
-
-
-def _print(rows, header):
-    widths = [max(len(str(r[i])) for r in rows + [header]) for i in range(len(header))]
-    line = "  ".join(h.ljust(w) for h, w in zip(header, widths))
-    print(line)
-    print("-" * len(line))
-    for r in rows:
-        print("  ".join(str(c).ljust(w) for c, w in zip(r, widths)))
-    print()

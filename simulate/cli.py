@@ -1,5 +1,12 @@
 """Command line: ``python -m simulate run ROBOT ...`` and ``python -m simulate campaign ROBOT``.
 
+All argument parsing of ``python -m simulate`` is here, for both model kinds: ``ROBOT`` names
+a single arm (:mod:`simulate.arm`) or a cooperating system (a ``robots/<name>.yaml`` with
+``arms:``, :mod:`simulate.system`). ``--controller`` picks the adaptive controller's
+implementation: ``generated`` (the generated package, compiled C) or ``oracle`` (the
+independent numpy reference); ``auto`` takes the generated one when there is a package (a
+system: its scenario's ``implementation``); ``numpy`` is accepted as an alias of ``oracle``.
+
 Errors in a scenario (or an unknown robot) print one line naming the file and the field and
 exit with status 2; no traceback.
 """
@@ -12,7 +19,10 @@ from dataclasses import replace
 
 from .errors import ScenarioError
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "campaign_modes", "run_and_report", "controller_impl"]
+
+#: ``--controller`` values; ``numpy`` is an alias of ``oracle``.
+CONTROLLER_CHOICES = ("auto", "generated", "oracle", "numpy")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -32,11 +42,10 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
-        sp.add_argument("--controller", choices=("auto", "numpy", "oracle", "generated"),
-                        default="auto",
-                        help="adaptive controller: the generated C one (auto: when the "
-                             "package exists; a cooperating system's scenario "
-                             "`implementation`) or the numpy reference (numpy, oracle)")
+        sp.add_argument("--controller", choices=CONTROLLER_CHOICES, default="auto",
+                        help="adaptive controller: generated (compiled C) or oracle (the "
+                             "numpy reference); auto: generated when the package exists (a "
+                             "cooperating system: the scenario's `implementation`)")
 
     run = sub.add_parser("run", help="run one scenario (adaptive and fixed controller)")
     common(run)
@@ -63,20 +72,41 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-def _scenario(args):
-    from .scenario import default_scenario_path, load_scenario
+def controller_impl(args, auto="auto"):
+    """``--controller`` as an implementation: ``"generated"``, ``"oracle"`` (also for its
+    alias ``numpy``), or ``auto`` for ``auto``."""
+    c = getattr(args, "controller", "auto") or "auto"
+    return {"auto": auto, "generated": "generated", "numpy": "oracle", "oracle": "oracle"}[c]
+
+
+def _checked_robot(sc, path, robot):
+    if sc.robot != robot:
+        raise ScenarioError(path, "robot", f"the scenario is for {sc.robot!r}, not {robot!r}")
+    return sc
+
+
+def _arm_scenario(args):
+    from .arm.scenario import default_scenario_path, load_scenario
 
     path = args.scenario or default_scenario_path(args.robot)
-    sc = load_scenario(path)
-    if sc.robot != args.robot:
-        raise ScenarioError(path, "robot", f"the scenario is for {sc.robot!r}, not "
-                                           f"{args.robot!r}")
+    sc = _checked_robot(load_scenario(path), path, args.robot)
     backends = dict(sc.backends)
     for key in ("plant", "regressor"):
         if getattr(args, key):
             backends[key] = getattr(args, key)
     sc = replace(sc, backends=backends)
     if args.duration:
+        sc = replace(sc, duration=args.duration)
+    return sc
+
+
+def _system_scenario(args):
+    from .system.scenario import default_coop_scenario_path, load_coop_scenario
+
+    path = args.scenario or default_coop_scenario_path(
+        args.robot, "campaign" if args.command == "campaign" else "default")
+    sc = _checked_robot(load_coop_scenario(path), path, args.robot)
+    if getattr(args, "duration", None):
         sc = replace(sc, duration=args.duration)
     return sc
 
@@ -119,36 +149,59 @@ def run_and_report(camp, robot: str, args) -> int:
     return 0 if doc["reconverged"] == doc["runs"] == len(camp.specs) else 1
 
 
-def _campaign(args, sc) -> int:
-    from .campaign import concurrent_campaign
+def _arm(args) -> int:
+    """``run`` or ``campaign`` of a single arm (the concurrent controller)."""
+    sc = _arm_scenario(args)
+    if args.command == "run":
+        from .arm.run import run_scenario, summary_table
+
+        doc = run_scenario(sc, args.out, progress=not args.no_progress,
+                           plots=not args.no_plots, impl=controller_impl(args))
+        print(summary_table(doc))
+        print(f"wrote {', '.join(doc['files'])}")
+        return 0 if doc["adaptive"].get("final_window_ok", True) else 1
+    from .campaign.concurrent import concurrent_campaign
+
+    camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
+                               max_patterns=args.max_patterns, modes=campaign_modes(args),
+                               fraction=args.fraction, impl=controller_impl(args),
+                               package_dir=args.package)
+    return run_and_report(camp, sc.robot, args)
+
+
+def _system(args) -> int:
+    """``run`` or ``campaign`` of a cooperating system (the cooperative controller)."""
+    sc = _system_scenario(args)
+    impl = controller_impl(args, auto=None)   # None: the scenario's `implementation`
+    if args.command == "run":
+        from .system.run import coop_summary, run_coop_scenario
+
+        doc = run_coop_scenario(sc, args.out, progress=not args.no_progress,
+                                plots=not args.no_plots, impl=impl)
+        print(coop_summary(doc))
+        print(f"wrote {', '.join(doc['files'])}")
+        return 0 if doc["adaptive"].get("final_window_ok", True) else 1
+    from .campaign.cooperative import cooperative_campaign
 
     modes = campaign_modes(args)
-    camp = concurrent_campaign(sc, samples=args.samples, seed=args.seed,
-                               max_patterns=args.max_patterns, modes=modes,
-                               fraction=args.fraction,
-                               impl="numpy" if args.controller == "oracle" else args.controller,
-                               package_dir=args.package)
+    for opt in ("plant", "regressor"):
+        if getattr(args, opt, None):
+            raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
+                                "cooperating system (the plant is the scenario's `plant`)")
+    camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
+                                max_patterns=args.max_patterns, modes=modes,
+                                fraction=args.fraction, impl=impl,
+                                package_dir=getattr(args, "package", None))
     return run_and_report(camp, sc.robot, args)
 
 
 def main(argv=None) -> int:
     """Entry point; returns the exit status."""
+    from .system.setup import is_system
+
     args = build_parser().parse_args(argv)
     try:
-        from .cooperative import is_system, run_cli
-        if is_system(args.robot):   # a cooperating system: its own scenario schema and loop
-            return run_cli(args)
-        sc = _scenario(args)
-        if args.command == "run":
-            from .runner import run_scenario, summary_table
-
-            doc = run_scenario(sc, args.out, progress=not args.no_progress,
-                               plots=not args.no_plots,
-                               impl="numpy" if args.controller == "oracle" else args.controller)
-            print(summary_table(doc))
-            print(f"wrote {', '.join(doc['files'])}")
-            return 0 if doc["adaptive"].get("final_window_ok", True) else 1
-        return _campaign(args, sc)
+        return _system(args) if is_system(args.robot) else _arm(args)
     except ScenarioError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -81,7 +81,7 @@ class FixedController:
 
 #: Adaptive controller implementations of a single-arm run: the generated package's
 #: ``ConcurrentController`` (compiled C) and the independent numpy oracle.
-CONCURRENT_IMPLEMENTATIONS = ("generated", "numpy")
+CONCURRENT_IMPLEMENTATIONS = ("generated", "oracle")
 
 
 def concurrent_controller(impl: str, robot, theta0, dt: float, options: dict, package=None):
@@ -93,7 +93,7 @@ def concurrent_controller(impl: str, robot, theta0, dt: float, options: dict, pa
 
     Parameters
     ----------
-    impl : {"generated", "numpy"}
+    impl : {"generated", "oracle"}
         The generated package's ``ConcurrentController`` (with ``defaults="law"``: only the
         given options) or :class:`NumpyConcurrentController`.
     robot : RobotModel
@@ -118,7 +118,7 @@ def concurrent_controller(impl: str, robot, theta0, dt: float, options: dict, pa
         or an unknown ``impl``.
     """
     theta0 = np.asarray(theta0, dtype=float)
-    if impl == "numpy":
+    if impl == "oracle":
         return NumpyConcurrentController(robot.regressor, robot.actuators, theta0, dt,
                                          **options)
     if impl != "generated":

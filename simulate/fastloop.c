@@ -1,10 +1,10 @@
 /*
- * The sampled closed loop of simulate/integrate.py, in C: zero-order-hold command, RK4 plant
+ * The sampled closed loop of simulate/loop.py and simulate/arm/loop.py, in C: zero-order-hold command, RK4 plant
  * with `substeps` steps per control period, failure events splitting a step at their instant,
  * measurement noise from arrays, and the generated concurrent controller.
  *
  * Compiled by simulate/fastloop.py, which documents the timing model (it is the one of
- * simulate/integrate.py, step for step) and fills the fl_loop struct. The robot enters only
+ * simulate/loop.py and simulate/arm/loop.py, step for step) and fills the fl_loop struct. The robot enters only
  * through two function pointers of its generated library:
  *   fd(q, qd, tau, theta, qdd)                        <robot>_forward_dynamics
  *   step(state, q, qd, q_ref, qd_ref, qdd_ref, u)     <robot>_concurrent_step
@@ -80,7 +80,7 @@ static int rhs(const fl_loop *L, const double *y, const double *tau, double *dy)
     return L->fd(y, y + L->n, tau, L->theta, dy + L->n);
 }
 
-/* one classical RK4 step of length h, in the operation order of integrate.rk4_step */
+/* one classical RK4 step of length h, in the operation order of simulate.loop.rk4_step */
 static int rk4(const fl_loop *L, double *x, const double *tau, double h) {
     double k1[2 * FL_MAXJ], k2[2 * FL_MAXJ], k3[2 * FL_MAXJ], k4[2 * FL_MAXJ], y[2 * FL_MAXJ];
     const int m = 2 * L->n;

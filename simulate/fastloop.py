@@ -1,4 +1,4 @@
-"""The closed loop of :func:`simulate.integrate.simulate`, run in C for long concurrent runs.
+"""The closed loop of :func:`simulate.arm.loop.simulate`, run in C for long concurrent runs.
 
 :func:`run` integrates N control periods entirely in compiled code (``fastloop.c`` next to this
 module, built on first use with the compiler helpers of :mod:`codegen.build`): the generated
@@ -6,7 +6,7 @@ concurrent controller of a robot's package (``<robot>_concurrent_step`` on the s
 of a ``ConcurrentController`` of that package, so exactly the generated controller with the
 gains it was constructed with), the zero-order-hold command, the RK4 plant with ``substeps``
 steps per period on the package's ``<robot>_forward_dynamics`` at the true parameters, and
-failure events. The timing model is that of :mod:`simulate.integrate`, step for step:
+failure events. The timing model is that of :mod:`simulate.loop`, step for step:
 
 - the controller reads the state (plus noise) at ``t_k = k dt``; its command is held on
   ``[t_k, t_{k+1})``;
@@ -25,7 +25,7 @@ Nothing is logged per tick unless asked (``log=True``): the loop returns, per bl
 ``||theta_hat_ij||`` and ``|p_hat_ij|`` (estimates each command was computed with, as
 ``SimResult.theta_abs``, ``theta_norm`` and ``p_hat``) and the peak ``|u|`` commanded, plus the
 final state; memory stays at a few chunks of inputs whatever the duration. With the same
-inputs the states agree with :func:`simulate.integrate.simulate` (with the same package's
+inputs the states agree with :func:`simulate.arm.loop.simulate` (with the same package's
 controller) to rounding (tests/simulate/test_fastloop.py). A run that leaves the finite
 numbers stops at that tick (``finite`` false; peak figures cover the ticks before).
 See docs/controller_defaults.md (noise benchmark).
@@ -312,7 +312,7 @@ def run(package, controller, trajectory: Callable, events, duration: float, dt: 
     x0 : (2n,) array_like, optional
         Initial ``[q, qd]``; default the reference at the first tick.
     noise : MeasurementNoise, optional
-        Restarted from its seed, as in :func:`simulate.integrate.simulate`.
+        Restarted from its seed, as in :func:`simulate.arm.loop.simulate`.
     theta_true : (p,) array_like, optional
         Parameters of the plant; default the package's nominal ``THETA``.
     t0 : float

@@ -28,7 +28,7 @@ import numpy as np
 
 from codegen.controllers.concurrent_gains import default_bounds, default_gains
 
-from .plant import joint_of_actuator
+from .arm.plant import joint_of_actuator
 
 __all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits",
            "scenario_options"]
@@ -154,7 +154,7 @@ def scenario_options(sc, robot) -> dict:
 
     :func:`controller_options` at the scenario's rate, the rule told the rate noise of its
     ``noise:`` section, the scenario's ``controller:`` keys replacing entries. ``simulate run``,
-    the campaign (either implementation) and :func:`simulate.runner.build` take them from here.
+    the campaign (either implementation) and :func:`simulate.arm.run.build` take them from here.
 
     Parameters
     ----------

@@ -30,7 +30,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .plant import joint_of_actuator
+from .arm.plant import joint_of_actuator
 
 __all__ = ["ideal_estimates", "lyapunov"]
 

@@ -1,6 +1,6 @@
 """Figures of merit of one closed-loop run, as plain data for ``metrics.json``.
 
-Definitions (all from the samples at the control ticks of a :class:`~simulate.integrate.SimResult`)
+Definitions (all from the samples at the control ticks of a :class:`~simulate.arm.loop.SimResult`)
 --------------------------------------------------------------------------------------------------
 Segments
     The run is cut at the distinct failure instants ``t_1 < ... < t_N`` into
@@ -23,12 +23,14 @@ Estimates
 
 from __future__ import annotations
 
+import json
 import math
+import os
 from typing import Optional
 
 import numpy as np
 
-__all__ = ["compute_metrics", "segment_bounds", "reconvergence_delay", "actuator_labels",
+__all__ = ["write_metrics", "compute_metrics", "segment_bounds", "reconvergence_delay", "actuator_labels",
            "to_jsonable"]
 
 
@@ -189,3 +191,12 @@ def to_jsonable(obj):
         f = float(obj)
         return f if math.isfinite(f) else None
     return obj
+
+
+def write_metrics(doc: dict, out_dir: str) -> str:
+    """Write ``doc`` (JSON-able) as ``out_dir/metrics.json``, sorted keys; return the path."""
+    path = os.path.join(out_dir, "metrics.json")
+    with open(path, "w") as fh:
+        json.dump(doc, fh, indent=2, sort_keys=True)
+        fh.write("\n")
+    return path

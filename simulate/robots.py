@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from .plant import ParametricDynamics, numeric_regressor
+from .arm.plant import ParametricDynamics, numeric_regressor
 
 __all__ = ["RobotModel", "load_robot", "load_generated", "BACKENDS", "GENERATED_DIR"]
 

@@ -9,7 +9,7 @@ estimates' sizes per window. Both return plain rows; :func:`format_rows` prints 
 ``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
 tests/simulate/test_sweep.py a short one. See docs/controller_defaults.md.
 
-Backends: ``backend="python"`` runs :func:`simulate.integrate.simulate` with the numpy
+Backends: ``backend="python"`` runs :func:`simulate.arm.loop.simulate` with the numpy
 controller (:func:`default_controller`, or ``make_controller``); ``backend="c"`` runs the same
 loop in C (:mod:`simulate.fastloop`) with the robot's generated controller given the same
 options (:func:`simulate.fastloop.make_controller`) and the generated forward dynamics as the
@@ -30,9 +30,9 @@ from . import fastloop
 from .controllers import concurrent_controller
 from .failures import FailureEvent
 from .gains import controller_options, robot_limits
-from .integrate import simulate
+from .arm.loop import simulate
+from .arm.plant import Plant
 from .noise import MeasurementNoise
-from .plant import Plant
 from .trajectories import SumOfSines
 
 __all__ = ["random_reference", "peak_gravity", "random_failures", "sweep", "long_run",
@@ -82,7 +82,7 @@ def default_controller(robot, actuators, theta0, dt, rule=None, **over):
     ``rule`` overrides constants of the gain rule, e.g. ``{"velocity_noise": 1e-2}``)."""
     opts = controller_options(robot, dt, actuators, rule, over)
     robot = dataclasses.replace(robot, actuators=tuple(int(m) for m in actuators))
-    return concurrent_controller("numpy", robot, theta0, dt, opts)
+    return concurrent_controller("oracle", robot, theta0, dt, opts)
 
 
 def _backend(backend: str, robot, make_controller) -> str:

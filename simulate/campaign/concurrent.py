@@ -41,8 +41,8 @@ import numpy as np
 from ..errors import ScenarioError
 from ..failures import FailureEvent
 from ..metrics import compute_metrics, to_jsonable
-from ..runner import DEFAULT_THRESHOLD, build, run_once
-from ..scenario import Scenario
+from ..arm.run import DEFAULT_THRESHOLD, build, run_once
+from ..arm.scenario import Scenario
 from .shipping import Package, package_cache_root
 from .spec import Campaign, make_specs
 
@@ -173,7 +173,7 @@ class ConcurrentContext:
         Base scenario (its failures are replaced by each run's).
     package : str or None
         Name of the shipped generated package (``None``: none used).
-    impl : {"generated", "numpy"}
+    impl : {"generated", "oracle"}
         Adaptive controller implementation (resolved on the client).
     peak : tuple of float
         Peak joint torques (N m or N), see :func:`peak_joint_torque`.
@@ -230,7 +230,7 @@ def _robot_and_package(sc: Scenario, package_dir: Optional[str]):
 
 
 def run_controller(setup, mod, impl: str):
-    """The controller of one campaign run: :meth:`simulate.runner.RunSetup.adaptive`, the same
+    """The controller of one campaign run: :meth:`simulate.arm.run.RunSetup.adaptive`, the same
     options as ``simulate run`` on the scenario (``mod``: the shipped package)."""
     return setup.adaptive(impl, package=mod)
 
@@ -336,7 +336,7 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         Failure modes drawn from.
     max_patterns : int, optional
         A subset of the patterns drawn with ``seed`` (all when ``None``).
-    impl : {"auto", "generated", "numpy"}
+    impl : {"auto", "generated", "oracle"}
         Adaptive controller: generated C (``auto``: when the package has one and the gains fit)
         or the numpy reference.
     package_dir : path-like, optional
@@ -368,12 +368,12 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
             if impl == "generated":
                 raise ScenarioError(sc.source, "controller",
                                     f"no generated controller usable ({exc})") from exc
-            impl = "numpy"
-    elif impl != "numpy":
+            impl = "oracle"
+    elif impl != "oracle":
         raise ScenarioError("<command line>", "--controller", f"{impl!r} is not auto, "
-                                                              "generated or numpy")
-    if impl == "numpy":
-        setup.adaptive("numpy")  # bad gains: ScenarioError now, not on every worker
+                                                              "generated or oracle")
+    if impl == "oracle":
+        setup.adaptive("oracle")  # bad gains: ScenarioError now, not on every worker
     ref_times, ref_torque = reference_torques(setup)
     peak = np.max(np.abs(ref_torque), axis=0)
     u_max = setup.options.get("u_max")

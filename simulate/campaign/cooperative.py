@@ -19,7 +19,7 @@ A run **re-converged** when its estimates stayed finite, the error returned belo
 threshold after the last failure (failures closer together than the re-convergence time need
 not each be followed by one), and every object coordinate's ``max |e_l|`` over the final
 window is below the scenario's ``metrics.target`` (``final_window_ok`` of
-:func:`simulate.cooperative.coop_metrics`). The default gains of the controller cost seconds
+:func:`simulate.system.metrics.coop_metrics`). The default gains of the controller cost seconds
 to compute and are the same for every run, so each worker process computes them once
 (:func:`prepare`) and passes them to every run's controller. See ``docs/campaigns.md``.
 """
@@ -33,10 +33,17 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..metrics import to_jsonable
+from ..system.loop import simulate_coop
+from ..system.metrics import coop_metrics
+from ..system.plant import CoopFailure
+from ..system.scenario import CoopScenario
+from ..system.setup import build_coop
+from .shipping import Package
 from .spec import Campaign, make_specs
 
 __all__ = ["CoopContext", "coop_pattern_label", "coop_peak_torque", "cooperative_campaign",
-           "draw_failures", "run_failures", "prepare"]
+           "draw_failures", "run_failures", "prepare", "pattern_events", "prepared",
+           "run_pattern"]
 
 
 def coop_pattern_label(pattern, arm_joints) -> str:
@@ -61,6 +68,52 @@ def coop_peak_torque(setup, samples: int = 200) -> np.ndarray:
         Y = np.asarray(m.task_regressor(x, xd, q, xd, xdd), dtype=float)
         peak = np.maximum(peak, np.abs(E @ np.linalg.solve(E.T @ E, Y @ setup.theta_true)))
     return peak
+
+
+def pattern_events(pattern, times, values, arm_joints, mode: str = "stuck") -> list:
+    """Failure events of one pattern (0-based arm-major indices), one time and value each."""
+    cuts = np.cumsum((0,) + tuple(arm_joints))
+    out = []
+    for j, t, v in zip(pattern, times, values):
+        arm = int(np.searchsorted(cuts, j, side="right"))
+        out.append(CoopFailure(arm, int(j - cuts[arm - 1] + 1), int(j), float(t), mode,
+                               None if mode != "stuck" else float(v)))
+    return sorted(out, key=lambda e: e.time)
+
+
+_PREPARED: dict = {}
+
+
+def prepared(sc: CoopScenario, impl: Optional[str] = None, package_dir=None):
+    """``(setup, controller)`` for ``sc`` without failures, built once per process.
+
+    Building the controller selects its patterns and computes its default gains along the
+    reference (seconds); campaign runs share one and :meth:`reset` it before each run.
+    """
+    key = repr((replace(sc, failures_spec=[], raw={}), impl, package_dir))
+    if key not in _PREPARED:
+        setup = build_coop(replace(sc, failures_spec=[]), events=[], impl=impl,
+                           package_dir=package_dir)
+        _PREPARED[key] = (setup, setup.adaptive())
+    return _PREPARED[key]
+
+
+def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck",
+                impl: Optional[str] = None, package_dir=None) -> dict:
+    """One campaign run: the scenario with the failures of ``pattern`` instead of its own.
+
+    Returns the adaptive run's :func:`coop_metrics` (no figures, no comparison run); the
+    patterns a campaign should draw from are ``prepared(sc)[1].patterns``. The controller of
+    :func:`prepared` is reset and reused.
+    """
+    setup, ctrl = prepared(sc, impl, package_dir)
+    setup = replace(setup, events=pattern_events(pattern, times, values,
+                                                 setup.system.arm_joints, mode))
+    ctrl.reset()
+    res = simulate_coop(setup, ctrl, "adaptive", lyapunov=False)
+    mc = sc.metrics
+    return coop_metrics(res, float(mc.get("threshold", 1e-3)),
+                        float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
 
 
 @dataclass(frozen=True)
@@ -95,7 +148,6 @@ class CoopContext:
 
 
 def _prepared(ctx: CoopContext, packages: dict):
-    from ..cooperative import prepared
     pdir = packages.get(ctx.package) if ctx.package else None
     return prepared(ctx.scenario, ctx.impl, pdir)
 
@@ -108,8 +160,6 @@ def prepare(ctx: CoopContext, packages: dict) -> None:
 
 def draw_failures(ctx: CoopContext, spec) -> list:
     """The run's failures as plain dicts (arm, joint, actuator, time, mode, value), by time."""
-    from ..cooperative import pattern_events
-
     rng = np.random.default_rng(spec.seed)
     mode = str(rng.choice(list(ctx.modes)))
     times = [float(rng.uniform(*ctx.t_range)) for _ in spec.pattern]
@@ -125,8 +175,6 @@ def run_failures(ctx: CoopContext, spec, failures: list, packages: dict) -> dict
     ``failed_coordinates`` is empty: an actuator's failure does not belong to one object
     coordinate.
     """
-    from ..cooperative import run_pattern
-
     sc = ctx.scenario
     pattern = [f["actuator"] - 1 for f in failures]
     modes = {f["mode"] for f in failures}
@@ -182,16 +230,13 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
         Overrides the scenario's ``implementation``.
     package_dir : path-like, optional
         The system's generated package (default: found or generated by
-        :func:`simulate.coop_package.system_package`); shipped to the workers.
+        :func:`simulate.system.package.system_package`); shipped to the workers.
 
     Raises
     ------
     ScenarioError
         Bad options or a pattern the controller does not carry.
     """
-    from ..cooperative import build_coop
-    from .shipping import Package
-
     if duration is not None:
         sc = replace(sc, duration=float(duration))
     sc = replace(sc, failures_spec=[])

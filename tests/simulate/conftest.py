@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simulate.plant import Plant
+from simulate.arm.plant import Plant
 from simulate.trajectories import SumOfSines
 
 from . import standin

@@ -64,7 +64,7 @@ def forward_dynamics(q, qd, tau, theta=THETA):
 
 
 class TwoLink:
-    """:class:`simulate.plant.Dynamics` with given true parameters."""
+    """:class:`simulate.arm.plant.Dynamics` with given true parameters."""
 
     n = 2
 

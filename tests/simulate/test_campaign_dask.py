@@ -15,7 +15,7 @@ import yaml
 
 from simulate.campaign import concurrent_campaign, run_campaign
 from simulate.cli import main
-from simulate.scenario import default_scenario_path, load_scenario
+from simulate.arm.scenario import default_scenario_path, load_scenario
 
 from . import campaign_toy
 

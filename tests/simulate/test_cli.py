@@ -10,7 +10,7 @@ import yaml
 
 from simulate.cli import main
 from simulate.errors import ScenarioError
-from simulate.scenario import default_scenario_path, load_scenario, scenario_from_dict
+from simulate.arm.scenario import default_scenario_path, load_scenario, scenario_from_dict
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 

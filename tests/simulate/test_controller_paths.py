@@ -18,8 +18,8 @@ from simulate import fastloop
 from simulate.campaign.concurrent import (concurrent_campaign, draw_failures,
                                           infeasible_joints, run_pattern, run_setup)
 from simulate.controllers import NumpyConcurrentController, controller_settings
-from simulate.runner import build
-from simulate.scenario import default_scenario_path, load_scenario
+from simulate.arm.run import build
+from simulate.arm.scenario import default_scenario_path, load_scenario
 from simulate.sweep import default_controller
 
 pytestmark = pytest.mark.skipif(not fastloop.c_available(), reason="no C compiler")
@@ -54,15 +54,15 @@ def test_run_campaign_sweep_and_c_loop_build_one_controller(scenario, noisy, whi
     sc = scenario if which == "default" else noisy
     setup = build(sc)
     run_gen = setup.adaptive("generated")
-    run_np = setup.adaptive("numpy")
+    run_np = setup.adaptive("oracle")
     assert isinstance(run_np, NumpyConcurrentController)
     assert not isinstance(run_gen, NumpyConcurrentController)
     want = controller_settings(run_gen)
     # the rule, not the law's neutral values
     assert np.all(want["lam"] != 5.0) and np.all(np.isfinite(want["u_max"]))
     assert want["step_limit"] < np.inf and want["sigma"] > 0 and want["vd_delay"] > 0
-    _same(want, controller_settings(run_np), "simulate run: generated vs numpy")
-    for impl in ("generated", "numpy"):
+    _same(want, controller_settings(run_np), "simulate run: generated vs oracle")
+    for impl in ("generated", "oracle"):
         camp, ctrl = _campaign_controller(sc, impl)
         assert camp.definition["controller_impl"] == impl
         _same(want, controller_settings(ctrl), f"campaign ({impl})")
@@ -119,9 +119,10 @@ def test_feasibility_rule():
 
 
 def test_coop_run_and_campaign_build_one_controller():
-    from simulate.coop_scenario import load_coop_scenario
-    from simulate.cooperative import build_coop, controller_summary, default_coop_scenario_path
-    from simulate.cooperative import prepared
+    from simulate.system.scenario import load_coop_scenario
+    from simulate.campaign.cooperative import prepared
+    from simulate.system.scenario import default_coop_scenario_path
+    from simulate.system.setup import build_coop, controller_summary
 
     sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
     run = build_coop(replace(sc, failures_spec=[]), events=[]).adaptive()

@@ -5,7 +5,7 @@ import pytest
 
 from simulate.controllers import FixedController, NumpyConcurrentController, gain_matrix
 from simulate.failures import FailureEvent
-from simulate.integrate import simulate
+from simulate.arm.loop import simulate
 
 from . import standin
 from .conftest import GAINS2, final_max
@@ -131,8 +131,8 @@ def test_adaptive_compensates_lock_and_float(plant2, traj2, mode):
 
 def test_on_the_generated_planar3():
     """The default planar3 scenario with the committed generated package."""
-    from simulate.runner import build, run_once
-    from simulate.scenario import default_scenario_path, load_scenario
+    from simulate.arm.run import build, run_once
+    from simulate.arm.scenario import default_scenario_path, load_scenario
 
     sc = load_scenario(default_scenario_path("planar3"))
     setup = build(sc)
@@ -146,15 +146,15 @@ def test_generated_controller_matches_the_numpy_reference():
     """Same closed loop (planar3, two failures) with both implementations, 1 s at 1 kHz."""
     from dataclasses import replace
 
-    from simulate.runner import build, run_once
-    from simulate.scenario import default_scenario_path, load_scenario
+    from simulate.arm.run import build, run_once
+    from simulate.arm.scenario import default_scenario_path, load_scenario
 
     sc = replace(load_scenario(default_scenario_path("planar3")), duration=1.0,
                  failures_spec=[{"joint": 1, "actuator": 1, "time": 0.3, "value": 20.0},
                                 {"joint": 3, "actuator": 2, "time": 0.6, "mode": "lock"}])
     setup = build(sc)
     gen = setup.adaptive("generated")
-    a = run_once(setup, setup.adaptive("numpy"))
+    a = run_once(setup, setup.adaptive("oracle"))
     b = run_once(setup, gen)
     assert np.allclose(a.u_cmd, b.u_cmd, rtol=1e-9, atol=1e-8)
     assert np.allclose(a.theta_hat_final, b.theta_hat_final, rtol=1e-9, atol=1e-12)

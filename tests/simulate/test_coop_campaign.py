@@ -10,8 +10,8 @@ from simulate.campaign import run_campaign
 from simulate.campaign.cooperative import coop_pattern_label, cooperative_campaign
 from simulate.campaign.spec import run_seed
 from simulate.cli import main
-from simulate.coop_scenario import load_coop_scenario
-from simulate.cooperative import default_coop_scenario_path
+from simulate.system.scenario import load_coop_scenario
+from simulate.system.scenario import default_coop_scenario_path
 
 PATTERNS = [(1,), (0, 5)]      # arm 1 joint 2; arm 1 joint 1 with arm 2 joint 3
 

@@ -1,11 +1,11 @@
-"""Where a cooperative run's generated package comes from (simulate/coop_package.py)."""
+"""Where a cooperative run's generated package comes from (simulate/system/package.py)."""
 
 from pathlib import Path
 
 import pytest
 
 from derive.system import load_system
-from simulate import coop_package
+from simulate.system import package as coop_package
 from simulate.robots import GENERATED_DIR
 
 ROBOTS = Path(__file__).resolve().parents[2] / "robots"

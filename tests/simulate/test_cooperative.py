@@ -10,9 +10,11 @@ from derive.system import load_system
 from reference import cooperative as coop
 from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
 from simulate.cli import main
-from simulate.coop_scenario import coop_scenario_from_dict, load_coop_scenario
-from simulate.cooperative import (build_coop, coop_metrics, default_coop_scenario_path,
-                                  simulate_coop)
+from simulate.system.scenario import coop_scenario_from_dict, load_coop_scenario
+from simulate.system.loop import simulate_coop
+from simulate.system.metrics import coop_metrics
+from simulate.system.scenario import default_coop_scenario_path
+from simulate.system.setup import build_coop
 from simulate.errors import ScenarioError
 
 
@@ -129,7 +131,7 @@ def test_converges_with_three_failures_on_the_closed_chain():
 
 
 def test_pattern_events_map_indices_to_arms_and_joints():
-    from simulate.cooperative import pattern_events
+    from simulate.campaign.cooperative import pattern_events
     evs = pattern_events((0, 3, 5), (2.0, 1.0, 3.0), (1.0, -2.0, 0.5), (3, 3))
     assert [(e.arm, e.joint, e.index, e.time, e.value) for e in evs] == [
         (2, 1, 3, 1.0, -2.0), (1, 1, 0, 2.0, 1.0), (2, 3, 5, 3.0, 0.5)]
@@ -162,7 +164,7 @@ def test_oracle_on_the_generated_model_functions(tmp_path, model):
 
 
 def test_measurement_noise_reaches_the_controller():
-    from simulate.cooperative import coop_measurement
+    from simulate.system.loop import coop_measurement
     from simulate.noise import MeasurementNoise
     meas = coop_measurement(MeasurementNoise(1e-4, 1e-2, 1e-2, 4))
     xc, xcd, q = np.zeros(3), np.ones(3), np.full(6, 0.123)
@@ -245,8 +247,8 @@ def test_generated_and_oracle_controllers_run_alike():
 def test_task_space_plant_keeps_the_grasps_closed():
     """The task-space plant integrates q with q̇ = E ẋ_c and re-solves it from x_c every
     `reproject` ticks: between projections q stays on the closure (IK of x_c) to 1e-9 rad."""
-    from simulate.coop_plant import TaskSpacePlant
-    from simulate.integrate import rk4_step
+    from simulate.system.plant import TaskSpacePlant
+    from simulate.loop import rk4_step
     s = load_system("dual_planar3")
     model = ReferenceSystemModel(s)
     plant = TaskSpacePlant(s, s.theta, model, reproject=1000)
@@ -290,7 +292,7 @@ def _leak_run(theta_leak, duration=40.0, window=10.0):
     """dual_planar3 on the task-space plant, started on the reference, noise 1e-4 / 1e-2, one
     stuck actuator; the largest |θ̂ − θ̂(0)| per window."""
     from simulate.campaign.cooperative import coop_peak_torque
-    from simulate.cooperative import pattern_events
+    from simulate.campaign.cooperative import pattern_events
     from simulate.noise import MeasurementNoise
     sc = load_coop_scenario(default_coop_scenario_path("dual_planar3", "campaign"))
     sc = replace(sc, duration=duration, controller={**sc.controller, "theta_leak": theta_leak},

@@ -5,8 +5,8 @@ import pytest
 
 from simulate.errors import ScenarioError
 from simulate.failures import FailureEvent, FailureInjector, actuator_index, parse_failures
-from simulate.integrate import simulate
-from simulate.plant import Plant
+from simulate.arm.loop import simulate
+from simulate.arm.plant import Plant
 
 
 class DoubleIntegrator:

@@ -1,4 +1,4 @@
-"""The closed loop in C (simulate/fastloop.py) against simulate.integrate.simulate.
+"""The closed loop in C (simulate/fastloop.py) against simulate.arm.loop.simulate.
 
 planar3 (generated/planar3), its generated controller with the simulator's default options,
 failures of every mode (one inside a sub-step, one at t = 0), measurement noise with encoder
@@ -12,9 +12,9 @@ import pytest
 
 from simulate import fastloop
 from simulate.failures import FailureEvent
-from simulate.integrate import simulate
+from simulate.arm.loop import simulate
 from simulate.noise import MeasurementNoise
-from simulate.plant import Plant
+from simulate.arm.plant import Plant
 from simulate.robots import load_generated, load_robot
 from simulate.sweep import default_controller, long_run, random_reference, sweep
 from simulate.trajectories import SumOfSines

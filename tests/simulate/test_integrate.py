@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simulate.integrate import integrate_fixed, rk4_step
+from simulate.loop import integrate_fixed, rk4_step
 
 
 def oscillator(t, x):

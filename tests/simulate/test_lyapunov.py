@@ -6,7 +6,7 @@ import pytest
 
 from simulate.controllers import NumpyConcurrentController, gain_matrix
 from simulate.failures import FailureEvent
-from simulate.integrate import simulate
+from simulate.arm.loop import simulate
 from simulate.lyapunov import ideal_estimates
 
 from . import standin

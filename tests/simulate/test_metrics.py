@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from simulate.failures import FailureEvent
-from simulate.integrate import SimResult
+from simulate.arm.loop import SimResult
 from simulate.metrics import compute_metrics, reconvergence_delay, segment_bounds
 
 

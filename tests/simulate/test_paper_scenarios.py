@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 
 from simulate.robots import load_robot
-from simulate.runner import build, run_once
-from simulate.scenario import default_scenario_path, load_scenario
+from simulate.arm.run import build, run_once
+from simulate.arm.scenario import default_scenario_path, load_scenario
 
 from .conftest import final_max
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from simulate.plant import (Plant, RegressorDynamics, mass_matrix_from_forward,
+from simulate.arm.plant import (Plant, RegressorDynamics, mass_matrix_from_forward,
                             numeric_regressor)
 
 from . import standin

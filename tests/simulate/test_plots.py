@@ -5,7 +5,7 @@ from dataclasses import replace
 import numpy as np
 
 from simulate.failures import FailureEvent
-from simulate.plots import plot_all
+from simulate.arm.plots import plot_all
 
 from .test_metrics import synthetic
 

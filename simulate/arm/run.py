@@ -1,12 +1,11 @@
 """Run a scenario end to end: build plant and controllers, simulate, write metrics and figures.
 
 Outputs in the run directory: ``metrics.json`` (adaptive run, fixed run when compared, setup and
-run times) and the PNG figures of :func:`simulate.plots.plot_all`.
+run times) and the PNG figures of :func:`simulate.arm.plots.plot_all`.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import time
 from dataclasses import dataclass
@@ -14,16 +13,16 @@ from typing import Optional
 
 import numpy as np
 
-from .controllers import (FixedController, NumpyConcurrentController,
+from ..controllers import (FixedController, NumpyConcurrentController,
                           concurrent_controller)
-from .errors import ScenarioError
-from .gains import scenario_options
-from .integrate import SimResult, simulate
-from .metrics import compute_metrics, to_jsonable
+from ..errors import ScenarioError
+from ..gains import scenario_options
+from ..metrics import compute_metrics, to_jsonable, write_metrics
+from ..robots import RobotModel, load_generated, load_robot
+from ..trajectories import make_trajectory
+from .loop import SimResult, simulate
 from .plant import Plant
-from .robots import RobotModel, load_generated, load_robot
 from .scenario import Scenario, resolve_parameters
-from .trajectories import make_trajectory
 
 __all__ = ["RunSetup", "build", "run_once", "run_scenario", "summary_table",
            "DEFAULT_THRESHOLD"]
@@ -67,7 +66,7 @@ class RunSetup:
 
         Parameters
         ----------
-        impl : {"auto", "numpy", "generated"}
+        impl : {"auto", "oracle", "generated"}
             :class:`NumpyConcurrentController` (the reference) or the generated package's
             ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only); ``"auto"`` takes
             the generated one when the package exists and the options fit it.
@@ -83,7 +82,7 @@ class RunSetup:
                 return concurrent_controller("generated", self.robot, self.theta0, sc.dt,
                                              self.options, package)
             except (LookupError, ValueError):
-                impl = "numpy"
+                impl = "oracle"
         try:
             return concurrent_controller(impl, self.robot, self.theta0, sc.dt, self.options,
                                          package)
@@ -100,15 +99,6 @@ class RunSetup:
         c = self.options
         kw = {k: c[k] for k in ("lam", "K", "u_max") if c.get(k) is not None}
         return FixedController(self.robot.regressor, self.robot.actuators, self.theta0, **kw)
-
-
-def write_metrics(doc: dict, out_dir: str) -> str:
-    """Write ``doc`` (JSON-able) as ``out_dir/metrics.json``, sorted keys; return the path."""
-    path = os.path.join(out_dir, "metrics.json")
-    with open(path, "w") as fh:
-        json.dump(doc, fh, indent=2, sort_keys=True)
-        fh.write("\n")
-    return path
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:
@@ -169,7 +159,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
         Write the PNG figures.
     robot : RobotModel, optional
         Pre-loaded robot (else loaded from the scenario's backends).
-    impl : {"auto", "numpy", "generated"}
+    impl : {"auto", "oracle", "generated"}
         Adaptive controller implementation, see :meth:`RunSetup.adaptive`.
 
     Returns
@@ -199,7 +189,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
            "backends": {"plant": setup.robot.plant_backend,
                         "regressor": setup.robot.regressor_backend},
            "controller": setup.gains,
-           "controller_impl": ("numpy" if isinstance(ctrl, NumpyConcurrentController)
+           "controller_impl": ("oracle" if isinstance(ctrl, NumpyConcurrentController)
                                else "generated"),
            "duration_s": sc.duration, "dt_s": sc.dt,
            "substeps": sc.substeps,

@@ -1,6 +1,6 @@
 """``make noise-coop``: the cooperative controller under measurement noise, defaults, options off.
 
-``python -m benchmarks.coop_noise [--system S ...] [--duration S] [--window S] [--levels Q ...]
+``python -m benchmarks.cooperative_noise [--system S ...] [--duration S] [--window S] [--levels Q ...]
 [--plant P] [--controller C] [--options O ...] [--jobs J] [--json FILE]``: every shipped
 cooperating system (``--system``, default both): dual_planar3 from
 ``simulate/scenarios/dual_planar3_campaign.yaml``, dual_puma560 from its default scenario (its
@@ -53,10 +53,12 @@ def noisy_run(duration: float, window: float, q: float, qd: float, options: str,
               plant: str = "task_space", seed: int = 1, system: str = "dual_planar3",
               impl: str = "generated") -> dict:
     """One run; ``{"options", "noise", "windows", "finite", "wall_s", "sigma", ...}``
-    (windows of :func:`simulate.cooperative.simulate_coop`)."""
+    (windows of :func:`simulate.system.loop.simulate_coop`)."""
     from simulate.campaign.cooperative import coop_peak_torque
-    from simulate.coop_scenario import load_coop_scenario
-    from simulate.cooperative import build_coop, pattern_events, simulate_coop
+    from simulate.system.scenario import load_coop_scenario
+    from simulate.campaign.cooperative import pattern_events
+    from simulate.system.loop import simulate_coop
+    from simulate.system.setup import build_coop
     from simulate.noise import MeasurementNoise
 
     sc = load_coop_scenario(SCENARIOS[system])
@@ -100,7 +102,7 @@ def table(runs) -> str:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="python -m benchmarks.coop_noise")
+    p = argparse.ArgumentParser(prog="python -m benchmarks.cooperative_noise")
     p.add_argument("--system", nargs="+", default=tuple(SCENARIOS), choices=tuple(SCENARIOS),
                    help="cooperating systems [all shipped]")
     p.add_argument("--duration", type=float, default=60.0, help="simulated seconds [60]")

@@ -1,6 +1,6 @@
 """Cooperative controller: step cost and state size against ``max_failures`` (numpy oracle).
 
-``python -m benchmarks.coop_controller_bench [--systems dual_planar3 dual_puma560]``. Prints, per
+``python -m benchmarks.cooperative_controller_bench [--systems dual_planar3 dual_puma560]``. Prints, per
 system and bound, the number of patterns, the state size ``nm N (p + nm + n_c)``, the cost of one
 ``step`` of :class:`reference.cooperative_controller.NumpyCooperativeController` with the model
 functions evaluated outside (precomputed ``E`` and ``Y_x``: the controller's own arithmetic) and
@@ -16,6 +16,8 @@ import numpy as np
 
 from derive.system import load_system
 from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
+
+from .table import print_table
 
 
 class _Frozen:
@@ -66,16 +68,15 @@ def bench(system_name: str, bounds, reps: int = 200) -> list:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks.coop_controller_bench")
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.cooperative_controller_bench")
     ap.add_argument("--systems", nargs="*", default=["dual_planar3", "dual_puma560"])
     args = ap.parse_args(argv)
     bounds = {"dual_planar3": (1, 2, 3), "dual_puma560": (1, 2)}
-    from .__main__ import _table
     rows = []
     for name in args.systems:
         rows += bench(name, bounds.get(name, (1, 2)))
     print("== Cooperative controller (numpy oracle), CPU us per step")
-    _table(rows, ["system", "max_failures", "patterns", "state", "step (E, Y given)",
+    print_table(rows, ["system", "max_failures", "patterns", "state", "step (E, Y given)",
                   "step (with model)"])
     return 0
 

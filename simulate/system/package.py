@@ -24,12 +24,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .campaign.shipping import package_cache_root
-from .robots import GENERATED_DIR
+from ..campaign.shipping import package_cache_root
+from ..robots import GENERATED_DIR
 
 __all__ = ["system_package", "load_package", "package_key", "cached_package_dir"]
 
-_ROOT = Path(__file__).resolve().parents[1]
+_ROOT = Path(__file__).resolve().parents[2]
 #: Source trees and files whose content enters the cache key.
 _SOURCES = ("derive", "codegen", "reference/patterns.py", "reference/cooperative_gains.py")
 _LOADED: dict = {}

@@ -1,6 +1,6 @@
 """Generated cooperative controller: C step cost and state size against ``max_failures``.
 
-``python -m benchmarks.coop_c_bench [--systems dual_planar3 dual_puma560] [--quick]``. For each
+``python -m benchmarks.cooperative_c_bench [--systems dual_planar3 dual_puma560] [--quick]``. For each
 system: generate its package into a scratch directory (compiled, to choose the patterns at the
 nominal pose with the package's own ``E`` and ``ik``), write a C harness that initialises
 ``<system>_cooperative_state`` with the patterns of each bound and times
@@ -25,6 +25,8 @@ import codegen
 from codegen import build
 from codegen.pipeline import c_sources, generate
 from codegen.controllers import controller_spec
+
+from .table import print_table
 
 __all__ = ["bench_coop_c", "TARGETS_US"]
 
@@ -159,7 +161,7 @@ def bench_coop_c(system: str, bounds=(1, 2, 3), quick: bool = False) -> list:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m benchmarks.coop_c_bench")
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.cooperative_c_bench")
     ap.add_argument("--systems", nargs="*", default=list(BOUNDS))
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args(argv)
@@ -169,14 +171,13 @@ def main(argv=None) -> int:
 
 def report(systems=tuple(BOUNDS), quick: bool = False) -> None:
     """Print the table (see the module docstring)."""
-    from .__main__ import _table
 
     rows = []
     for name in systems:
         rows += bench_coop_c(name, BOUNDS.get(name, (1, 2)), quick)
     print("== Generated cooperative controller in C, us per step (best of 5, -O3); the model")
     print("   functions E and task_base_regressor it evaluates, alone, for comparison\n")
-    _table(rows, ["system", "max_failures", "patterns", "p", "state", "step",
+    print_table(rows, ["system", "max_failures", "patterns", "p", "state", "step",
                   "step -march=native", "E + Y_b", "target"])
 
 

@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .metrics import actuator_labels  # noqa: E402
+from ..metrics import actuator_labels  # noqa: E402
 
 __all__ = ["plot_tracking", "plot_torques", "plot_estimates", "plot_lyapunov",
            "plot_comparison", "plot_all"]

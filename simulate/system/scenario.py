@@ -28,7 +28,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
 
 ``implementation``: ``generated`` runs the system's generated ``CooperativeController`` (compiled
 C; the package is ``generated/<system>`` or generated once into a cache, see
-:mod:`simulate.coop_package`); ``oracle`` runs the numpy reference controller
+:mod:`simulate.system.package`); ``oracle`` runs the numpy reference controller
 ``reference.cooperative_controller.NumpyCooperativeController`` on the numpy model functions,
 for comparison. Both take the same ``controller`` keywords.
 
@@ -44,24 +44,28 @@ import os
 from dataclasses import dataclass, field
 from typing import Optional
 
-import numpy as np
-import yaml
+from ..errors import ScenarioError
+from ..failures import check_event_keys, event_timing
+from ..noise import MeasurementNoise
+from ..scenario_fields import (COMMON_KEYS, common_fields, controller_field,
+                               default_scenario_path, header_fields, read_yaml)
+from .plant import PLANTS, CoopFailure
 
-from .coop_plant import PLANTS, CoopFailure
-from .errors import ScenarioError
-from .failures import check_event_keys, event_timing
-from .noise import MeasurementNoise
-from .scenario import (failures_field, header_fields, mapping_field, noise_field,
-                       positive_number)
+__all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict",
+           "parse_coop_failures", "default_coop_scenario_path", "IMPLEMENTATIONS"]
 
-__all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict", "parse_coop_failures"]
+#: Adaptive controller implementations of a cooperative run (scenario ``implementation``).
+IMPLEMENTATIONS = ("generated", "oracle")
 
-_TOP = {"name", "robot", "description", "duration", "control_rate", "substeps", "plant",
-        "controller", "true_parameters", "initial_estimate", "trajectory", "initial_error",
-        "failures", "metrics", "comparison", "noise", "implementation"}
+_TOP = COMMON_KEYS | {"plant", "implementation"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
                "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights",
                "vd_delay", "theta_leak", "K_leak"}
+
+
+def default_coop_scenario_path(system: str, purpose: str = "default") -> str:
+    """``simulate/scenarios/<system>_<purpose>.yaml``; a campaign falls back to ``_default``."""
+    return default_scenario_path(system, purpose)
 
 
 @dataclass
@@ -130,54 +134,23 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     plant = doc.get("plant", "closed_chain")
     if plant not in PLANTS:
         raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
-    ctrl = mapping_field(doc, "controller", source)
-    bad = set(ctrl) - _CONTROLLER
-    if bad:
-        raise ScenarioError(source, f"controller.{sorted(bad)[0]}",
-                            f"unknown controller option(s) {sorted(bad)}")
-    for key in ("lam", "K", "Gamma", "Gamma_rho", "gamma", "cond_max", "K_max"):
-        if ctrl.get(key) is not None:
-            try:
-                arr = np.asarray(ctrl[key], dtype=float)
-            except (TypeError, ValueError):
-                raise ScenarioError(source, f"controller.{key}", f"{ctrl[key]!r} is not numeric")
-            if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
-                raise ScenarioError(source, f"controller.{key}", "must be finite and positive")
+    ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "Gamma_rho",
+                                                      "gamma", "cond_max", "K_max"),
+                            skip_null=True)
     mf = ctrl.get("max_failures")
     if mf is not None and (not isinstance(mf, int) or mf < 0):
         raise ScenarioError(source, "controller.max_failures", f"{mf!r} must be an integer >= 0")
-    metrics = mapping_field(doc, "metrics", source)
-    for key in metrics:
-        if key not in ("threshold", "final_window", "target"):
-            raise ScenarioError(source, f"metrics.{key}", "unknown metrics option")
-        positive_number(metrics, key, None, source, "metrics.")
-    failures = failures_field(doc, source)
+    common = common_fields(doc, source)
     impl = doc.get("implementation", "generated")
-    if impl not in ("generated", "oracle"):
+    if impl not in IMPLEMENTATIONS:
         raise ScenarioError(source, "implementation",
-                            f"{impl!r} is not one of ('generated', 'oracle')")
-    ie = doc.get("initial_error")
-    noise = noise_field(doc, source)
-    return CoopScenario(name=str(name), robot=robot, source=source,
-                        duration=positive_number(doc, "duration", 10.0, source), dt=1.0 / rate,
-                        substeps=sub, plant=plant, controller=ctrl,
-                        true_parameters=mapping_field(doc, "true_parameters", source),
-                        initial_estimate=mapping_field(doc, "initial_estimate", source),
-                        trajectory=mapping_field(doc, "trajectory", source),
-                        initial_error=None if ie is None else list(np.atleast_1d(ie)),
-                        failures_spec=failures, metrics=metrics,
-                        comparison=bool(doc.get("comparison", True)), base_dir=base_dir,
-                        raw=dict(doc), noise=noise, implementation=impl)
+                            f"{impl!r} is not one of {IMPLEMENTATIONS}")
+    return CoopScenario(name=str(name), robot=robot, source=source, dt=1.0 / rate,
+                        substeps=sub, plant=plant, controller=ctrl, base_dir=base_dir,
+                        raw=dict(doc), implementation=impl, **common)
 
 
 def load_coop_scenario(path: str) -> CoopScenario:
     """Read and check a cooperative scenario YAML file."""
-    try:
-        with open(path) as fh:
-            doc = yaml.safe_load(fh)
-    except OSError as exc:
-        raise ScenarioError(path, "", f"cannot read the file ({exc.strerror})")
-    except yaml.YAMLError as exc:
-        raise ScenarioError(path, "", f"invalid YAML: {exc}")
-    return coop_scenario_from_dict(doc, source=path,
+    return coop_scenario_from_dict(read_yaml(path), source=path,
                                    base_dir=os.path.dirname(os.path.abspath(path)))

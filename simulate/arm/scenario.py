@@ -1,0 +1,138 @@
+"""Scenario files: what to simulate, read from YAML and checked field by field.
+
+Schema (every key but ``robot`` optional; defaults in brackets)::
+
+    name: planar3_default        # [file stem] output folder name
+    robot: planar3
+    duration: 15.0               # s [10]
+    control_rate: 1000           # Hz [1000]
+    substeps: 4                  # RK4 steps per control period [4]
+    controller:                  # gains and options (docs/algorithms.md); a key left out
+                                 # takes the robot's default (docs/controller_defaults.md),
+                                 # an explicit null switches an option off
+      lam: 20                    # 1/s, scalar or one per joint
+      K: 100                     # scalar or one per actuator (joint-major)
+      Gamma: 300                 # scalar, per parameter (p), or one per actuator
+      gamma: 3000                # scalar or one per actuator
+      theta_bounds: null         # [lo, hi] projection box (scalars or per parameter)
+      p_bounds: null             # [lo, hi], independent of theta_bounds
+      sigma: 0.0
+      deadzone: 0.0              # rad/s on r
+      u_max: null                # N m, torque saturation, scalar or one per actuator
+      step_limit: 0.4            # cap of the sampled update's step ratio (null: off)
+      vd_delay: 1.0              # last step's velocity error in vd (0 or null: off)
+    noise:                       # measurement noise, see simulate.noise [none]
+      q: 1.0e-5                  # rad, standard deviation on q
+      qd: 1.0e-3                 # rad/s, on q_dot
+      quantum: 0.0               # rad, encoder resolution (0: none)
+      seed: 0
+    true_parameters:             # the plant's theta [nominal]
+      scale: 1.0                 # theta_true = scale * nominal, or
+      values: [...]              # explicit vector (p)
+    initial_estimate:            # the controller's theta0
+      scale: 0.7                 # theta0 = scale * theta_true, or
+      random: 0.3                # theta0 = theta_true * (1 + U(-0.3, 0.3)) ...
+      seed: 1                    # ... with this seed
+    trajectory: {type: sines, offsets, amplitudes, frequencies, phases} | {type: csv, file}
+    initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]
+    failures:                    # see simulate.failures.parse_failures
+      - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 8.0}
+    metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
+    comparison: true             # also run the FixedController [true]
+    backends: {plant: auto, regressor: auto}   # see simulate.robots
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Optional
+
+from ..errors import ScenarioError
+from ..failures import parse_failures
+from ..noise import MeasurementNoise
+from ..scenario_fields import (COMMON_KEYS, common_fields, controller_field,
+                               default_scenario_path, header_fields, mapping_field, read_yaml,
+                               resolve_parameters)
+
+__all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_path",
+           "resolve_parameters"]
+
+_TOP = COMMON_KEYS | {"backends"}
+_CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
+               "u_max", "step_limit", "vd_delay"}
+
+
+@dataclass
+class Scenario:
+    """A checked scenario.
+
+    Attributes
+    ----------
+    name, robot, source : str
+    duration, dt : float
+        s.
+    substeps : int
+    controller : dict
+        Keyword arguments for the controller (gains as given).
+    true_parameters, initial_estimate, trajectory, metrics, backends : dict
+    initial_error : list or None
+    failures_spec : list
+        Raw failure entries; :meth:`failures` checks them against the robot.
+    comparison : bool
+    noise : MeasurementNoise or None
+        What the controller reads (``None``: the true state).
+    base_dir : str
+        Directory of the scenario file (relative CSV paths).
+    """
+
+    name: str
+    robot: str
+    source: str
+    duration: float
+    dt: float
+    substeps: int
+    controller: dict
+    true_parameters: dict
+    initial_estimate: dict
+    trajectory: dict
+    initial_error: Optional[list]
+    failures_spec: list
+    metrics: dict
+    comparison: bool
+    backends: dict
+    noise: Optional[MeasurementNoise] = None
+    base_dir: str = "."
+
+    def failures(self, actuators) -> list:
+        """Failure events checked against the robot's ``(m_1, ..., m_n)``."""
+        return parse_failures(self.failures_spec, actuators, self.source, "failures")
+
+
+def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Scenario:
+    """Check a scenario mapping and return a :class:`Scenario`.
+
+    Raises
+    ------
+    ScenarioError
+        Naming ``source`` and the offending field.
+    """
+    robot, name, rate, sub = header_fields(doc, source, _TOP)
+    # a Gamma matrix may have zero or negative off-diagonal entries
+    ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "gamma"),
+                            matrix_ok=("Gamma",))
+    common = common_fields(doc, source)
+    backends = mapping_field(doc, "backends", source)
+    from ..robots import BACKENDS
+    for key, val in backends.items():
+        if key not in ("plant", "regressor") or val not in BACKENDS:
+            raise ScenarioError(source, f"backends.{key}",
+                                f"{val!r}: expected plant/regressor in {BACKENDS}")
+    return Scenario(name=str(name), robot=robot, source=source, dt=1.0 / rate, substeps=sub,
+                    controller=ctrl, backends=backends, base_dir=base_dir, **common)
+
+
+def load_scenario(path: str) -> Scenario:
+    """Read and check a single-arm scenario YAML file."""
+    return scenario_from_dict(read_yaml(path), source=path,
+                              base_dir=os.path.dirname(os.path.abspath(path)))
