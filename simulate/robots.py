@@ -92,6 +92,23 @@ def _generated(name: str):
     return mod if mod is not None and all(hasattr(mod, a) for a in needed) else None
 
 
+class _SymbolicModel:
+    """The symbolic :class:`derive.model.Model` of a description, built on first use only.
+
+    A run on the generated (or reference) backends never builds it; the ``model`` backend
+    does, when it first evaluates a program.
+    """
+
+    def __init__(self, desc):
+        self.desc, self._model = desc, None
+
+    def program(self, name: str):
+        if self._model is None:
+            from derive.model import Model
+            self._model = Model(self.desc)
+        return self._model.program(name)
+
+
 class _Lazy:
     """Compile a derive program on first use (derivation takes seconds)."""
 
@@ -166,9 +183,8 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto",
         if gen is None:
             raise LookupError(f"robot {name!r}: no generated package and no description "
                               f"({exc})") from exc
-    if desc is not None:
-        from derive.model import Model
-        derive_model = Model(desc)
+    if desc is not None:   # the sympy Model itself only when the `model` backend evaluates
+        derive_model = _SymbolicModel(desc)
     if regressor == "auto":
         regressor = "generated" if gen is not None else "model"
     if plant == "auto":

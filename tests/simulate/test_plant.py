@@ -40,15 +40,17 @@ def test_regressor_dynamics_and_numeric_regressor():
 
 
 def test_planar3_backends_agree():
-    """Regressor of the symbolic model against the numeric reference plant (if present)."""
+    """Regressor, forward dynamics and mass matrix of the symbolic model against the numeric
+    reference plant, on the shipped planar3 (its description must load: a loader failure is an
+    error here, not a skip)."""
 
     from simulate.robots import load_robot
 
-    try:
-        ref = load_robot("planar3", plant="reference", regressor="reference")
-        mod = load_robot("planar3", plant="model", regressor="model")
-    except LookupError:
-        pytest.skip("planar3 description not available")
+    ref = load_robot("planar3", plant="reference", regressor="reference")
+    mod = load_robot("planar3", plant="model", regressor="model")
+    assert (ref.plant_backend, ref.regressor_backend) == ("reference", "reference")
+    assert (mod.plant_backend, mod.regressor_backend) == ("model", "model")
+    assert ref.n == 3 and ref.theta_nominal.size > 0
     th = ref.theta_nominal * (1 + 0.2 * RNG.uniform(-1, 1, ref.theta_nominal.size))
     pr, pm = ref.make_dynamics(th), mod.make_dynamics(th)
     for _ in range(3):
