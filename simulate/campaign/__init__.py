@@ -1,13 +1,18 @@
-"""Failure campaigns on Dask, for any controller kind (``docs/campaigns.md``).
+"""Failure campaigns on Dask, for either model kind (``docs/campaigns.md``).
+
+The engine (spec, shipping, store, engine, report) does not know the kind; each kind is one
+module with its patterns, draws and run function.
 
 Modules
 -------
-spec        run specs, per-run seeds, the :class:`Campaign` record (the seam between kinds)
-shipping    generated packages shipped to workers as bytes, checked by digest
-store       the SQLite results store (one row per finished run, crash-safe, resumable)
-engine      Dask execution: worker plugin, one task per run, progress bar
-concurrent  the concurrent controller's patterns, draws and run function
-report      ``report.md``, figures and ``summary.json`` from the store
+spec         run specs, per-run seeds, the :class:`Campaign` record (the seam between kinds)
+shipping     generated packages shipped to workers as bytes, checked by digest
+store        the SQLite results store (one row per finished run, crash-safe, resumable)
+engine       Dask execution: worker plugin, one task per run, progress bar
+report       ``report.md``, figures and ``summary.json`` from the store
+concurrent   kind ``arm``: the concurrent controller's patterns, draws, feasibility rule and
+             run function
+cooperative  kind ``system``: the cooperative controller's patterns, draws and run function
 
 :func:`run_campaign` ties them together: store, client, execution, report.
 """
