@@ -19,6 +19,8 @@ from reference.cooperative_controller import NumpyCooperativeController, Referen
 
 from .table import print_table
 
+__all__ = ["bench", "main"]
+
 
 class _Frozen:
     """The model with ``E`` and ``Y_x`` fixed (isolates the controller's arithmetic)."""

@@ -31,6 +31,8 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import replace
 
+__all__ = ["noisy_run", "table", "main", "SCENARIOS", "OPTIONS"]
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #: Scenario of each system (its trajectory, controller keywords and plant settings).
 SCENARIOS = {"dual_planar3": os.path.join(ROOT, "simulate", "scenarios",

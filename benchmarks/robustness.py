@@ -24,6 +24,8 @@ import tempfile
 from simulate.noise import MeasurementNoise
 from simulate.sweep import format_rows, long_run, summarize, sweep
 
+__all__ = ["run_sweep", "run_noise", "noise_table", "main", "ROBOTS", "NOISE_LEVELS"]
+
 ROBOTS = ("planar3", "puma560", "arm6", "panda", "scara_mdh")
 NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
 #: ``make noise`` option sets: ``(controller options, whether the rule is told the rate
