@@ -30,7 +30,7 @@ from typing import Optional
 
 import numpy as np
 
-__all__ = ["write_metrics", "compute_metrics", "segment_bounds", "reconvergence_delay", "actuator_labels",
+__all__ = ["write_metrics", "metric_settings", "write_run", "compute_metrics", "segment_bounds", "reconvergence_delay", "actuator_labels",
            "to_jsonable"]
 
 
@@ -200,3 +200,36 @@ def write_metrics(doc: dict, out_dir: str) -> str:
         json.dump(doc, fh, indent=2, sort_keys=True)
         fh.write("\n")
     return path
+
+
+def metric_settings(metrics: dict, default_threshold: float = 1e-3) -> tuple:
+    """``(threshold, final_window, target)`` of a scenario's ``metrics`` mapping (the
+    re-convergence threshold and target in rad or m, the final window in s)."""
+    return (float(metrics.get("threshold", default_threshold)),
+            float(metrics.get("final_window", 2.0)),
+            float(metrics.get("target", default_threshold)))
+
+
+def write_run(doc: dict, results: dict, out_dir: str, plot=None) -> dict:
+    """Write a run's ``metrics.json`` (and its figures) into ``out_dir``.
+
+    Parameters
+    ----------
+    doc : dict
+        The metrics document (made JSON-ready here).
+    results : dict
+        The logged runs by label (``"adaptive"``, optionally ``"fixed"``), kept in the result.
+    out_dir : str
+    plot : callable, optional
+        ``plot(out_dir) -> list of paths``, the figures; none when left out.
+
+    Returns
+    -------
+    dict
+        ``doc`` with ``results``, ``files`` (``metrics.json`` first) and ``out_dir``.
+    """
+    os.makedirs(out_dir, exist_ok=True)
+    files = plot(out_dir) if plot is not None else []
+    doc = to_jsonable(doc)
+    files.insert(0, write_metrics(doc, out_dir))
+    return {**doc, "results": results, "files": files, "out_dir": out_dir}

@@ -17,7 +17,7 @@ from ..controllers import (FixedController, NumpyConcurrentController,
                           concurrent_controller)
 from ..errors import ScenarioError
 from ..gains import scenario_options
-from ..metrics import compute_metrics, to_jsonable, write_metrics
+from ..metrics import compute_metrics, metric_settings, write_run
 from ..robots import RobotModel, load_generated, load_robot
 from ..trajectories import make_trajectory
 from .loop import SimResult, simulate
@@ -172,10 +172,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
     t0 = time.perf_counter()
     setup = build(sc, robot)
     t_setup = time.perf_counter() - t0
-    mcfg = sc.metrics
-    thr = float(mcfg.get("threshold", DEFAULT_THRESHOLD))
-    window = float(mcfg.get("final_window", 2.0))
-    target = float(mcfg.get("target", DEFAULT_THRESHOLD))
+    thr, window, target = metric_settings(sc.metrics, DEFAULT_THRESHOLD)
     t1 = time.perf_counter()
     try:
         ctrl = setup.adaptive(impl)
@@ -184,34 +181,37 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
     adaptive = run_once(setup, ctrl, progress, label="adaptive")
     t_adapt = time.perf_counter() - t1
     results = {"adaptive": adaptive}
-    doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
-           "actuators": list(setup.robot.actuators),
-           "backends": {"plant": setup.robot.plant_backend,
-                        "regressor": setup.robot.regressor_backend},
-           "controller": setup.gains,
-           "controller_impl": ("oracle" if isinstance(ctrl, NumpyConcurrentController)
-                               else "generated"),
-           "duration_s": sc.duration, "dt_s": sc.dt,
-           "substeps": sc.substeps,
-           "failures": [e.as_dict() for e in setup.events],
-           "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
-                                               / max(np.linalg.norm(setup.theta_true), 1e-300)),
-           "adaptive": compute_metrics(adaptive, thr, window, target),
-           "runtime_s": {"setup": t_setup, "adaptive": t_adapt}}
+    doc = _document(sc, setup, ctrl)
+    doc.update(adaptive=compute_metrics(adaptive, thr, window, target),
+               runtime_s={"setup": t_setup, "adaptive": t_adapt})
     if sc.comparison:
         t2 = time.perf_counter()
         fixed = run_once(setup, setup.fixed(), progress, label="fixed", lyapunov=False)
         doc["runtime_s"]["fixed"] = time.perf_counter() - t2
         doc["fixed"] = compute_metrics(fixed, thr, window, target)
         results["fixed"] = fixed
-    os.makedirs(out_dir, exist_ok=True)
-    files = []
-    if plots:
+
+    def figures(out):
         from .plots import plot_all
-        files = plot_all(adaptive, out_dir, results.get("fixed"), thr)
-    doc = to_jsonable(doc)
-    files.insert(0, write_metrics(doc, out_dir))
-    return {**doc, "results": results, "files": files, "out_dir": out_dir}
+        return plot_all(adaptive, out, results.get("fixed"), thr)
+    return write_run(doc, results, out_dir, figures if plots else None)
+
+
+def _document(sc: Scenario, setup: RunSetup, ctrl) -> dict:
+    """The run's description in ``metrics.json`` (before its metrics and run times)."""
+    return {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
+            "actuators": list(setup.robot.actuators),
+            "backends": {"plant": setup.robot.plant_backend,
+                         "regressor": setup.robot.regressor_backend},
+            "controller": setup.gains,
+            "controller_impl": ("oracle" if isinstance(ctrl, NumpyConcurrentController)
+                                else "generated"),
+            "duration_s": sc.duration, "dt_s": sc.dt,
+            "substeps": sc.substeps,
+            "failures": [e.as_dict() for e in setup.events],
+            "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
+                                                / max(np.linalg.norm(setup.theta_true),
+                                                      1e-300))}
 
 
 def _fmt(x, spec=".2e") -> str:

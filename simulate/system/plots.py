@@ -58,17 +58,9 @@ def _errors(ax_col, runs, res, threshold):
         ax.legend(loc="lower right", fontsize=7)
 
 
-def plot_coop_all(res, out_dir: str, fixed=None, threshold=None) -> list:
-    """Write the figures of the module docstring into ``out_dir``; the paths written."""
-    os.makedirs(out_dir, exist_ok=True)
+def _torques(res, path: str) -> str:
+    """Per arm, each joint's commanded (dashed) and applied (solid) torque."""
     n_c, nm = res.e.shape[1], res.u_cmd.shape[1]
-    files = []
-    fig, axes = plt.subplots(n_c, 1, figsize=(9, 1.8 * n_c + 0.8), sharex=True, squeeze=False)
-    _errors(axes[:, 0], [(res, "tab:blue")], res, threshold)
-    axes[-1, 0].set_xlabel("time (s)")
-    fig.suptitle("Object tracking error per task coordinate")
-    files.append(_finish(fig, os.path.join(out_dir, "tracking_error.png")))
-
     n_arms = nm // n_c
     fig, axes = plt.subplots(n_arms, 1, figsize=(10, 2.4 * n_arms + 0.8), sharex=True,
                              squeeze=False)
@@ -87,8 +79,12 @@ def plot_coop_all(res, out_dir: str, fixed=None, threshold=None) -> list:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
     axes[-1, 0].set_xlabel("time (s)")
     fig.suptitle("Joint torques: commanded vs applied")
-    files.append(_finish(fig, os.path.join(out_dir, "torques.png")))
+    return _finish(fig, path)
 
+
+def _estimates(res, path: str) -> str:
+    """``||θ̂_j||``, ``||ρ̂_j||``, ``||K̂_j||`` per actuator."""
+    n_c, nm = res.e.shape[1], res.u_cmd.shape[1]
     fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
     for ax, arr, name in zip(axes, (res.theta_norm, res.rho_norm, res.K_norm),
                              ("||theta_hat_j||", "||rho_hat_j||", "||K_hat_j||")):
@@ -100,23 +96,52 @@ def plot_coop_all(res, out_dir: str, fixed=None, threshold=None) -> list:
     axes[0].legend(loc="best", fontsize=7, ncol=2)
     axes[-1].set_xlabel("time (s)")
     fig.suptitle("Estimates per actuator (norms over all pattern blocks)")
-    files.append(_finish(fig, os.path.join(out_dir, "estimates.png")))
+    return _finish(fig, path)
 
+
+def _lyapunov(res, path: str) -> str:
+    fig, ax = plt.subplots(figsize=(9, 3.5))
+    ax.semilogy(res.t, res.V, lw=1.1, color="tab:purple", label="V(t)")
+    _mark(ax, res.events)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("V")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_title("Lyapunov function (active pattern's ideal estimates)")
+    return _finish(fig, path)
+
+
+def _tracking(runs, res, path: str, threshold, title: str) -> str:
+    n_c = res.e.shape[1]
+    fig, axes = plt.subplots(n_c, 1, figsize=(9, 1.8 * n_c + 0.8), sharex=True, squeeze=False)
+    _errors(axes[:, 0], runs, res, threshold)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.suptitle(title)
+    return _finish(fig, path)
+
+
+def plot_coop_all(res, out_dir: str, fixed=None, threshold=None) -> list:
+    """Write the figures of the module docstring into ``out_dir``; the paths written.
+
+    Parameters
+    ----------
+    res : CoopResult
+        The adaptive run (``e`` (N, n_c), torques (N, nm)).
+    out_dir : str
+    fixed : CoopResult, optional
+        The fixed comparison run (``comparison.png``).
+    threshold : float, optional
+        Re-convergence threshold drawn on the error axes (m, rad).
+    """
+    os.makedirs(out_dir, exist_ok=True)
+    files = [_tracking([(res, "tab:blue")], res, os.path.join(out_dir, "tracking_error.png"),
+                       threshold, "Object tracking error per task coordinate"),
+             _torques(res, os.path.join(out_dir, "torques.png")),
+             _estimates(res, os.path.join(out_dir, "estimates.png"))]
     if res.V is not None and np.any(np.isfinite(res.V)):
-        fig, ax = plt.subplots(figsize=(9, 3.5))
-        ax.semilogy(res.t, res.V, lw=1.1, color="tab:purple", label="V(t)")
-        _mark(ax, res.events)
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("V")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.set_title("Lyapunov function (active pattern's ideal estimates)")
-        files.append(_finish(fig, os.path.join(out_dir, "lyapunov.png")))
-
+        files.append(_lyapunov(res, os.path.join(out_dir, "lyapunov.png")))
     if fixed is not None:
-        fig, axes = plt.subplots(n_c, 1, figsize=(9, 1.8 * n_c + 0.8), sharex=True,
-                                 squeeze=False)
-        _errors(axes[:, 0], [(fixed, "tab:orange"), (res, "tab:blue")], res, threshold)
-        axes[-1, 0].set_xlabel("time (s)")
-        fig.suptitle("Object tracking error: adaptive compensation vs fixed controller")
-        files.append(_finish(fig, os.path.join(out_dir, "comparison.png")))
+        files.append(_tracking([(fixed, "tab:orange"), (res, "tab:blue")], res,
+                               os.path.join(out_dir, "comparison.png"), threshold,
+                               "Object tracking error: adaptive compensation vs fixed "
+                               "controller"))
     return files

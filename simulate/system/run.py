@@ -11,7 +11,7 @@ from typing import Optional
 
 import numpy as np
 
-from ..metrics import to_jsonable, write_metrics
+from ..metrics import metric_settings, write_run
 from .loop import simulate_coop
 from .metrics import coop_metrics
 from .scenario import CoopScenario
@@ -31,26 +31,14 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     setup = build_coop(sc, impl=impl, progress=progress)
     ctrl = setup.adaptive()
     t_setup = time.perf_counter() - t0
-    mc = sc.metrics
-    thr = float(mc.get("threshold", 1e-3))
-    window = float(mc.get("final_window", 2.0))
-    target = float(mc.get("target", 1e-3))
+    thr, window, target = metric_settings(sc.metrics)
     t1, c1 = time.perf_counter(), time.process_time()
     adaptive = simulate_coop(setup, ctrl, "adaptive", progress=progress)
     cpu = {"adaptive": time.process_time() - c1}
     results = {"adaptive": adaptive}
-    info = controller_summary(ctrl)
-    doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
-           "kind": "cooperative", "plant": sc.plant, "controller_impl": setup.impl,
-           "controller_backend": info.pop("backend"), "controller_model": setup.model_backend,
-           "package": setup.package_dir,
-           "controller": sc.controller, "duration_s": sc.duration, "dt_s": sc.dt,
-           "substeps": sc.substeps, **info,
-           "failures": [e.as_dict() for e in setup.events],
-           "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
-                                               / np.linalg.norm(setup.theta_true)),
-           "adaptive": coop_metrics(adaptive, thr, window, target),
-           "runtime_s": {"setup": t_setup, "adaptive": time.perf_counter() - t1}}
+    doc = _document(sc, setup, ctrl)
+    doc.update(adaptive=coop_metrics(adaptive, thr, window, target),
+               runtime_s={"setup": t_setup, "adaptive": time.perf_counter() - t1})
     if sc.comparison:
         t2, c2 = time.perf_counter(), time.process_time()
         fixed = simulate_coop(setup, setup.fixed(ctrl), "fixed", lyapunov=False,
@@ -62,14 +50,25 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     doc["ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in doc["runtime_s"].items()
                                  if k != "setup"}
     doc["cpu_ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in cpu.items()}
-    os.makedirs(out_dir, exist_ok=True)
-    files = []
-    if plots:
+
+    def figures(out):
         from .plots import plot_coop_all
-        files = plot_coop_all(adaptive, out_dir, results.get("fixed"), thr)
-    doc = to_jsonable(doc)
-    files.insert(0, write_metrics(doc, out_dir))
-    return {**doc, "results": results, "files": files, "out_dir": out_dir}
+        return plot_coop_all(adaptive, out, results.get("fixed"), thr)
+    return write_run(doc, results, out_dir, figures if plots else None)
+
+
+def _document(sc: CoopScenario, setup, ctrl) -> dict:
+    """The run's description in ``metrics.json`` (before its metrics and run times)."""
+    info = controller_summary(ctrl)
+    return {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
+            "kind": "cooperative", "plant": sc.plant, "controller_impl": setup.impl,
+            "controller_backend": info.pop("backend"), "controller_model": setup.model_backend,
+            "package": setup.package_dir,
+            "controller": sc.controller, "duration_s": sc.duration, "dt_s": sc.dt,
+            "substeps": sc.substeps, **info,
+            "failures": [e.as_dict() for e in setup.events],
+            "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
+                                                / np.linalg.norm(setup.theta_true))}
 
 
 def coop_summary(doc: dict) -> str:
