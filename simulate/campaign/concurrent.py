@@ -44,7 +44,7 @@ from ..metrics import compute_metrics, to_jsonable
 from ..arm.run import DEFAULT_THRESHOLD, build, run_once
 from ..arm.scenario import Scenario
 from .shipping import Package, package_cache_root
-from .spec import Campaign, make_specs
+from .spec import Campaign, make_specs, pattern_subset
 
 __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
            "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "run_controller",
@@ -312,6 +312,26 @@ def _definition(sc: Scenario) -> dict:
     return to_jsonable({k: getattr(sc, k) for k in keys})
 
 
+def _resolve_impl(setup, mod, impl: str) -> str:
+    """``"generated"`` or ``"oracle"`` for the campaign's ``impl`` (``auto``: generated when
+    the package's controller takes the options); the controller is built once here so that bad
+    gains raise now, not on every worker."""
+    sc = setup.scenario
+    if impl in ("auto", "generated"):
+        try:
+            run_controller(setup, mod, "generated")
+            return "generated"
+        except (LookupError, ValueError, AttributeError, TypeError) as exc:
+            if impl == "generated":
+                raise ScenarioError(sc.source, "controller",
+                                    f"no generated controller usable ({exc})") from exc
+    elif impl != "oracle":
+        raise ScenarioError("<command line>", "--controller", f"{impl!r} is not auto, "
+                                                              "generated or oracle")
+    setup.adaptive("oracle")  # bad gains: ScenarioError now, not on every worker
+    return "oracle"
+
+
 def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
                         duration: Optional[float] = None, t_range=None, fraction: float = 0.5,
                         modes: Sequence[str] = ("stuck",), max_patterns: Optional[int] = None,
@@ -360,20 +380,7 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         raise ScenarioError(str(pdir), "--package", "is not a generated package")
     robot, mod = _robot_and_package(sc, str(pdir.resolve()) if package else None)
     setup = build(sc, robot)
-    if impl in ("auto", "generated"):
-        try:
-            run_controller(setup, mod, "generated")
-            impl = "generated"
-        except (LookupError, ValueError, AttributeError, TypeError) as exc:
-            if impl == "generated":
-                raise ScenarioError(sc.source, "controller",
-                                    f"no generated controller usable ({exc})") from exc
-            impl = "oracle"
-    elif impl != "oracle":
-        raise ScenarioError("<command line>", "--controller", f"{impl!r} is not auto, "
-                                                              "generated or oracle")
-    if impl == "oracle":
-        setup.adaptive("oracle")  # bad gains: ScenarioError now, not on every worker
+    impl = _resolve_impl(setup, mod, impl)
     ref_times, ref_torque = reference_torques(setup)
     peak = np.max(np.abs(ref_torque), axis=0)
     u_max = setup.options.get("u_max")
@@ -381,11 +388,7 @@ def concurrent_campaign(sc: Scenario, samples: int = 1, seed: int = 0,
         float(x) for x in np.broadcast_to(np.asarray(u_max, dtype=float), (sum(robot.actuators),)))
     t_range = tuple(float(x) for x in t_range) if t_range else (0.1 * sc.duration,
                                                                  0.45 * sc.duration)
-    patterns = admissible_patterns(robot.actuators)
-    if max_patterns is not None and max_patterns < len(patterns):
-        keep = sorted(np.random.default_rng(seed).choice(len(patterns), size=max_patterns,
-                                                         replace=False))
-        patterns = [patterns[k] for k in keep]
+    patterns = pattern_subset(admissible_patterns(robot.actuators), max_patterns, seed)
     labels = [pattern_label(p) for p in patterns]
     csv = _csv_path(sc)
     csv_bytes = csv.read_bytes() if csv is not None else None   # build() has read it already

@@ -39,7 +39,7 @@ from ..system.plant import CoopFailure
 from ..system.scenario import CoopScenario
 from ..system.setup import build_coop
 from .shipping import Package
-from .spec import Campaign, make_specs
+from .spec import Campaign, make_specs, pattern_subset
 
 __all__ = ["CoopContext", "coop_pattern_label", "coop_peak_torque", "cooperative_campaign",
            "draw_failures", "run_failures", "prepare", "pattern_events", "prepared",
@@ -197,6 +197,26 @@ def _definition(sc) -> dict:
     return to_jsonable(out)
 
 
+def _campaign_patterns(ctrl, patterns=None) -> list:
+    """The controller's non-empty patterns, or the asked ones (sorted 0-based arm-major
+    indices), each checked to be among the controller's."""
+    admissible = [tuple(p) for p in ctrl.patterns if p]
+    if patterns is None:
+        return admissible
+    want = [tuple(sorted(int(j) for j in p)) for p in patterns]
+    bad = [p for p in want if p not in admissible]
+    if bad:
+        raise ScenarioError("<command line>", "patterns",
+                            f"{bad} not among the controller's admissible patterns")
+    return want
+
+
+def _controller_definition(setup, ctrl) -> dict:
+    return {"controller_patterns": len(ctrl.patterns),
+            "excluded_patterns": [list(p) for p, _ in ctrl.excluded_patterns],
+            "controller_impl": setup.impl, "controller_model": setup.model_backend}
+
+
 def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional[float] = None,
                          t_range=None, fraction: float = 0.5, modes: Sequence[str] = ("stuck",),
                          max_patterns: Optional[int] = None,
@@ -247,18 +267,7 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
     setup = build_coop(sc, events=[], impl=impl, package_dir=package_dir)
     ctrl = setup.adaptive()
     package = Package.from_dir(setup.package_dir) if setup.package_dir else None
-    admissible = [tuple(p) for p in ctrl.patterns if p]
-    if patterns is not None:
-        want = [tuple(sorted(int(j) for j in p)) for p in patterns]
-        bad = [p for p in want if p not in admissible]
-        if bad:
-            raise ScenarioError("<command line>", "patterns",
-                                f"{bad} not among the controller's admissible patterns")
-        admissible = want
-    if max_patterns is not None and max_patterns < len(admissible):
-        keep = sorted(np.random.default_rng(seed).choice(len(admissible), size=max_patterns,
-                                                         replace=False))
-        admissible = [admissible[k] for k in keep]
+    admissible = pattern_subset(_campaign_patterns(ctrl, patterns), max_patterns, seed)
     peak = coop_peak_torque(setup)
     t_range = tuple(float(x) for x in t_range) if t_range else (0.1 * sc.duration,
                                                                  0.3 * sc.duration)
@@ -273,9 +282,7 @@ def cooperative_campaign(sc, samples: int = 1, seed: int = 0, duration: Optional
                   "arm_joints": list(arm_joints), "samples": int(samples), "seed": int(seed),
                   "failure_time_range_s": list(t_range), "stuck_fraction_of_peak": float(fraction),
                   "modes": list(modes), "max_patterns": max_patterns,
-                  "patterns": len(admissible), "controller_patterns": len(ctrl.patterns),
-                  "excluded_patterns": [list(p) for p, _ in ctrl.excluded_patterns],
-                  "controller_impl": setup.impl, "controller_model": setup.model_backend,
+                  "patterns": len(admissible), **_controller_definition(setup, ctrl),
                   "package_digest": package.digest if package else None,
                   "plant": sc.plant, "peak_actuator_torque": list(ctx.peak),
                   "threshold": float(sc.metrics.get("target", 1e-3))}

@@ -24,7 +24,8 @@ import json
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence
 
-__all__ = ["RunSpec", "Campaign", "run_seed", "make_specs", "RESULT_FIELDS", "definition_digest"]
+__all__ = ["RunSpec", "Campaign", "run_seed", "make_specs", "pattern_subset", "RESULT_FIELDS",
+           "definition_digest"]
 
 #: What ``run`` returns (the engine adds ``status``, ``error``, ``wall_s`` and ``worker``):
 #: ``reconverged`` (bool), ``reconverge_s`` (s after the last failure, or None),
@@ -113,6 +114,19 @@ def make_specs(patterns: Sequence[tuple], labels: Sequence[str], samples: int,
             specs.append(RunSpec(k, pid, tuple(pat), lab, s, run_seed(campaign_seed, lab, s)))
             k += 1
     return tuple(specs)
+
+
+def pattern_subset(patterns: Sequence, max_patterns: Optional[int], seed: int) -> list:
+    """``max_patterns`` of ``patterns`` drawn without replacement with ``seed`` (in their
+    order), or all of them when ``max_patterns`` is ``None`` or not smaller (either kind)."""
+    patterns = list(patterns)
+    if max_patterns is not None and max_patterns < len(patterns):
+        import numpy as np
+
+        keep = sorted(np.random.default_rng(seed).choice(len(patterns), size=max_patterns,
+                                                         replace=False))
+        patterns = [patterns[k] for k in keep]
+    return patterns
 
 
 def definition_digest(definition: dict) -> str:
