@@ -91,3 +91,17 @@ def test_missed_target_exits_1(tmp_path, capsys):
     assert not m["adaptive"]["final_window_ok"]
     assert code == 1
     assert "NOT met" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("given, arm, system", [
+    ("auto", "auto", None), ("generated", "generated", "generated"),
+    ("oracle", "oracle", "oracle"), ("numpy", "oracle", "oracle")])
+def test_controller_option_names_the_implementation(given, arm, system):
+    """``--controller``: generated or oracle for both kinds (``numpy`` an alias of oracle);
+    auto leaves a system's choice to its scenario."""
+    from simulate.cli import build_parser, controller_impl
+
+    for command in ("run", "campaign"):
+        args = build_parser().parse_args([command, "planar3", "--controller", given])
+        assert controller_impl(args) == arm
+        assert controller_impl(args, auto=None) == system
