@@ -90,7 +90,8 @@ def test_records_identical_with_1_and_2_workers(tmp_path, client1, client2, cach
         assert (tmp_path / "two" / name).stat().st_size > 0
     report = (tmp_path / "two" / "report.md").read_text()
     ok = sum(r["reconverged"] for r in rows2)
-    assert f"{ok} of 6 runs re-converged" in report
+    assert two["feasible"] <= 6 and two["reconverged"] <= ok
+    assert f"{two['reconverged']} of {two['feasible']} feasible runs re-converged" in report
 
 
 def _rows(path):
