@@ -18,7 +18,7 @@ from ..controllers import (FixedController, NumpyConcurrentController,
 from ..errors import ScenarioError
 from ..gains import scenario_options
 from ..metrics import compute_metrics, metric_settings, write_run
-from ..robots import RobotModel, load_generated, load_robot
+from ..robots import RobotModel, load_robot
 from ..trajectories import make_trajectory
 from .loop import SimResult, simulate
 from .plant import Plant

@@ -14,7 +14,6 @@ was built with (``lam``, ``K``).
 from __future__ import annotations
 
 import os
-import time
 from dataclasses import dataclass
 from typing import Optional
 
