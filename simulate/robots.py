@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from .plant import ParametricDynamics, numeric_regressor
+from .arm.plant import ParametricDynamics, numeric_regressor
 
 __all__ = ["RobotModel", "load_robot", "load_generated", "BACKENDS", "GENERATED_DIR"]
 
@@ -90,6 +90,23 @@ def _generated(name: str):
     mod = load_generated(name)
     needed = ("forward_dynamics", "regressor", "THETA", "ACTUATORS")
     return mod if mod is not None and all(hasattr(mod, a) for a in needed) else None
+
+
+class _SymbolicModel:
+    """The symbolic :class:`derive.arm.model.Model` of a description, built on first use only.
+
+    A run on the generated (or reference) backends never builds it; the ``model`` backend
+    does, when it first evaluates a program.
+    """
+
+    def __init__(self, desc):
+        self.desc, self._model = desc, None
+
+    def program(self, name: str):
+        if self._model is None:
+            from derive.arm.model import Model
+            self._model = Model(self.desc)
+        return self._model.program(name)
 
 
 class _Lazy:
@@ -166,9 +183,8 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto",
         if gen is None:
             raise LookupError(f"robot {name!r}: no generated package and no description "
                               f"({exc})") from exc
-    if desc is not None:
-        from derive.arm.model import Model
-        derive_model = Model(desc)
+    if desc is not None:   # the sympy Model itself only when the `model` backend evaluates
+        derive_model = _SymbolicModel(desc)
     if regressor == "auto":
         regressor = "generated" if gen is not None else "model"
     if plant == "auto":

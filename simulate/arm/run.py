@@ -1,12 +1,11 @@
 """Run a scenario end to end: build plant and controllers, simulate, write metrics and figures.
 
 Outputs in the run directory: ``metrics.json`` (adaptive run, fixed run when compared, setup and
-run times) and the PNG figures of :func:`simulate.plots.plot_all`.
+run times) and the PNG figures of :func:`simulate.arm.plots.plot_all`.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import time
 from dataclasses import dataclass
@@ -14,16 +13,16 @@ from typing import Optional
 
 import numpy as np
 
-from .controllers import (FixedController, NumpyConcurrentController,
+from ..controllers import (FixedController, NumpyConcurrentController,
                           concurrent_controller)
-from .errors import ScenarioError
-from .gains import scenario_options
-from .integrate import SimResult, simulate
-from .metrics import compute_metrics, to_jsonable
+from ..errors import ScenarioError
+from ..gains import scenario_options
+from ..metrics import compute_metrics, metric_settings, write_run
+from ..robots import RobotModel, load_robot
+from ..trajectories import make_trajectory
+from .loop import SimResult, simulate
 from .plant import Plant
-from .robots import RobotModel, load_generated, load_robot
 from .scenario import Scenario, resolve_parameters
-from .trajectories import make_trajectory
 
 __all__ = ["RunSetup", "build", "run_once", "run_scenario", "summary_table",
            "DEFAULT_THRESHOLD"]
@@ -67,7 +66,7 @@ class RunSetup:
 
         Parameters
         ----------
-        impl : {"auto", "numpy", "generated"}
+        impl : {"auto", "oracle", "generated"}
             :class:`NumpyConcurrentController` (the reference) or the generated package's
             ``ConcurrentController`` (compiled C; diagonal ``Gamma`` only); ``"auto"`` takes
             the generated one when the package exists and the options fit it.
@@ -83,7 +82,7 @@ class RunSetup:
                 return concurrent_controller("generated", self.robot, self.theta0, sc.dt,
                                              self.options, package)
             except (LookupError, ValueError):
-                impl = "numpy"
+                impl = "oracle"
         try:
             return concurrent_controller(impl, self.robot, self.theta0, sc.dt, self.options,
                                          package)
@@ -100,15 +99,6 @@ class RunSetup:
         c = self.options
         kw = {k: c[k] for k in ("lam", "K", "u_max") if c.get(k) is not None}
         return FixedController(self.robot.regressor, self.robot.actuators, self.theta0, **kw)
-
-
-def write_metrics(doc: dict, out_dir: str) -> str:
-    """Write ``doc`` (JSON-able) as ``out_dir/metrics.json``, sorted keys; return the path."""
-    path = os.path.join(out_dir, "metrics.json")
-    with open(path, "w") as fh:
-        json.dump(doc, fh, indent=2, sort_keys=True)
-        fh.write("\n")
-    return path
 
 
 def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunSetup:
@@ -169,7 +159,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
         Write the PNG figures.
     robot : RobotModel, optional
         Pre-loaded robot (else loaded from the scenario's backends).
-    impl : {"auto", "numpy", "generated"}
+    impl : {"auto", "oracle", "generated"}
         Adaptive controller implementation, see :meth:`RunSetup.adaptive`.
 
     Returns
@@ -182,10 +172,7 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
     t0 = time.perf_counter()
     setup = build(sc, robot)
     t_setup = time.perf_counter() - t0
-    mcfg = sc.metrics
-    thr = float(mcfg.get("threshold", DEFAULT_THRESHOLD))
-    window = float(mcfg.get("final_window", 2.0))
-    target = float(mcfg.get("target", DEFAULT_THRESHOLD))
+    thr, window, target = metric_settings(sc.metrics, DEFAULT_THRESHOLD)
     t1 = time.perf_counter()
     try:
         ctrl = setup.adaptive(impl)
@@ -194,34 +181,37 @@ def run_scenario(sc: Scenario, out_dir: Optional[str] = None, progress: bool = T
     adaptive = run_once(setup, ctrl, progress, label="adaptive")
     t_adapt = time.perf_counter() - t1
     results = {"adaptive": adaptive}
-    doc = {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
-           "actuators": list(setup.robot.actuators),
-           "backends": {"plant": setup.robot.plant_backend,
-                        "regressor": setup.robot.regressor_backend},
-           "controller": setup.gains,
-           "controller_impl": ("numpy" if isinstance(ctrl, NumpyConcurrentController)
-                               else "generated"),
-           "duration_s": sc.duration, "dt_s": sc.dt,
-           "substeps": sc.substeps,
-           "failures": [e.as_dict() for e in setup.events],
-           "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
-                                               / max(np.linalg.norm(setup.theta_true), 1e-300)),
-           "adaptive": compute_metrics(adaptive, thr, window, target),
-           "runtime_s": {"setup": t_setup, "adaptive": t_adapt}}
+    doc = _document(sc, setup, ctrl)
+    doc.update(adaptive=compute_metrics(adaptive, thr, window, target),
+               runtime_s={"setup": t_setup, "adaptive": t_adapt})
     if sc.comparison:
         t2 = time.perf_counter()
         fixed = run_once(setup, setup.fixed(), progress, label="fixed", lyapunov=False)
         doc["runtime_s"]["fixed"] = time.perf_counter() - t2
         doc["fixed"] = compute_metrics(fixed, thr, window, target)
         results["fixed"] = fixed
-    os.makedirs(out_dir, exist_ok=True)
-    files = []
-    if plots:
+
+    def figures(out):
         from .plots import plot_all
-        files = plot_all(adaptive, out_dir, results.get("fixed"), thr)
-    doc = to_jsonable(doc)
-    files.insert(0, write_metrics(doc, out_dir))
-    return {**doc, "results": results, "files": files, "out_dir": out_dir}
+        return plot_all(adaptive, out, results.get("fixed"), thr)
+    return write_run(doc, results, out_dir, figures if plots else None)
+
+
+def _document(sc: Scenario, setup: RunSetup, ctrl) -> dict:
+    """The run's description in ``metrics.json`` (before its metrics and run times)."""
+    return {"scenario": sc.name, "scenario_file": sc.source, "robot": sc.robot,
+            "actuators": list(setup.robot.actuators),
+            "backends": {"plant": setup.robot.plant_backend,
+                         "regressor": setup.robot.regressor_backend},
+            "controller": setup.gains,
+            "controller_impl": ("oracle" if isinstance(ctrl, NumpyConcurrentController)
+                                else "generated"),
+            "duration_s": sc.duration, "dt_s": sc.dt,
+            "substeps": sc.substeps,
+            "failures": [e.as_dict() for e in setup.events],
+            "initial_estimate_rel_error": float(np.linalg.norm(setup.theta0 - setup.theta_true)
+                                                / max(np.linalg.norm(setup.theta_true),
+                                                      1e-300))}
 
 
 def _fmt(x, spec=".2e") -> str:
