@@ -27,9 +27,30 @@ int {{ robot }}_probe_answer(void) { return {{ ctl.answer }}; }
 """
 
 
-def test_both_model_kinds_satisfy_the_protocol():
+@pytest.mark.parametrize("name, law", [("planar3", "concurrent"), ("dual_planar3", "cooperative")])
+def test_both_model_kinds_satisfy_the_protocol(name, law):
+    """The arm (``derive.arm.model.Model``) and the system (``derive.system.model.SystemModel``)
+    each give what the pipeline takes: valid metadata of their own name, named function specs,
+    and a controller law the pipeline has a spec for."""
+    from codegen.model import check_metadata
+    from derive.arm.model import Model
+    from derive.system.model import SystemModel
+
+    model = derive.load(name)
+    assert isinstance(model, SystemModel if law == "cooperative" else Model)
+    assert isinstance(model, GeneratableModel)
+    meta = check_metadata(model.metadata(), model.name)
+    assert meta["robot"] == name == model.name
+    names = [f.name for f in model.function_specs()]
+    assert len(names) == len(set(names))
+    assert ("task_inertia" if law == "cooperative" else "inertia") in names
+    assert [c.name for c in model.controller_laws()] == [law]
+    assert controllers.controller_spec(law).class_name in ("ConcurrentController",
+                                                            "CooperativeController")
+
+
+def test_the_toy_kind_and_a_non_model():
     assert isinstance(toy_model(), GeneratableModel)
-    assert isinstance(derive.load("planar3"), GeneratableModel)
     assert not isinstance(object(), GeneratableModel)
 
 
