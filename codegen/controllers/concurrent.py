@@ -17,6 +17,8 @@ import re
 
 import sympy as sp
 
+from runtime.concurrent_gains import RULE, RULE_NOISY
+
 from .kernels import c_kernel, numpy_kernel, symbols_used
 
 __all__ = ["concurrent_context"]
@@ -186,6 +188,7 @@ def concurrent_context(law, robot: str) -> dict:
         "actuators": list(law.actuators), "joint_of": list(joint_of), "m_of": list(m_of),
         "guard": f"{robot.upper()}_CONCURRENT_H",
         "params": params, "switches": switches, "modes": modes,
+        "rule": _rule_text(),
         "regressor": f"{robot}_{std}", "base_regressor": f"{robot}_{basefn}",
         "py_config": {
             "n": int(sz["n"]), "n_act": int(sz["n_act"]), "p": int(sz["p"]),
@@ -196,3 +199,11 @@ def concurrent_context(law, robot: str) -> dict:
             "kernels": [{"domain": k.domain, "outputs": numpy_kernel(k, sizes)}
                         for k in law.kernels]},
     }
+
+
+def _rule_text() -> str:
+    """The default rule's constants as the package README states them (from the rule itself)."""
+    def text(rule):
+        return ", ".join(f"`{k} = {v:g}`" for k, v in rule.items())
+    return (f"{text(RULE)}; from a stated `velocity_noise` of {RULE['noisy_above']:g} rad/s "
+            f"on: {text(RULE_NOISY)}")
