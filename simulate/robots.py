@@ -11,8 +11,12 @@ parameters. Three backends provide them; each can serve the plant or the regress
 ``model``
     the symbolic model of :mod:`derive` compiled to numpy (``Program.lambdify``).
 ``reference``
-    the numeric test oracle :mod:`reference.spatial` (CRBA/RNEA; its regressor is built
-    column by column, ``Y[:, k] = (D vd + C v + g)(theta = e_k)``, slow but independent).
+    the numeric test oracle: :class:`reference.fast_chain.FastChain` (one batched pass over
+    the links for ``D``, ``C q̇ + g`` and the regressor; checked to machine precision against
+    the plain recursions of :mod:`reference.spatial`) when the description's only extra
+    parameters are rotor inertias, else :mod:`reference.spatial` itself (CRBA/RNEA, its
+    regressor column by column, ``Y[:, k] = (D vd + C v + g)(theta = e_k)``), slow but
+    independent.
 
 ``auto`` picks the first available of generated, model, reference for both. The generated
 functions are compiled C (microseconds per call); ``reference`` is the independent oracle
@@ -129,11 +133,31 @@ def _regressor(backend: str, name: str, desc, gen, derive_model):
     if backend == "model":
         fn = _Lazy(derive_model, "regressor")
         return lambda q, qd, v, vd: np.asarray(fn(q, qd, v, vd), dtype=float).reshape(n, -1)
+    fast = _fast_chain(desc)
+    if fast is not None:
+        return fast.regressor
     from reference import spatial
     chain = spatial.as_chain(desc)
     p = desc.standard_params().size
     return numeric_regressor(lambda q, qd, v, vd, th: spatial.rnea_slotine_li(chain, q, qd, v,
                                                                               vd, th), p)
+
+
+def _fast_chain(desc):
+    """:class:`reference.fast_chain.FastChain` of ``desc``, or ``None`` when it cannot take the
+    description's extra parameters (friction, offsets)."""
+    from reference.fast_chain import FastChain
+    try:
+        return FastChain(desc)
+    except ValueError:
+        return None
+
+
+def _fast_forward(fast):
+    def forward(q, qd, tau, th):
+        D, h = fast.dynamics(q, qd, th)[:2]
+        return np.linalg.solve(D, np.asarray(tau, dtype=float) - h)
+    return forward
 
 
 def _dynamics_factory(backend: str, desc, gen, derive_model, n: int):
@@ -145,6 +169,10 @@ def _dynamics_factory(backend: str, desc, gen, derive_model, n: int):
         fd, dm = _Lazy(derive_model, "forward_dynamics"), _Lazy(derive_model, "inertia")
         return lambda th: ParametricDynamics(lambda q, qd, tau, t: fd(q, qd, tau, t), th, n,
                                              lambda q, t: dm(q, t))
+    fast = _fast_chain(desc)
+    if fast is not None:
+        return lambda th: ParametricDynamics(_fast_forward(fast), th, n,
+                                             lambda q, t: fast.dynamics(q, np.zeros(n), t)[0])
     from reference import spatial
     chain = spatial.as_chain(desc)
     return lambda th: ParametricDynamics(

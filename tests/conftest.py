@@ -5,6 +5,9 @@ sources and headers of the cooperating systems' packages (``tests/data/golden/<s
 place instead of comparing them with a fresh generation (tests/codegen/test_pipeline.py);
 review and commit the result.
 
+The session fixture ``generated_package`` generates each package the tests share once
+(tests/packages.py).
+
 Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``; default ``"ci"`` when
 ``CI`` is set, as in the CI job, else ``"default"``):
 
@@ -15,7 +18,10 @@ Profiles (select with the environment variable ``HYPOTHESIS_PROFILE``; default `
 
 import os
 
+import pytest
 from hypothesis import HealthCheck, settings
+
+from tests.packages import PackageCache
 
 settings.register_profile("default", max_examples=25, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
@@ -32,3 +38,10 @@ def pytest_addoption(parser):
                      help="regenerate the committed generated/<robot> packages and "
                           "tests/data/golden/<system> C sources instead of comparing them "
                           "with a fresh generation")
+
+
+@pytest.fixture(scope="session")
+def generated_package(tmp_path_factory):
+    """``generated_package(name, compile_check=True) -> Path``: a package generated once per
+    session and shared (tests/packages.py); copy it before changing its files."""
+    return PackageCache(tmp_path_factory.mktemp("packages"))

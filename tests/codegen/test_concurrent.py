@@ -17,7 +17,6 @@ import pytest
 
 import codegen
 from derive.arm import load_description
-from reference import spatial as ref
 from reference.concurrent import NumpyConcurrentController, tracking_errors
 
 GEN = "generated/planar3"
@@ -43,16 +42,11 @@ def fallback_pkg(tmp_path, monkeypatch):
 
 @pytest.fixture(scope="module")
 def ref_regressor():
-    desc = load_description("planar3")
-    chain = ref.as_chain(desc)
-    p = len(desc.standard_params())
-    eye = np.eye(p)
+    """planar3's regressor from the independent numpy recursions (reference.fast_chain, one
+    pass over the links; equal to reference.spatial column by column, tests/reference)."""
+    from reference.fast_chain import FastChain
 
-    def Y(q, qd, v, vd):
-        return np.column_stack([ref.rnea_slotine_li(chain, q, qd, v, vd, eye[k])
-                                for k in range(p)])
-
-    return Y
+    return FastChain(load_description("planar3")).regressor
 
 
 def _trajectory(n, steps, seed, scale=1.0):

@@ -23,7 +23,6 @@ import pytest
 
 import codegen
 import derive
-from codegen import pipeline
 from derive.system import load_system
 from runtime import patterns as pat
 from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
@@ -39,10 +38,8 @@ def model():
 
 
 @pytest.fixture(scope="module")
-def generated(tmp_path_factory, model):
-    out = tmp_path_factory.mktemp("coop") / "dual_planar3"
-    pipeline.generate(model, out)
-    return out
+def generated(generated_package):
+    return generated_package("dual_planar3")
 
 
 @pytest.fixture(scope="module")

@@ -41,26 +41,25 @@ def _model(name: str):
     return derive.load(name)
 
 
-def _generated(name: str, tmp_path_factory):
+def _generated(name: str, generated_package):
     """``(model, specs, package directory, loaded package)``, generated once per session."""
     if name not in _CACHE:
         model = _model(name)
-        out = tmp_path_factory.mktemp("gen") / model.name
-        pipeline.generate(model, out)
+        out = generated_package(name)
         _CACHE[name] = model, {s.name: s for s in model.function_specs()}, out, codegen.load(out)
     return _CACHE[name]
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
-def generated(request, tmp_path_factory):
+def generated(request, generated_package):
     """Every test robot."""
-    return _generated(request.param, tmp_path_factory)
+    return _generated(request.param, generated_package)
 
 
 @pytest.fixture(scope="module", params=SMALL)
-def small(request, tmp_path_factory):
+def small(request, generated_package):
     """The small test robots."""
-    return _generated(request.param, tmp_path_factory)
+    return _generated(request.param, generated_package)
 
 
 @pytest.fixture(scope="module")

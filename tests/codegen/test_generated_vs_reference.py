@@ -11,21 +11,16 @@ import numpy as np
 import pytest
 
 import codegen
-from codegen.pipeline import generate
 from derive.arm import load_description
-from derive.arm.model import Model
 from reference import spatial as ref
 from tests.reference.random_robots import random_theta
 from tests.shipped import SHIPPED_ROBOTS
 
 
 @pytest.fixture(scope="module", params=SHIPPED_ROBOTS)
-def robot(request, tmp_path_factory):
+def robot(request, generated_package):
     desc = load_description(request.param)
-    model = Model(desc)
-    out = tmp_path_factory.mktemp("ref") / desc.name
-    generate(model, out, compile_check=True)
-    pkg = codegen.load(out)
+    pkg = codegen.load(generated_package(request.param))
     assert pkg.backend() == "c"
     return desc, pkg
 

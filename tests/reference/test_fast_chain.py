@@ -54,3 +54,40 @@ def test_task_regressor_and_closed_chain(system):
     for a, b in zip(coop.closed_chain_forward_dynamics(system, q, qd, tau, th),
                     fs.closed_chain_forward_dynamics(q, qd, tau, th)):
         np.testing.assert_allclose(b, a, atol=1e-11 * (1 + np.abs(a).max()))
+
+
+@pytest.mark.parametrize("robot", ["planar3", "puma560", "arm6", "panda", "scara_mdh"])
+def test_single_arm_recursions_equal_the_plain_ones(robot):
+    """The simulation's reference plant of a shipped arm (FastChain where it takes the
+    description) equals reference.spatial: regressor, D, C q̇ + g, forward dynamics."""
+    from derive.arm import load_description
+    from reference import spatial
+    from simulate.robots import load_robot
+
+    desc = load_description(robot)
+    extras = {k for j in desc.joints for k in j.extras}
+    try:
+        fc = FastChain(desc)
+    except ValueError:
+        assert extras - {"Ia"}, f"{robot}: FastChain refused rotor inertia alone"
+        fc = None          # friction or offsets: the plant is reference.spatial itself
+    ch = spatial.as_chain(desc)
+    th = desc.standard_params()
+    rng = np.random.default_rng(3)
+    sim = load_robot(robot, plant="reference", regressor="reference")
+    dyn = sim.make_dynamics(th)
+    for _ in range(3):
+        q, qd, v, vd, tau = (rng.normal(size=desc.n) for _ in range(5))
+        ref = spatial.rnea_slotine_li(ch, q, qd, v, vd, th)
+        np.testing.assert_allclose(sim.regressor(q, qd, v, vd) @ th, ref,
+                                   atol=1e-11 * (1 + np.abs(ref).max()))
+        if fc is not None:
+            np.testing.assert_allclose(fc.regressor(q, qd, v, vd) @ th, ref,
+                                       atol=1e-11 * (1 + np.abs(ref).max()))
+            D, h = fc.dynamics(q, qd, th)[:2]
+            np.testing.assert_allclose(D, spatial.crba(ch, q, th), atol=1e-11)
+            np.testing.assert_allclose(h, spatial.rnea(ch, q, qd, np.zeros(desc.n), th),
+                                       atol=1e-10)
+        qdd = spatial.forward_dynamics(ch, q, qd, tau, th)
+        np.testing.assert_allclose(dyn.forward_dynamics(q, qd, tau), qdd,
+                                   atol=1e-9 * (1 + np.abs(qdd).max()))

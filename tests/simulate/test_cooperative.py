@@ -137,14 +137,11 @@ def test_pattern_events_map_indices_to_arms_and_joints():
         (2, 1, 3, 1.0, -2.0), (1, 1, 0, 2.0, 1.0), (2, 3, 5, 3.0, 0.5)]
 
 
-def test_oracle_on_the_generated_model_functions(tmp_path, model):
+def test_oracle_on_the_generated_model_functions(generated_package, model):
     """The controller evaluated with the generated package's E and Y_x (compiled C) steps as
     with the numeric reference."""
     import codegen
-    from codegen.cli import main as codegen_main
-    out = tmp_path / "dual_planar3"
-    assert codegen_main(["gen", "dual_planar3", "--out", str(out)]) == 0
-    gen = codegen.load(str(out))
+    gen = codegen.load(generated_package("dual_planar3"))
     s = model.system
     kw = dict(dt=1e-3, lam=20.0, K=[100.0, 100.0, 50.0], Gamma=1e-3, Gamma_rho=10.0,
               gamma=10.0, xc0=s.object_pose)

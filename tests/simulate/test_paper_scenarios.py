@@ -47,15 +47,12 @@ def test_planar3_fixed_controller_keeps_a_persistent_error():
     assert np.all(fin_fixed > 5 * fin_adaptive)
 
 
-def test_puma560_default_scenario(tmp_path_factory, monkeypatch):
+def test_puma560_default_scenario(generated_package, monkeypatch):
     """PUMA 560, two actuators per joint, three failures on different joints, 15 s at 1 kHz:
     the generated controller meets the target on every joint, the fixed one does not."""
-    import derive
-    from codegen.pipeline import generate
     from simulate import robots
 
-    out = tmp_path_factory.mktemp("puma") / "puma560"
-    generate(derive.load("puma560"), out, compile_check=True)
+    out = generated_package("puma560")
     monkeypatch.setattr(robots, "GENERATED_DIR", out.parent)
     sc = load_scenario(default_scenario_path("puma560"))
     assert len({ev["joint"] for ev in sc.failures_spec}) >= 3
