@@ -1,13 +1,15 @@
 """The demonstrations of the concurrent-actuation controller, with an independent plant.
 
 The default planar3 scenario (two actuators per joint, gravity on, estimates 30 % off, joint 1
-actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
-1 kHz) is run with the numeric reference (reference/) as the plant (no generated
+actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, at
+1 kHz, cut to 8 s) is run with the numeric reference (reference/) as the plant (no generated
 dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
 every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
 error above the target. The PUMA 560 default scenario (three failures on different joints) is
 run on its freshly generated package.
 """
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -21,7 +23,9 @@ from .conftest import final_max
 
 @pytest.fixture(scope="module")
 def planar3_reference_setup():
-    sc = load_scenario(default_scenario_path("planar3"))
+    # cut to 8 s (both failures, at 2 and 4.5 s, and the 2 s final window from 6 s); the
+    # 15 s run on the generated plant is make sim's, its figures are in the README
+    sc = replace(load_scenario(default_scenario_path("planar3")), duration=8.0)
     robot = load_robot("planar3", plant="reference", regressor="generated")
     assert robot.plant_backend == "reference"
     return build(sc, robot)
