@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -19,12 +20,16 @@ logging.getLogger("derive.system").setLevel(logging.ERROR)
 ROOT = Path(__file__).resolve().parents[2]
 
 
+#: The environment of this session (numeric library settings included), the repository first.
+_ENV = {**os.environ, "PYTHONPATH": str(ROOT)}
+
+
 @pytest.fixture(scope="module")
 def package(tmp_path_factory):
     out = tmp_path_factory.mktemp("sys") / "dual_planar3"
     r = subprocess.run([sys.executable, "-m", "codegen", "gen", "dual_planar3", "--out",
                         str(out)], capture_output=True, text=True, timeout=600,
-                       env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+                       env=_ENV)
     assert r.returncode == 0, r.stderr
     return codegen.load(out), load_system("dual_planar3"), out
 
@@ -98,7 +103,7 @@ def test_spatial_package_through_the_casadi_fallback(tmp_path, monkeypatch):
     out = tmp_path / "dual_puma560"
     r = subprocess.run([sys.executable, "-m", "codegen", "gen", "dual_puma560", "--out",
                         str(out), "--no-compile"], capture_output=True, text=True, timeout=900,
-                       env={"PYTHONPATH": str(ROOT), "PATH": "/usr/bin:/bin"})
+                       env=_ENV)
     assert r.returncode == 0, r.stderr
     monkeypatch.setenv("CC", "/nonexistent/cc")
     pkg = codegen.load(out)
@@ -134,7 +139,9 @@ def test_base_regressor_is_the_independent_columns(package):
     base = derive.load("dual_planar3").base
     cols = list(base.independent)
     assert pkg.CooperativeController._cfg["base_columns"] == cols
-    np.testing.assert_allclose(pkg.BASE_MAP, base.K, rtol=0, atol=1e-14)
+    # BASE_MAP comes from sampled regressors: its last digits follow the numeric libraries'
+    # kernels (a subprocess with another OpenBLAS core type differs near 1e-14)
+    np.testing.assert_allclose(pkg.BASE_MAP, base.K, rtol=0, atol=1e-12)
     for xc, xcd, q, rng in _states(s):
         vx, vxd = rng.normal(size=3), rng.normal(size=3)
         Y = rc.task_regressor(s, xc, xcd, q, vx, vxd)
