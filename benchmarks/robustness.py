@@ -32,11 +32,12 @@ NOISE_LEVELS = ((1e-5, 1e-3), (1e-4, 1e-2))   # (rad on q, rad/s on q_dot)
 #: noise)``. ``defaults``: the defaults with the run's rate noise stated to the gain rule
 #: (``velocity_noise``, which picks the slower constants at 1e-2 rad/s); ``unstated``: the
 #: defaults without it (the faster constants at every level); ``no-delay``: the defaults
-#: without the delayed velocity error in ``vd``; ``off``: plain gradient adaptation (no sigma,
-#: no projection, no delay) with the noise stated (docs/controller_defaults.md).
+#: without the delayed velocity error in ``vd``; ``no-leak``: the defaults, unstated, without
+#: the leak towards the initial estimates; ``off``: plain gradient adaptation (no sigma, no
+#: leak, no projection, no delay) with the noise stated (docs/controller_defaults.md).
 OPTIONS = {"defaults": ({}, True), "unstated": ({}, False),
-           "no-delay": ({"vd_delay": 0.0}, True),
-           "off": ({"sigma": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
+           "no-delay": ({"vd_delay": 0.0}, True), "no-leak": ({"leak": 0.0}, False),
+           "off": ({"sigma": 0.0, "leak": 0.0, "theta_bounds": None, "p_bounds": None, "vd_delay": 0.0},
                    True)}
 
 

@@ -9,8 +9,8 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 ``(i, j)``, failed or not, computes
 
 ``u_ij = sat(Y_i theta_hat_ij + p_hat_ij - K_ij r_i)``
-``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij)``
-``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij)``
+``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij) - leak (theta_hat_ij - theta_hat_ij(0))``
+``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij) - leak p_hat_ij``
 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
@@ -144,6 +144,9 @@ class NumpyConcurrentController:
         Box for ``p_hat_ij``; scalars or ``(M,)``; independent of ``theta_bounds``.
     sigma : float
         Sigma-modification leakage (1/s per unit gain), 0 disables it.
+    leak : float
+        Leak rate (1/s, not scaled by the gains) of every ``theta_hat_ij`` towards its initial
+        share ``theta0 / m_i`` and of ``p_hat_ij`` towards 0; 0 disables it.
     deadzone : float
         No adaptation on joint ``i`` while ``|r_i| <= deadzone``; 0 disables it.
     u_max : float or (M,) array_like, optional
@@ -159,7 +162,7 @@ class NumpyConcurrentController:
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
                  sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None,
-                 vd_delay: float = 0.0):
+                 vd_delay: float = 0.0, leak: float = 0.0):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -183,6 +186,10 @@ class NumpyConcurrentController:
         if sigma < 0 or deadzone < 0:
             raise ValueError("sigma and deadzone must be non-negative")
         self.sigma = float(sigma)
+        leak = 0.0 if leak is None else leak
+        if not leak >= 0:
+            raise ValueError(f"leak must be non-negative, got {leak}")
+        self.leak = float(leak)
         self.deadzone = float(deadzone)
         self.u_max = None if u_max is None else _per_actuator(u_max, M, "u_max")
         if step_limit is not None and not step_limit > 0:
@@ -199,6 +206,7 @@ class NumpyConcurrentController:
         """Estimates back to their initial values."""
         m = np.asarray(actuator_table(self.actuators)[1], dtype=float)
         self._theta = self.theta0[None, :] / m[:, None]
+        self._theta_init = self._theta.copy()
         self._p = np.zeros(self.n_act)
         self._ed_last = np.zeros(self.n)
 
@@ -264,6 +272,9 @@ class NumpyConcurrentController:
         p_dot = -self.gamma * ra
         if self.sigma:
             p_dot -= self.sigma * self.gamma * self._p
+        if self.leak:
+            th_dot = th_dot - self.leak * (self._theta - self._theta_init)
+            p_dot = p_dot - self.leak * self._p
         return th_dot, p_dot
 
     def command(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:

@@ -28,7 +28,7 @@ __all__ = ["ConcurrentController", "make_controller_class"]
 
 _SIGNALS = ("q", "qd", "q_ref", "qd_ref", "qdd_ref")
 #: Keywords that :meth:`ConcurrentController.default_gains` supplies when left out.
-_RULE_GAINS = ("lam", "K", "Gamma", "gamma", "sigma", "step_limit", "vd_delay")
+_RULE_GAINS = ("lam", "K", "Gamma", "gamma", "sigma", "leak", "step_limit", "vd_delay")
 _UNSET = object()  # "not given": distinct from None, which turns an option off
 
 
@@ -46,7 +46,7 @@ def _struct_types(cfg: dict):
     class State(ctypes.Structure):
         _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
                     ("p_hat", d * size["actuator"]), ("r", d * size["joint"]),
-                    ("ed_last", d * size["joint"])]
+                    ("ed_last", d * size["joint"]), ("theta_init", d * size["estimate"])]
 
     return Gains, State
 
@@ -90,7 +90,8 @@ class ConcurrentController(CompiledController):
         constants for noisy rates, docs/controller_defaults.md of failsafe-dyn).
     **gains
         The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
-        (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``deadzone``,
+        (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``leak``
+        (1/s: ``theta_hat_ij`` towards its initial share, ``p_hat_ij`` towards 0), ``deadzone``,
         ``step_limit``, ``vd_delay``, ``dt``); each a scalar or an array of its size.
 
     Notes
@@ -194,7 +195,7 @@ class ConcurrentController(CompiledController):
         -------
         dict
             Constructor keywords: ``lam``, ``K``, ``Gamma`` (n_act, p), ``gamma``, ``sigma``,
-            ``step_limit``, ``vd_delay``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
+            ``leak``, ``step_limit``, ``vd_delay``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
             ``p_bounds`` and ``dt``; ``ConcurrentController(**defaults)`` uses them all.
         """
         cfg = cls._cfg
@@ -215,7 +216,8 @@ class ConcurrentController(CompiledController):
                                       g["torque_scale"], effort)
         return {"lam": g["lam"], "K": g["K"], "gamma": g["gamma"],
                 "Gamma": np.outer(g["Gamma"], np.ones(cfg["p"])), "sigma": g["sigma"],
-                "step_limit": g["step_limit"], "vd_delay": g["vd_delay"], "u_max": g["u_max"],
+                "leak": g["leak"], "step_limit": g["step_limit"], "vd_delay": g["vd_delay"],
+                "u_max": g["u_max"],
                 "theta_bounds": b["theta_bounds"], "p_bounds": b["p_bounds"], "dt": float(dt)}
 
     def _shaped(self, name, kind, value, size):
@@ -241,7 +243,8 @@ class ConcurrentController(CompiledController):
 
     # -- state -----------------------------------------------------------------------------
     def reset(self, theta0=None):
-        """Restart from ``theta0`` (see the class parameters); ``p_hat = 0``."""
+        """Restart from ``theta0`` (see the class parameters); ``p_hat = 0``. The initial
+        shares ``theta0 / m_i`` are also the leak's target."""
         if theta0 is None:
             theta0 = self._theta_nominal
             if self.use_base:
@@ -263,6 +266,7 @@ class ConcurrentController(CompiledController):
         th = self._theta_block()
         th[:] = 0.0
         th[:, :self.np] = theta0[None, :] / m_of[:, None]
+        self._view(self._state.theta_init)[:] = th.reshape(-1)
         self._view(self._state.p_hat)[:] = 0.0
         self._view(self._state.r)[:] = 0.0
         self._view(self._state.ed_last)[:] = 0.0
@@ -319,6 +323,7 @@ class ConcurrentController(CompiledController):
         ns["theta_hat"] = th[:, :npu].copy()
         ns["p_hat"] = self._view(self._state.p_hat).copy()
         ns["ed_last"] = self._view(self._state.ed_last).copy()
+        ns["theta_init"] = self._view(self._state.theta_init).reshape(th.shape)[:, :npu].copy()
         for prm in cfg["parameters"]:
             value = self._used(prm["size"], self._values[prm["name"]])
             if prm["switch"] and not self._on[prm["switch"]]:

@@ -103,7 +103,7 @@ def concurrent_controller(impl: str, robot, theta0, dt: float, options: dict, pa
     dt : float
         Control period (s).
     options : dict
-        Controller keywords (``lam``, ``K``, ``Gamma``, ``gamma``, ``sigma``, ``step_limit``,
+        Controller keywords (``lam``, ``K``, ``Gamma``, ``gamma``, ``sigma``, ``leak``, ``step_limit``,
         ``vd_delay``, ``u_max``, ``theta_bounds``, ``p_bounds``, ...); ``None`` values turn an
         option off.
     package : module, optional
@@ -151,7 +151,7 @@ def controller_settings(ctrl) -> dict:
 
     One normal form, so that controllers built by different paths can be compared: ``lam``
     (n,), ``K``, ``gamma``, ``u_max`` (M,), ``Gamma`` (M, p) diagonal, ``theta_min``,
-    ``theta_max`` (M, p), ``p_min``, ``p_max`` (M,), ``sigma``, ``deadzone``, ``step_limit``,
+    ``theta_max`` (M, p), ``p_min``, ``p_max`` (M,), ``sigma``, ``leak``, ``deadzone``, ``step_limit``,
     ``vd_delay``, ``dt`` (floats); an option that is off reads as its neutral value (``inf``
     limits, infinite boxes). Also ``theta_hat``, ``p_hat``: the current estimates.
     """
@@ -176,7 +176,8 @@ def controller_settings(ctrl) -> dict:
         out["p_min"], out["p_max"] = _bounds(
             (ctrl.p_min, ctrl.p_max) if on["project_p"] else None, (M,))
         step_limit = ctrl.step_limit if on["limit_step"] else np.inf
-    out.update(sigma=float(ctrl.sigma), deadzone=float(ctrl.deadzone),
+    out.update(sigma=float(ctrl.sigma), leak=float(ctrl.leak or 0.0),
+               deadzone=float(ctrl.deadzone),
                step_limit=float(step_limit), vd_delay=float(ctrl.vd_delay or 0.0),
                dt=float(ctrl.dt), theta_hat=theta_hat, p_hat=np.asarray(ctrl.p_hat, float))
     return out

@@ -112,7 +112,7 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
     The rule of :mod:`runtime.concurrent_gains` (docs/controller_defaults.md) on
-    the nominal model: gains, sigma-modification, the step-ratio limit, the delayed velocity
+    the nominal model: gains, sigma-modification, the leak, the step-ratio limit, the delayed velocity
     error in ``vd``, saturation (at the
     effort limits, else the protective limit) and the projection boxes. ``actuators``
     overrides the description's counts; ``rule`` overrides constants of
@@ -124,7 +124,8 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     dict
         Keyword arguments of :class:`~simulate.controllers.NumpyConcurrentController` and of
         the generated ``ConcurrentController`` (``lam``, ``K``, ``Gamma``, ``gamma``,
-        ``sigma``, ``step_limit``, ``vd_delay``, ``u_max``, ``theta_bounds``, ``p_bounds``), plus
+        ``sigma``, ``leak``, ``step_limit``, ``vd_delay``, ``u_max``, ``theta_bounds``,
+        ``p_bounds``), plus
         ``"rule"``: the model figures used.
     """
     acts = tuple(robot.actuators if actuators is None else actuators)
@@ -133,7 +134,8 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     g = default_gains(nominal.mass_matrix, robot.regressor, robot.theta_nominal, acts, dt,
                       lower, upper, effort, **rule)
     b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
-    out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit", "vd_delay")}
+    out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "leak", "step_limit",
+                             "vd_delay")}
     out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
     out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa", "noisy")}
     return out

@@ -102,6 +102,9 @@ PARAMETERS = (
                  "positive"),
     LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
                  "nonnegative", off=0.0),
+    LawParameter("leak", "scalar",
+                 "leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 "
+                 "(0: off)", "1/s", 0.0, "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
                  "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
@@ -132,6 +135,7 @@ SIGNALS = (("q", "joint positions", "rad | m"),
 #: Estimates: ``(name, size, meaning)``.
 STATE = (("theta_hat", "estimate", "parameter estimates, one row of NP per actuator"),
          ("p_hat", "actuator", "failure-compensation estimates"),
+         ("theta_init", "estimate", "initial estimates theta_hat_ij(0), the leak's target"),
          ("ed_last", "joint", "velocity error qd - qd_ref of the last step (rad/s | m/s)"))
 #: Results of one evaluation: ``(name, size, meaning)``.
 OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | N)"),
@@ -186,7 +190,9 @@ def _kernels() -> tuple:
                  sp.StrictGreaterThan(s["r"], 0, evaluate=False), evaluate=False)
     actuator = Kernel("actuator", (
         *clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
-        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"])),
+        # leak (docs/controller_defaults.md): p_hat_ij towards 0 at the rate leak (1/s, not
+        # scaled by gamma); leak = 0 is the law as written
+        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"]) - s["leak"] * s["p_hat"]),
         # step-ratio limit of the sampled update (docs/controller_defaults.md): the Euler step
         # is dt * min(1, step_limit / ratio); step_limit = inf leaves it dt
         ("ratio", s["dt"] * (s["YGY"] + s["gamma"]) / s["K"]),
@@ -197,7 +203,9 @@ def _kernels() -> tuple:
         *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
-        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])),
+        # leak of theta_hat_ij towards its initial share theta_init_ij (1/s, not scaled by Gamma)
+        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])
+         - s["leak"] * (s["theta_hat"] - s["theta_init"])),
         *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),
     ))

@@ -32,6 +32,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(g->Gamma, NA, NP, np, 1)) return -1;
     if (violates(g->gamma, NA, 1, 1, 1)) return -1;
     if (violates(&g->sigma, 1, 1, 1, 0)) return -1;
+    if (violates(&g->leak, 1, 1, 1, 0)) return -1;
     if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
     if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
     if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
@@ -39,7 +40,8 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(&g->dt, 1, 1, 1, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
-        for (k = 0; k < NP; ++k) s->theta_hat[a * NP + k] = k < np ? theta0[k] / m_of[a] : 0.0;
+        for (k = 0; k < NP; ++k)
+            s->theta_hat[a * NP + k] = s->theta_init[a * NP + k] = k < np ? theta0[k] / m_of[a] : 0.0;
         s->p_hat[a] = 0.0;
     }
     for (k = 0; k < NJ; ++k) s->r[k] = s->ed_last[k] = 0.0;
@@ -120,11 +122,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
             YGY[a] = YGY_;
         }
-        if (g->sigma != 0.0 && g->project_p && g->saturate && g->limit_step) {
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
             const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
             const double h_ = ((u_raw_ >= g->u_max[a] && s->r[i] < 0) ? (0) : ((u_raw_ <= -g->u_max[a] && s->r[i] > 0) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt))));
             const double p_next_raw_ = dp_*h_ + s->p_hat[a];
@@ -134,7 +136,115 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -147,7 +257,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -161,7 +271,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -174,7 +284,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -188,7 +298,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -201,7 +311,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -215,7 +325,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -228,7 +338,115 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && g->saturate && g->limit_step) {
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
+            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            const double h_ = g->dt;
+            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
+            const double p_next_lo_ = p_next_raw_;
+            const double p_next_ = p_next_lo_;
+            u[a] = u_;
+            h[a] = h_;
+            s->p_hat[a] = p_next_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -242,7 +460,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -255,7 +473,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -269,7 +487,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -282,7 +500,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -296,7 +514,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -309,7 +527,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         } else
-        if (!(g->sigma != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
             const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -336,16 +554,34 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             h[a] = h_;
             s->p_hat[a] = p_next_;
         }
-        if (g->sigma != 0.0 && g->project_theta) {
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((theta_next_raw_ < g->theta_min[k]) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((theta_next_lo_ > g->theta_max[k]) ? (g->theta_max[k]) : (theta_next_lo_));
                 s->theta_hat[a * NP + k] = theta_next_;
             }
         } else
-        if (g->sigma != 0.0 && !(g->project_theta)) {
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_theta)) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = theta_next_raw_;
+                const double theta_next_ = theta_next_lo_;
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_theta) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
+                const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
@@ -354,7 +590,25 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
                 s->theta_hat[a * NP + k] = theta_next_;
             }
         } else
-        if (!(g->sigma != 0.0) && g->project_theta) {
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_theta) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
+                const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_theta)) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
+                const double theta_next_lo_ = theta_next_raw_;
+                const double theta_next_ = theta_next_lo_;
+                s->theta_hat[a * NP + k] = theta_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
@@ -440,15 +694,31 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
             Y_theta[a] = Y_theta_;
         }
-        if (g->sigma != 0.0 && g->saturate) {
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->saturate) {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->saturate) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
             const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
             u[a] = u_;
             dp[a] = dp_;
         } else
-        if (g->sigma != 0.0 && !(g->saturate)) {
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->saturate)) {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
@@ -456,7 +726,23 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             u[a] = u_;
             dp[a] = dp_;
         } else
-        if (!(g->sigma != 0.0) && g->saturate) {
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->saturate) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
+            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->saturate)) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_lo_ = u_raw_;
+            const double u_ = u_lo_;
+            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
+            u[a] = u_;
+            dp[a] = dp_;
+        } else
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->saturate) {
             const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
@@ -472,9 +758,21 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             u[a] = u_;
             dp[a] = dp_;
         }
-        if (g->sigma != 0.0) {
+        if (g->sigma != 0.0 && g->leak != 0.0) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                dtheta[a * NP + k] = dtheta_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0)) {
             for (k = 0; k < np; ++k) {
                 const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                dtheta[a * NP + k] = dtheta_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0) {
+            for (k = 0; k < np; ++k) {
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else

@@ -42,6 +42,7 @@ typedef struct {
     double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
     double gamma[PLANAR3_CC_NA];  /* adaptation gain gamma_ij of p_hat_ij, mixed, > 0 */
     double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
+    double leak;  /* leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 (0: off), 1/s, >= 0 */
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
@@ -60,9 +61,10 @@ typedef struct {
     double p_hat[PLANAR3_CC_NA];
     double r[PLANAR3_CC_NJ];                    /* filtered error r of the last step */
     double ed_last[PLANAR3_CC_NJ];              /* velocity error of the last step */
+    double theta_init[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* theta_hat at init: the leak's target */
 } planar3_concurrent_state;
 
-/** Copy the gains, set theta_hat_ij = theta0 / m_i and p_hat_ij = 0.
+/** Copy the gains, set theta_hat_ij = theta_init_ij = theta0 / m_i and p_hat_ij = 0.
  *  theta0: initial estimate of the whole theta (30 or 9 values per use_base).
  *  Returns 0, or -1 when a gain in use violates its condition (see the struct). */
 int planar3_concurrent_init(planar3_concurrent_state *s,

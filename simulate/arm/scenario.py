@@ -59,8 +59,8 @@ __all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_
            "resolve_parameters"]
 
 _TOP = COMMON_KEYS | {"backends"}
-_CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "deadzone",
-               "u_max", "step_limit", "vd_delay"}
+_CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "leak",
+               "deadzone", "u_max", "step_limit", "vd_delay"}
 
 
 @dataclass

@@ -74,7 +74,7 @@ def _every_option(theta0):
     lo = -np.abs(theta0) - 0.02
     hi = np.abs(theta0) + 0.02
     return {"sigma": 0.05, "deadzone": 0.4, "theta_bounds": (lo, hi), "p_bounds": (-0.5, 0.4),
-            "u_max": 6.0, "step_limit": 0.004, "vd_delay": 0.6}
+            "u_max": 6.0, "step_limit": 0.004, "vd_delay": 0.6, "leak": 0.7}
 
 
 def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
@@ -126,6 +126,7 @@ def _agree(c, r, steps, seed):
     {"u_max": 6.0},
     {"step_limit": 0.004},
     {"vd_delay": 1.0},
+    {"leak": 0.5},
     "every",
 ])
 def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
@@ -156,7 +157,7 @@ def test_c_and_fallback_agree_bit_for_bit_in_spirit(pkg, fallback_pkg, ref_regre
                                                     use_base):
     """C and the fallback evaluate the same law: agreement far below the oracle tolerance."""
     options = {"sigma": 0.02, "deadzone": 0.3, "p_bounds": (-0.5, 0.5), "u_max": 8.0,
-               "step_limit": 0.004, "vd_delay": 1.0}
+               "step_limit": 0.004, "vd_delay": 1.0, "leak": 0.3}
     c, _ = _controllers(pkg, ref_regressor, options, use_base=use_base)
     f, _ = _controllers(fallback_pkg, ref_regressor, options, use_base=use_base)
     for state in _trajectory(pkg.N_JOINTS, 30, seed=6):
@@ -268,9 +269,34 @@ def test_deadzone_boundary_is_inclusive(pkg, ref_regressor):
     np.testing.assert_allclose(dp, dp_r, rtol=1e-12)
 
 
+def test_leak_pulls_towards_the_initial_shares(pkg):
+    """With the leak alone (no error: r = 0) theta_hat_ij relaxes towards theta0 / m_i and
+    p_hat_ij towards 0 at the rate leak, unscaled by the gains, in C as in the oracle."""
+    theta0 = 0.8 * pkg.THETA
+    c = pkg.ConcurrentController(theta0=theta0, dt=1e-3, defaults="law", leak=0.25,
+                                 Gamma=40.0, gamma=40.0)
+    m = np.repeat(pkg.ACTUATORS, pkg.ACTUATORS)
+    share = theta0[None, :] / m[:, None]
+    q = np.array([0.1, 0.2, 0.3])
+    zero = np.zeros(3)
+    _, dth, dp = c.rhs(q, zero, q, zero, zero)
+    np.testing.assert_allclose(dth, 0.0, atol=1e-15)
+    np.testing.assert_allclose(dp, 0.0, atol=1e-15)
+    # move the estimates away through a tracking error, then let the leak act alone
+    for _ in range(50):
+        c.step(q + 0.05, zero, q, zero, zero)
+    th, ph = c.theta_hat, c.p_hat
+    assert np.max(np.abs(th - share)) > 1e-4 and np.max(np.abs(ph)) > 1e-4
+    _, dth, dp = c.rhs(q, zero, q, zero, zero)
+    np.testing.assert_allclose(dth, -0.25 * (th - share), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(dp, -0.25 * ph, rtol=1e-12, atol=1e-15)
+    c.reset(theta0)  # reset restores the target with the estimates
+    np.testing.assert_allclose(c.theta_hat, share)
+
+
 @pytest.mark.parametrize("bad", [{"K": -1.0}, {"gamma": 0.0}, {"lam": -2.0}, {"Gamma": 0.0},
                                  {"dt": 0.0}, {"Gamma": np.ones(7)}, {"sigma": -1.0},
-                                 {"u_max": 0.0}])
+                                 {"u_max": 0.0}, {"leak": -0.1}])
 def test_invalid_gains_are_refused(pkg, bad):
     kw = dict(GAINS)
     kw.update(bad)
