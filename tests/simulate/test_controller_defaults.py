@@ -33,6 +33,10 @@ def test_default_gains_follow_the_rule():
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):
         assert np.all(np.array(g["D_eff"]) <= 1 / np.diag(np.linalg.inv(robot.inertia(q)))
                       * (1 + 0.05))
+    # the leak: time constant leak_time = 300 s (docs/controller_defaults.md), 0 turns it off
+    assert g["leak"] == pytest.approx(1.0 / 300.0)
+    assert default_gains(robot.inertia, robot.regressor, robot.THETA, robot.ACTUATORS, 1e-3,
+                         leak_time=0.0)["leak"] == 0.0
     # halving dt doubles the feedback bandwidth (both bounds scale with 1 / dt)
     assert _gains(2e-3)["kappa"] == pytest.approx(kappa / 2)
 
@@ -146,7 +150,7 @@ def test_package_exposes_the_same_defaults_as_the_simulator():
 
     pkg = robot.ConcurrentController.default_gains(2e-3)
     sim = robot_defaults(load_robot("planar3"), 2e-3)
-    for key in ("lam", "K", "gamma", "sigma", "step_limit", "vd_delay"):
+    for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay"):
         assert np.allclose(pkg[key], sim[key]), key
     assert np.allclose(pkg["Gamma"], np.asarray(sim["Gamma"])[:, None])
     assert np.allclose(pkg["theta_bounds"], sim["theta_bounds"])
@@ -162,8 +166,9 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     """``ConcurrentController(dt=...)`` runs the robot's defaults, not fixed numbers."""
     d = robot.ConcurrentController.default_gains(2e-3)
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=2e-3)
-    for key in ("lam", "K", "gamma", "sigma", "step_limit", "vd_delay", "u_max"):
+    for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max"):
         assert np.allclose(getattr(c, key), d[key]), key
+    assert c.leak == pytest.approx(1.0 / 300.0)
     assert np.allclose(c.Gamma, d["Gamma"])
     assert np.allclose(c.theta_min, d["theta_bounds"][0])
     assert np.allclose(c.p_max, d["p_bounds"][1])
@@ -172,6 +177,6 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     assert np.allclose(c2.lam, 7.0) and np.allclose(c2.K, d["K"])
     assert np.all(np.isinf(c2.u_max)) and np.all(np.isinf(c2.theta_max))
     plain = robot.ConcurrentController(dt=2e-3, defaults="law")
-    assert plain.sigma == 0.0 and np.all(np.isinf(plain.u_max))
+    assert plain.sigma == 0.0 and plain.leak == 0.0 and np.all(np.isinf(plain.u_max))
     with pytest.raises(ValueError, match="defaults"):
         robot.ConcurrentController(defaults="tuned")
