@@ -43,7 +43,7 @@ __all__ = ["default_gains", "default_bounds", "RULE", "RULE_NOISY"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
-            motion=1.0, e_sigma=3e-5, leak_time=300.0, u_scale=5.0, vd_delay=1.0, samples=64,
+            motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
             seed=0,
             velocity_noise=0.0, noisy_above=3e-3)
 

@@ -33,8 +33,8 @@ def test_default_gains_follow_the_rule():
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):
         assert np.all(np.array(g["D_eff"]) <= 1 / np.diag(np.linalg.inv(robot.inertia(q)))
                       * (1 + 0.05))
-    # the leak: time constant leak_time = 300 s (docs/controller_defaults.md), 0 turns it off
-    assert g["leak"] == pytest.approx(1.0 / 300.0)
+    # the leak: time constant leak_time = 1000 s (docs/controller_defaults.md), 0 turns it off
+    assert g["leak"] == pytest.approx(1.0 / 1000.0)
     assert default_gains(robot.inertia, robot.regressor, robot.THETA, robot.ACTUATORS, 1e-3,
                          leak_time=0.0)["leak"] == 0.0
     # halving dt doubles the feedback bandwidth (both bounds scale with 1 / dt)
@@ -168,7 +168,7 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=2e-3)
     for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max"):
         assert np.allclose(getattr(c, key), d[key]), key
-    assert c.leak == pytest.approx(1.0 / 300.0)
+    assert c.leak == pytest.approx(1.0 / 1000.0)
     assert np.allclose(c.Gamma, d["Gamma"])
     assert np.allclose(c.theta_min, d["theta_bounds"][0])
     assert np.allclose(c.p_max, d["p_bounds"][1])
