@@ -9,6 +9,9 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 ``(i, j)``, failed or not, computes
 
 ``u_ij = sat(Y_i theta_hat_ij + p_hat_ij - K_ij r_i)``
+(with the velocity-limited error on, ``e`` saturated at ``e_limit`` in ``r``, ``v`` and
+``vd``)
+
 ``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij) - leak (theta_hat_ij - theta_hat_ij(0))``
 ``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij) - leak p_hat_ij``
 
@@ -153,6 +156,10 @@ class NumpyConcurrentController:
         Per-actuator command limit ``|u_ij| <= u_max``, with anti-windup.
     step_limit : float, optional
         ``s_max > 0``, the cap of the step ratio of the sampled update; ``None`` disables it.
+    e_limit : float or (n,) array_like, optional
+        Velocity-limited error: ``e`` is saturated at ``+-e_limit`` (rad or m) in ``r``,
+        ``v`` and ``vd`` (whose ``e_dot`` term is 0 while ``|e_i| >= e_limit_i``), so that
+        ``r = 0`` asks for ``|e_dot| <= lam e_limit``; ``None`` (default) disables it.
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in
         ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
@@ -162,7 +169,7 @@ class NumpyConcurrentController:
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
                  sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None,
-                 vd_delay: float = 0.0, leak: float = 0.0):
+                 vd_delay: float = 0.0, leak: float = 0.0, e_limit=None):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -199,6 +206,10 @@ class NumpyConcurrentController:
         if not vd_delay >= 0:
             raise ValueError(f"vd_delay must be non-negative, got {vd_delay}")
         self.vd_delay = float(vd_delay)
+        self.e_limit = None if e_limit is None else np.broadcast_to(
+            np.asarray(e_limit, dtype=float), (self.n,)).copy()
+        if self.e_limit is not None and np.any(~(self.e_limit > 0)):
+            raise ValueError("e_limit must be positive (None: off)")
         self.reset()
 
     # -- state ---------------------------------------------------------------------------------
@@ -225,6 +236,10 @@ class NumpyConcurrentController:
         e, ed, r, v, vd = tracking_errors(self.lam, q, qd, q_ref, qd_ref, qdd_ref)
         if self.vd_delay:
             vd = vd - self.lam * self.vd_delay * (self._ed_last - ed)
+        if self.e_limit is not None:
+            es = np.clip(e, -self.e_limit, self.e_limit)
+            r, v = ed + self.lam * es, np.asarray(qd_ref, dtype=float) - self.lam * es
+            vd = np.where(np.abs(e) < self.e_limit, vd, qdd_ref)
         self._ed = ed
         Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
         return Y, r

@@ -94,7 +94,11 @@ SIZES = ("joint", "actuator", "estimate", "param", "scalar")
 
 #: Gains and options of the law, in the order of the C struct.
 PARAMETERS = (
-    LawParameter("lam", "joint", "lambda of r = de/dt + lambda e", "1/s", 5.0, "positive"),
+    LawParameter("lam", "joint", "lambda of r = de/dt + lambda sat(e)", "1/s", 5.0, "positive"),
+    LawParameter("e_limit", "joint",
+                 "velocity-limited error: e saturated at e_limit in r, v and vd (lambda "
+                 "e_limit caps the error rate asked for)",
+                 "rad | m", _INF, "positive", "limit_error", _INF),
     LawParameter("K", "actuator", "feedback gain K_ij", "N m s/rad | N s/m", 10.0, "positive"),
     LawParameter("Gamma", "estimate", "diagonal of the adaptation gain Gamma_ij", "mixed", 1.0,
                  "positive"),
@@ -162,16 +166,21 @@ def _kernels() -> tuple:
     s = {name: sym(name) for name in
          [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
          + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
-    e = s["q"] - s["q_ref"]
-    ed = s["ed"]
+    ed, es, cap = s["ed"], sym("e_sat"), s["e_limit"]
+    inside = sp.StrictLessThan(sp.Abs(s["q"] - s["q_ref"]), cap)
     joint = Kernel("joint", (
         ("ed", s["qd"] - s["qd_ref"]),
-        ("r", ed + s["lam"] * e),
-        ("v", s["qd_ref"] - s["lam"] * e),
+        # velocity-limited error (docs/algorithms.md (5.5)): e saturated at e_limit, so that
+        # r -> 0 asks for |de/dt| <= lambda e_limit; e_limit = inf is the law as written
+        *clip("e_sat", s["q"] - s["q_ref"], -cap, cap),
+        ("r", ed + s["lam"] * es),
+        ("v", s["qd_ref"] - s["lam"] * es),
         # delayed velocity error in vd (docs/controller_defaults.md): vd_delay = 1 uses the
         # last step's e_dot, whose noise is independent of this step's r; 0 is the law as
-        # written (the term vanishes)
-        ("vd", s["qdd_ref"] - s["lam"] * (ed + s["vd_delay"] * (s["ed_last"] - ed))),
+        # written (the term vanishes); d sat(e)/dt is e_dot inside the cap, 0 outside
+        ("vd", s["qdd_ref"] - s["lam"] * sp.Piecewise(
+            (ed + s["vd_delay"] * (s["ed_last"] - ed), inside), (sp.Integer(0), True),
+            evaluate=False)),
         # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
         # (at r_i = 0 both branches are 0), so 0 is exactly "off"
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],

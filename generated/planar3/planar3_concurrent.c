@@ -28,6 +28,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0) {
     int a, k, np = g->use_base ? 9 : 30;
     if (violates(g->lam, NJ, 1, 1, 1)) return -1;
+    if (g->limit_error && violates(g->e_limit, NJ, 1, 1, 1)) return -1;
     if (violates(g->K, NA, 1, 1, 1)) return -1;
     if (violates(g->Gamma, NA, NP, np, 1)) return -1;
     if (violates(g->gamma, NA, 1, 1, 1)) return -1;
@@ -58,11 +59,14 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((e_sat_lo_ > g->e_limit[i]) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
@@ -70,10 +74,73 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             vd[i] = vd_;
             rho[i] = rho_;
         } else
-        if (g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             s->ed_last[i] = ed_;
@@ -82,10 +149,13 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             vd[i] = vd_;
             rho[i] = rho_;
         } else
-        if (!(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             s->ed_last[i] = ed_;
@@ -96,8 +166,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             s->ed_last[i] = ed_;
@@ -639,21 +712,83 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((e_sat_lo_ > g->e_limit[i]) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
         } else
-        if (g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             r[i] = r_;
@@ -661,10 +796,13 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             vd[i] = vd_;
             rho[i] = rho_;
         } else
-        if (!(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             r[i] = r_;
@@ -674,8 +812,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double r_ = ed_ + g->lam[i]*(q[i] - q_ref[i]);
-            const double v_ = -g->lam[i]*(q[i] - q_ref[i]) + qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             r[i] = r_;

@@ -33,11 +33,13 @@ extern "C" {
 /** Gains and options (set by the caller before init). */
 typedef struct {
     int use_base;      /* 0: standard, 1: base parameters */
+    int limit_error;  /* 0: off; on: uses e_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
     int saturate;  /* 0: off; on: uses u_max */
     int limit_step;  /* 0: off; on: uses step_limit */
-    double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda e, 1/s, > 0 */
+    double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda sat(e), 1/s, > 0 */
+    double e_limit[PLANAR3_CC_NJ];  /* velocity-limited error: e saturated at e_limit in r, v and vd (lambda e_limit caps the error rate asked for), rad | m, > 0 */
     double K[PLANAR3_CC_NA];  /* feedback gain K_ij, N m s/rad | N s/m, > 0 */
     double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
     double gamma[PLANAR3_CC_NA];  /* adaptation gain gamma_ij of p_hat_ij, mixed, > 0 */
