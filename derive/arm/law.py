@@ -27,7 +27,8 @@ Kernels
 scalar symbols, for every index of its domain:
 
 ``joint`` (``i``)
-    the errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
+    the velocity-limited error ``e_sat`` (``e`` itself while ``e_limit`` is off), the
+    errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
     ``y = Y(q, qd, v, vd)`` is evaluated (glue);
 ``actuator_sum`` (``a``, summed over ``k < np``)
     the regressor-estimate product ``Y_theta``;

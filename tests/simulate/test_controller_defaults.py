@@ -169,6 +169,8 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max"):
         assert np.allclose(getattr(c, key), d[key]), key
     assert c.leak == pytest.approx(1.0 / 1000.0)
+    # the velocity-limited error is off by default (docs/controller_defaults.md)
+    assert not c._on["limit_error"] and np.all(np.isinf(c.e_limit))
     assert np.allclose(c.Gamma, d["Gamma"])
     assert np.allclose(c.theta_min, d["theta_bounds"][0])
     assert np.allclose(c.p_max, d["p_bounds"][1])
