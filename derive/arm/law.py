@@ -27,7 +27,8 @@ Kernels
 scalar symbols, for every index of its domain:
 
 ``joint`` (``i``)
-    the errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
+    the velocity-limited error ``e_sat`` (``e`` itself while ``e_limit`` is off), the
+    errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
     ``y = Y(q, qd, v, vd)`` is evaluated (glue);
 ``actuator_sum`` (``a``, summed over ``k < np``)
     the regressor-estimate product ``Y_theta``;
@@ -94,7 +95,11 @@ SIZES = ("joint", "actuator", "estimate", "param", "scalar")
 
 #: Gains and options of the law, in the order of the C struct.
 PARAMETERS = (
-    LawParameter("lam", "joint", "lambda of r = de/dt + lambda e", "1/s", 5.0, "positive"),
+    LawParameter("lam", "joint", "lambda of r = de/dt + lambda sat(e)", "1/s", 5.0, "positive"),
+    LawParameter("e_limit", "joint",
+                 "velocity-limited error: e saturated at e_limit in r, v and vd (lambda "
+                 "e_limit caps the error rate asked for)",
+                 "rad | m", _INF, "positive", "limit_error", _INF),
     LawParameter("K", "actuator", "feedback gain K_ij", "N m s/rad | N s/m", 10.0, "positive"),
     LawParameter("Gamma", "estimate", "diagonal of the adaptation gain Gamma_ij", "mixed", 1.0,
                  "positive"),
@@ -102,6 +107,9 @@ PARAMETERS = (
                  "positive"),
     LawParameter("sigma", "scalar", "sigma-modification leakage (0: off)", "1", 0.0,
                  "nonnegative", off=0.0),
+    LawParameter("leak", "scalar",
+                 "leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 "
+                 "(0: off)", "1/s", 0.0, "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
                  "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
@@ -132,6 +140,7 @@ SIGNALS = (("q", "joint positions", "rad | m"),
 #: Estimates: ``(name, size, meaning)``.
 STATE = (("theta_hat", "estimate", "parameter estimates, one row of NP per actuator"),
          ("p_hat", "actuator", "failure-compensation estimates"),
+         ("theta_init", "estimate", "initial estimates theta_hat_ij(0), the leak's target"),
          ("ed_last", "joint", "velocity error qd - qd_ref of the last step (rad/s | m/s)"))
 #: Results of one evaluation: ``(name, size, meaning)``.
 OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | N)"),
@@ -158,16 +167,21 @@ def _kernels() -> tuple:
     s = {name: sym(name) for name in
          [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
          + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
-    e = s["q"] - s["q_ref"]
-    ed = s["ed"]
+    ed, es, cap = s["ed"], sym("e_sat"), s["e_limit"]
+    inside = sp.StrictLessThan(sp.Abs(s["q"] - s["q_ref"]), cap)
     joint = Kernel("joint", (
         ("ed", s["qd"] - s["qd_ref"]),
-        ("r", ed + s["lam"] * e),
-        ("v", s["qd_ref"] - s["lam"] * e),
+        # velocity-limited error (docs/algorithms.md (5.5)): e saturated at e_limit, so that
+        # r -> 0 asks for |de/dt| <= lambda e_limit; e_limit = inf is the law as written
+        *clip("e_sat", s["q"] - s["q_ref"], -cap, cap),
+        ("r", ed + s["lam"] * es),
+        ("v", s["qd_ref"] - s["lam"] * es),
         # delayed velocity error in vd (docs/controller_defaults.md): vd_delay = 1 uses the
         # last step's e_dot, whose noise is independent of this step's r; 0 is the law as
-        # written (the term vanishes)
-        ("vd", s["qdd_ref"] - s["lam"] * (ed + s["vd_delay"] * (s["ed_last"] - ed))),
+        # written (the term vanishes); d sat(e)/dt is e_dot inside the cap, 0 outside
+        ("vd", s["qdd_ref"] - s["lam"] * sp.Piecewise(
+            (ed + s["vd_delay"] * (s["ed_last"] - ed), inside), (sp.Integer(0), True),
+            evaluate=False)),
         # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
         # (at r_i = 0 both branches are 0), so 0 is exactly "off"
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],
@@ -186,7 +200,9 @@ def _kernels() -> tuple:
                  sp.StrictGreaterThan(s["r"], 0, evaluate=False), evaluate=False)
     actuator = Kernel("actuator", (
         *clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
-        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"])),
+        # leak (docs/controller_defaults.md): p_hat_ij towards 0 at the rate leak (1/s, not
+        # scaled by gamma); leak = 0 is the law as written
+        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"]) - s["leak"] * s["p_hat"]),
         # step-ratio limit of the sampled update (docs/controller_defaults.md): the Euler step
         # is dt * min(1, step_limit / ratio); step_limit = inf leaves it dt
         ("ratio", s["dt"] * (s["YGY"] + s["gamma"]) / s["K"]),
@@ -197,7 +213,9 @@ def _kernels() -> tuple:
         *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
-        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])),
+        # leak of theta_hat_ij towards its initial share theta_init_ij (1/s, not scaled by Gamma)
+        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])
+         - s["leak"] * (s["theta_hat"] - s["theta_init"])),
         *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),
     ))

@@ -33,15 +33,18 @@ extern "C" {
 /** Gains and options (set by the caller before init). */
 typedef struct {
     int use_base;      /* 0: standard, 1: base parameters */
+    int limit_error;  /* 0: off; on: uses e_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
     int saturate;  /* 0: off; on: uses u_max */
     int limit_step;  /* 0: off; on: uses step_limit */
-    double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda e, 1/s, > 0 */
+    double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda sat(e), 1/s, > 0 */
+    double e_limit[PLANAR3_CC_NJ];  /* velocity-limited error: e saturated at e_limit in r, v and vd (lambda e_limit caps the error rate asked for), rad | m, > 0 */
     double K[PLANAR3_CC_NA];  /* feedback gain K_ij, N m s/rad | N s/m, > 0 */
     double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
     double gamma[PLANAR3_CC_NA];  /* adaptation gain gamma_ij of p_hat_ij, mixed, > 0 */
     double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
+    double leak;  /* leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 (0: off), 1/s, >= 0 */
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
@@ -60,9 +63,10 @@ typedef struct {
     double p_hat[PLANAR3_CC_NA];
     double r[PLANAR3_CC_NJ];                    /* filtered error r of the last step */
     double ed_last[PLANAR3_CC_NJ];              /* velocity error of the last step */
+    double theta_init[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* theta_hat at init: the leak's target */
 } planar3_concurrent_state;
 
-/** Copy the gains, set theta_hat_ij = theta0 / m_i and p_hat_ij = 0.
+/** Copy the gains, set theta_hat_ij = theta_init_ij = theta0 / m_i and p_hat_ij = 0.
  *  theta0: initial estimate of the whole theta (30 or 9 values per use_base).
  *  Returns 0, or -1 when a gain in use violates its condition (see the struct). */
 int planar3_concurrent_init(planar3_concurrent_state *s,
