@@ -100,6 +100,10 @@ class PackageMetadata:
         Nominal base parameters (pb).
     notes : str, optional
         Free text of the description.
+    payload : dict, optional
+        The payload bound the description states (``mass_max`` kg, ``reach`` m).
+    uncertainty : float, optional
+        The relative uncertainty of the nominal link parameters the description states.
     system : dict, optional
         Only for a cooperating system (docs/cooperative.md): ``task``, ``n_task``, ``n_arms``,
         ``arm_joints``, ``arm_robots``, ``rows`` (task rows of a twist), ``object_pose``,
@@ -124,9 +128,12 @@ class PackageMetadata:
     theta_base: Optional[list] = None
     notes: Optional[str] = field(default=None)
     system: Optional[dict] = field(default=None)
+    payload: Optional[dict] = field(default=None)
+    uncertainty: Optional[float] = field(default=None)
 
     def as_dict(self) -> dict:
         """The record as a JSON-able dict (optional fields left out when unset)."""
         d = dataclasses.asdict(self)
         return {k: v for k, v in d.items()
-                if v is not None or k not in ("theta_base", "notes", "system")}
+                if v is not None or k not in ("theta_base", "notes", "system", "payload",
+                                                   "uncertainty")}

@@ -37,7 +37,7 @@ origin, expressed in the link frame (kg m^2).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from typing import Sequence
+from typing import Optional, Sequence
 
 import numpy as np
 import sympy as sp
@@ -216,7 +216,11 @@ class Joint:
         Number of concurrent actuators driving the joint (``m_i >= 1``).
     limits : dict
         Optional ``lower``, ``upper`` (rad or m), ``velocity`` (rad/s or m/s), ``effort``
-        (N m or N).
+        (N m or N): the joint's, whatever drives it.
+    actuator_effort : tuple of float
+        Per-actuator effort limits (N m or N), ``actuators`` entries, or ``()`` when the
+        description gives none (the joint's ``effort`` is then split equally,
+        :meth:`actuator_limits`).
     """
 
     name: str
@@ -228,11 +232,70 @@ class Joint:
     extras: dict = field(default_factory=dict)
     actuators: int = 1
     limits: dict = field(default_factory=dict)
+    actuator_effort: tuple = ()
+
+    def actuator_limits(self) -> Optional[tuple]:
+        """Effort limit of each of the joint's ``m_i`` actuators (N m or N), or ``None``.
+
+        The description's ``actuator_effort`` where given, else the joint's ``effort`` split
+        equally (``effort / m_i`` each: the joint's limit is the joint's, however many
+        actuators share it), else ``None`` (no limit stated).
+        """
+        if self.actuator_effort:
+            return tuple(float(v) for v in self.actuator_effort)
+        if "effort" in self.limits:
+            return (float(self.limits["effort"]) / self.actuators,) * self.actuators
+        return None
 
     @property
     def is_revolute(self) -> bool:
         """Whether the joint turns (else it slides)."""
         return self.type == "revolute"
+
+
+def with_actuator_effort(joint: Joint, values, source: str, field_name: str) -> Joint:
+    """``joint`` with its per-actuator effort limits ``values`` checked and set.
+
+    Parameters
+    ----------
+    joint : Joint
+    values : sequence of float or None
+        ``m_i`` positive finite limits (N m or N); ``None`` leaves the joint as it is.
+    source, field_name : str
+        File and dotted field named by the error.
+
+    Returns
+    -------
+    Joint
+        With ``actuator_effort`` set; where the joint states no ``effort``, its ``effort``
+        becomes the sum of its actuators' limits.
+
+    Raises
+    ------
+    DescriptionError
+        When the count is not ``m_i``, an entry is not a positive finite number, or the sum
+        exceeds the joint's own ``effort`` (the actuators cannot together exceed what the
+        joint carries).
+    """
+    if values is None:
+        return joint
+    vals = list(values) if isinstance(values, (list, tuple)) else [values]
+    if len(vals) != joint.actuators:
+        raise DescriptionError(source, field_name, f"joint {joint.name!r} has "
+                               f"{joint.actuators} actuator(s), so actuator_effort needs "
+                               f"{joint.actuators} value(s) (N m or N), got {len(vals)}: {vals}")
+    bad = [v for v in vals if isinstance(v, bool) or not isinstance(v, (int, float))
+           or not np.isfinite(v) or v <= 0]
+    if bad:
+        raise DescriptionError(source, field_name, f"actuator_effort of joint {joint.name!r} "
+                               f"must be positive finite numbers (N m or N), got {vals}")
+    total, effort = float(sum(vals)), joint.limits.get("effort")
+    if effort is not None and total > float(effort) * (1 + 1e-12):
+        raise DescriptionError(source, field_name, f"the actuators of joint {joint.name!r} "
+                               f"sum to {total:g}, above the joint's effort limit {effort:g}; "
+                               "lower actuator_effort or raise the joint's effort")
+    limits = dict(joint.limits) if effort is not None else {**joint.limits, "effort": total}
+    return replace(joint, actuator_effort=tuple(float(v) for v in vals), limits=limits)
 
 
 @dataclass(frozen=True)
@@ -262,6 +325,12 @@ class RobotDescription:
     notices : tuple of str
         One line per thing the loader changed or chose for the user (a sanitised name, locked
         joints, angles taken as exact); shown by the command line (docs/urdf.md).
+    payload : dict
+        Optional ``mass_max`` (kg) and ``reach`` (m) of the payload the arm may carry, for
+        the projection boxes of the concurrent controller (docs/controller_defaults.md);
+        ``{}`` when the description states none (the rule then derives them).
+    uncertainty : float or None
+        Relative uncertainty of the nominal link parameters (default of the rule: 0.3).
     """
 
     name: str
@@ -274,6 +343,8 @@ class RobotDescription:
     source: str = "<memory>"
     notes: str = ""
     notices: tuple = ()
+    payload: dict = field(default_factory=dict)
+    uncertainty: Optional[float] = None
 
     @property
     def n(self) -> int:

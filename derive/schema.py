@@ -56,6 +56,12 @@ _EXTRAS = {"rotor_inertia": _NON_NEGATIVE, "viscous": _NON_NEGATIVE,
 _INERTIA_CHECK = {"enum": ["physical", "psd"]}
 _NOTES = {"type": "string", "minLength": 1}
 _GRAVITY = _triple(_NUMBER)
+#: Per-actuator effort limits of one joint (N m or N), one per actuator.
+_ACTUATOR_EFFORT = {"type": "array", "items": _POSITIVE, "minItems": 1}
+#: The payload the arm may carry (projection boxes, docs/controller_defaults.md).
+_PAYLOAD = _record({"mass_max": _NON_NEGATIVE, "reach": _POSITIVE})
+#: Relative uncertainty of the nominal link parameters.
+_UNCERTAINTY = {"type": "number", "minimum": 0, "maximum": 10}
 
 _DH_JOINT = _record({
     "name": _IDENT,
@@ -66,6 +72,7 @@ _DH_JOINT = _record({
     "inertia_check": _INERTIA_CHECK,
     **_EXTRAS,
     "actuators": {"type": "integer", "minimum": 1},
+    "actuator_effort": _ACTUATOR_EFFORT,
     "limits": _LIMITS,
 }, required=("type",))
 
@@ -82,6 +89,8 @@ DH_SCHEMA = {
         "symbols": {"type": "object", "propertyNames": {"pattern": C_IDENTIFIER.pattern},
                     "additionalProperties": _NUMBER},
         "joints": {"type": "array", "minItems": 1, "items": _DH_JOINT},
+        "payload": _PAYLOAD,
+        "uncertainty": _UNCERTAINTY,
     }, required=("name", "convention", "notes", "joints")),
 }
 
@@ -101,6 +110,9 @@ URDF_WRAPPER_SCHEMA = {
         "actuators": {"anyOf": [_COUNT, {"type": "array", "items": _COUNT},
                                 {"type": "object", "additionalProperties": _COUNT}]},
         "friction": {"type": "object", "additionalProperties": _record(_EXTRAS)},
+        "actuator_effort": {"type": "object", "additionalProperties": _ACTUATOR_EFFORT},
+        "payload": _PAYLOAD,
+        "uncertainty": _UNCERTAINTY,
     }, required=("name", "notes", "urdf")),
 }
 

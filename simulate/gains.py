@@ -26,12 +26,12 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from runtime.concurrent_gains import default_bounds, default_gains
+from runtime.concurrent_gains import actuator_limits, default_bounds, default_gains
 
 from .arm.plant import joint_of_actuator
 
 __all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits",
-           "scenario_options"]
+           "robot_actuator_limits", "robot_bound_inputs", "scenario_options"]
 
 
 def _samples(trajectory: Callable, duration: float, samples: int):
@@ -108,13 +108,45 @@ def robot_limits(name: str, n: int):
     return lower, upper, effort
 
 
+def robot_bound_inputs(name: str, actuators) -> dict:
+    """What the description adds to the limits for the rule: the per-actuator limits (when
+    ``actuators`` are the description's counts), ``payload``, ``uncertainty`` and ``|g|``.
+
+    Returns
+    -------
+    dict
+        ``actuator_effort`` (per joint ``None`` or ``m_i`` floats, or ``None``), ``payload``
+        (dict), ``uncertainty`` (float or ``None``), ``gravity`` (m/s^2).
+    """
+    out = {"actuator_effort": None, "payload": None, "uncertainty": None, "gravity": 9.81}
+    try:
+        from derive.arm import load_description
+        desc = load_description(name)
+    except Exception:  # noqa: BLE001 - no description: the rule's defaults
+        return out
+    if tuple(actuators) == tuple(desc.actuators):
+        out["actuator_effort"] = [list(j.actuator_effort) or None for j in desc.joints]
+    out.update(payload=dict(desc.payload) or None, uncertainty=desc.uncertainty,
+               gravity=float(np.linalg.norm(np.asarray(desc.gravity, dtype=float))))
+    return out
+
+
+def robot_actuator_limits(name: str, n: int, actuators) -> np.ndarray:
+    """``(M,)`` effort limit of every actuator (N m or N, ``inf``: none): the description's
+    ``actuator_effort``, else the joint's effort split equally over ``actuators``."""
+    _, _, effort = robot_limits(name, n)
+    return actuator_limits(actuators, effort,
+                           robot_bound_inputs(name, actuators)["actuator_effort"])
+
+
 def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     """Default controller options of a :class:`~simulate.robots.RobotModel` at period ``dt``.
 
     The rule of :mod:`runtime.concurrent_gains` (docs/controller_defaults.md) on
     the nominal model: gains, sigma-modification, the step-ratio limit, the delayed velocity
-    error in ``vd``, saturation (at the
-    effort limits, else the protective limit) and the projection boxes. ``actuators``
+    error in ``vd``, saturation (at each actuator's effort limit: the description's
+    ``actuator_effort``, else the joint's effort split equally; else the protective limit)
+    and the projection boxes (from the payload and uncertainty, stated or derived). ``actuators``
     overrides the description's counts; ``rule`` overrides constants of
     :data:`runtime.concurrent_gains.RULE` (``velocity_noise=...`` states the rate
     noise, which selects the constants for noisy rates).
@@ -130,12 +162,17 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     acts = tuple(robot.actuators if actuators is None else actuators)
     lower, upper, effort = robot_limits(robot.name, robot.n)
     nominal = robot.make_dynamics(robot.theta_nominal)
+    extra = robot_bound_inputs(robot.name, acts)
     g = default_gains(nominal.mass_matrix, robot.regressor, robot.theta_nominal, acts, dt,
-                      lower, upper, effort, **rule)
-    b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort)
+                      lower, upper, effort, extra["actuator_effort"], **rule)
+    b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort,
+                       extra["actuator_effort"], g["gravity_scale"], g["tip_lever"],
+                       extra["gravity"], extra["payload"], extra["uncertainty"])
     out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "step_limit", "vd_delay")}
     out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
-    out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "mu", "kappa", "noisy")}
+    out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "gravity_scale", "tip_lever",
+                                     "mu", "kappa", "noisy")}
+    out["rule"]["payload"] = b["payload"]
     return out
 
 

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Optional, Union
 
 from derive.checks import check_identifier
-from derive.description import DescriptionError, RobotDescription
+from derive.description import DescriptionError, RobotDescription, with_actuator_effort
 from derive.schema import URDF_WRAPPER_SCHEMA, validate
 from derive.sources import (COMMAND_LINE, URDF_SUFFIXES, YAML_SUFFIXES, LoadOptions,
                             display_path, is_system_file, line_of, read_yaml, resolve_path)
@@ -49,7 +49,16 @@ def _wrapper_description(doc: dict, source: str, base_dir: Path,
         gravity=doc.get("gravity"), actuators=doc.get("actuators"), friction=friction,
         inertia_check=doc.get("inertia_check", "physical"), options_source=source,
         **options.urdf_kwargs())
-    return replace(desc, source=source)  # the file that was loaded: the wrapper
+    names = [j.name for j in desc.joints]
+    efforts = doc.get("actuator_effort", {})
+    for joint in efforts:
+        if joint not in names:
+            raise DescriptionError(source, f"actuator_effort.{joint}", f"unknown moving joint "
+                                   f"{joint!r} (moving joints: {', '.join(names)})")
+    joints = tuple(with_actuator_effort(j, efforts.get(j.name), source,
+                                        f"actuator_effort.{j.name}") for j in desc.joints)
+    return replace(desc, source=source, joints=joints, payload=dict(doc.get("payload", {})),
+                   uncertainty=doc.get("uncertainty"))  # source: the file loaded, the wrapper
 
 
 def description_from_dict(doc, source: str = "<memory>",

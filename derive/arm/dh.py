@@ -23,7 +23,8 @@ from derive.angles import AngleSnapper
 from derive.checks import (check_identifier, check_inertial, exact_number, parse_expression,
                            show, transform_from_xyz_rpy)
 from derive.description import (DescriptionError, EXTRA_PARAM_KINDS, Joint, RobotDescription,
-                                com_from_standard_params, rot_x, rot_z, trans)
+                                com_from_standard_params, rot_x, rot_z, trans,
+                                with_actuator_effort)
 from derive.schema import DH_SCHEMA, validate
 
 __all__ = ["description_from_dh", "EXTRA_FIELDS"]
@@ -142,10 +143,12 @@ def _joint(doc: dict, i: int, convention: str, nums: _Numbers) -> Joint:
         pre, post = rot_x(alpha) * trans(x=a) * rot_z(theta) * trans(z=d), sp.eye(4)
     extras = {kind: _finite(doc[key], source, f"{f}.{key}")
               for key, kind in EXTRA_FIELDS.items() if key in doc}
-    return Joint(name=doc.get("name", f"q{i + 1}"), type=doc["type"], pre=pre, axis=(0, 0, 1),
-                 post=post, inertial=_inertial(doc, source, f), extras=extras,
-                 actuators=int(doc.get("actuators", 1)),
-                 limits=_limits(doc.get("limits"), nums, f"{f}.limits"))
+    joint = Joint(name=doc.get("name", f"q{i + 1}"), type=doc["type"], pre=pre,
+                  axis=(0, 0, 1), post=post, inertial=_inertial(doc, source, f), extras=extras,
+                  actuators=int(doc.get("actuators", 1)),
+                  limits=_limits(doc.get("limits"), nums, f"{f}.limits"))
+    return with_actuator_effort(joint, doc.get("actuator_effort"), source,
+                                f"{f}.actuator_effort")
 
 
 def description_from_dh(doc, source: str = "<memory>",
@@ -191,4 +194,6 @@ def description_from_dh(doc, source: str = "<memory>",
                             kinematic_symbols=nums.kinematic_symbols(),
                             convention=doc["convention"], source=source,
                             notes=doc["notes"].strip(),
-                            notices=(snap.report(),) if snap.report() else ())
+                            notices=(snap.report(),) if snap.report() else (),
+                            payload=dict(doc.get("payload", {})),
+                            uncertainty=doc.get("uncertainty"))

@@ -83,7 +83,19 @@ def build_metadata(model) -> PackageMetadata:
         base_map=[[float(x) for x in row] for row in base.K],
         base_param_expressions=base.expression_strings(),
         theta_base=[float(x) for x in base.K @ model.theta_nominal],
-        limits=[{k: float(v) for k, v in sorted(j.limits.items())} for j in desc.joints],
+        limits=[_limits(j) for j in desc.joints],
+        payload=dict(desc.payload) or None,
+        uncertainty=desc.uncertainty,
     )
+
+
+def _limits(joint) -> dict:
+    """The joint's limits for ``params.json``, with ``actuator_effort`` (one per actuator,
+    N m or N: the description's, else the joint's effort split equally) where limited."""
+    out = {k: float(v) for k, v in sorted(joint.limits.items())}
+    per = joint.actuator_limits()
+    if per is not None:
+        out["actuator_effort"] = [float(v) for v in per]
+    return out
 
 

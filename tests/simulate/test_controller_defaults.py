@@ -26,8 +26,12 @@ def test_default_gains_follow_the_rule():
     y2 = np.repeat(g["Y2"], robot.ACTUATORS)
     s = 1e-3 * (np.array(g["Gamma"]) * y2 + np.array(g["gamma"])) * m / (kappa * d_eff)
     assert np.allclose(s, 0.3)
-    # effort limits where given, else the protective 5 x torque scale
-    assert g["u_max"] == [40.0, 40.0, 20.0, 20.0] + [5 * g["torque_scale"][2]] * 2
+    # the joint's effort limit split over its two actuators, else the protective 5 x P_i
+    assert g["u_max"] == [20.0, 20.0, 10.0, 10.0] + [5 * g["torque_scale"][2]] * 2
+    # per-actuator limits replace the split
+    given = default_gains(robot.inertia, robot.regressor, robot.THETA, robot.ACTUATORS, 1e-3,
+                          None, None, [40.0, 20.0, None], [[30.0, 10.0], None, None])
+    assert given["u_max"][:4] == [30.0, 10.0, 10.0, 10.0]
     assert np.all(np.asarray(g["torque_scale"]) > 0)
     # D_eff is the smallest 1 / (D^-1)_ii met: never above the value at any configuration
     for q in np.random.default_rng(3).uniform(-np.pi, np.pi, (20, 3)):

@@ -201,19 +201,18 @@ class ConcurrentController(CompiledController):
         cfg = cls._cfg
         with open(os.path.join(cls._library.package_dir, "params.json"), encoding="utf-8") as fh:
             meta = json.load(fh)
-        limits = meta.get("limits") or [{}] * cfg["n"]
-        if isinstance(limits, dict):
-            limits = [limits.get(name, {}) for name in meta["joint_names"]]
-        lower = [float(lim.get("lower", -np.inf)) for lim in limits]
-        upper = [float(lim.get("upper", np.inf)) for lim in limits]
-        effort = [lim.get("effort") for lim in limits]
+        lim = gains_rule.limits_from_metadata(meta, cfg["n"])
         theta = cls._theta_nominal
         inertia = cls._library.function("inertia")
         regressor = cls._library.function(cfg["regressors"][0])
         g = gains_rule.default_gains(lambda q: inertia(q, theta), regressor, theta,
-                                     cfg["actuators"], dt, lower, upper, effort, **rule)
+                                     cfg["actuators"], dt, lim["lower"], lim["upper"],
+                                     lim["effort"], lim["actuator_effort"], **rule)
         b = gains_rule.default_bounds(theta, meta["param_names"], cfg["actuators"],
-                                      g["torque_scale"], effort)
+                                      g["torque_scale"], lim["effort"], lim["actuator_effort"],
+                                      g["gravity_scale"], g["tip_lever"],
+                                      float(np.linalg.norm(meta.get("gravity", [0, 0, 9.81]))),
+                                      meta.get("payload"), meta.get("uncertainty"))
         return {"lam": g["lam"], "K": g["K"], "gamma": g["gamma"],
                 "Gamma": np.outer(g["Gamma"], np.ones(cfg["p"])), "sigma": g["sigma"],
                 "step_limit": g["step_limit"], "vd_delay": g["vd_delay"], "u_max": g["u_max"],

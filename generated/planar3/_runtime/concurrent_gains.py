@@ -23,7 +23,9 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - sigma-modification ``sigma = lambda e_sigma / P`` with ``P`` the largest joint torque of the
   samples at the reference motion (N m): the leakage alone moves the steady filtered error by
   at most ``sigma |p_hat|`` and the position error by ``e_sigma`` for ``|p_hat| <= P``;
-- ``u_max``: each actuator saturates at its joint's ``effort`` limit where one is given;
+- ``u_max``: each actuator saturates at its own effort limit: the description's per-actuator
+  ``actuator_effort`` where given, else its joint's ``effort`` split equally (``effort / m_i``:
+  the joint's limit is the joint's total, as a simulator reading the same file caps it);
 - ``vd_delay``: the regressor's ``vd`` takes the last step's velocity error, whose noise is
   independent of the current ``r`` (no noise bias in ``Y^T r``, docs/controller_defaults.md);
 - :func:`default_bounds`: projection boxes of the estimates from the nominal parameters;
@@ -37,7 +39,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["default_gains", "default_bounds", "RULE", "RULE_NOISY"]
+__all__ = ["default_gains", "default_bounds", "actuator_limits", "limits_from_metadata", "RULE",
+           "RULE_NOISY", "BOUNDS"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
@@ -59,8 +62,63 @@ def _configurations(lower, upper, samples, rng):
     return np.vstack([mid[None, :], draws])
 
 
+def actuator_limits(actuators, effort=None, actuator_effort=None) -> np.ndarray:
+    """Effort limit of every actuator, joint-major (N m or N; ``inf``: none stated).
+
+    Parameters
+    ----------
+    actuators : sequence of int
+        ``(m_1, ..., m_n)``.
+    effort : (n,) array_like, optional
+        Joint effort limits (``nan``, ``inf`` or ``None``: none). Split equally over the
+        joint's actuators, ``effort_i / m_i`` each.
+    actuator_effort : sequence, optional
+        Per joint ``None`` or a list of its ``m_i`` per-actuator limits, which replace the
+        split (the description's ``actuator_effort``).
+
+    Returns
+    -------
+    (M,) ndarray
+        ``M = sum m_i``.
+    """
+    m = np.asarray(actuators, dtype=int)
+    eff = np.full(m.size, np.nan) if effort is None else np.array(
+        [np.nan if x is None else float(x) for x in effort])
+    out = np.repeat(np.where(np.isfinite(eff), eff / m, np.inf), m)
+    if actuator_effort is not None:
+        start = np.concatenate([[0], np.cumsum(m)])
+        for i, vals in enumerate(actuator_effort):
+            if vals is None or len(vals) == 0:
+                continue
+            if len(vals) != m[i]:
+                raise ValueError(f"joint {i + 1} has {m[i]} actuators but {len(vals)} "
+                                 f"per-actuator effort limits {list(vals)}")
+            out[start[i]:start[i + 1]] = np.asarray(vals, dtype=float)
+    return out
+
+
+def limits_from_metadata(meta: dict, n: int) -> dict:
+    """Per-joint ``lower``, ``upper``, ``effort`` and ``actuator_effort`` from a package's
+    ``params.json`` (``limits``: one dict per joint, or a dict by joint name)."""
+    limits = meta.get("limits") or [{}] * n
+    if isinstance(limits, dict):
+        limits = [limits.get(name, {}) for name in meta["joint_names"]]
+    return {"lower": [float(lim.get("lower", -np.inf)) for lim in limits],
+            "upper": [float(lim.get("upper", np.inf)) for lim in limits],
+            "effort": [lim.get("effort") for lim in limits],
+            "actuator_effort": [lim.get("actuator_effort") for lim in limits]}
+
+
+def _protected(limits, m, tau, u_scale):
+    """Per-actuator limits with the protective ``u_scale P_i`` where none is stated, or
+    ``None`` when no actuator is limited."""
+    if u_scale > 0:  # a protective limit where the description gives none
+        limits = np.where(np.isfinite(limits), limits, np.repeat(u_scale * tau, m))
+    return limits.tolist() if np.any(np.isfinite(limits)) else None
+
+
 def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, upper=None,
-                  effort=None, **rule) -> dict:
+                  effort=None, actuator_effort=None, **rule) -> dict:
     """Gains of the concurrent controller for one robot and control period.
 
     Parameters
@@ -78,7 +136,10 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     lower, upper : (n,) array_like, optional
         Joint ranges (rad or m); missing or infinite ends default to ``-pi``, ``pi``.
     effort : (n,) array_like, optional
-        Joint effort limits (N m or N); ``nan``, ``inf`` or ``None`` entries mean none.
+        Joint effort limits (N m or N); ``nan``, ``inf`` or ``None`` entries mean none. Split
+        equally over the joint's actuators (:func:`actuator_limits`).
+    actuator_effort : sequence, optional
+        Per joint ``None`` or its ``m_i`` per-actuator limits (N m or N), replacing the split.
     **rule
         Overrides of :data:`RULE`.
 
@@ -87,8 +148,10 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     dict
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
         joint-major), ``sigma`` (float), ``step_limit`` (float), ``u_max`` (list of ``M`` or
-        ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``, ``torque_scale``
-        (per joint), ``mu``, ``kappa``, and ``noisy`` (whether :data:`RULE_NOISY` applied).
+        ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``,
+        ``torque_scale``, ``gravity_scale`` (largest ``|g_i(q)|``, N m or N) and ``tip_lever``
+        (largest gravity torque of 1 kg at the last link's origin, N m/kg or N/kg), per joint,
+        ``mu``, ``kappa``, and ``noisy`` (whether :data:`RULE_NOISY` applied).
     """
     c = dict(RULE)
     unknown = set(rule) - set(c)
@@ -111,8 +174,12 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     for k, q in enumerate(Q):
         dinv[k] = np.diag(np.linalg.inv(np.asarray(mass_matrix(q), dtype=float)))
     d_eff = 1.0 / dinv.max(axis=0)
-    mu, y2, tau = 1.0, np.zeros(n), np.zeros(n)
+    mu, y2, tau, grav, lever = 1.0, np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
+    z, tip = np.zeros(n), 10 * (n - 1)  # the mass column of the last link
     for q in Q:
+        Y0 = np.asarray(regressor(q, z, z, z), dtype=float).reshape(n, -1)
+        grav = np.maximum(grav, np.abs(Y0 @ theta))
+        lever = np.maximum(lever, np.abs(Y0[:, tip]))
         D = np.asarray(mass_matrix(q), dtype=float)
         mu = max(mu, float(np.max(np.abs(np.linalg.eigvals(np.linalg.solve(D, np.diag(d_eff)))))))
         w = c["motion"] * rng.choice([-1.0, 1.0], n)
@@ -127,38 +194,100 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     gamma = c["f_p"] * c["s_nom"] * kappa * per / dt
     Gamma = (1.0 - c["f_p"]) * c["s_nom"] * kappa * per / (dt * np.maximum(y2, 1e-300))
     sigma = lam * c["e_sigma"] / max(float(tau.max()), 1e-300)
-    eff = np.full(n, np.nan) if effort is None else np.array(
-        [np.nan if x is None else float(x) for x in effort])
-    if c["u_scale"] > 0:  # a protective limit where the description gives none
-        eff = np.where(np.isfinite(eff), eff, c["u_scale"] * tau)
-    u_max = None
-    if np.any(np.isfinite(eff)):
-        u_max = np.repeat(np.where(np.isfinite(eff), eff, np.inf), m).tolist()
+    u_max = _protected(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
+            "gravity_scale": grav.tolist(), "tip_lever": lever.tolist(),
             "mu": float(mu), "kappa": float(kappa), "noisy": noisy}
 
+
+#: Constants of the projection boxes (docs/controller_defaults.md): ``uncertainty`` of the
+#: nominal link parameters (relative), ``friction`` (friction torque or offset within this
+#: fraction of the joint's effort), ``motion`` (rad/s or m/s at which viscous friction is
+#: sized), ``margin`` (the former margin, for nominal zeros where no payload can be derived).
+BOUNDS = dict(uncertainty=0.3, friction=0.1, motion=1.0, margin=0.2)
 
 #: Parameter kinds whose every actuator share is non-negative (masses, diagonal inertias,
 #: rotor inertia, friction coefficients); the others get a symmetric margin.
 _NONNEGATIVE = ("m", "Ixx", "Iyy", "Izz", "Ia", "fv", "fc")
 _GROUPS = (("m",), ("mx", "my", "mz"), ("Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"))
+#: The payload's share of each link kind: its power of the reach and its factor
+#: (a point mass ``M`` within ``R``: ``|M c| <= M R``, ``I_xx <= M R^2``, ``|I_xy| <= M R^2/2``).
+_PAYLOAD_TERM = {"m": (0, 1.0), "mx": (1, 1.0), "my": (1, 1.0), "mz": (1, 1.0),
+                 "Ixx": (2, 1.0), "Iyy": (2, 1.0), "Izz": (2, 1.0),
+                 "Ixy": (2, 0.5), "Ixz": (2, 0.5), "Iyz": (2, 0.5)}
 
 
-def default_bounds(theta, names, actuators, torque_scale, effort=None, model_error=0.5,
-                   margin=0.2):
+def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, payload=None):
+    """The payload mass bound ``M`` (kg) and reach ``R`` (m) of the boxes, or ``None`` each.
+
+    Without a stated ``payload``, ``M`` is the largest mass at the last link's origin that the
+    weakest gravity-loaded joint can hold at its worst configuration with what its own weight
+    leaves of its effort, ``min_i max(E_i - G_i, 0.1 E_i) / L_i``, and ``R`` the largest lever
+    of that point about a joint axis, ``max_i L_i / |g|`` (the arm's reach).
+
+    Parameters
+    ----------
+    capacity : (n,) array_like
+        ``E_i``, the joint's effort (N m or N).
+    gravity_scale, tip_lever : (n,) array_like, optional
+        ``G_i`` (N m or N) and ``L_i`` (N m/kg or N/kg), :func:`default_gains` figures.
+    gravity : float
+        ``|g|`` (m/s^2).
+    payload : dict, optional
+        ``mass_max`` (kg) and/or ``reach`` (m), stated by the description.
+    """
+    payload = payload or {}
+    mass, reach = payload.get("mass_max"), payload.get("reach")
+    if tip_lever is not None and gravity_scale is not None:
+        lever = np.asarray(tip_lever, dtype=float)
+        loaded = lever > 1e-9 * max(float(lever.max()), 1e-300)
+        if mass is None and loaded.any():
+            cap = np.asarray(capacity, dtype=float)
+            spare = np.maximum(cap - np.asarray(gravity_scale, dtype=float), 0.1 * cap)
+            mass = float(np.min(spare[loaded] / lever[loaded]))
+        if reach is None and loaded.any() and gravity > 0:
+            reach = float(lever.max()) / gravity
+    return mass, reach
+
+
+def _link_margin(theta, kind, link, c, mass, reach, capacity):
+    """Per parameter the margin beyond ``(1 + uncertainty)`` times its nominal value."""
+    out = np.zeros(theta.size)
+    for k, (kd, lk) in enumerate(zip(kind, link)):
+        joint = int(lk) - 1 if lk.isdigit() else 0
+        if kd in _PAYLOAD_TERM and mass is not None and reach is not None:
+            power, factor = _PAYLOAD_TERM[kd]
+            out[k] = factor * mass * reach ** power
+        elif kd in ("fc", "off"):
+            out[k] = c["friction"] * capacity[joint]
+        elif kd == "fv":
+            out[k] = c["friction"] * capacity[joint] / c["motion"]
+        else:  # the former margin: the largest nominal entry of the kind in the link
+            group = next((g for g in _GROUPS if kd in g), (kd,))
+            out[k] = c["margin"] * max(abs(theta[j]) for j in range(theta.size)
+                                       if kind[j] in group and link[j] == lk)
+    return out
+
+
+def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_effort=None,
+                   gravity_scale=None, tip_lever=None, gravity=9.81, payload=None,
+                   uncertainty=None, **constants):
     """Projection boxes ``theta_bounds`` ``(lo, hi)`` of ``(p,)`` and ``p_bounds`` of ``(M,)``.
 
     Each healthy actuator's ideal share of ``theta`` lies between ``theta / m_i`` and
-    ``theta`` (docs/controller_defaults.md); the box allows a true parameter up to
-    ``1 + model_error`` times its nominal value, plus a margin of ``margin`` times the largest
-    nominal entry of the same kind in the same link (so nominal zeros can move), and keeps the
-    shares of masses, diagonal inertias and friction non-negative. ``p_hat_ij`` of joint ``i``
-    is held within ``max(m_i - 1, 1)`` times the joint's effort limit, or twice its torque
-    scale where there is none.
+    ``theta`` (docs/controller_defaults.md); a true parameter may differ from its nominal
+    value by the payload's share and by ``uncertainty`` times itself, so each box is
+    ``[(1+u) min(theta, 0) - d, (1+u) max(theta, 0) + d]`` with ``d`` from a physical set: a
+    payload of mass ``M`` within reach ``R`` (:func:`payload_bound`) for the link parameters
+    (``M``, ``M R``, ``M R^2``, ``M R^2/2``), ``friction`` times the joint's effort for
+    Coulomb friction and offsets (over ``motion`` for viscous friction). Masses, diagonal
+    inertias and friction stay non-negative. ``p_hat_ij`` is held within what the joint's
+    other actuators can deliver at their limits (its own limit for a single actuator), or
+    ``max(m_i - 1, 1)`` times twice the torque scale where no limit is stated.
 
     Parameters
     ----------
@@ -169,27 +298,54 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, model_err
     actuators : sequence of int
         ``(m_1, ..., m_n)``.
     torque_scale : (n,) array_like
-        Per-joint torque scale (N m or N), e.g. ``default_gains(...)["torque_scale"]``.
-    effort : (n,) array_like, optional
-        Joint effort limits (``nan``/``None``: none).
+        Per-joint torque scale ``P_i`` (N m or N), ``default_gains(...)["torque_scale"]``.
+    effort, actuator_effort
+        Joint and per-actuator effort limits, as :func:`actuator_limits` takes them.
+    gravity_scale, tip_lever : (n,) array_like, optional
+        :func:`default_gains` figures, for the payload bound; without them the former margin
+        (``margin`` times the largest nominal entry of the kind in the link) replaces the
+        payload's share.
+    gravity : float
+        ``|g|`` (m/s^2).
+    payload : dict, optional
+        ``mass_max`` (kg), ``reach`` (m) stated by the description.
+    uncertainty : float, optional
+        Relative uncertainty of the nominal parameters (default ``BOUNDS["uncertainty"]``).
+    **constants
+        Overrides of :data:`BOUNDS`.
+
+    Returns
+    -------
+    dict
+        ``theta_bounds`` ``(lo, hi)`` lists of ``p``; ``p_bounds`` lists of ``M``; ``payload``
+        ``{"mass_max", "reach"}`` used (kg, m; ``None`` where not derived).
     """
+    c = {**BOUNDS, **constants}
+    if uncertainty is not None:
+        c["uncertainty"] = float(uncertainty)
     theta = np.asarray(theta, dtype=float).reshape(-1)
+    m = np.asarray(actuators, dtype=int)
+    lim = actuator_limits(m, effort, actuator_effort)
+    start = np.concatenate([[0], np.cumsum(m)])
+    stated = np.array([np.all(np.isfinite(lim[start[i]:start[i + 1]])) for i in range(m.size)])
+    tau2 = 2.0 * np.asarray(torque_scale, dtype=float)
+    capacity = np.array([lim[start[i]:start[i + 1]].sum() if stated[i] else tau2[i]
+                         for i in range(m.size)])
+    mass, reach = payload_bound(capacity, gravity_scale, tip_lever, gravity, payload)
     kind = [str(s).rsplit("_", 1)[0] for s in names]
     link = [str(s).rsplit("_", 1)[-1] for s in names]
-    scale = np.abs(theta).copy()
-    for k, (kd, lk) in enumerate(zip(kind, link)):
-        group = next((g for g in _GROUPS if kd in g), (kd,))
-        scale[k] = max(abs(theta[j]) for j in range(theta.size)
-                       if kind[j] in group and link[j] == lk)
-    grow = 1.0 + model_error
-    lo = grow * np.minimum(theta, 0.0) - margin * scale
-    hi = grow * np.maximum(theta, 0.0) + margin * scale
+    d = _link_margin(theta, kind, link, c, mass, reach, capacity)
+    grow = 1.0 + c["uncertainty"]
+    lo = grow * np.minimum(theta, 0.0) - d
+    hi = grow * np.maximum(theta, 0.0) + d
     lo = np.where(np.isin(kind, _NONNEGATIVE), 0.0, lo)
-    m = np.asarray(actuators, dtype=int)
-    tau = 2.0 * np.asarray(torque_scale, dtype=float)
-    if effort is not None:
-        eff = np.array([np.nan if x is None else float(x) for x in effort])
-        tau = np.where(np.isfinite(eff), eff, tau)
-    pmax = np.repeat(np.maximum(m - 1, 1) * tau, m)
+    pmax = np.empty(lim.size)
+    for i in range(m.size):
+        own = lim[start[i]:start[i + 1]]
+        if not stated[i]:
+            pmax[start[i]:start[i + 1]] = max(m[i] - 1, 1) * tau2[i]
+        else:  # what the joint's other actuators deliver at their limits
+            pmax[start[i]:start[i + 1]] = own.sum() - own if m[i] > 1 else own
     return {"theta_bounds": (lo.tolist(), hi.tolist()),
-            "p_bounds": ((-pmax).tolist(), pmax.tolist())}
+            "p_bounds": ((-pmax).tolist(), pmax.tolist()),
+            "payload": {"mass_max": mass, "reach": reach}}
