@@ -29,7 +29,7 @@ import numpy as np
 from . import fastloop
 from .controllers import concurrent_controller
 from .failures import FailureEvent
-from .gains import controller_options, robot_limits
+from .gains import controller_options, robot_actuator_limits, robot_limits
 from .arm.loop import simulate
 from .arm.plant import Plant
 from .noise import MeasurementNoise
@@ -217,10 +217,13 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
 def _feasible_stuck(robot, acts, traj, horizon: float) -> FailureEvent:
     """One actuator stuck at 0.3 times its joint's peak gravity torque from 2 s, on the joint
     of largest gravity torque among those whose other actuators can still carry the
-    reference's torque plus the stuck one within 90 % of their effort limits (sampled every
+    reference's torque plus the stuck one within 90 % of their effort limits (each actuator's,
+    the joint's effort split equally unless the description gives them; sampled every
     50 ms over ``horizon`` s; every joint with two or more actuators when none has limits)."""
     g = peak_gravity(robot)
-    _, _, effort = robot_limits(robot.name, robot.n)
+    lim = robot_actuator_limits(robot.name, robot.n, acts)
+    start = np.concatenate([[0], np.cumsum(acts)]).astype(int)
+    others = np.array([lim[start[i] + 1:start[i + 1]].sum() for i in range(robot.n)])
     ts = np.arange(0.0, horizon, 0.05)
     tau = []
     for t in ts:
@@ -229,7 +232,7 @@ def _feasible_stuck(robot, acts, traj, horizon: float) -> FailureEvent:
     tau = np.asarray(tau)
     m = np.asarray(acts)
     need = np.max(np.abs(tau) + 0.3 * g, axis=0)
-    ok = (m >= 2) & ~(np.isfinite(effort) & (need > 0.9 * (m - 1) * effort))
+    ok = (m >= 2) & ~(np.isfinite(others) & (need > 0.9 * others))
     if not ok.any():
         ok = m >= 2
     i = int(np.argmax(np.where(ok, g, -1.0)))

@@ -205,29 +205,31 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
 
 
 #: Constants of the projection boxes (docs/controller_defaults.md): ``uncertainty`` of the
-#: nominal link parameters (relative), ``friction`` (friction torque or offset within this
-#: fraction of the joint's effort), ``motion`` (rad/s or m/s at which viscous friction is
-#: sized), ``margin`` (the former margin, for nominal zeros where no payload can be derived).
-BOUNDS = dict(uncertainty=0.3, friction=0.1, motion=1.0, margin=0.2)
+#: nominal link parameters (relative: masses, and centres of mass and inertias within that
+#: fraction of the link's size), ``friction`` (friction torque or offset within this fraction
+#: of the joint's effort), ``motion`` (rad/s or m/s at which viscous friction is sized),
+#: ``tool`` (the payload's default reach beyond the last link, as a fraction of the arm's
+#: reach), ``margin`` (the former margin, where no size can be derived).
+BOUNDS = dict(uncertainty=0.3, friction=0.1, motion=1.0, tool=0.1, margin=0.2)
 
 #: Parameter kinds whose every actuator share is non-negative (masses, diagonal inertias,
 #: rotor inertia, friction coefficients); the others get a symmetric margin.
 _NONNEGATIVE = ("m", "Ixx", "Iyy", "Izz", "Ia", "fv", "fc")
 _GROUPS = (("m",), ("mx", "my", "mz"), ("Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz"))
-#: The payload's share of each link kind: its power of the reach and its factor
-#: (a point mass ``M`` within ``R``: ``|M c| <= M R``, ``I_xx <= M R^2``, ``|I_xy| <= M R^2/2``).
-_PAYLOAD_TERM = {"m": (0, 1.0), "mx": (1, 1.0), "my": (1, 1.0), "mz": (1, 1.0),
-                 "Ixx": (2, 1.0), "Iyy": (2, 1.0), "Izz": (2, 1.0),
-                 "Ixy": (2, 0.5), "Ixz": (2, 0.5), "Iyz": (2, 0.5)}
+#: Per link kind: the power of the length and the factor of a mass ``m`` within a distance
+#: ``r`` of the link frame (``|m c| <= m r``, ``I_xx <= m r^2``, ``|I_xy| <= m r^2 / 2``).
+_MASS_TERM = {"m": (0, 1.0), "mx": (1, 1.0), "my": (1, 1.0), "mz": (1, 1.0),
+              "Ixx": (2, 1.0), "Iyy": (2, 1.0), "Izz": (2, 1.0),
+              "Ixy": (2, 0.5), "Ixz": (2, 0.5), "Iyz": (2, 0.5)}
 
 
 def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, payload=None):
-    """The payload mass bound ``M`` (kg) and reach ``R`` (m) of the boxes, or ``None`` each.
+    """The payload mass bound ``M`` (kg) and the arm's reach ``R`` (m), or ``None`` each.
 
-    Without a stated ``payload``, ``M`` is the largest mass at the last link's origin that the
+    Without a stated ``mass_max``, ``M`` is the largest mass at the last link's origin that the
     weakest gravity-loaded joint can hold at its worst configuration with what its own weight
-    leaves of its effort, ``min_i max(E_i - G_i, 0.1 E_i) / L_i``, and ``R`` the largest lever
-    of that point about a joint axis, ``max_i L_i / |g|`` (the arm's reach).
+    leaves of its effort, ``min_i max(E_i - G_i, 0.1 E_i) / L_i``; ``R`` is the largest lever
+    of that point about a joint axis, ``max_i L_i / |g|``.
 
     Parameters
     ----------
@@ -238,10 +240,9 @@ def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, pa
     gravity : float
         ``|g|`` (m/s^2).
     payload : dict, optional
-        ``mass_max`` (kg) and/or ``reach`` (m), stated by the description.
+        ``mass_max`` (kg), stated by the description.
     """
-    payload = payload or {}
-    mass, reach = payload.get("mass_max"), payload.get("reach")
+    mass, reach = (payload or {}).get("mass_max"), None
     if tip_lever is not None and gravity_scale is not None:
         lever = np.asarray(tip_lever, dtype=float)
         loaded = lever > 1e-9 * max(float(lever.max()), 1e-300)
@@ -249,24 +250,50 @@ def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, pa
             cap = np.asarray(capacity, dtype=float)
             spare = np.maximum(cap - np.asarray(gravity_scale, dtype=float), 0.1 * cap)
             mass = float(np.min(spare[loaded] / lever[loaded]))
-        if reach is None and loaded.any() and gravity > 0:
+        if loaded.any() and gravity > 0:
             reach = float(lever.max()) / gravity
     return mass, reach
 
 
-def _link_margin(theta, kind, link, c, mass, reach, capacity):
-    """Per parameter the margin beyond ``(1 + uncertainty)`` times its nominal value."""
+def _link_sizes(theta, kind, link):
+    """Per link ``(mass, radius)``: its nominal mass (kg) and radius of gyration about its
+    frame origin, ``sqrt(max(Ixx, Iyy, Izz) / m)`` (m; 0 for a massless link)."""
+    sizes = {}
+    for lk in dict.fromkeys(link):
+        at = {kd: k for k, (kd, l2) in enumerate(zip(kind, link)) if l2 == lk}
+        if "m" not in at:
+            continue
+        m = max(theta[at["m"]], 0.0)
+        diag = max((theta[at[kd]] for kd in ("Ixx", "Iyy", "Izz") if kd in at), default=0.0)
+        sizes[lk] = (m, float(np.sqrt(max(diag, 0.0) / m)) if m > 0 else 0.0)
+    return sizes
+
+
+def _link_margin(theta, kind, link, c, payload, capacity):
+    """Per parameter the margin beyond ``(1 + uncertainty)`` times its nominal value: the
+    link's own mass within ``uncertainty`` times its radius, the payload ``(M, r)`` on the
+    last link, friction from the joint's effort."""
     out = np.zeros(theta.size)
+    sizes = _link_sizes(theta, kind, link)
+    last = next((lk for lk in reversed(link) if lk in sizes), None)
+    u = c["uncertainty"]
     for k, (kd, lk) in enumerate(zip(kind, link)):
         joint = int(lk) - 1 if lk.isdigit() else 0
-        if kd in _PAYLOAD_TERM and mass is not None and reach is not None:
-            power, factor = _PAYLOAD_TERM[kd]
-            out[k] = factor * mass * reach ** power
+        physical = True
+        if kd in _MASS_TERM and lk in sizes:
+            power, factor = _MASS_TERM[kd]
+            m, radius = sizes[lk]
+            out[k] = factor * (1 + u) * m * (u * radius) ** power if power else 0.0
+            if lk == last and payload is not None:
+                out[k] += factor * payload[0] * payload[1] ** power
+            physical = m > 0 or (lk == last and payload is not None)
         elif kd in ("fc", "off"):
             out[k] = c["friction"] * capacity[joint]
         elif kd == "fv":
             out[k] = c["friction"] * capacity[joint] / c["motion"]
-        else:  # the former margin: the largest nominal entry of the kind in the link
+        else:
+            physical = False
+        if not physical:  # a massless link, a rotor inertia: the former margin
             group = next((g for g in _GROUPS if kd in g), (kd,))
             out[k] = c["margin"] * max(abs(theta[j]) for j in range(theta.size)
                                        if kind[j] in group and link[j] == lk)
@@ -279,15 +306,18 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     """Projection boxes ``theta_bounds`` ``(lo, hi)`` of ``(p,)`` and ``p_bounds`` of ``(M,)``.
 
     Each healthy actuator's ideal share of ``theta`` lies between ``theta / m_i`` and
-    ``theta`` (docs/controller_defaults.md); a true parameter may differ from its nominal
-    value by the payload's share and by ``uncertainty`` times itself, so each box is
-    ``[(1+u) min(theta, 0) - d, (1+u) max(theta, 0) + d]`` with ``d`` from a physical set: a
-    payload of mass ``M`` within reach ``R`` (:func:`payload_bound`) for the link parameters
-    (``M``, ``M R``, ``M R^2``, ``M R^2/2``), ``friction`` times the joint's effort for
-    Coulomb friction and offsets (over ``motion`` for viscous friction). Masses, diagonal
-    inertias and friction stay non-negative. ``p_hat_ij`` is held within what the joint's
-    other actuators can deliver at their limits (its own limit for a single actuator), or
-    ``max(m_i - 1, 1)`` times twice the torque scale where no limit is stated.
+    ``theta`` (docs/controller_defaults.md), so each box is
+    ``[(1+u) min(theta, 0) - d, (1+u) max(theta, 0) + d]`` with ``d`` from a physical set:
+    the link's own mass ``(1+u) m_k`` with its centre of mass and inertia uncertain within
+    ``u`` times its radius of gyration ``rho_k`` (``d`` = ``(1+u) m_k u rho_k`` for first
+    moments, ``(1+u) m_k (u rho_k)^2`` for diagonal inertias, half that for products); on the
+    last link also a payload of mass ``M`` within ``r`` of its frame (``M``, ``M r``,
+    ``M r^2``, ``M r^2/2``; :func:`payload_bound`, ``r`` = ``rho_n + tool R`` unless stated);
+    ``friction`` times the joint's effort for Coulomb friction and offsets (over ``motion``
+    for viscous friction). Where none applies (a massless link), the former margin. Masses,
+    diagonal inertias and friction stay non-negative. ``p_hat_ij`` is held within what the
+    joint's other actuators can deliver at their limits (its own limit for a single
+    actuator), or ``max(m_i - 1, 1)`` times twice the torque scale where no limit is stated.
 
     Parameters
     ----------
@@ -302,13 +332,13 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     effort, actuator_effort
         Joint and per-actuator effort limits, as :func:`actuator_limits` takes them.
     gravity_scale, tip_lever : (n,) array_like, optional
-        :func:`default_gains` figures, for the payload bound; without them the former margin
-        (``margin`` times the largest nominal entry of the kind in the link) replaces the
-        payload's share.
+        :func:`default_gains` figures, for the payload bound; without them (and without a
+        stated payload) the last link gets no payload share.
     gravity : float
         ``|g|`` (m/s^2).
     payload : dict, optional
-        ``mass_max`` (kg), ``reach`` (m) stated by the description.
+        ``mass_max`` (kg) and ``reach`` (m: the payload's centre of mass from the last link's
+        frame at most), stated by the description.
     uncertainty : float, optional
         Relative uncertainty of the nominal parameters (default ``BOUNDS["uncertainty"]``).
     **constants
@@ -318,7 +348,7 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     -------
     dict
         ``theta_bounds`` ``(lo, hi)`` lists of ``p``; ``p_bounds`` lists of ``M``; ``payload``
-        ``{"mass_max", "reach"}`` used (kg, m; ``None`` where not derived).
+        ``{"mass_max", "reach", "arm_reach"}`` used (kg, m, m; ``None`` where not derived).
     """
     c = {**BOUNDS, **constants}
     if uncertainty is not None:
@@ -334,7 +364,13 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     mass, reach = payload_bound(capacity, gravity_scale, tip_lever, gravity, payload)
     kind = [str(s).rsplit("_", 1)[0] for s in names]
     link = [str(s).rsplit("_", 1)[-1] for s in names]
-    d = _link_margin(theta, kind, link, c, mass, reach, capacity)
+    sizes = _link_sizes(theta, kind, link)
+    last = sizes[max(sizes, key=lambda lk: link.index(lk))] if sizes else (0.0, 0.0)
+    r_pay = (payload or {}).get("reach")
+    if r_pay is None and reach is not None:
+        r_pay = last[1] + c["tool"] * reach
+    pay = (mass, r_pay) if mass is not None and r_pay is not None else None
+    d = _link_margin(theta, kind, link, c, pay, capacity)
     grow = 1.0 + c["uncertainty"]
     lo = grow * np.minimum(theta, 0.0) - d
     hi = grow * np.maximum(theta, 0.0) + d
@@ -348,4 +384,4 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
             pmax[start[i]:start[i + 1]] = own.sum() - own if m[i] > 1 else own
     return {"theta_bounds": (lo.tolist(), hi.tolist()),
             "p_bounds": ((-pmax).tolist(), pmax.tolist()),
-            "payload": {"mass_max": mass, "reach": reach}}
+            "payload": {"mass_max": mass, "reach": r_pay, "arm_reach": reach}}
