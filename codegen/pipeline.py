@@ -294,7 +294,8 @@ def _context(robot: str, functions, meta: dict, controllers=()) -> dict:
 
 
 def _joint_limits(meta: dict) -> list:
-    """Per joint ``{"name", "effort", "velocity"}`` from the metadata, 0.0 where not given.
+    """Per joint ``{"name", "effort", "velocity", "actuator_effort"}`` from the metadata, 0.0
+    (``[]`` for the per-actuator limits) where not given.
 
     ``meta["limits"]`` is one dict per joint (``derive.arm.specs.build_metadata``); anything else
     gives no limits.
@@ -304,7 +305,8 @@ def _joint_limits(meta: dict) -> list:
             and all(isinstance(lim, dict) for lim in per_joint)):
         per_joint = [{}] * len(meta["joint_names"])
     return [{"name": nm, "effort": float(lim.get("effort", 0.0)),
-             "velocity": float(lim.get("velocity", 0.0))}
+             "velocity": float(lim.get("velocity", 0.0)),
+             "actuator_effort": [float(v) for v in lim.get("actuator_effort", [])]}
             for nm, lim in zip(meta["joint_names"], per_joint)]
 
 

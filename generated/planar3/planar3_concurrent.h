@@ -16,6 +16,14 @@
  * use_base == 1; only the first 30 or 9 entries of a row are used. Gamma and
  * theta_min/theta_max follow the same layout. An option with a switch is off while its
  * switch is 0 (its fields are then ignored).
+ * Saturation: u_max[a] is actuator a's own limit, not its joint's. A joint's effort limit is
+ * the joint's total, shared by its actuators: the package's default rule
+ * (ConcurrentController.default_gains) sets u_max[a] to the description's per-actuator
+ * actuator_effort where given, else to the joint's effort / m_i (five torque scales where
+ * the description gives no limit). Per-actuator limits of this package (N m | N):
+ *   q1: none stated
+ *   q2: none stated
+ *   q3: none stated
  * Units: q in rad | m, torques in N m | N, dt in s. No allocation; reentrant (all state is in
  * the struct the caller owns).
  */

@@ -47,15 +47,15 @@ def test_ur5_parameters_the_former_rule_pinned_now_move():
     at = [names.index(nm) for nm in pinned]
     assert np.all(hi[at] - lo[at] > 0)
     # a payload's first moment is among them: within M r = 4.25 kg m either way, plus the
-    # last link's own mass within 30 % of its radius of gyration
+    # last link's own mass, its centre of mass within 10 % of its radius of gyration
     k, m6 = names.index("mx_6"), theta[names.index("m_6")]
     rho6 = np.sqrt(max(theta[names.index(f"{a}_6")] for a in ("Ixx", "Iyy", "Izz")) / m6)
-    own = 1.3 * m6 * 0.3 * rho6
+    own = 1.3 * m6 * 0.1 * rho6
     assert lo[k] == pytest.approx(-4.25 - own) and hi[k] == pytest.approx(4.25 + own)
     # a link without payload: its own share only (UR5's link 1 first moments, nominally 0)
     m1 = theta[names.index("m_1")]
     rho1 = np.sqrt(max(theta[names.index(f"{a}_1")] for a in ("Ixx", "Iyy", "Izz")) / m1)
-    assert hi[names.index("my_1")] == pytest.approx(1.3 * m1 * 0.3 * rho1)
+    assert hi[names.index("my_1")] == pytest.approx(1.3 * m1 * 0.1 * rho1)
     # friction within 10 % of the joint's effort (150 N m at joint 1)
     assert hi[names.index("fc_1")] == pytest.approx(15.0) and lo[names.index("fc_1")] == 0
 
@@ -81,7 +81,7 @@ def test_payload_and_uncertainty_are_honoured():
     j = names.index("mx_3")
     assert large["theta_bounds"][1][j] == small["theta_bounds"][1][j]
     m = names.index("m_2")
-    tight = default_bounds(theta, names, uncertainty=0.0,
+    tight = default_bounds(theta, names, uncertainty=0.0, com=0.0,
                            payload={"mass_max": 0.0, "reach": 0.5}, **kw)
     wide = default_bounds(theta, names, uncertainty=1.0,
                           payload={"mass_max": 0.0, "reach": 0.5}, **kw)
@@ -89,6 +89,7 @@ def test_payload_and_uncertainty_are_honoured():
     assert wide["theta_bounds"][1][m] == pytest.approx(2 * theta[m])
     assert tight["theta_bounds"][1][names.index("mx_2")] == pytest.approx(
         max(theta[names.index("mx_2")], 0.0))  # no uncertainty, no payload: nominal only
+    assert wide["theta_bounds"][1][names.index("Ixy_2")] > 0  # the centre of mass: com
 
 
 def test_the_payload_bound_is_what_the_weakest_loaded_joint_holds():
@@ -115,13 +116,21 @@ def test_the_joint_effort_is_split_and_the_offset_box_is_the_other_actuators():
     assert b["p_bounds"][1] == [10.0, 30.0, 12.0]
 
 
-def test_planar3_derives_a_payload_and_has_no_pinned_parameter():
+def test_planar3_states_no_limit_so_no_payload_and_no_pinned_parameter():
     from simulate.gains import robot_defaults
     from simulate.robots import load_robot
 
     d = robot_defaults(load_robot("planar3"), 1e-3)
     lo, hi = map(np.asarray, d["theta_bounds"])
     pay = d["rule"]["payload"]
-    assert pay["mass_max"] > 0 and pay["arm_reach"] == pytest.approx(2.4)  # l1 + l2 + l3
-    assert pay["reach"] > 0.1 * 2.4
+    assert pay["mass_max"] is None and pay["arm_reach"] == pytest.approx(2.4)  # l1 + l2 + l3
     assert np.all(hi > lo)
+
+
+def test_panda_derives_its_payload_from_its_effort_limits():
+    from simulate.gains import robot_defaults
+    from simulate.robots import load_robot
+
+    pay = robot_defaults(load_robot("panda"), 1e-3, actuators=(2,) * 7)["rule"]["payload"]
+    assert 3.0 < pay["mass_max"] < 8.0  # Franka states 3 kg; 87 N m at 0.8 m holds more
+    assert 0.7 < pay["arm_reach"] < 0.9

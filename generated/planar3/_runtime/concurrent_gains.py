@@ -205,12 +205,12 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
 
 
 #: Constants of the projection boxes (docs/controller_defaults.md): ``uncertainty`` of the
-#: nominal link parameters (relative: masses, and centres of mass and inertias within that
-#: fraction of the link's size), ``friction`` (friction torque or offset within this fraction
+#: nominal link masses (relative), ``com`` (the centre of mass uncertain within this fraction
+#: of the link's radius of gyration), ``friction`` (friction torque or offset within this fraction
 #: of the joint's effort), ``motion`` (rad/s or m/s at which viscous friction is sized),
 #: ``tool`` (the payload's default reach beyond the last link, as a fraction of the arm's
 #: reach), ``margin`` (the former margin, where no size can be derived).
-BOUNDS = dict(uncertainty=0.3, friction=0.1, motion=1.0, tool=0.1, margin=0.2)
+BOUNDS = dict(uncertainty=0.3, com=0.1, friction=0.1, motion=1.0, tool=0.1, margin=0.2)
 
 #: Parameter kinds whose every actuator share is non-negative (masses, diagonal inertias,
 #: rotor inertia, friction coefficients); the others get a symmetric margin.
@@ -234,7 +234,8 @@ def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, pa
     Parameters
     ----------
     capacity : (n,) array_like
-        ``E_i``, the joint's effort (N m or N).
+        ``E_i``, the joint's stated effort (N m or N; ``nan``: none, the joint bounds no
+        payload, and without any stated limit no payload is derived).
     gravity_scale, tip_lever : (n,) array_like, optional
         ``G_i`` (N m or N) and ``L_i`` (N m/kg or N/kg), :func:`default_gains` figures.
     gravity : float
@@ -246,10 +247,11 @@ def payload_bound(capacity, gravity_scale=None, tip_lever=None, gravity=9.81, pa
     if tip_lever is not None and gravity_scale is not None:
         lever = np.asarray(tip_lever, dtype=float)
         loaded = lever > 1e-9 * max(float(lever.max()), 1e-300)
-        if mass is None and loaded.any():
-            cap = np.asarray(capacity, dtype=float)
+        cap = np.asarray(capacity, dtype=float)
+        holds = loaded & np.isfinite(cap)  # only joints with a stated limit bound a payload
+        if mass is None and holds.any():
             spare = np.maximum(cap - np.asarray(gravity_scale, dtype=float), 0.1 * cap)
-            mass = float(np.min(spare[loaded] / lever[loaded]))
+            mass = float(np.min(spare[holds] / lever[holds]))
         if loaded.any() and gravity > 0:
             reach = float(lever.max()) / gravity
     return mass, reach
@@ -283,7 +285,7 @@ def _link_margin(theta, kind, link, c, payload, capacity):
         if kd in _MASS_TERM and lk in sizes:
             power, factor = _MASS_TERM[kd]
             m, radius = sizes[lk]
-            out[k] = factor * (1 + u) * m * (u * radius) ** power if power else 0.0
+            out[k] = factor * (1 + u) * m * (c["com"] * radius) ** power if power else 0.0
             if lk == last and payload is not None:
                 out[k] += factor * payload[0] * payload[1] ** power
             physical = m > 0 or (lk == last and payload is not None)
@@ -308,9 +310,9 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     Each healthy actuator's ideal share of ``theta`` lies between ``theta / m_i`` and
     ``theta`` (docs/controller_defaults.md), so each box is
     ``[(1+u) min(theta, 0) - d, (1+u) max(theta, 0) + d]`` with ``d`` from a physical set:
-    the link's own mass ``(1+u) m_k`` with its centre of mass and inertia uncertain within
-    ``u`` times its radius of gyration ``rho_k`` (``d`` = ``(1+u) m_k u rho_k`` for first
-    moments, ``(1+u) m_k (u rho_k)^2`` for diagonal inertias, half that for products); on the
+    the link's own mass ``(1+u) m_k`` with its centre of mass uncertain within ``com`` times
+    its radius of gyration ``rho_k`` (``d`` = ``(1+u) m_k com rho_k`` for first moments,
+    ``(1+u) m_k (com rho_k)^2`` for diagonal inertias, half that for products); on the
     last link also a payload of mass ``M`` within ``r`` of its frame (``M``, ``M r``,
     ``M r^2``, ``M r^2/2``; :func:`payload_bound`, ``r`` = ``rho_n + tool R`` unless stated);
     ``friction`` times the joint's effort for Coulomb friction and offsets (over ``motion``
@@ -361,7 +363,8 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     tau2 = 2.0 * np.asarray(torque_scale, dtype=float)
     capacity = np.array([lim[start[i]:start[i + 1]].sum() if stated[i] else tau2[i]
                          for i in range(m.size)])
-    mass, reach = payload_bound(capacity, gravity_scale, tip_lever, gravity, payload)
+    mass, reach = payload_bound(np.where(stated, capacity, np.nan), gravity_scale, tip_lever,
+                                gravity, payload)
     kind = [str(s).rsplit("_", 1)[0] for s in names]
     link = [str(s).rsplit("_", 1)[-1] for s in names]
     sizes = _link_sizes(theta, kind, link)
