@@ -11,10 +11,16 @@ torque regardless of its command:
     ``tau_ij(t_ij^-)`` (with a zero-order hold, the command of the last control tick before
     ``t_ij``; a failure at ``t = 0`` locks at the first command);
 ``float``
-    zero torque (the actuator comes loose).
+    zero torque (the actuator comes loose);
+``weak``
+    loss of effectiveness: it delivers ``factor * u_ij`` of its command ``u_ij``, with
+    ``0 < factor < 1`` (YAML ``{joint, actuator, time, mode: weak, factor: 0.4}``).
 
-All three are constant after the failure, so the compensation theory (docs/algorithms.md §4)
-covers them.
+The first three are constant after the failure, so the compensation theory (docs/algorithms.md
+§4) covers them; ``weak`` is not (the lost torque ``(1 - factor) u_ij`` varies with the
+command, see docs/controller_defaults.md, "Loss of effectiveness"). A weak actuator counts as
+failing for the ``m_i - 1`` rule, and it is not flagged in ``failed``: the injector's ``gain``
+holds its factor.
 
 Actuators are numbered joint-major in arrays: index ``k = sum(m_1..m_{i-1}) + (j - 1)``.
 At most ``m_i - 1`` actuators of joint ``i`` may fail (assumption (A.1)); :func:`parse_failures`
@@ -35,8 +41,10 @@ from .errors import ScenarioError
 __all__ = ["FAILURE_MODES", "FailureEvent", "FailureInjector", "parse_failures",
            "actuator_index", "check_admissible"]
 
-#: Recognised failure modes.
-FAILURE_MODES = ("stuck", "lock", "float")
+#: Recognised failure modes (their order is the C loop's enum, simulate/fastloop.c).
+FAILURE_MODES = ("stuck", "lock", "float", "weak")
+#: The modes applying a constant torque (the only ones of cooperating systems).
+CONSTANT_MODES = ("stuck", "lock", "float")
 
 
 @dataclass(frozen=True)
@@ -49,9 +57,11 @@ class FailureEvent:
         1-based joint and actuator numbers.
     time : float
         Failure instant (s), ``>= 0``.
-    mode : {"stuck", "lock", "float"}
+    mode : {"stuck", "lock", "float", "weak"}
     value : float or None
         Stuck torque for ``mode == "stuck"`` (N m or N); ``None`` otherwise.
+    factor : float or None
+        Effectiveness ``0 < factor < 1`` for ``mode == "weak"``; ``None`` otherwise.
     """
 
     joint: int
@@ -59,11 +69,15 @@ class FailureEvent:
     time: float
     mode: str = "stuck"
     value: Optional[float] = None
+    factor: Optional[float] = None
 
     def as_dict(self) -> dict:
-        """Plain-data form (for JSON)."""
-        return {"joint": self.joint, "actuator": self.actuator, "time": self.time,
-                "mode": self.mode, "value": self.value}
+        """Plain-data form (for JSON); ``factor`` only for a weak actuator."""
+        out = {"joint": self.joint, "actuator": self.actuator, "time": self.time,
+               "mode": self.mode, "value": self.value}
+        if self.factor is not None:
+            out["factor"] = self.factor
+        return out
 
 
 def actuator_index(actuators: Sequence[int], joint: int, actuator: int) -> int:
@@ -94,12 +108,14 @@ def check_admissible(events: Sequence[FailureEvent], actuators: Sequence[int],
                 f"m_i - 1 = {m - 1} may fail so that one healthy actuator remains")
 
 
-def check_event_keys(item, f: str, source: str, where: Sequence[str]) -> None:
+def check_event_keys(item, f: str, source: str, where: Sequence[str],
+                     extra: Sequence[str] = ()) -> None:
     """A failure entry ``f`` is a mapping of ``where`` keys (all required), ``time`` (required),
-    ``mode`` and ``value``, and nothing else (single arms and cooperating systems alike)."""
+    ``mode``, ``value`` and the ``extra`` keys, and nothing else (single arms and cooperating
+    systems alike)."""
     if not isinstance(item, dict):
         raise ScenarioError(source, f, f"expected a mapping, got {item!r}")
-    unknown = set(item) - {*where, "time", "mode", "value"}
+    unknown = set(item) - {*where, "time", "mode", "value", *extra}
     if unknown:
         raise ScenarioError(source, f, f"unknown key(s) {sorted(unknown)}")
     for key in (*where, "time"):
@@ -107,10 +123,10 @@ def check_event_keys(item, f: str, source: str, where: Sequence[str]) -> None:
             raise ScenarioError(source, f"{f}.{key}", "missing")
 
 
-def event_timing(item, f: str, source: str) -> tuple:
+def event_timing(item, f: str, source: str, modes: Sequence[str] = CONSTANT_MODES) -> tuple:
     """``(time, mode, value)`` of a failure entry ``f``: ``time`` finite and >= 0 (s), ``mode``
-    one of :data:`FAILURE_MODES` (default ``stuck``), ``value`` a finite torque (N m or N) for
-    ``stuck`` and absent otherwise (``None``)."""
+    one of ``modes`` (default ``stuck``), ``value`` a finite torque (N m or N) for ``stuck``
+    and absent otherwise (``None``)."""
     try:
         time = float(item["time"])
     except (TypeError, ValueError):
@@ -118,8 +134,8 @@ def event_timing(item, f: str, source: str) -> tuple:
     if not np.isfinite(time) or time < 0:
         raise ScenarioError(source, f"{f}.time", f"{time!r} must be finite and >= 0")
     mode = item.get("mode", "stuck")
-    if mode not in FAILURE_MODES:
-        raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {FAILURE_MODES}")
+    if mode not in modes:
+        raise ScenarioError(source, f"{f}.mode", f"{mode!r} is not one of {tuple(modes)}")
     value = item.get("value")
     if mode == "stuck":
         if value is None:
@@ -135,6 +151,30 @@ def event_timing(item, f: str, source: str) -> tuple:
     return time, mode, value
 
 
+def event_factor(item, f: str, source: str, mode: str) -> Optional[float]:
+    """The ``factor`` of a failure entry ``f``: required for ``weak`` (a number strictly
+    between 0 and 1, the share of its command the actuator still delivers), absent otherwise
+    (``None``)."""
+    factor = item.get("factor")
+    if mode != "weak":
+        if factor is not None:
+            raise ScenarioError(source, f"{f}.factor", f"mode {mode!r} takes no factor "
+                                                       "(only 'weak' does)")
+        return None
+    if factor is None:
+        raise ScenarioError(source, f"{f}.factor", "a 'weak' failure needs a factor, "
+                                                   "0 < factor < 1")
+    try:
+        factor = float(factor)
+    except (TypeError, ValueError):
+        raise ScenarioError(source, f"{f}.factor", f"{factor!r} is not a number")
+    if not 0.0 < factor < 1.0:
+        raise ScenarioError(source, f"{f}.factor",
+                            f"{factor!r} must lie strictly between 0 and 1 (0: 'float', "
+                            "1: healthy)")
+    return factor
+
+
 def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
                    field: str = "failures") -> list:
     """Validate a scenario's failure list and return :class:`FailureEvent` objects.
@@ -143,7 +183,7 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
     ----------
     spec : list of dict or None
         Each entry has ``joint`` and ``actuator`` (1-based), ``time`` (s), optional ``mode``
-        (default ``"stuck"``) and, for ``stuck``, ``value`` (N m).
+        (default ``"stuck"``), for ``stuck`` ``value`` (N m) and for ``weak`` ``factor``.
     actuators : sequence of int
         ``(m_1, ..., m_n)`` of the robot.
     source, field : str
@@ -168,7 +208,7 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
     events, seen = [], set()
     for k, item in enumerate(spec):
         f = f"{field}[{k}]"
-        check_event_keys(item, f, source, ("joint", "actuator"))
+        check_event_keys(item, f, source, ("joint", "actuator"), extra=("factor",))
         joint, act = item["joint"], item["actuator"]
         if not isinstance(joint, int) or not 1 <= joint <= n:
             raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint number 1..{n}")
@@ -176,11 +216,12 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
         if not isinstance(act, int) or not 1 <= act <= m:
             raise ScenarioError(source, f"{f}.actuator",
                                 f"{act!r} is not an actuator of joint {joint} (1..{m})")
-        time, mode, value = event_timing(item, f, source)
+        time, mode, value = event_timing(item, f, source, FAILURE_MODES)
+        factor = event_factor(item, f, source, mode)
         if (joint, act) in seen:
             raise ScenarioError(source, f, f"actuator ({joint}, {act}) fails twice")
         seen.add((joint, act))
-        events.append(FailureEvent(joint, act, time, mode, value))
+        events.append(FailureEvent(joint, act, time, mode, value, factor))
     check_admissible(events, actuators, source, field)
     return sorted(events, key=lambda e: e.time)
 
@@ -212,6 +253,7 @@ class FailureInjector:
         """Back to all healthy (before time 0)."""
         self.failed = np.zeros(self.n_act, dtype=bool)
         self.stuck = np.zeros(self.n_act)
+        self.gain = np.ones(self.n_act)
         self._next = 0
 
     @property
@@ -243,6 +285,11 @@ class FailureInjector:
         while self._next < len(self.events) and self.events[self._next].time <= t + tol:
             ev = self.events[self._next]
             k = actuator_index(self.actuators, ev.joint, ev.actuator)
+            self._next += 1
+            changed = True
+            if ev.mode == "weak":
+                self.gain[k] = float(ev.factor)
+                continue
             if ev.mode == "stuck":
                 val = ev.value
             elif ev.mode == "float":
@@ -251,8 +298,6 @@ class FailureInjector:
                 val = (previous if previous is not None else command)[k]
             self.failed[k] = True
             self.stuck[k] = float(val)
-            self._next += 1
-            changed = True
         return changed
 
     def next_time(self, after: float, tol: float = 1e-12) -> float:
@@ -263,5 +308,6 @@ class FailureInjector:
         return np.inf
 
     def apply(self, command: np.ndarray) -> np.ndarray:
-        """Applied torques: the command for healthy actuators, the stuck value for failed ones."""
-        return np.where(self.failed, self.stuck, command)
+        """Applied torques ``(M,)``: the command for healthy actuators, ``gain * command`` for
+        weak ones, the stuck value for failed ones."""
+        return np.where(self.failed, self.stuck, self.gain * np.asarray(command, dtype=float))

@@ -25,7 +25,7 @@ typedef int (*fl_step)(void *state, const double *q, const double *qd, const dou
                        const double *qd_ref, const double *qdd_ref, double *u);
 
 /* failure modes, in the order of FAILURE_MODES of simulate/failures.py */
-enum { FL_STUCK = 0, FL_LOCK = 1, FL_FLOAT = 2 };
+enum { FL_STUCK = 0, FL_LOCK = 1, FL_FLOAT = 2, FL_WEAK = 3 };
 
 typedef struct {
     /* configuration */
@@ -36,7 +36,7 @@ typedef struct {
     double ev_time[FL_MAXEV];        /* failure instants (s), increasing */
     int ev_index[FL_MAXEV];          /* actuator index of each event */
     int ev_mode[FL_MAXEV];
-    double ev_value[FL_MAXEV];       /* stuck torque (FL_STUCK) */
+    double ev_value[FL_MAXEV];       /* stuck torque (FL_STUCK), factor (FL_WEAK) */
     const double *theta;             /* true parameters of the plant */
     fl_forward fd;
     fl_step step;
@@ -49,6 +49,7 @@ typedef struct {
     double x[2 * FL_MAXJ];           /* [q, qd] */
     int failed[FL_MAXA];
     double stuck[FL_MAXA], prev_applied[FL_MAXA];
+    double gain[FL_MAXA];            /* delivered share of the command: 1, or a weak factor */
 } fl_loop;
 
 long fl_loop_size(void) { return (long)sizeof(fl_loop); }
@@ -58,11 +59,12 @@ static void activate(fl_loop *L, double t, const double *command) {
     while (L->next_event < L->n_events && L->ev_time[L->next_event] <= t + FL_TOL) {
         const int e = L->next_event, a = L->ev_index[e];
         double val = 0.0;
+        L->next_event++;
+        if (L->ev_mode[e] == FL_WEAK) { L->gain[a] = L->ev_value[e]; continue; }
         if (L->ev_mode[e] == FL_STUCK) val = L->ev_value[e];
         else if (L->ev_mode[e] == FL_LOCK) val = L->have_prev ? L->prev_applied[a] : command[a];
         L->failed[a] = 1;
         L->stuck[a] = val;
-        L->next_event++;
     }
 }
 
@@ -158,7 +160,7 @@ long fl_run(fl_loop *L, long steps, const double *ref, const double *nq, const d
                 activate(L, lo, u);
                 for (i = 0; i < n; ++i) tau[i] = 0.0;
                 for (a = 0; a < na; ++a) {
-                    applied[a] = L->failed[a] ? L->stuck[a] : u[a];
+                    applied[a] = L->failed[a] ? L->stuck[a] : L->gain[a] * u[a];
                     tau[L->joint_of[a]] += applied[a];
                 }
                 stop = next_time(L, lo);

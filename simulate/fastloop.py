@@ -12,7 +12,8 @@ failure events. The timing model is that of :mod:`simulate.loop`, step for step:
   ``[t_k, t_{k+1})``;
 - a failure instant strictly inside a sub-step splits it, so each event takes effect at its
   own time, not rounded to the grid (events within 1e-12 s of a segment start act on that
-  segment); modes ``stuck``, ``lock`` and ``float`` as :class:`~simulate.failures.FailureInjector`;
+  segment); modes ``stuck``, ``lock``, ``float`` and ``weak`` as
+  :class:`~simulate.failures.FailureInjector`;
 - measurement noise: the additive draws of :class:`~simulate.noise.MeasurementNoise`
   (:meth:`~simulate.noise.MeasurementNoise.draws`, the same random sequence as its
   ``measure``) are made in numpy in chunks of ``chunk`` periods and added, and quantised to
@@ -78,7 +79,8 @@ class _Loop(ctypes.Structure):
                 ("x", ctypes.c_double * (2 * MAX_JOINTS)),
                 ("failed", ctypes.c_int * MAX_ACTUATORS),
                 ("stuck", ctypes.c_double * MAX_ACTUATORS),
-                ("prev_applied", ctypes.c_double * MAX_ACTUATORS)]
+                ("prev_applied", ctypes.c_double * MAX_ACTUATORS),
+                ("gain", ctypes.c_double * MAX_ACTUATORS)]
 
 
 def c_available() -> bool:
@@ -272,7 +274,10 @@ def _configure(package, controller, actuators, events, dt, substeps, theta_true,
         L.ev_time[k] = float(ev.time)
         L.ev_index[k] = actuator_index(actuators, ev.joint, ev.actuator)
         L.ev_mode[k] = FAILURE_MODES.index(ev.mode)
-        L.ev_value[k] = float(ev.value) if ev.mode == "stuck" else 0.0
+        L.ev_value[k] = (float(ev.value) if ev.mode == "stuck" else
+                         float(ev.factor) if ev.mode == "weak" else 0.0)
+    for a in range(n_act):
+        L.gain[a] = 1.0
     theta = np.ascontiguousarray(theta_true, dtype=float).copy()
     if theta.shape != (len(package.THETA),):
         raise ValueError(f"theta_true must have {len(package.THETA)} entries")

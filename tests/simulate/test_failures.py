@@ -106,6 +106,17 @@ def test_too_many_failures_on_a_joint_is_rejected_with_file_and_field():
     ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "melt"}, "failures[0].mode"),
     ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "float", "value": 2}, "failures[0].value"),
     ({"joint": 1, "actuator": 1}, "failures[0].time"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak"}, "failures[0].factor"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak", "factor": 1.0},
+     "failures[0].factor"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak", "factor": 0.0},
+     "failures[0].factor"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak", "factor": "half"},
+     "failures[0].factor"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak", "factor": 0.5, "value": 1.0},
+     "failures[0].value"),
+    ({"joint": 1, "actuator": 1, "time": 1.0, "value": 1.0, "factor": 0.5},
+     "failures[0].factor"),
 ])
 def test_malformed_entries_name_the_field(entry, field):
     with pytest.raises(ScenarioError) as err:
@@ -123,3 +134,36 @@ def test_events_come_back_sorted():
     spec = [{"joint": 1, "actuator": 1, "time": 3.0, "value": 1.0},
             {"joint": 2, "actuator": 2, "time": 1.0, "mode": "float"}]
     assert [e.time for e in parse_failures(spec, (2, 2))] == [1.0, 3.0]
+
+
+def test_weak_actuator_delivers_its_factor_of_the_command():
+    ev = parse_failures([{"joint": 1, "actuator": 2, "time": 0.5, "mode": "weak",
+                          "factor": 0.25}], (2, 2))
+    assert ev == [FailureEvent(1, 2, 0.5, "weak", None, 0.25)]
+    assert ev[0].as_dict()["factor"] == 0.25
+    inj = FailureInjector(ev, (2, 2))
+    cmd = np.array([4.0, -8.0, 1.0, 2.0])
+    inj.activate(0.4, cmd, cmd)
+    assert np.array_equal(inj.apply(cmd), cmd)
+    assert inj.activate(0.5, cmd, cmd)
+    assert inj.apply(cmd).tolist() == [4.0, -2.0, 1.0, 2.0]
+    assert inj.apply(2 * cmd).tolist() == [8.0, -4.0, 2.0, 4.0]   # follows the command
+    assert not inj.failed.any()
+
+
+def test_weak_counts_towards_the_m_minus_one_rule():
+    spec = [{"joint": 1, "actuator": 1, "time": 1.0, "mode": "weak", "factor": 0.5},
+            {"joint": 1, "actuator": 2, "time": 2.0, "value": 1.0}]
+    with pytest.raises(ScenarioError, match="joint 1"):
+        parse_failures(spec, (2,), source="s.yaml")
+
+
+def test_weak_inside_a_substep_takes_effect_at_its_instant():
+    u, T, tf, kappa = 2.0, 0.05, 0.012345, 0.3
+    plant = Plant(DoubleIntegrator(), (2,))
+    res = simulate(plant, ConstantCommand([u, u]), still,
+                   [FailureEvent(1, 1, tf, "weak", factor=kappa)], T, dt=1e-3, substeps=4,
+                   x0=np.zeros(2))
+    assert np.all(res.u_act[res.t > tf, 0] == kappa * u)
+    expected = 2 * u * tf + (u + kappa * u) * (res.t[-1] - tf)
+    assert res.qd[-1, 0] == pytest.approx(expected, abs=1e-12)

@@ -27,6 +27,10 @@ EVENTS = [FailureEvent(1, 1, 0.5003, "stuck", 12.0), FailureEvent(2, 2, 1.00071,
 #: a lock at t = 0 (locks at the first command) and failures on the control grid
 EVENTS_GRID = [FailureEvent(1, 2, 0.0, "lock"), FailureEvent(2, 1, 1.0, "stuck", -3.0),
                FailureEvent(3, 2, 2.0, "lock")]
+#: loss of effectiveness: one inside a sub-step, one at t = 0, beside a stuck actuator
+EVENTS_WEAK = [FailureEvent(1, 2, 0.5003, "weak", factor=0.4),
+               FailureEvent(2, 1, 1.0, "stuck", -3.0),
+               FailureEvent(3, 1, 0.0, "weak", factor=0.2)]
 
 
 @pytest.fixture(scope="module")
@@ -69,6 +73,23 @@ def test_c_loop_follows_the_python_loop(setup, substeps, events):
     assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
     # the run is not trivial: the noise moves the commands, the failures move the state
     assert np.ptp(res.e[:, 0]) > 1e-3
+
+
+@pytest.mark.parametrize("substeps", [1, 3])
+def test_c_loop_injects_weak_actuators_as_the_python_loop(setup, substeps):
+    fast, res = _both(setup, substeps, events=EVENTS_WEAK)
+    assert fast.steps == res.t.size and fast.finite
+    x = np.concatenate([res.q, res.qd], axis=1)
+    scale = np.max(np.abs(x))
+    assert np.max(np.abs(fast.x_log - x)) <= 1e-10 * scale
+    assert np.allclose(fast.u_log, res.u_cmd, rtol=1e-10, atol=1e-10)
+    assert np.allclose(fast.theta_hat_final, res.theta_hat_final, rtol=1e-10, atol=1e-12)
+    assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
+    # the Python loop applied factor * command to the weak actuators, and only to them
+    k = res.t.size - 1
+    assert res.u_act[k, 1] == 0.4 * res.u_cmd[k, 1] and res.u_act[k, 4] == 0.2 * res.u_cmd[k, 4]
+    assert res.u_act[k, 2] == -3.0 and res.u_act[k, 0] == res.u_cmd[k, 0]
+    assert res.u_act[400, 1] == res.u_cmd[400, 1]   # before its failure time
 
 
 def test_c_loop_follows_the_numpy_controller(setup):
