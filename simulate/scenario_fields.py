@@ -168,28 +168,51 @@ def common_fields(doc, source: str) -> dict:
                 comparison=bool(doc.get("comparison", True)), noise=noise_field(doc, source))
 
 
-def resolve_parameters(sc, nominal: np.ndarray):
+def resolve_parameters(sc, nominal: np.ndarray, names=None, kind: str = "arm", n: int = 0):
     """``(theta_true, theta0)`` from a scenario's ``true_parameters`` and ``initial_estimate``.
+
+    The plant's parameters are the description's ``scale * nominal`` (or ``values``), the
+    *base*, changed by the structural-error keys of :mod:`simulate.model_error` (``payload``
+    and ``links`` of an arm, ``object`` of a system). ``initial_estimate`` is relative to the
+    base: ``{scale: 1.0}`` starts the controller from the description's values, which a
+    payload, a heavier link or object does not reach.
 
     Parameters
     ----------
     sc : Scenario or SystemScenario
     nominal : (p,) ndarray
         The robot's (or system's) nominal parameters.
+    names : sequence of str, optional
+        Their names (needed by the structural-error keys).
+    kind : {"arm", "system"}
+    n : int
+        Joints of an arm (the payload's default link).
 
     Returns
     -------
     theta_true, theta0 : (p,) ndarray
     """
+    from .model_error import ARM_KEYS, SYSTEM_KEYS, apply_model_error
     nominal = np.asarray(nominal, dtype=float)
     tp = sc.true_parameters
+    bad = set(tp) - {"scale", "values", *ARM_KEYS, *SYSTEM_KEYS}
+    if bad:
+        raise ScenarioError(sc.source, f"true_parameters.{sorted(bad)[0]}",
+                            "unknown key (expected scale, values, payload, links, object)")
     if "values" in tp:
-        theta = np.asarray(tp["values"], dtype=float).reshape(-1)
-        if theta.shape != nominal.shape:
+        base = np.asarray(tp["values"], dtype=float).reshape(-1)
+        if base.shape != nominal.shape:
             raise ScenarioError(sc.source, "true_parameters.values",
-                                f"has {theta.size} entries, the robot has {nominal.size}")
+                                f"has {base.size} entries, the robot has {nominal.size}")
     else:
-        theta = float(tp.get("scale", 1.0)) * nominal
+        base = float(tp.get("scale", 1.0)) * nominal
+    keys = ARM_KEYS if kind == "arm" else SYSTEM_KEYS
+    theta = base
+    if set(tp) & {*ARM_KEYS, *SYSTEM_KEYS}:
+        if names is None:
+            raise ScenarioError(sc.source, "true_parameters", "structural error needs the "
+                                                              "model's parameter names")
+        theta = apply_model_error(base, names, tp, keys, n, sc.source)
     ie = sc.initial_estimate
     if "values" in ie:
         theta0 = np.asarray(ie["values"], dtype=float).reshape(-1)
@@ -199,7 +222,7 @@ def resolve_parameters(sc, nominal: np.ndarray):
     elif "random" in ie:
         rng = np.random.default_rng(ie.get("seed", 0))
         spread = float(ie["random"])
-        theta0 = theta * (1.0 + rng.uniform(-spread, spread, theta.size))
+        theta0 = base * (1.0 + rng.uniform(-spread, spread, base.size))
     else:
-        theta0 = float(ie.get("scale", 0.7)) * theta
+        theta0 = float(ie.get("scale", 0.7)) * base
     return theta, theta0

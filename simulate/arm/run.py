@@ -116,7 +116,8 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             robot = load_robot(sc.robot, **sc.backends)
         except LookupError as exc:
             raise ScenarioError(sc.source, "robot", str(exc)) from exc
-    theta_true, theta0 = resolve_parameters(sc, robot.theta_nominal)
+    theta_true, theta0 = resolve_parameters(sc, robot.theta_nominal, robot.param_names,
+                                           "arm", robot.n)
     plant = Plant(robot.make_dynamics(theta_true), robot.actuators)
     traj = make_trajectory(sc.trajectory, robot.n, sc.source, "trajectory", sc.base_dir)
     if events is None:

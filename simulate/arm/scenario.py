@@ -27,11 +27,14 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       quantum: 0.0               # rad, encoder resolution (0: none)
       seed: 0
     true_parameters:             # the plant's theta [nominal]
-      scale: 1.0                 # theta_true = scale * nominal, or
-      values: [...]              # explicit vector (p)
-    initial_estimate:            # the controller's theta0
-      scale: 0.7                 # theta0 = scale * theta_true, or
-      random: 0.3                # theta0 = theta_true * (1 + U(-0.3, 0.3)) ...
+      scale: 1.0                 # base = scale * nominal, or
+      values: [...]              # explicit vector (p); then structural error, if any
+      payload: {mass: 1.5, com: [0.1, 0.05, 0.0], inertia: [..]}   # kg, m (last link's
+                                 #   frame), kg m^2 about its COM (simulate.model_error)
+      links: {2: {mass: 1.12}}   # link 2's mass (with m c and I) times 1.12
+    initial_estimate:            # the controller's theta0, relative to the base
+      scale: 0.7                 # theta0 = scale * base (1.0: the description's values), or
+      random: 0.3                # theta0 = base * (1 + U(-0.3, 0.3)) ...
       seed: 1                    # ... with this seed
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases} | {type: csv, file}
     initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]

@@ -16,8 +16,11 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       theta_bounds: null  p_bounds: null  sigma: 0  theta_leak: 0  K_leak: 0  deadzone: 0
       u_max: null
       vd_delay: 1                #   last tick's velocity error in the regressor (0: off)
-    true_parameters: {scale: 1.0}              # or values: [...]
-    initial_estimate: {scale: 0.7}             # or random: 0.3, seed: 1, or values
+    true_parameters: {scale: 1.0}              # or values: [...]; structural error:
+      object: {mass_factor: 1.3, com_offset: [0.05, 0.02, 0]}   # heavier object, COM off its
+                                               #   frame (m, object frame), simulate.model_error
+    initial_estimate: {scale: 0.7}             # x the base (scale or values, before the
+                                               #   object change); or random: 0.3, seed: 1
     trajectory: {type: sines, offsets, amplitudes, frequencies, phases}   # of x_c (n_c rows)
     initial_error: [0.02, -0.01, 0.03]         # m, rad, added to xc_ref(0) [zero]
     failures:

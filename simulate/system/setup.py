@@ -193,7 +193,7 @@ def build_coop(sc: CoopScenario, events=None, impl: Optional[str] = None,
             system, impl, progress, package_dir)
     except LookupError as exc:
         raise ScenarioError(sc.source, "implementation", str(exc)) from exc
-    theta_true, theta0 = resolve_parameters(sc, system.theta)
+    theta_true, theta0 = resolve_parameters(sc, system.theta, system.param_names, "system")
     traj = make_trajectory(sc.trajectory, system.n_c, sc.source, "trajectory", sc.base_dir)
     if events is None:
         events = sc.failures(system.arm_joints)
