@@ -8,7 +8,8 @@ seed (:func:`~simulate.campaign.spec.run_seed`):
 - failure times uniform in ``[t_lo, t_hi]`` (s), independently per failed actuator;
 - stuck values uniform in ``+-fraction * max_t |tau_i(t)|``, the peak joint torque of the
   failure-free model torque ``Y(q_ref, qd_ref, qd_ref, qdd_ref) theta`` along the reference;
-- the mode uniformly from ``modes`` (``stuck`` by default; ``lock``, ``float``).
+- the mode uniformly from ``modes`` (``stuck`` by default; ``lock``, ``float``, ``weak``);
+- a ``weak`` actuator's factor uniform in :data:`WEAK_FACTORS` (``[0.2, 0.8]``).
 
 A run is **feasible** when, at every sample of the reference after each of its failures, the
 actuators of each joint that are still working can carry what the failed ones leave, within
@@ -16,7 +17,9 @@ actuators of each joint that are still working can carry what the failed ones le
 over the working actuators, with ``tau_i`` the failure-free model torque along the reference
 (true parameters) and ``d_i`` what the failed actuators deliver (the stuck value; 0 when
 floating; for ``lock``, the healthy share ``tau_i(t_f) / m_i`` at the failure time, an
-estimate). A controller without a saturation makes every run feasible. The rest of the limit
+estimate). A ``weak`` actuator keeps working at a share ``kappa`` of its command: it is not
+counted as failed, and its capacity is ``kappa * u_max,ij`` (so it delivers ``kappa`` of the
+share its command asks). A controller without a saturation makes every run feasible. The rest of the limit
 is headroom for the feedback. Infeasible runs are simulated and stored like the others, but the
 report counts them apart (:func:`infeasible_joints`).
 
@@ -47,13 +50,15 @@ from .shipping import Package, package_cache_root
 from .spec import Campaign, make_specs, pattern_subset
 
 __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
-           "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "run_controller",
+           "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "WEAK_FACTORS", "run_controller",
            "run_setup",
            "concurrent_campaign", "default_package_dir", "ConcurrentContext"]
 
 #: Share of the working actuators' limits that a feasible run's load may take (the rest is
 #: headroom for the feedback), see the module docstring.
 FEASIBLE_HEADROOM = 0.9
+#: Range of the effectiveness factor of a drawn ``weak`` failure.
+WEAK_FACTORS = (0.2, 0.8)
 
 
 def admissible_patterns(actuators: Sequence[int], include_empty: bool = False) -> list:
@@ -103,7 +108,8 @@ def infeasible_joints(failures, times, tau, actuators, u_max,
     Parameters
     ----------
     failures : list of dict
-        ``joint``, ``actuator`` (1-based), ``time`` (s), ``mode``, ``value`` (N m or N).
+        ``joint``, ``actuator`` (1-based), ``time`` (s), ``mode``, ``value`` (N m or N),
+        ``factor`` of a weak actuator.
     times : (S,) array_like
         Reference sample times (s).
     tau : (S, n) array_like
@@ -133,9 +139,13 @@ def infeasible_joints(failures, times, tau, actuators, u_max,
             active = [f for f in own if f["time"] <= t]
             if not active:
                 continue
-            delivered = sum(_delivered(f, times, tau[:, i], m) for f in active)
-            lost = {int(f["actuator"]) - 1 for f in active}
-            cap = sum(u_max[first[i] + j] for j in range(m) if j not in lost)
+            lost = [f for f in active if f["mode"] != "weak"]
+            delivered = sum(_delivered(f, times, tau[:, i], m) for f in lost)
+            share = {j: 1.0 for j in range(m)}
+            for f in active:
+                share[int(f["actuator"]) - 1] = float(f["factor"]) if f["mode"] == "weak" \
+                    else 0.0
+            cap = sum(share[j] * u_max[first[i] + j] for j in range(m))
             if abs(tau[k, i] - delivered) > headroom * cap:
                 bad.append(joint)
                 break
@@ -159,7 +169,9 @@ def draw_events(pattern, rng, peak, t_range, fraction: float = 0.5,
         mode = str(rng.choice(list(modes)))
         value = float(rng.uniform(-1, 1) * fraction * peak[joint - 1]) if mode == "stuck" \
             else None
-        events.append(FailureEvent(joint, act, float(rng.uniform(*t_range)), mode, value))
+        factor = float(rng.uniform(*WEAK_FACTORS)) if mode == "weak" else None
+        events.append(FailureEvent(joint, act, float(rng.uniform(*t_range)), mode, value,
+                                   factor))
     return sorted(events, key=lambda e: e.time)
 
 

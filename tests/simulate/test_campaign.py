@@ -45,6 +45,16 @@ def test_drawn_events_are_admissible():
         assert all(abs(e.value) <= [5.0, 2.5][e.joint - 1] for e in ev if e.mode == "stuck")
 
 
+def test_drawn_weak_failures_have_a_factor_in_the_stated_range():
+    from simulate.campaign.concurrent import WEAK_FACTORS
+    rng = np.random.default_rng(1)
+    ev = [e for pat in admissible_patterns((2, 3)) for e in
+          draw_events(pat, rng, np.array([10.0, 5.0]), (1.0, 2.0), 0.5, ("weak",))]
+    assert ev and all(e.mode == "weak" and e.value is None for e in ev)
+    assert all(WEAK_FACTORS[0] <= e.factor <= WEAK_FACTORS[1] for e in ev)
+    assert np.ptp([e.factor for e in ev]) > 0.3
+
+
 def test_run_seeds_depend_on_campaign_seed_pattern_and_sample_only():
     pats = admissible_patterns((2, 2, 2))
     labels = [pattern_label(p) for p in pats]

@@ -116,6 +116,11 @@ def test_feasibility_rule():
     locked = [{"joint": 1, "actuator": 2, "time": 0.3, "mode": "lock", "value": None}]
     assert infeasible_joints(locked, times, tau, acts, u_max) == []    # 25 left, 36 there
     assert infeasible_joints(stuck, times, tau, acts, None) == []
+    # a weak actuator keeps kappa * u_max: joint 1 needs 50 of 0.9 * (40 + 0.5 * 40) = 54
+    weak = [{"joint": 1, "actuator": 1, "time": 0.5, "mode": "weak", "value": None,
+             "factor": 0.5}]
+    assert infeasible_joints(weak, times, tau, acts, u_max) == []
+    assert infeasible_joints([{**weak[0], "factor": 0.3}], times, tau, acts, u_max) == [1]
 
 
 def test_coop_run_and_campaign_build_one_controller():
