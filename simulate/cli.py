@@ -64,7 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
                                         "[generated/<robot>]")
     camp.add_argument("--max-patterns", type=int, help="random subset of the patterns")
     camp.add_argument("--modes", default="stuck",
-                      help="comma-separated failure modes to draw from [stuck]")
+                      help="comma-separated failure modes to draw from: stuck, lock, float, "
+                           "weak (single arms; factor in [0.2, 0.8]) [stuck]")
     camp.add_argument("--fraction", type=float, default=0.5,
                       help="stuck values within +-fraction of the peak joint torque [0.5]")
     camp.add_argument("--parquet", action="store_true",
@@ -111,12 +112,14 @@ def _system_scenario(args):
     return sc
 
 
-def campaign_modes(args) -> tuple:
-    """The ``--modes`` of a campaign command, checked with ``--workers``."""
-    from .failures import FAILURE_MODES
+def campaign_modes(args, system: bool = False) -> tuple:
+    """The ``--modes`` of a campaign command, checked with ``--workers`` (a cooperating
+    ``system`` has the constant modes only, not ``weak``)."""
+    from .failures import CONSTANT_MODES, FAILURE_MODES
 
+    allowed = CONSTANT_MODES if system else FAILURE_MODES
     modes = tuple(m.strip() for m in args.modes.split(",") if m.strip())
-    bad = [m for m in modes if m not in FAILURE_MODES]
+    bad = [m for m in modes if m not in allowed]
     if bad or not modes:
         raise ScenarioError("<command line>", "--modes", f"unknown mode(s) {bad or modes}")
     if args.workers is not None and args.workers < 1:
@@ -184,7 +187,7 @@ def _system(args) -> int:
         return 0 if doc["adaptive"].get("final_window_ok", True) else 1
     from .campaign.cooperative import cooperative_campaign
 
-    modes = campaign_modes(args)
+    modes = campaign_modes(args, system=True)
     for opt in ("plant", "regressor"):
         if getattr(args, opt, None):
             raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "

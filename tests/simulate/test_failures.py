@@ -167,3 +167,15 @@ def test_weak_inside_a_substep_takes_effect_at_its_instant():
     assert np.all(res.u_act[res.t > tf, 0] == kappa * u)
     expected = 2 * u * tf + (u + kappa * u) * (res.t[-1] - tf)
     assert res.qd[-1, 0] == pytest.approx(expected, abs=1e-12)
+
+
+def test_cooperating_systems_refuse_weak_naming_the_field():
+    from simulate.system.scenario import parse_coop_failures
+    with pytest.raises(ScenarioError) as err:
+        parse_coop_failures([{"arm": 1, "joint": 2, "time": 1.0, "mode": "weak"}], (3, 3),
+                            "dual.yaml")
+    assert err.value.field == "failures[0].mode" and err.value.source == "dual.yaml"
+    with pytest.raises(ScenarioError) as err:
+        parse_coop_failures([{"arm": 1, "joint": 2, "time": 1.0, "value": 1.0, "factor": 0.5}],
+                            (3, 3), "dual.yaml")
+    assert err.value.field == "failures[0]"
