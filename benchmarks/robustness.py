@@ -1,8 +1,9 @@
 """``make sweep`` and ``make noise``: the default concurrent controller on every shipped robot.
 
 ``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
-[--duration 30] [--options defaults]`` prints, per robot, the worst final error without and
-with failures, the number of diverged runs, the peak torque and the largest estimates of the
+[--duration 30] [--options defaults] [--payloads 0 0.5 1]`` prints, per robot and payload (a
+point mass on the plant's last link, shares of that link's nominal mass, 5 cm out along its
+z axis; the controller's model has none), the worst final error without and with failures, the number of diverged runs, the peak torque and the largest estimates of the
 sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
 3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
 per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
@@ -53,7 +54,7 @@ def _robot(name: str, tmp: str):
 
 
 def run_sweep(args) -> None:
-    cols = ["robot", "failures", "runs", "diverged", "worst_final", "worst_joint",
+    cols = ["robot", "payload", "failures", "runs", "diverged", "worst_final", "worst_joint",
             "worst_offset", "peak_u", "theta_abs_max", "p_abs_max"]
     rows = []
     with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
@@ -62,13 +63,16 @@ def run_sweep(args) -> None:
             for label in args.options:
                 got = sweep(robot, duration=args.duration, references=args.references,
                             draws=args.draws, actuators=acts, seed=args.seed,
-                            backend=args.backend, package=package, options=OPTIONS[label][0])
+                            backend=args.backend, package=package, options=OPTIONS[label][0],
+                            payloads=args.payloads)
                 for r in got:
                     r["options"] = label
                 rows += got
                 print(f"options {label}:\n" + format_rows(summarize(got), cols), flush=True)
     print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
-          "0.05, 0.1 rad from rest; targets: no failure < 3e-4, failures < 1e-3 rad\n")
+          "0.05, 0.1 rad from rest; payload (kg) on the plant's last link, shares "
+          f"{args.payloads} of its mass, not in the model; targets: no failure < 3e-4, "
+          "failures < 1e-3 rad\n")
     for label in args.options:
         if len(args.options) > 1:
             print(f"options {label}:")
@@ -133,6 +137,9 @@ def main(argv=None) -> int:
     s.add_argument("--duration", type=float, default=30.0)
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("--options", nargs="*", choices=list(OPTIONS), default=["defaults"])
+    s.add_argument("--payloads", nargs="*", type=float, default=[0.0, 0.5, 1.0],
+                   help="payload on the plant's last link, shares of that link's nominal "
+                        "mass (model error: the controller's model has none) [0 0.5 1]")
     s.add_argument("--backend", choices=("auto", "c", "python"), default="auto",
                    help="closed loop in C (simulate/fastloop.py) or Python; auto: C if "
                         "a compiler is there")

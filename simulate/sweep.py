@@ -4,7 +4,10 @@
 the control period, ``theta0 = 0.7 theta``, random references inside the joint ranges, random
 failure draws (stuck actuators on distinct joints, stuck torque up to ``stuck_fraction`` of the
 joint's peak gravity torque over its range, at random times), initial offsets per joint from
-rest. :func:`long_run` (do the estimates drift under noise?): long runs with measurement noise, the
+rest, and a model-error axis: a point payload on the last link of the plant (``payloads``:
+shares of a stated mass, by default the last link's own, 5 cm out along its frame's z axis,
+the flange axis of a DH arm), which the controller's model and ``theta0`` do not have.
+:func:`long_run` (do the estimates drift under noise?): long runs with measurement noise, the
 estimates' sizes per window. Both return plain rows; :func:`format_rows` prints them.
 ``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
 tests/simulate/test_sweep.py a short one. See docs/controller_defaults.md.
@@ -36,7 +39,25 @@ from .noise import MeasurementNoise
 from .trajectories import SumOfSines
 
 __all__ = ["random_reference", "peak_gravity", "random_failures", "sweep", "long_run",
-           "summarize", "format_rows", "default_controller"]
+           "summarize", "format_rows", "default_controller", "payload_theta", "PAYLOAD_COM"]
+
+#: Where the sweep's payload sits in the last link's frame (m): on its z axis, 5 cm out.
+PAYLOAD_COM = (0.0, 0.0, 0.05)
+
+
+def payload_theta(robot, mass: Optional[float], share: float, com=PAYLOAD_COM):
+    """``(theta_true (p,), kg)``: the nominal parameters with a point payload of ``share``
+    times ``mass`` (kg; ``None``: the last link's nominal mass) at ``com`` (m, last link's
+    frame) added to the last link (:func:`simulate.model_error.add_payload`)."""
+    from .model_error import add_payload
+    names = list(robot.param_names)
+    if mass is None:
+        mass = float(robot.theta_nominal[names.index(f"m_{robot.n}")])
+    kg = float(share) * float(mass)
+    if kg == 0.0:
+        return np.asarray(robot.theta_nominal, dtype=float), 0.0
+    return add_payload(robot.theta_nominal, names, {"mass": kg, "com": list(com)},
+                       robot.n), kg
 
 
 def _ranges(robot):
@@ -99,7 +120,7 @@ def _backend(backend: str, robot, make_controller) -> str:
 
 
 def _one_c(robot, package, actuators, options, traj, events, duration, dt, substeps, offset,
-           window):
+           window, theta_true=None):
     ctrl = fastloop.make_controller(package, robot, actuators, 0.7 * robot.theta_nominal, dt,
                                     **options)
     q0, _, _ = traj(0.0)
@@ -109,7 +130,8 @@ def _one_c(robot, package, actuators, options, traj, events, duration, dt, subst
     blocks = [N - tail, N] if tail < N else [N]
     with np.errstate(all="ignore"):
         res = fastloop.run(package, ctrl, traj, events, duration, dt, substeps, x0=x0,
-                           theta_true=robot.theta_nominal, blocks=blocks)
+                           theta_true=robot.theta_nominal if theta_true is None else theta_true,
+                           blocks=blocks)
     finite = res.finite and bool(np.all(np.isfinite(res.theta_hat_final)))
     err = res.e_max[-1] if finite else np.full(robot.n, np.inf)
     return res, {"final_max": float(err.max()), "worst_joint": int(np.argmax(err)) + 1,
@@ -143,8 +165,9 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
           failures: int = 3, stuck_fraction: float = 0.5, actuators=None, substeps: int = 2,
           seed: int = 0, window: float = 2.0, make_controller: Optional[Callable] = None,
           progress: Optional[Callable] = None, options: Optional[dict] = None,
-          backend: str = "auto", package=None) -> list:
-    """Rows of the sweep, one per (reference, failure draw or none, offset).
+          backend: str = "auto", package=None, payloads: Sequence[float] = (0.0,),
+          payload_mass: Optional[float] = None) -> list:
+    """Rows of the sweep, one per (payload, reference, failure draw or none, offset).
 
     Parameters
     ----------
@@ -172,12 +195,17 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
         See the module docstring.
     package : module, optional
         Generated package for the C backend; default :func:`simulate.fastloop.package_for`.
+    payloads : sequence of float
+        Shares of ``payload_mass`` on the plant's last link (:func:`payload_theta`); the
+        controller keeps ``theta0 = 0.7 theta_nominal`` and its nominal-model defaults.
+    payload_mass : float, optional
+        kg; default the last link's nominal mass.
 
     Returns
     -------
     list of dict
-        ``robot, reference, failures (list), offset, final_max, worst_joint, finite, peak_u,
-        theta_abs_max, theta_norm_max, p_abs_max, seconds``.
+        ``robot, payload (kg), reference, failures (list), offset, final_max, worst_joint,
+        finite, peak_u, theta_abs_max, theta_norm_max, p_abs_max, seconds``.
     """
     acts = tuple(robot.actuators if actuators is None else actuators)
     robot = dataclasses.replace(robot, actuators=acts)
@@ -186,9 +214,25 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
     if backend == "c":
         package = package or fastloop.package_for(robot.name, acts)
     else:
-        plant = Plant(robot.make_dynamics(robot.theta_nominal), acts)
         make_controller = make_controller or (
             lambda rb, a, th0, dt_: default_controller(rb, a, th0, dt_, **options))
+    rows = []
+    for share in payloads:
+        theta_true, kg = payload_theta(robot, payload_mass, share)
+        plant = Plant(robot.make_dynamics(theta_true), acts) if backend != "c" else None
+        run = (lambda *a, th=theta_true: _one_c(robot, package, acts, options, *a, th)) \
+            if backend == "c" else \
+            (lambda *a, pl=plant: _one(robot, pl, acts, make_controller, *a))
+        rows += _sweep_references(robot, acts, run, references, draws, offsets, failures,
+                                  stuck_fraction, duration, dt, substeps, window, seed,
+                                  progress, kg)
+    return rows
+
+
+def _sweep_references(robot, acts, run, references, draws, offsets, failures, stuck_fraction,
+                      duration, dt, substeps, window, seed, progress, kg) -> list:
+    """The rows of one payload: the same references and failure draws for every payload
+    (the generator restarts from ``seed``)."""
     rng = np.random.default_rng(seed)
     g_peak = peak_gravity(robot)
     rows = []
@@ -199,13 +243,8 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
                        for _ in range(draws)]
         for events in sets:
             for off in offsets:
-                if backend == "c":
-                    _, row = _one_c(robot, package, acts, options, traj, events, duration, dt,
-                                    substeps, off, window)
-                else:
-                    _, row = _one(robot, plant, acts, make_controller, traj, events, duration,
-                                  dt, substeps, off, window)
-                row.update(robot=robot.name, reference=k, offset=float(off),
+                _, row = run(traj, events, duration, dt, substeps, off, window)
+                row.update(robot=robot.name, payload=kg, reference=k, offset=float(off),
                            failures=[(e.joint, e.actuator, round(e.time, 2), round(e.value, 3))
                                      for e in events])
                 rows.append(row)
@@ -314,17 +353,19 @@ def long_run(robot, noise: MeasurementNoise, duration: float = 3600.0, window: f
 
 
 def summarize(rows) -> list:
-    """Per robot and case (no failure / failures): runs, diverged, worst final error with its
-    joint and offset, peak torque, largest estimates."""
+    """Per robot, payload (kg) and case (no failure / failures): runs, diverged, worst final
+    error with its joint and offset, peak torque, largest estimates."""
     out = []
-    for name in dict.fromkeys(r["robot"] for r in rows):
+    keys = dict.fromkeys((r["robot"], r.get("payload", 0.0)) for r in rows)
+    for name, kg in keys:
         for case, pick in (("none", lambda r: not r["failures"]),
                            ("stuck", lambda r: bool(r["failures"]))):
-            sel = [r for r in rows if r["robot"] == name and pick(r)]
+            sel = [r for r in rows if r["robot"] == name and r.get("payload", 0.0) == kg
+                   and pick(r)]
             if not sel:
                 continue
             worst = max(sel, key=lambda r: r["final_max"])
-            out.append({"robot": name, "failures": case, "runs": len(sel),
+            out.append({"robot": name, "payload": kg, "failures": case, "runs": len(sel),
                         "diverged": sum(not r["finite"] for r in sel),
                         "worst_final": worst["final_max"], "worst_joint": worst["worst_joint"],
                         "worst_offset": worst["offset"],

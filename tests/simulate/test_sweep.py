@@ -98,3 +98,25 @@ def test_stated_rate_noise_selects_the_constants_for_noisy_rates():
     kappa = quiet["rule"]["kappa"]  # lambda = kappa / c_lam, kappa scales with c_K, c_loop
     assert np.isclose(quiet["lam"], kappa / RULE["c_lam"])
     assert noisy["lam"] < quiet["lam"] and np.all(np.asarray(noisy["K"]) < np.asarray(quiet["K"]))
+
+
+def test_model_error_axis_changes_the_plant_only():
+    """A payload share puts that mass on the plant's last link (the controller's model and
+    theta0 unchanged): rows per payload, same references and failure draws, different runs."""
+    from simulate import fastloop
+    from simulate.sweep import payload_theta
+    if not fastloop.c_available():
+        pytest.skip("no C compiler")
+    robot = load_robot("planar3", plant="generated", regressor="generated")
+    th, kg = payload_theta(robot, None, 0.5)
+    assert kg == pytest.approx(0.5)   # half of link 3's 1 kg
+    names = robot.param_names
+    assert th[names.index("m_3")] == pytest.approx(1.5)
+    assert th[names.index("mz_3")] == pytest.approx(0.5 * 0.05)
+    rows = sweep(robot, duration=3.0, references=1, draws=1, offsets=(0.0,), seed=3,
+                 substeps=1, backend="c", payloads=(0.0, 0.5))
+    assert [r["payload"] for r in rows] == [0.0, 0.0, 0.5, 0.5]
+    assert rows[1]["failures"] == rows[3]["failures"]
+    assert rows[0]["final_max"] != rows[2]["final_max"]
+    assert {(s["payload"], s["failures"]) for s in summarize(rows)} == {
+        (0.0, "none"), (0.0, "stuck"), (0.5, "none"), (0.5, "stuck")}
