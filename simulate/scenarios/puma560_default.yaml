@@ -1,18 +1,23 @@
 # Default scenario for the PUMA 560 (rigid-body parameters only, two actuators per joint).
-# Three failures on different joints; the controller starts 30 % off the truth.
+# Three failures on different joints; the plant carries a payload the description does not
+# have, and the controller starts from the description's values.
 name: puma560_default
 robot: puma560
 description: >
   15 s at 1 kHz. Shoulder (joint 2) actuator 1 sticks at +20 N m from 2 s, elbow (joint 3)
-  actuator 2 sticks at -5 N m from 4 s, wrist joint 5 actuator 1 locks in place at 6 s.
+  actuator 2 sticks at -5 N m from 4 s, wrist joint 5 actuator 1 locks in place at 6 s. The
+  plant's flange carries a 0.1 kg payload 6 cm out along the joint-6 axis (off the axes of
+  joints 4 and 5; more than the 0.09 kg of link 6) that the controller's start does not know.
 duration: 15.0
 control_rate: 1000      # Hz
 substeps: 4             # RK4 steps per control period
 controller: {}          # every gain and option from the robot's default rule at this rate
                         # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
                         # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
-true_parameters: {scale: 1.0}
-initial_estimate: {scale: 0.7}
+true_parameters:
+  scale: 1.0
+  payload: {mass: 0.1, com: [0.0, 0.0, 0.06]}   # kg, m in link 6's frame (a point mass)
+initial_estimate: {scale: 1.0}        # theta0 = the description's values (no payload)
 trajectory:
   type: sines
   offsets: [0.0, -0.6, 0.4, 0.0, 1.0, 0.0]       # rad; q5 stays away from the wrist singularity
