@@ -1,13 +1,15 @@
 # Default scenario of the two planar3 arms holding a bar (robots/dual_planar3.yaml).
 # Three actuators fail on both arms at different times, stuck at torques the controller is not
-# told; the controller starts 30 % off the true parameters and the bar starts off its reference.
+# told; the bar is heavier than described with its centre of mass off its frame, the controller
+# starts from the description's values and the bar starts off its reference.
 name: dual_planar3_default
 robot: dual_planar3
 description: >
   20 s at 1 kHz on the closed-chain plant (each arm's joint-space dynamics, the bar's
   Newton-Euler equations, grasp constraints). Arm 1 joint 2 sticks at +4 N m from 3 s, arm 2
   joint 1 at -6 N m from 6 s, arm 2 joint 3 at +1.5 N m from 9 s. Target: max |e| < 1e-3
-  (m and rad) on every object coordinate over the last 2 s.
+  (m and rad) on every object coordinate over the last 2 s. The plant's bar is 30 % heavier
+  than the description's (2.6 kg) with its centre of mass 5 cm along and 2 cm across it.
 duration: 20.0
 control_rate: 1000      # Hz
 substeps: 1             # one RK4 step per control period
@@ -16,8 +18,10 @@ controller:
   # Gains left out are computed from the system (docs/cooperative.md, "Default gains").
   max_failures: 3
   cond_max: 1000.0
-true_parameters: {scale: 1.0}
-initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
+true_parameters:
+  scale: 1.0
+  object: {mass_factor: 1.3, com_offset: [0.05, 0.02, 0.0]}   # m, in the bar's frame
+initial_estimate: {scale: 1.0}        # theta0 = the description's values
 trajectory:
   type: sines
   offsets: [0.9, 1.1, 0.0]            # m, m, rad: the nominal pose of the bar
