@@ -147,3 +147,31 @@ def test_bad_payload_exits_2_naming_file_and_field(tmp_path):
                           cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
     assert "bad_payload.yaml" in proc.stderr and "true_parameters.payload.mass" in proc.stderr
+
+
+def test_shipped_system_scenario_changes_only_the_object():
+    """dual_planar3_default: the bar 1.3 times heavier with its COM at (0.05, 0.02) m in the
+    bar's frame, in the system's THETA order (obj_* names); the arms as described; theta0 the
+    description's values."""
+    from derive.system import load_system
+    from simulate.system.scenario import default_coop_scenario_path, load_coop_scenario
+    system = load_system("dual_planar3")
+    sc = load_coop_scenario(default_coop_scenario_path("dual_planar3"))
+    true, theta0 = resolve_parameters(sc, system.theta, system.param_names, "system")
+    names = list(system.param_names)
+    assert np.array_equal(theta0, system.theta)
+    k = names.index("obj_m")
+    assert np.array_equal(true[:k], system.theta[:k])
+    m = 1.3 * 2.0
+    assert true[k:k + 4] == pytest.approx([m, m * 0.05, m * 0.02, 0.0])
+    # Izz about the frame origin: 1.3 * 0.06 about the COM plus m (cx^2 + cy^2)
+    assert true[names.index("obj_Izz")] == pytest.approx(1.3 * 0.06 + m * (0.05 ** 2 + 0.02 ** 2))
+    with pytest.raises(ScenarioError) as err:
+        resolve_parameters(replace_tp(sc, {"payload": {"mass": 1, "com": [0, 0, 0]}}),
+                           system.theta, system.param_names, "system")
+    assert err.value.field == "true_parameters.payload"
+
+
+def replace_tp(sc, tp):
+    from dataclasses import replace
+    return replace(sc, true_parameters=tp)

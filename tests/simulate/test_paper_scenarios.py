@@ -1,7 +1,8 @@
 """The demonstrations of the concurrent-actuation controller, with an independent plant.
 
-The default planar3 scenario (two actuators per joint, gravity on, estimates 30 % off, joint 1
-actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
+The default planar3 scenario (two actuators per joint, gravity on, a plant with a payload off
+the axes of its last link that the description lacks, estimates starting from the description's
+values, joint 1 actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
 1 kHz) is run with the numeric reference (reference/) as the plant (no generated
 dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
 every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
@@ -29,6 +30,11 @@ def planar3_reference_setup():
 
 def test_planar3_default_scenario_on_the_reference_plant(planar3_reference_setup):
     setup = planar3_reference_setup
+    # structural model error: the plant is not a scaled description, theta0 is the description
+    nominal = setup.robot.theta_nominal
+    assert np.array_equal(setup.theta0, nominal)
+    ratio = setup.theta_true / np.where(nominal == 0, 1.0, nominal)
+    assert np.ptp(ratio[nominal != 0]) > 0.05 and np.any(setup.theta_true[nominal == 0] != 0)
     ctrl = setup.adaptive("generated")
     res = run_once(setup, ctrl, lyapunov=False)
     fin = final_max(res)
@@ -60,6 +66,8 @@ def test_puma560_default_scenario(tmp_path_factory, monkeypatch):
     sc = load_scenario(default_scenario_path("puma560"))
     assert len({ev["joint"] for ev in sc.failures_spec}) >= 3
     setup = build(sc, load_robot("puma560", plant="generated", regressor="generated"))
+    assert np.array_equal(setup.theta0, setup.robot.theta_nominal)
+    assert not np.allclose(setup.theta_true, setup.robot.theta_nominal)
     res = run_once(setup, setup.adaptive("generated"), lyapunov=False)
     fin = final_max(res)
     assert np.all(fin < 1e-3), fin
