@@ -1,7 +1,8 @@
 # Noisy variant of the default scenario of the two planar3 arms holding a bar
 # (robots/dual_planar3.yaml).
 # Three actuators fail on both arms at different times, stuck at torques the controller is not
-# told; the controller starts 30 % off the true parameters and the bar starts off its reference.
+# told; the bar is heavier than described with its centre of mass off its frame, the controller
+# starts from the description's values and the bar starts off its reference.
 name: dual_planar3_noisy
 robot: dual_planar3
 description: >
@@ -19,8 +20,10 @@ controller:
   # Gains left out are computed from the system (docs/cooperative.md, "Default gains").
   max_failures: 3
   cond_max: 1000.0
-true_parameters: {scale: 1.0}
-initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
+true_parameters:
+  scale: 1.0
+  object: {mass_factor: 1.3, com_offset: [0.05, 0.02, 0.0]}   # m, in the bar's frame
+initial_estimate: {scale: 1.0}        # theta0 = the description's values
 trajectory:
   type: sines
   offsets: [0.9, 1.1, 0.0]            # m, m, rad: the nominal pose of the bar

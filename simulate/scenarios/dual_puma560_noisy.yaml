@@ -1,6 +1,8 @@
 # Noisy variant of the default scenario of the two PUMA 560 arms holding a box
 # (robots/dual_puma560.yaml).
-# Two actuators fail, one on each arm, stuck at torques the controller is not told.
+# Two actuators fail, one on each arm, stuck at torques the controller is not told; the box is
+# heavier than described with its centre of mass off its frame, and the controller starts from
+# the description's values.
 name: dual_puma560_noisy
 robot: dual_puma560
 description: >
@@ -8,7 +10,8 @@ description: >
   quantisation of q.
   8 s at 1 kHz on the closed-chain plant, max_failures = 2 (79 patterns). Arm 1 joint 2 sticks
   at +10 N m from 2 s, arm 2 joint 5 at -1 N m from 4 s. The box starts off its reference,
-  the estimates 30 % off. Target: max |e| < 1e-3 (m and rad) over the last 2 s.
+  the estimates at the description (the plant's box 30 % heavier, its COM 4 cm off its frame).
+  Target: max |e| < 1e-3 (m and rad) over the last 2 s.
 duration: 8.0
 control_rate: 1000
 substeps: 1
@@ -16,8 +19,10 @@ plant: closed_chain
 controller:
   max_failures: 2
   cond_max: 1000.0
-true_parameters: {scale: 1.0}
-initial_estimate: {scale: 0.7}
+true_parameters:
+  scale: 1.0
+  object: {mass_factor: 1.3, com_offset: [0.03, 0.02, -0.02]}   # 3.9 kg; m, box frame
+initial_estimate: {scale: 1.0}        # theta0 = the description's values
 trajectory:
   type: sines
   offsets: [0.59, -0.3, -0.28, 0.0, 0.0, 0.0]        # m, rad: the nominal pose of the box

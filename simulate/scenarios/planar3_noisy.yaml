@@ -1,5 +1,6 @@
 # Noisy variant of the default planar3 scenario (vertical plane, two actuators per joint).
-# Two stuck-actuator failures on different joints; the controller starts 30 % off the truth.
+# Two stuck-actuator failures on different joints; the plant carries a payload the description
+# does not have, and the controller starts from the description's values.
 name: planar3_noisy
 robot: planar3
 description: >
@@ -12,8 +13,10 @@ substeps: 4             # RK4 steps per control period (4 kHz plant)
 controller: {}          # every gain and option from the robot's default rule at this rate
                         # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
                         # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
-true_parameters: {scale: 1.0}         # the plant uses the nominal parameters
-initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
+true_parameters:                      # as planar3_default.yaml: a payload on link 3
+  scale: 1.0
+  payload: {mass: 0.15, com: [0.05, 0.04, 0.02], inertia: [1.0e-4, 1.5e-4, 1.5e-4]}
+initial_estimate: {scale: 1.0}        # theta0 = the description's values (no payload)
 trajectory:
   type: sines
   offsets: [0.4, 0.6, -0.4]           # rad

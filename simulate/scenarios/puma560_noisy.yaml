@@ -1,5 +1,6 @@
 # Noisy variant of the default PUMA 560 scenario (two actuators per joint).
-# Three failures on different joints; the controller starts 30 % off the truth.
+# Three failures on different joints; the plant carries a payload the description does not
+# have, and the controller starts from the description's values.
 name: puma560_noisy
 robot: puma560
 description: >
@@ -12,8 +13,10 @@ substeps: 4             # RK4 steps per control period
 controller: {}          # every gain and option from the robot's default rule at this rate
                         # (simulate.gains.robot_defaults, docs/controller_defaults.md); a key
                         # given here overrides it, e.g. lam: 60.0 or sigma: 0.0
-true_parameters: {scale: 1.0}
-initial_estimate: {scale: 0.7}
+true_parameters:                      # as puma560_default.yaml: a payload on the flange axis
+  scale: 1.0
+  payload: {mass: 0.1, com: [0.0, 0.0, 0.06]}
+initial_estimate: {scale: 1.0}        # theta0 = the description's values (no payload)
 trajectory:
   type: sines
   offsets: [0.0, -0.6, 0.4, 0.0, 1.0, 0.0]       # rad; q5 stays away from the wrist singularity
