@@ -3,8 +3,9 @@
 ``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
 [--duration 30] [--options defaults] [--payloads 0 0.5 1]`` prints, per robot and payload (a
 point mass on the plant's last link, shares of that link's nominal mass, 5 cm out along its
-z axis; the controller's model has none), the worst final error without and with failures, the number of diverged runs, the peak torque and the largest estimates of the
-sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
+z axis; the controller's model has none), the worst final error without and with failures,
+the number of diverged runs, the peak torque and the largest estimates of the sweep
+of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
 3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
 per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
 option sets of :data:`OPTIONS` (``no-delay`` also available). Figures only, never pass/fail.

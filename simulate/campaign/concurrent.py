@@ -19,9 +19,9 @@ over the working actuators, with ``tau_i`` the failure-free model torque along t
 floating; for ``lock``, the healthy share ``tau_i(t_f) / m_i`` at the failure time, an
 estimate). A ``weak`` actuator keeps working at a share ``kappa`` of its command: it is not
 counted as failed, and its capacity is ``kappa * u_max,ij`` (so it delivers ``kappa`` of the
-share its command asks). A controller without a saturation makes every run feasible. The rest of the limit
-is headroom for the feedback. Infeasible runs are simulated and stored like the others, but the
-report counts them apart (:func:`infeasible_joints`).
+share its command asks). A controller without a saturation makes every run feasible. The rest
+of the limit is headroom for the feedback. Infeasible runs are simulated and stored like the
+others, but the report counts them apart (:func:`infeasible_joints`).
 
 A run **re-converged** when its estimates stayed finite and, after its last failure, the
 tracking error fell below the scenario's threshold and stayed there: every joint's maximum
@@ -50,8 +50,8 @@ from .shipping import Package, package_cache_root
 from .spec import Campaign, make_specs, pattern_subset
 
 __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_torque",
-           "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "WEAK_FACTORS", "run_controller",
-           "run_setup",
+           "reference_torques", "infeasible_joints", "FEASIBLE_HEADROOM", "WEAK_FACTORS",
+           "run_controller", "run_setup",
            "concurrent_campaign", "default_package_dir", "ConcurrentContext"]
 
 #: Share of the working actuators' limits that a feasible run's load may take (the rest is

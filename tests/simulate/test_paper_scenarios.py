@@ -2,8 +2,8 @@
 
 The default planar3 scenario (two actuators per joint, gravity on, a plant with a payload off
 the axes of its last link that the description lacks, estimates starting from the description's
-values, joint 1 actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from 4.5 s, 15 s at
-1 kHz) is run with the numeric reference (reference/) as the plant (no generated
+values, joint 1 actuator 1 stuck at +20 N m from 2 s, joint 3 actuator 2 stuck at -5 N m from
+4.5 s, 15 s at 1 kHz) is run with the numeric reference (reference/) as the plant (no generated
 dynamics in the loop) and the generated C controller: the last 2 s stay below 1e-3 rad on
 every joint and the estimates stay bounded. The non-adaptive controller keeps a persistent
 error above the target. The PUMA 560 default scenario (three failures on different joints) is
