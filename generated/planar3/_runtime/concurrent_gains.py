@@ -23,6 +23,9 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - sigma-modification ``sigma = lambda e_sigma / P`` with ``P`` the largest joint torque of the
   samples at the reference motion (N m): the leakage alone moves the steady filtered error by
   at most ``sigma |p_hat|`` and the position error by ``e_sigma`` for ``|p_hat| <= P``;
+- ``leak = 1 / leak_time``: ``theta_hat_ij`` leaks towards its initial share and ``p_hat_ij``
+  towards zero with the time constant ``leak_time`` (s), so that estimates driven by
+  measurement noise nobody declared settle instead of drifting (docs/controller_defaults.md);
 - ``u_max``: each actuator saturates at its own effort limit: the description's per-actuator
   ``actuator_effort`` where given, else its joint's ``effort`` split equally (``effort / m_i``:
   the joint's limit is the joint's total, as a simulator reading the same file caps it);
@@ -44,7 +47,8 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "limits_from_me
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
-            motion=1.0, e_sigma=3e-5, u_scale=5.0, vd_delay=1.0, samples=64, seed=0,
+            motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
+            seed=0,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
@@ -52,6 +56,12 @@ RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
 #: accurate without noise, without the noise-driven error bursts of the faster constants at
 #: 1e-2 rad/s (docs/controller_defaults.md).
 RULE_NOISY = dict(c_K=0.3, c_loop=0.7, c_lam=5.0, s_nom=0.2, step_limit=0.2)
+
+
+def _leak(leak_time) -> float:
+    """The leak rate (1/s) of a time constant (s); 0 (off) for 0, infinite or ``None``."""
+    t = float("inf") if leak_time is None else float(leak_time)
+    return 1.0 / t if 0.0 < t < float("inf") else 0.0
 
 
 def _configurations(lower, upper, samples, rng):
@@ -147,7 +157,8 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     -------
     dict
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
-        joint-major), ``sigma`` (float), ``step_limit`` (float), ``u_max`` (list of ``M`` or
+        joint-major), ``sigma`` (float), ``leak`` (float, 1/s: ``1 / leak_time``, 0 for a
+        ``leak_time`` of 0 or infinity), ``step_limit`` (float), ``u_max`` (list of ``M`` or
         ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``,
         ``torque_scale``, ``gravity_scale`` (largest ``|g_i(q)|``, N m or N) and ``tip_lever``
         (largest gravity torque of 1 kg at the last link's origin, N m/kg or N/kg), per joint,
@@ -197,7 +208,8 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     u_max = _protected(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
-            "sigma": float(sigma), "step_limit": float(c["step_limit"]), "u_max": u_max,
+            "sigma": float(sigma), "leak": _leak(c["leak_time"]),
+            "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
             "gravity_scale": grav.tolist(), "tip_lever": lever.tolist(),
