@@ -1,7 +1,7 @@
 """Start-up transients of the default concurrent controller: peak joint speed and peak error.
 
 ``python -m benchmarks.transient [--robots planar3 puma560 panda] [--offsets 0.02 0.05 0.1
-0.2] [--duration 3] [--v-err 2]`` releases each robot at rest ``offset`` rad (or m) away from the start
+0.2] [--duration 3] [--plain]`` releases each robot at rest ``offset`` rad (or m) away from the start
 of the sweep's first random reference on every joint, with the default gains (1 kHz,
 ``theta0 = 0.7 theta``, closed loop in C, :mod:`simulate.fastloop`), once without failures
 and once with one actuator stuck from 0.5 s (the noise benchmark's failure,
@@ -25,26 +25,14 @@ import sys
 
 import numpy as np
 
-__all__ = ["velocity_limits", "transient_rows", "main"]
+__all__ = ["transient_rows", "main"]
 
 
-def velocity_limits(name: str, n: int) -> np.ndarray:
-    """``(n,)`` joint velocity limits of a description (rad/s or m/s; ``nan``: none)."""
-    from derive.arm import load_description
-
-    desc = load_description(name)
-    return np.array([float(j.limits.get("velocity", np.nan)) for j in desc.joints[:n]])
-
-
-def _run(robot, package, acts, traj, events, offset, duration, v_err=None, vmax=None):
+def _run(robot, package, acts, traj, events, offset, duration, over):
     from simulate import fastloop
 
     dt = 1e-3
-    ctrl = fastloop.make_controller(package, robot, acts, 0.7 * robot.theta_nominal, dt)
-    if v_err is not None:  # the velocity-limited error: lam e_limit = v_err (half the limit)
-        v = np.where(np.isfinite(vmax), 0.5 * vmax, v_err)
-        ctrl = fastloop.make_controller(package, robot, acts, 0.7 * robot.theta_nominal, dt,
-                                        e_limit=v / np.asarray(ctrl.lam))
+    ctrl = fastloop.make_controller(package, robot, acts, 0.7 * robot.theta_nominal, dt, **over)
     q0, _, _ = traj(0.0)
     x0 = np.concatenate([q0 + offset, np.zeros(robot.n)])
     with np.errstate(all="ignore"):
@@ -57,17 +45,18 @@ def _run(robot, package, acts, traj, events, offset, duration, v_err=None, vmax=
     return e, qd, t
 
 
-def transient_rows(name: str, offsets, duration: float = 3.0, v_err=None) -> list:
+def transient_rows(name: str, offsets, duration: float = 3.0, plain: bool = False) -> list:
     """One dict per (failure case, offset): ``speed`` (n,) peak ``|q_dot|``, ``speed_ratio``
     (largest over the joints with a limit, ``nan`` without), ``error_ratio``, ``final``.
 
-    ``v_err`` (rad/s), when given, turns the velocity-limited error on with
-    ``lam e_limit`` = half the joint's velocity limit, or ``v_err`` where none is given."""
+    ``plain`` turns the velocity-limited error and the adaptation limit off (the defaults
+    before they were part of the rule)."""
     import dataclasses
     import tempfile
 
     from derive.arm import load_description
     from simulate import fastloop, robots
+    from simulate.gains import robot_velocity_limits
     from simulate.sweep import _feasible_stuck, random_reference
 
     acts = tuple(max(2, m) for m in load_description(name).actuators)
@@ -77,13 +66,13 @@ def transient_rows(name: str, offsets, duration: float = 3.0, v_err=None) -> lis
         robot = robots.load_robot(name, plant="generated", regressor="generated",
                                   package=package)
         robot = dataclasses.replace(robot, actuators=acts)
-        vmax = velocity_limits(name, robot.n)
+        vmax = robot_velocity_limits(name, robot.n)
+        over = {"e_limit": None, "adapt_limit": None} if plain else {}
         traj = random_reference(robot, np.random.default_rng(0))
         stuck = dataclasses.replace(_feasible_stuck(robot, acts, traj, duration), time=0.5)
         for label, events in (("none", []), ("1 stuck", [stuck])):
             for off in offsets:
-                e, qd, t = _run(robot, package, acts, traj, events, off, duration, v_err,
-                                vmax)
+                e, qd, t = _run(robot, package, acts, traj, events, off, duration, over)
                 speed = qd.max(axis=0)
                 ratio = speed / vmax
                 rows.append({"robot": name, "failures": label, "offset": float(off),
@@ -104,15 +93,14 @@ def main(argv=None) -> int:
     ap.add_argument("--robots", nargs="*", default=["planar3", "puma560", "panda"])
     ap.add_argument("--offsets", nargs="*", type=float, default=[0.02, 0.05, 0.1, 0.2])
     ap.add_argument("--duration", type=float, default=3.0)
-    ap.add_argument("--v-err", type=float, default=None,
-                    help="turn the velocity-limited error on: lam e_limit = half the "
-                         "velocity limit, or this (rad/s) where the description has none")
+    ap.add_argument("--plain", action="store_true",
+                    help="the velocity-limited error and the adaptation limit off")
     args = ap.parse_args(argv)
     print("| robot | failures | offset (rad) | peak \\|q̇\\| (rad/s) | speed/limit "
           "| error/offset | final error (rad) |")
     print("|---|---|---|---|---|---|---|")
     for name in args.robots:
-        for r in transient_rows(name, args.offsets, args.duration, args.v_err):
+        for r in transient_rows(name, args.offsets, args.duration, args.plain):
             print(f"| {r['robot']} | {r['failures']} | {r['offset']:g} | {r['peak_speed']:.3g} "
                   f"| {_fmt(r['speed_ratio'])} | {r['error_ratio']:.3g} | {r['final']:.2g} |",
                   flush=True)

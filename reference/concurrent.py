@@ -15,7 +15,8 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 ``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij) - leak (theta_hat_ij - theta_hat_ij(0))``
 ``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij) - leak p_hat_ij``
 
-with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
+with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise (in the
+``theta_hat`` rate saturated at ``+-adapt_limit_i`` when that option is on), from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
 on (``vd_delay = 1``), the regressor's ``vd`` uses the velocity error ``e_dot`` of the last
 :meth:`~NumpyConcurrentController.step` (0 before the first) instead of the current one
@@ -160,6 +161,9 @@ class NumpyConcurrentController:
         Velocity-limited error: ``e`` is saturated at ``+-e_limit`` (rad or m) in ``r``,
         ``v`` and ``vd`` (whose ``e_dot`` term is 0 while ``|e_i| >= e_limit_i``), so that
         ``r = 0`` asks for ``|e_dot| <= lam e_limit``; ``None`` (default) disables it.
+    adapt_limit : float or (n,) array_like, optional
+        Adaptation limit: ``theta_hat`` learns from ``rho_i`` saturated at ``+-adapt_limit_i``
+        (rad/s or m/s); ``p_hat`` from ``rho_i`` itself; ``None`` (default) disables it.
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in
         ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
@@ -169,7 +173,7 @@ class NumpyConcurrentController:
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
                  sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None,
-                 vd_delay: float = 0.0, leak: float = 0.0, e_limit=None):
+                 vd_delay: float = 0.0, leak: float = 0.0, e_limit=None, adapt_limit=None):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -210,6 +214,10 @@ class NumpyConcurrentController:
             np.asarray(e_limit, dtype=float), (self.n,)).copy()
         if self.e_limit is not None and np.any(~(self.e_limit > 0)):
             raise ValueError("e_limit must be positive (None: off)")
+        self.adapt_limit = None if adapt_limit is None else np.broadcast_to(
+            np.asarray(adapt_limit, dtype=float), (self.n,)).copy()
+        if self.adapt_limit is not None and np.any(~(self.adapt_limit > 0)):
+            raise ValueError("adapt_limit must be positive (None: off)")
         self.reset()
 
     # -- state ---------------------------------------------------------------------------------
@@ -276,12 +284,14 @@ class NumpyConcurrentController:
         if self.deadzone > 0:
             ra[np.abs(ra) <= self.deadzone] = 0.0
         Yj = Y[self.joint_of]
+        rt = ra if self.adapt_limit is None else np.clip(
+            ra, -self.adapt_limit[self.joint_of], self.adapt_limit[self.joint_of])
         if self.Gamma.ndim == 2:
-            th_dot = -self.Gamma * (Yj * ra[:, None])
+            th_dot = -self.Gamma * (Yj * rt[:, None])
             if self.sigma:
                 th_dot -= self.sigma * self.Gamma * self._theta
         else:
-            th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * ra[:, None])
+            th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * rt[:, None])
             if self.sigma:
                 th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
         p_dot = -self.gamma * ra

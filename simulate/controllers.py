@@ -152,8 +152,8 @@ def controller_settings(ctrl) -> dict:
     One normal form, so that controllers built by different paths can be compared: ``lam``
     (n,), ``K``, ``gamma``, ``u_max`` (M,), ``Gamma`` (M, p) diagonal, ``theta_min``,
     ``theta_max`` (M, p), ``p_min``, ``p_max`` (M,), ``sigma``, ``leak``, ``deadzone``, ``step_limit``,
-    ``vd_delay``, ``dt`` (floats), ``e_limit`` (n,); an option that is off reads as its neutral value (``inf``
-    limits, infinite boxes). Also ``theta_hat``, ``p_hat``: the current estimates.
+    ``vd_delay``, ``dt`` (floats), ``e_limit``, ``adapt_limit`` (n,); an option that is off
+    reads as its neutral value (``inf`` limits, infinite boxes). Also ``theta_hat``, ``p_hat``: the current estimates.
     """
     M = int(np.asarray(ctrl.K).size)
     theta_hat = np.asarray(ctrl.theta_hat, dtype=float)
@@ -167,8 +167,9 @@ def controller_settings(ctrl) -> dict:
         out["p_min"], out["p_max"] = _bounds(ctrl.p_bounds, (M,))
         step_limit = np.inf if ctrl.step_limit is None else ctrl.step_limit
         n = out["lam"].size
-        out["e_limit"] = (np.full(n, np.inf) if ctrl.e_limit is None
-                          else np.asarray(ctrl.e_limit, dtype=float).copy())
+        for k in ("e_limit", "adapt_limit"):
+            x = getattr(ctrl, k)
+            out[k] = np.full(n, np.inf) if x is None else np.asarray(x, dtype=float).copy()
     else:
         on = dict(ctrl._on)
         out["Gamma"] = np.asarray(ctrl.Gamma, dtype=float).reshape(M, p).copy()
@@ -179,8 +180,9 @@ def controller_settings(ctrl) -> dict:
         out["p_min"], out["p_max"] = _bounds(
             (ctrl.p_min, ctrl.p_max) if on["project_p"] else None, (M,))
         step_limit = ctrl.step_limit if on["limit_step"] else np.inf
-        out["e_limit"] = (np.asarray(ctrl.e_limit, dtype=float).copy() if on["limit_error"]
-                          else np.full(out["lam"].size, np.inf))
+        for k, switch in (("e_limit", "limit_error"), ("adapt_limit", "limit_adaptation")):
+            out[k] = (np.asarray(getattr(ctrl, k), dtype=float).copy() if on[switch]
+                      else np.full(out["lam"].size, np.inf))
     out.update(sigma=float(ctrl.sigma), leak=float(ctrl.leak or 0.0),
                deadzone=float(ctrl.deadzone),
                step_limit=float(step_limit), vd_delay=float(ctrl.vd_delay or 0.0),

@@ -31,6 +31,7 @@ from runtime.concurrent_gains import actuator_limits, default_bounds, default_ga
 from .arm.plant import joint_of_actuator
 
 __all__ = ["suggest_gains", "loop_speed", "robot_defaults", "controller_options", "robot_limits",
+           "robot_velocity_limits",
            "robot_actuator_limits", "robot_bound_inputs", "scenario_options"]
 
 
@@ -108,6 +109,17 @@ def robot_limits(name: str, n: int):
     return lower, upper, effort
 
 
+def robot_velocity_limits(name: str, n: int) -> np.ndarray:
+    """``(n,)`` joint velocity limits of the robot's description (rad/s or m/s; ``nan``:
+    none, or no description)."""
+    try:
+        from derive.arm import load_description
+        desc = load_description(name)
+    except Exception:  # noqa: BLE001 - no description: no limits
+        return np.full(n, np.nan)
+    return np.array([float(j.limits.get("velocity", np.nan)) for j in desc.joints[:n]])
+
+
 def robot_bound_inputs(name: str, actuators) -> dict:
     """What the description adds to the limits for the rule: the per-actuator limits (when
     ``actuators`` are the description's counts), ``payload``, ``uncertainty`` and ``|g|``.
@@ -144,7 +156,8 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
 
     The rule of :mod:`runtime.concurrent_gains` (docs/controller_defaults.md) on
     the nominal model: gains, sigma-modification, the leak, the step-ratio limit, the delayed
-    velocity error in ``vd``, saturation (at each actuator's effort limit: the description's
+    velocity error in ``vd``, the velocity-limited error (from the description's velocity
+    limits), the adaptation limit, saturation (at each actuator's effort limit: the description's
     ``actuator_effort``, else the joint's effort split equally; else the protective limit)
     and the projection boxes (from the payload and uncertainty, stated or derived). ``actuators``
     overrides the description's counts; ``rule`` overrides constants of
@@ -156,7 +169,8 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     dict
         Keyword arguments of :class:`~simulate.controllers.NumpyConcurrentController` and of
         the generated ``ConcurrentController`` (``lam``, ``K``, ``Gamma``, ``gamma``,
-        ``sigma``, ``leak``, ``step_limit``, ``vd_delay``, ``u_max``, ``theta_bounds``,
+        ``sigma``, ``leak``, ``step_limit``, ``vd_delay``, ``e_limit``, ``adapt_limit``,
+        ``u_max``, ``theta_bounds``,
         ``p_bounds``), plus
         ``"rule"``: the model figures used.
     """
@@ -165,15 +179,16 @@ def robot_defaults(robot, dt: float, actuators=None, **rule) -> dict:
     nominal = robot.make_dynamics(robot.theta_nominal)
     extra = robot_bound_inputs(robot.name, acts)
     g = default_gains(nominal.mass_matrix, robot.regressor, robot.theta_nominal, acts, dt,
-                      lower, upper, effort, extra["actuator_effort"], **rule)
+                      lower, upper, effort, extra["actuator_effort"],
+                      robot_velocity_limits(robot.name, robot.n), **rule)
     b = default_bounds(robot.theta_nominal, robot.param_names, acts, g["torque_scale"], effort,
                        extra["actuator_effort"], g["gravity_scale"], g["tip_lever"],
                        extra["gravity"], extra["payload"], extra["uncertainty"])
     out = {k: g[k] for k in ("lam", "K", "Gamma", "gamma", "sigma", "leak", "step_limit",
-                             "vd_delay")}
+                             "vd_delay", "e_limit", "adapt_limit")}
     out.update(u_max=g["u_max"], theta_bounds=b["theta_bounds"], p_bounds=b["p_bounds"])
     out["rule"] = {k: g[k] for k in ("D_eff", "Y2", "torque_scale", "gravity_scale", "tip_lever",
-                                     "mu", "kappa", "noisy")}
+                                     "v_max", "mu", "kappa", "noisy")}
     out["rule"]["payload"] = b["payload"]
     return out
 

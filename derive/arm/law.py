@@ -112,6 +112,10 @@ PARAMETERS = (
                  "(0: off)", "1/s", 0.0, "nonnegative", off=0.0),
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
                  "rad/s | m/s", 0.0, "nonnegative", off=0.0),
+    LawParameter("adapt_limit", "joint",
+                 "theta_hat learns from r_i saturated at adapt_limit (a transient's large r "
+                 "drives the parameter estimates no faster than an error of that size)",
+                 "rad/s | m/s", _INF, "positive", "limit_adaptation", _INF),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
                  "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,
@@ -152,7 +156,8 @@ OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | 
            ("ed", "joint", "velocity error qd - qd_ref (rad/s | m/s), kept as ed_last"))
 #: Intermediate quantities of the kernels: ``(name, size)``; ``y`` is row ``joint_of[a]`` of
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
-INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
+INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("rho_theta", "joint"),
+                ("y", "row"),
                 ("Y_theta", "actuator"), ("YGY", "actuator"), ("h", "actuator"))
 
 
@@ -187,6 +192,9 @@ def _kernels() -> tuple:
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],
                                                          evaluate=False)),
                              (s["r"], True), evaluate=False)),
+        # adaptation limit (docs/controller_defaults.md): theta_hat learns from rho saturated
+        # at adapt_limit; p_hat from rho itself; adapt_limit = inf is the law as written
+        *clip("rho_theta", s["rho"], -s["adapt_limit"], s["adapt_limit"]),
     ))
     dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),
                                    ("YGY", sp.Mul(s["Gamma"], s["y"], s["y"],
@@ -214,7 +222,7 @@ def _kernels() -> tuple:
     ))
     estimate = Kernel("estimate", (
         # leak of theta_hat_ij towards its initial share theta_init_ij (1/s, not scaled by Gamma)
-        ("dtheta", -s["Gamma"] * (s["y"] * s["rho"] + s["sigma"] * s["theta_hat"])
+        ("dtheta", -s["Gamma"] * (s["y"] * s["rho_theta"] + s["sigma"] * s["theta_hat"])
          - s["leak"] * (s["theta_hat"] - s["theta_init"])),
         *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),

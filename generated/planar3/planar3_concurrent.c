@@ -35,6 +35,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (violates(&g->sigma, 1, 1, 1, 0)) return -1;
     if (violates(&g->leak, 1, 1, 1, 0)) return -1;
     if (violates(&g->deadzone, 1, 1, 1, 0)) return -1;
+    if (g->limit_adaptation && violates(g->adapt_limit, NJ, 1, 1, 1)) return -1;
     if (g->saturate && violates(g->u_max, NA, 1, 1, 1)) return -1;
     if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
     if (violates(&g->vd_delay, 1, 1, 1, 0)) return -1;
@@ -55,11 +56,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho[3], rho_theta[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -68,13 +69,17 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((rho_theta_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((rho_theta_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -83,13 +88,55 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -98,13 +145,17 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && !(g->deadzone != 0.0) && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -113,13 +164,55 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -128,13 +221,17 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -143,13 +240,55 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -158,11 +297,53 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            s->ed_last[i] = ed_;
+            s->r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
@@ -173,11 +354,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -629,7 +814,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((theta_next_raw_ < g->theta_min[k]) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((theta_next_lo_ > g->theta_max[k]) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -638,7 +823,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -647,7 +832,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -656,7 +841,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -665,7 +850,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -674,7 +859,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -683,7 +868,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -692,7 +877,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -708,11 +893,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho[3], rho_theta[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, status, last = -1;
     for (i = 0; i < NJ; ++i) {
-        if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -721,12 +906,16 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((rho_theta_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((rho_theta_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -735,12 +924,52 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -749,12 +978,16 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (g->limit_error && !(g->deadzone != 0.0) && !(g->vd_delay != 0.0)) {
+        if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
@@ -763,12 +996,52 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && g->deadzone != 0.0 && g->vd_delay != 0.0) {
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
+            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -777,12 +1050,16 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->vd_delay != 0.0)) {
+        if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -791,12 +1068,52 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
-        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->vd_delay != 0.0) {
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
             const double e_sat_raw_ = q[i] - q_ref[i];
             const double e_sat_lo_ = e_sat_raw_;
@@ -805,10 +1122,50 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
+            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
+        } else
+        if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
+            const double ed_ = qd[i] - qd_ref[i];
+            const double e_sat_raw_ = q[i] - q_ref[i];
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*g->lam[i] + ed_;
+            const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
+            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
+            r[i] = r_;
+            v[i] = v_;
+            vd[i] = vd_;
+            rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
@@ -819,10 +1176,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
             const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
+            const double rho_theta_raw_ = rho_;
+            const double rho_theta_lo_ = rho_theta_raw_;
+            const double rho_theta_ = rho_theta_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
+            rho_theta[i] = rho_theta_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -901,25 +1262,25 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
                 dtheta[a * NP + k] = dtheta_;
             }
         }

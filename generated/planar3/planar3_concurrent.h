@@ -42,6 +42,7 @@ extern "C" {
 typedef struct {
     int use_base;      /* 0: standard, 1: base parameters */
     int limit_error;  /* 0: off; on: uses e_limit */
+    int limit_adaptation;  /* 0: off; on: uses adapt_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
     int saturate;  /* 0: off; on: uses u_max */
@@ -54,6 +55,7 @@ typedef struct {
     double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
     double leak;  /* leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 (0: off), 1/s, >= 0 */
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
+    double adapt_limit[PLANAR3_CC_NJ];  /* theta_hat learns from r_i saturated at adapt_limit (a transient's large r drives the parameter estimates no faster than an error of that size), rad/s | m/s, > 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
     double p_min[PLANAR3_CC_NA];  /* lower bound of p_hat_ij, N m | N */

@@ -63,7 +63,8 @@ __all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_
 
 _TOP = COMMON_KEYS | {"backends"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "leak",
-               "deadzone", "u_max", "step_limit", "vd_delay", "e_limit"}
+               "deadzone", "u_max", "step_limit", "vd_delay", "e_limit",
+               "adapt_limit"}
 
 
 @dataclass

@@ -69,7 +69,7 @@ def _every_option(theta0):
     hi = np.abs(theta0) + 0.02
     return {"sigma": 0.05, "deadzone": 0.4, "theta_bounds": (lo, hi), "p_bounds": (-0.5, 0.4),
             "u_max": 6.0, "step_limit": 0.004, "vd_delay": 0.6, "leak": 0.7,
-            "e_limit": np.array([0.4, 0.5, 0.6])}
+            "e_limit": np.array([0.4, 0.5, 0.6]), "adapt_limit": np.array([0.8, 1.0, 1.2])}
 
 
 def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
@@ -92,7 +92,8 @@ def _controllers(pkg, ref_regressor, options, use_base=False, **gains):
 
 def _agree(c, r, steps, seed):
     """Step both along a trajectory; return how often each option was active."""
-    active = {"deadzone": 0, "saturation": 0, "step_limit": 0, "windup": 0, "e_limit": 0}
+    active = {"deadzone": 0, "saturation": 0, "step_limit": 0, "windup": 0, "e_limit": 0,
+              "adapt_limit": 0}
     for state in _trajectory(len(r.actuators), steps, seed):
         u_c, dth_c, dp_c = c.rhs(*state)
         u_r, dth_r, dp_r = r.rhs(*state)
@@ -103,6 +104,9 @@ def _agree(c, r, steps, seed):
         active["deadzone"] += int(np.any(np.abs(r_i) <= r.deadzone))
         if r.e_limit is not None:
             active["e_limit"] += int(np.any(np.abs(np.asarray(state[0]) - state[2]) > r.e_limit))
+        if r.adapt_limit is not None:
+            _, rr = r._evaluate(*state)
+            active["adapt_limit"] += int(np.any(np.abs(rr) > r.adapt_limit))
         if r.u_max is not None:
             active["saturation"] += int(np.any(np.abs(u_r) == r.u_max))
         Y, rr = r._evaluate(*state)
@@ -125,6 +129,7 @@ def _agree(c, r, steps, seed):
     {"vd_delay": 1.0},
     {"leak": 0.5},
     {"e_limit": 0.5},
+    {"adapt_limit": 0.5},
     "every",
 ])
 def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
@@ -141,6 +146,8 @@ def test_c_controller_matches_the_oracle(pkg, ref_regressor, options):
         assert active["step_limit"] > 0
     if "e_limit" in options:
         assert active["e_limit"] > 0
+    if "adapt_limit" in options:
+        assert active["adapt_limit"] > 0
 
 
 def test_fallback_matches_the_oracle_with_every_option(fallback_pkg, ref_regressor):
@@ -296,7 +303,8 @@ def test_leak_pulls_towards_the_initial_shares(pkg):
 
 @pytest.mark.parametrize("bad", [{"K": -1.0}, {"gamma": 0.0}, {"lam": -2.0}, {"Gamma": 0.0},
                                  {"dt": 0.0}, {"Gamma": np.ones(7)}, {"sigma": -1.0},
-                                 {"u_max": 0.0}, {"leak": -0.1}, {"e_limit": 0.0}])
+                                 {"u_max": 0.0}, {"leak": -0.1}, {"e_limit": 0.0},
+                                 {"adapt_limit": -1.0}])
 def test_invalid_gains_are_refused(pkg, bad):
     kw = dict(GAINS)
     kw.update(bad)

@@ -170,11 +170,18 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     """``ConcurrentController(dt=...)`` runs the robot's defaults, not fixed numbers."""
     d = robot.ConcurrentController.default_gains(2e-3)
     c = robot.ConcurrentController(theta0=0.7 * robot.THETA, dt=2e-3)
-    for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max"):
+    for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max",
+                "e_limit", "adapt_limit"):
         assert np.allclose(getattr(c, key), d[key]), key
     assert c.leak == pytest.approx(1.0 / 1000.0)
-    # the velocity-limited error is off by default (docs/controller_defaults.md)
-    assert not c._on["limit_error"] and np.all(np.isinf(c.e_limit))
+    # the velocity-limited error asks for at most 0.3 of the velocity limit (planar3 states
+    # none: the rule's 2 rad/s), theta_hat learns from r up to lam * 1 mrad
+    # (docs/controller_defaults.md)
+    assert c._on["limit_error"] and c._on["limit_adaptation"]
+    assert np.allclose(c.lam * c.e_limit, 0.3 * 2.0)
+    assert np.allclose(c.adapt_limit, c.lam * 1e-3)
+    off = robot.ConcurrentController(dt=2e-3, e_limit=None, adapt_limit=None)
+    assert not off._on["limit_error"] and not off._on["limit_adaptation"]
     assert np.allclose(c.Gamma, d["Gamma"])
     assert np.allclose(c.theta_min, d["theta_bounds"][0])
     assert np.allclose(c.p_max, d["p_bounds"][1])

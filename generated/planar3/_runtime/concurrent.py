@@ -29,7 +29,8 @@ __all__ = ["ConcurrentController", "make_controller_class"]
 
 _SIGNALS = ("q", "qd", "q_ref", "qd_ref", "qdd_ref")
 #: Keywords that :meth:`ConcurrentController.default_gains` supplies when left out.
-_RULE_GAINS = ("lam", "K", "Gamma", "gamma", "sigma", "leak", "step_limit", "vd_delay")
+_RULE_GAINS = ("lam", "K", "Gamma", "gamma", "sigma", "leak", "step_limit", "vd_delay",
+               "e_limit", "adapt_limit")
 _UNSET = object()  # "not given": distinct from None, which turns an option off
 
 
@@ -93,7 +94,9 @@ class ConcurrentController(CompiledController):
         The law's other parameters by name (see :attr:`PARAMETERS`: ``lam``, ``K``, ``Gamma``
         (diagonal, scalar, ``(np,)`` or ``(n_act, np)``), ``gamma``, ``sigma``, ``leak``
         (1/s: ``theta_hat_ij`` towards its initial share, ``p_hat_ij`` towards 0), ``deadzone``,
-        ``step_limit``, ``vd_delay``, ``dt``); each a scalar or an array of its size.
+        ``step_limit``, ``vd_delay``, ``e_limit`` (rad or m: the velocity-limited error),
+        ``adapt_limit`` (rad/s or m/s: ``theta_hat`` learns from ``r`` saturated there),
+        ``dt``); each a scalar or an array of its size.
 
     Notes
     -----
@@ -196,7 +199,7 @@ class ConcurrentController(CompiledController):
         -------
         dict
             Constructor keywords: ``lam``, ``K``, ``Gamma`` (n_act, p), ``gamma``, ``sigma``,
-            ``leak``, ``step_limit``, ``vd_delay``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
+            ``leak``, ``step_limit``, ``vd_delay``, ``e_limit``, ``adapt_limit``, ``u_max`` (``None`` without effort limits), ``theta_bounds``,
             ``p_bounds`` and ``dt``; ``ConcurrentController(**defaults)`` uses them all.
         """
         cfg = cls._cfg
@@ -208,7 +211,8 @@ class ConcurrentController(CompiledController):
         regressor = cls._library.function(cfg["regressors"][0])
         g = gains_rule.default_gains(lambda q: inertia(q, theta), regressor, theta,
                                      cfg["actuators"], dt, lim["lower"], lim["upper"],
-                                     lim["effort"], lim["actuator_effort"], **rule)
+                                     lim["effort"], lim["actuator_effort"], lim["velocity"],
+                                     **rule)
         b = gains_rule.default_bounds(theta, meta["param_names"], cfg["actuators"],
                                       g["torque_scale"], lim["effort"], lim["actuator_effort"],
                                       g["gravity_scale"], g["tip_lever"],
@@ -217,7 +221,7 @@ class ConcurrentController(CompiledController):
         return {"lam": g["lam"], "K": g["K"], "gamma": g["gamma"],
                 "Gamma": np.outer(g["Gamma"], np.ones(cfg["p"])), "sigma": g["sigma"],
                 "leak": g["leak"], "step_limit": g["step_limit"], "vd_delay": g["vd_delay"],
-                "u_max": g["u_max"],
+                "e_limit": g["e_limit"], "adapt_limit": g["adapt_limit"], "u_max": g["u_max"],
                 "theta_bounds": b["theta_bounds"], "p_bounds": b["p_bounds"], "dt": float(dt)}
 
     def _shaped(self, name, kind, value, size):

@@ -26,6 +26,12 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
 - ``leak = 1 / leak_time``: ``theta_hat_ij`` leaks towards its initial share and ``p_hat_ij``
   towards zero with the time constant ``leak_time`` (s), so that estimates driven by
   measurement noise nobody declared settle instead of drifting (docs/controller_defaults.md);
+- ``e_limit = v_share v_max / lambda`` per joint: the velocity-limited error, so that the loop
+  asks for an error rate of at most ``v_share`` times the joint's velocity limit ``v_max``
+  (``v_default`` where the description gives none);
+- ``adapt_limit = lambda e_adapt``: ``theta_hat`` learns from ``r`` saturated there, so that a
+  transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
+  faster than an error of ``e_adapt`` would (docs/controller_defaults.md);
 - ``u_max``: each actuator saturates at its own effort limit: the description's per-actuator
   ``actuator_effort`` where given, else its joint's ``effort`` split equally (``effort / m_i``:
   the joint's limit is the joint's total, as a simulator reading the same file caps it);
@@ -48,7 +54,7 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "limits_from_me
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
-            seed=0,
+            seed=0, v_share=0.3, v_default=2.0, e_adapt=1e-3,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
@@ -116,7 +122,15 @@ def limits_from_metadata(meta: dict, n: int) -> dict:
     return {"lower": [float(lim.get("lower", -np.inf)) for lim in limits],
             "upper": [float(lim.get("upper", np.inf)) for lim in limits],
             "effort": [lim.get("effort") for lim in limits],
-            "actuator_effort": [lim.get("actuator_effort") for lim in limits]}
+            "actuator_effort": [lim.get("actuator_effort") for lim in limits],
+            "velocity": [float(lim.get("velocity", np.nan)) for lim in limits]}
+
+
+def _velocity_limits(velocity, n: int, v_default: float) -> np.ndarray:
+    """``(n,)`` velocity limits with ``v_default`` where none is stated (rad/s or m/s)."""
+    v = np.full(n, np.nan) if velocity is None else np.array(
+        [np.nan if x is None else float(x) for x in velocity])
+    return np.where(np.isfinite(v) & (v > 0), v, float(v_default))
 
 
 def _protected(limits, m, tau, u_scale):
@@ -128,7 +142,7 @@ def _protected(limits, m, tau, u_scale):
 
 
 def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, upper=None,
-                  effort=None, actuator_effort=None, **rule) -> dict:
+                  effort=None, actuator_effort=None, velocity=None, **rule) -> dict:
     """Gains of the concurrent controller for one robot and control period.
 
     Parameters
@@ -150,6 +164,9 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
         equally over the joint's actuators (:func:`actuator_limits`).
     actuator_effort : sequence, optional
         Per joint ``None`` or its ``m_i`` per-actuator limits (N m or N), replacing the split.
+    velocity : (n,) array_like, optional
+        Joint velocity limits (rad/s or m/s); ``nan``, ``inf`` or ``None`` entries mean none
+        (``v_default`` of the rule then sizes ``e_limit``).
     **rule
         Overrides of :data:`RULE`.
 
@@ -159,10 +176,12 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
         joint-major), ``sigma`` (float), ``leak`` (float, 1/s: ``1 / leak_time``, 0 for a
         ``leak_time`` of 0 or infinity), ``step_limit`` (float), ``u_max`` (list of ``M`` or
-        ``None``), ``vd_delay`` (float), and the model figures the rule used: ``D_eff``, ``Y2``,
+        ``None``), ``vd_delay`` (float), ``e_limit`` (list of ``n``, rad or m),
+        ``adapt_limit`` (list of ``n``, rad/s or m/s), and the model figures the rule used: ``D_eff``, ``Y2``,
         ``torque_scale``, ``gravity_scale`` (largest ``|g_i(q)|``, N m or N) and ``tip_lever``
         (largest gravity torque of 1 kg at the last link's origin, N m/kg or N/kg), per joint,
-        ``mu``, ``kappa``, and ``noisy`` (whether :data:`RULE_NOISY` applied).
+        ``v_max`` (the velocity limits used), ``mu``, ``kappa``, and ``noisy`` (whether
+        :data:`RULE_NOISY` applied).
     """
     c = dict(RULE)
     unknown = set(rule) - set(c)
@@ -206,11 +225,14 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     Gamma = (1.0 - c["f_p"]) * c["s_nom"] * kappa * per / (dt * np.maximum(y2, 1e-300))
     sigma = lam * c["e_sigma"] / max(float(tau.max()), 1e-300)
     u_max = _protected(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
+    v_max = _velocity_limits(velocity, n, c["v_default"])
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "leak": _leak(c["leak_time"]),
             "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
+            "e_limit": (c["v_share"] * v_max / lam).tolist(),
+            "adapt_limit": [float(lam * c["e_adapt"])] * n, "v_max": v_max.tolist(),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
             "gravity_scale": grav.tolist(), "tip_lever": lever.tolist(),
             "mu": float(mu), "kappa": float(kappa), "noisy": noisy}
