@@ -62,7 +62,7 @@ def test_short_noisy_run_keeps_the_estimates_flat():
 
 
 def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
-    """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 30 s in 10 s windows (generated plant):
+    """Noise 1e-4 rad / 1e-2 rad/s, one stuck actuator, 60 s in 10 s windows (generated plant):
     with the default options (``vd_delay = 1``) the estimates stay flat and inside the box,
     tracking within 2e-3 rad; with ``vd_delay = 0`` the noise bias of ``Y^T r`` drives them out
     to the box (docs/controller_defaults.md). The rate noise is stated to the gain rule
@@ -74,14 +74,16 @@ def test_delayed_velocity_error_keeps_the_estimates_off_the_box_at_high_noise():
     runs = {}
     for delay in (1.0, 0.0):
         runs[delay] = long_run(robot, MeasurementNoise(q=1e-4, qd=1e-2, seed=3),
-                               duration=30.0, window=10.0, options={"vd_delay": delay},
+                               duration=60.0, window=10.0, options={"vd_delay": delay},
                                rule={"velocity_noise": 1e-2})
     on, off = runs[1.0], runs[0.0]
     assert np.all(np.isfinite(on["theta"])) and np.all(np.isfinite(off["theta"]))
     assert max(on["theta"]) < 0.6 * face
     assert on["theta"][-1] <= 1.05 * on["theta"][-2]
     assert max(on["e"][1:]) < 2e-3
-    assert max(off["theta"]) > 1.5 * max(on["theta"])
+    # without the delay the estimates leave their level after 20-30 s (the boxes from a
+    # physical set hold them longer than the former ones did) and reach the box
+    assert max(off["theta"]) > 2.0 * max(on["theta"])
 
 
 def test_stated_rate_noise_selects_the_constants_for_noisy_rates():
