@@ -8,12 +8,18 @@ Joint ``i`` has ``m_i`` actuators, ``M = sum m_i`` in all, numbered joint-major.
 of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, every actuator
 ``(i, j)``, failed or not, computes
 
-``u_ij = sat(Y_i theta_hat_ij + p_hat_ij - K_ij r_i)``
+``u_ij = sat(Y_i theta_hat_ij + p_hat_ij^T f(t) - K_ij r_i)``
 (with the velocity-limited error on, ``e`` saturated at ``e_limit`` in ``r``, ``v`` and
 ``vd``)
 
 ``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij) - leak (theta_hat_ij - theta_hat_ij(0))``
-``p_hat_ij' = -gamma_ij (rho_i + sigma p_hat_ij) - leak p_hat_ij``
+``p_hat_ij' = -gamma_ij (f(t) rho_i + sigma p_hat_ij) - leak p_hat_ij``
+
+where ``f(t)`` is the failure basis (``failure_basis``: the constant ``1`` and/or ``sin, cos``
+pairs at given frequencies, docs/algorithms.md 4.7) at the controller's clock ``t``, which
+starts at ``t0`` (:meth:`~NumpyConcurrentController.reset`) and advances by ``dt`` per step;
+``p_hat_ij`` has one entry per basis function (the constant basis alone: one, the model
+(3.5)),
 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise, from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
@@ -24,7 +30,7 @@ returns the command at the current estimates, then advances them by one forward-
 of length ``h_ij`` and clips them to the projection boxes, with ``h_ij = dt`` unless
 
 - the step-ratio limit is on: ``h_ij = dt min(1, s_max / s_ij)``,
-  ``s_ij = dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij`` (docs/controller_defaults.md);
+  ``s_ij = dt (Y_i Gamma_ij Y_i^T + gamma_ij |f(t)|^2) / K_ij`` (docs/controller_defaults.md);
 - the actuator is saturated outward: ``h_ij = 0`` while the unsaturated command is
   ``>= u_max`` with ``r_i < 0`` or ``<= -u_max`` with ``r_i > 0`` (anti-windup);
 
@@ -39,6 +45,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from derive.description import actuator_table
+from runtime.failure_basis import coefficient_box, parse_failure_basis
 
 __all__ = ["NumpyConcurrentController", "tracking_errors", "gain_matrix", "joint_of_actuator"]
 
@@ -144,7 +151,9 @@ class NumpyConcurrentController:
     theta_bounds : (lo, hi), optional
         Box for every ``theta_hat_ij``; ``lo``/``hi`` scalars, ``(p,)`` or ``(M, p)``.
     p_bounds : (lo, hi), optional
-        Box for ``p_hat_ij``; scalars or ``(M,)``; independent of ``theta_bounds``.
+        Box for ``p_hat_ij``; scalars or ``(M,)`` (the constant coefficient's box, each
+        ``sin``/``cos`` coefficient within ``+-(hi - lo) / 2``) or ``(M, nb)``; independent
+        of ``theta_bounds``.
     sigma : float
         Sigma-modification leakage (1/s per unit gain), 0 disables it.
     leak : float
@@ -164,12 +173,18 @@ class NumpyConcurrentController:
         Weight ``w >= 0`` of the last step's velocity error in
         ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
         0) disables it.
+    failure_basis : None, "constant" or dict
+        ``{"constant": bool, "frequencies": [rad/s, ...]}``: the basis ``f(t) = (1, sin w_1 t,
+        cos w_1 t, ...)`` of the general failure model; default the constant alone.
+    t0 : float
+        The clock (s) at the first step.
     """
 
     def __init__(self, regressor: Callable, actuators: Sequence[int], theta0, dt: float,
                  lam=5.0, K=10.0, Gamma=1.0, gamma=1.0, theta_bounds=None, p_bounds=None,
                  sigma: float = 0.0, deadzone: float = 0.0, u_max=None, step_limit=None,
-                 vd_delay: float = 0.0, leak: float = 0.0, e_limit=None):
+                 vd_delay: float = 0.0, leak: float = 0.0, e_limit=None,
+                 failure_basis=None, t0: float = 0.0):
         self.regressor = regressor
         self.actuators = tuple(int(m) for m in actuators)
         self.n = len(self.actuators)
@@ -188,8 +203,11 @@ class NumpyConcurrentController:
         self.Gamma = gain_matrix(Gamma, M, p)
         self.theta_bounds = None if theta_bounds is None else tuple(
             np.broadcast_to(np.asarray(b, dtype=float), (M, p)) for b in theta_bounds)
-        self.p_bounds = None if p_bounds is None else tuple(
-            np.broadcast_to(np.asarray(b, dtype=float), (M,)) for b in p_bounds)
+        self.failure_basis = parse_failure_basis(failure_basis)
+        self.nb = self.failure_basis.size
+        self.omega = np.asarray(self.failure_basis.frequencies, dtype=float)
+        self.p_bounds = None if p_bounds is None else coefficient_box(
+            p_bounds[0], p_bounds[1], M, self.failure_basis)
         if sigma < 0 or deadzone < 0:
             raise ValueError("sigma and deadzone must be non-negative")
         self.sigma = float(sigma)
@@ -210,16 +228,26 @@ class NumpyConcurrentController:
             np.asarray(e_limit, dtype=float), (self.n,)).copy()
         if self.e_limit is not None and np.any(~(self.e_limit > 0)):
             raise ValueError("e_limit must be positive (None: off)")
-        self.reset()
+        self.reset(t0)
 
     # -- state ---------------------------------------------------------------------------------
-    def reset(self) -> None:
-        """Estimates back to their initial values."""
+    def reset(self, t0: float = 0.0) -> None:
+        """Estimates back to their initial values, the clock to ``t0`` (s)."""
         m = np.asarray(actuator_table(self.actuators)[1], dtype=float)
         self._theta = self.theta0[None, :] / m[:, None]
         self._theta_init = self._theta.copy()
-        self._p = np.zeros(self.n_act)
+        self._p = np.zeros((self.n_act, self.nb))
         self._ed_last = np.zeros(self.n)
+        self.t = float(t0)
+
+    def basis(self, t=None) -> np.ndarray:
+        """``f(t)`` ``(nb,)``: ``1`` (when in the basis), then ``sin w t, cos w t`` per
+        frequency; ``t`` defaults to the clock (s)."""
+        t = self.t if t is None else float(t)
+        f = [1.0] if self.failure_basis.constant else []
+        for w in self.omega:
+            f += [np.sin(w * t), np.cos(w * t)]
+        return np.asarray(f, dtype=float)
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -227,9 +255,15 @@ class NumpyConcurrentController:
         return self._theta.copy()
 
     @property
-    def p_hat(self) -> np.ndarray:
-        """``(M,)`` copy of the failure-compensation estimates."""
+    def p_hat_basis(self) -> np.ndarray:
+        """``(M, nb)`` copy of the failure-compensation estimates, one per basis function."""
         return self._p.copy()
+
+    @property
+    def p_hat(self) -> np.ndarray:
+        """Copy of the failure-compensation estimates: ``(M,)`` for the constant basis alone,
+        else ``(M, nb)``."""
+        return self._p[:, 0].copy() if self.failure_basis.is_constant else self._p.copy()
 
     # -- evaluation -----------------------------------------------------------------------------
     def _evaluate(self, q, qd, q_ref, qd_ref, qdd_ref):
@@ -246,7 +280,8 @@ class NumpyConcurrentController:
 
     def _unsaturated(self, Y, r):
         Yj = Y[self.joint_of]
-        return np.einsum("mp,mp->m", Yj, self._theta) + self._p - self.K * r[self.joint_of]
+        return (np.einsum("mp,mp->m", Yj, self._theta) + self._p @ self.basis()
+                - self.K * r[self.joint_of])
 
     def _command(self, Y, r):
         u = self._unsaturated(Y, r)
@@ -263,7 +298,8 @@ class NumpyConcurrentController:
                 ygy = np.einsum("mp,mp->m", self.Gamma, Yj * Yj)
             else:
                 ygy = np.einsum("mp,mpk,mk->m", Yj, self.Gamma, Yj)
-            s = self.dt * (ygy + self.gamma) / self.K
+            f = self.basis()
+            s = self.dt * (ygy + self.gamma * (f @ f)) / self.K
             h = np.where(s > self.step_limit, self.dt * self.step_limit / s, h)
         if self.u_max is not None:
             u, ri = self._unsaturated(Y, r), r[self.joint_of]
@@ -284,9 +320,9 @@ class NumpyConcurrentController:
             th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * ra[:, None])
             if self.sigma:
                 th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
-        p_dot = -self.gamma * ra
+        p_dot = -self.gamma[:, None] * np.outer(ra, self.basis())
         if self.sigma:
-            p_dot -= self.sigma * self.gamma * self._p
+            p_dot -= self.sigma * self.gamma[:, None] * self._p
         if self.leak:
             th_dot = th_dot - self.leak * (self._theta - self._theta_init)
             p_dot = p_dot - self.leak * self._p
@@ -298,9 +334,13 @@ class NumpyConcurrentController:
         return self._command(Y, r)
 
     def rhs(self, q, qd, q_ref, qd_ref, qdd_ref):
-        """Continuous-time right-hand side ``(u (M,), dtheta (M, p), dp (M,))``; no state change."""
+        """Continuous-time right-hand side ``(u (M,), dtheta (M, p), dp)`` at the clock, ``dp``
+        shaped like :attr:`p_hat`; no state change."""
         Y, r = self._evaluate(q, qd, q_ref, qd_ref, qdd_ref)
-        return (self._command(Y, r),) + self._rates(Y, r)
+        th_dot, p_dot = self._rates(Y, r)
+        if self.failure_basis.is_constant:
+            p_dot = p_dot[:, 0]
+        return self._command(Y, r), th_dot, p_dot
 
     def step(self, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
         """One control tick: command from the current estimates, then one Euler update.
@@ -315,10 +355,11 @@ class NumpyConcurrentController:
         th_dot, p_dot = self._rates(Y, r)
         h = self.step_lengths(Y, r)
         self._theta = self._theta + h[:, None] * th_dot
-        self._p = self._p + h * p_dot
+        self._p = self._p + h[:, None] * p_dot
         if self.theta_bounds is not None:
             self._theta = np.clip(self._theta, *self.theta_bounds)
         if self.p_bounds is not None:
             self._p = np.clip(self._p, *self.p_bounds)
         self._ed_last = self._ed
+        self.t = self.t + self.dt
         return u

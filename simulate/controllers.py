@@ -164,7 +164,9 @@ def controller_settings(ctrl) -> dict:
         out["Gamma"] = G if G.ndim == 2 else np.einsum("kii->ki", G)
         out["u_max"] = np.full(M, np.inf) if ctrl.u_max is None else ctrl.u_max.copy()
         out["theta_min"], out["theta_max"] = _bounds(ctrl.theta_bounds, (M, p))
-        out["p_min"], out["p_max"] = _bounds(ctrl.p_bounds, (M,))
+        out["p_min"], out["p_max"] = _bounds(ctrl.p_bounds, (M, ctrl.nb))
+        if ctrl.failure_basis.is_constant:
+            out["p_min"], out["p_max"] = out["p_min"][:, 0], out["p_max"][:, 0]
         step_limit = np.inf if ctrl.step_limit is None else ctrl.step_limit
         n = out["lam"].size
         out["e_limit"] = (np.full(n, np.inf) if ctrl.e_limit is None
@@ -177,7 +179,7 @@ def controller_settings(ctrl) -> dict:
         out["theta_min"], out["theta_max"] = _bounds(
             (ctrl.theta_min, ctrl.theta_max) if on["project_theta"] else None, (M, p))
         out["p_min"], out["p_max"] = _bounds(
-            (ctrl.p_min, ctrl.p_max) if on["project_p"] else None, (M,))
+            (ctrl.p_min, ctrl.p_max) if on["project_p"] else None, np.shape(ctrl.p_hat))
         step_limit = ctrl.step_limit if on["limit_step"] else np.inf
         out["e_limit"] = (np.asarray(ctrl.e_limit, dtype=float).copy() if on["limit_error"]
                           else np.full(out["lam"].size, np.inf))

@@ -24,11 +24,12 @@ from .kernels import c_kernel, numpy_kernel, symbols_used
 __all__ = ["concurrent_context"]
 
 _C_SIZE = {"joint": "NJ", "actuator": "NA", "estimate": "NA * NP", "param": "NP",
-           "scalar": ""}
+           "scalar": "", "coef": "NA * NB", "basis": "NB", "frequency": "NF"}
 # (count, stride, used) of the validation loop per size kind; "np" = parameters in use
 _CHECK_LOOP = {"joint": ("NJ", "1", "1"), "actuator": ("NA", "1", "1"),
                "estimate": ("NA", "NP", "np"), "param": ("1", "NP", "np"),
-               "scalar": ("1", "1", "1")}
+               "scalar": ("1", "1", "1"), "coef": ("NA", "NB", "NB"),
+               "frequency": ("1", "NF", "g->n_freq")}
 
 
 def _c_number(x: float) -> str:
@@ -144,14 +145,15 @@ def concurrent_context(law, robot: str) -> dict:
     sz = law.sizes
     joint_of, m_of = law.joint_of, law.m_of
     count = {"joint": sz["n"], "actuator": sz["n_act"], "estimate": sz["n_act"] * sz["n_max"],
-             "param": sz["n_max"], "scalar": 1}
+             "param": sz["n_max"], "scalar": 1, "coef": sz["n_act"] * sz["n_basis"],
+             "basis": sz["n_basis"], "frequency": sz["n_freq"]}
     switches, params = [], []
     for prm in law.parameters:
         size = _C_SIZE[prm.size]
         params.append({
             "name": prm.name, "doc": prm.doc, "units": prm.units, "size": size,
             "header_decl": f"double {prm.name}" + (
-                "[" + re.sub(r"\b(NJ|NA|NP)\b", rf"{robot.upper()}_CC_\1", size) + "]"
+                "[" + re.sub(r"\b(NJ|NA|NP|NB|NF)\b", rf"{robot.upper()}_CC_\1", size) + "]"
                 if size else ""),
             "ref": f"g->{prm.name}" if size else f"&g->{prm.name}",
             "count": count[prm.size], "check": prm.check, "switch": prm.switch,
@@ -192,7 +194,8 @@ def concurrent_context(law, robot: str) -> dict:
         "regressor": f"{robot}_{std}", "base_regressor": f"{robot}_{basefn}",
         "py_config": {
             "n": int(sz["n"]), "n_act": int(sz["n_act"]), "p": int(sz["p"]),
-            "pb": int(sz["pb"]), "n_max": int(sz["n_max"]), "actuators": list(law.actuators),
+            "pb": int(sz["pb"]), "n_max": int(sz["n_max"]), "n_basis": int(sz["n_basis"]),
+            "n_freq": int(sz["n_freq"]), "actuators": list(law.actuators),
             "joint_of": list(joint_of), "m_of": list(m_of),
             "regressors": [std, basefn], "switches": [s["name"] for s in switches],
             "parameters": py_params,

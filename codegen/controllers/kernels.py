@@ -1,18 +1,20 @@
 """Print a controller law's kernels (derive/arm/law.py) as C loop bodies and numpy code.
 
 Index conventions of the kernels: joint ``i``, actuator ``a`` (with ``i = joint_of[a]``),
-estimate entry ``k``. A symbol's size says how it is indexed (``joint`` by ``i``, ``actuator``
-by ``a``, ``estimate`` by ``(a, k)``, ``param`` by ``k``, ``row`` -- a row of the regressor --
-by ``(i, k)``, ``scalar`` not at all).
+estimate entry ``k``, basis function ``b``, frequency ``j``. A symbol's size says how it is
+indexed (``joint`` by ``i``, ``actuator`` by ``a``, ``estimate`` by ``(a, k)``, ``param`` by
+``k``, ``row`` -- a row of the regressor -- by ``(i, k)``, ``coef`` by ``(a, b)``, ``basis``
+by ``b``, ``frequency`` by ``j``, ``scalar`` not at all).
 
 C: every quantity is an array (or a struct field) named by the caller's ``base`` mapping,
-indexed ``[i]``, ``[a]``, ``[a * NP + k]``, ``[k]``; the ``row`` quantity is the copied row
-``y[k]``.
+indexed ``[i]``, ``[a]``, ``[a * NP + k]``, ``[k]``, ``[a * NB + b]``, ``[b]``, ``[j]``; the
+``row`` quantity is the copied row ``y[k]``.
 
 numpy: joint quantities are ``(n,)`` arrays, actuator ones ``(n_act,)``, estimates
-``(n_act, np)``, parameter-indexed ones ``(np,)`` and the regressor row ``Y[J]``
-``(n_act, np)``, with ``J`` the actuator table; in a wider domain a narrower quantity is
-indexed (``r[J]``) or broadcast (``[:, None]``).
+``(n_act, np)``, parameter-indexed ones ``(np,)``, the regressor row ``Y[J]`` ``(n_act, np)``,
+basis coefficients ``(n_act, nb)``, the basis ``(nb,)`` and frequencies ``(n_freq,)``, with
+``J`` the actuator table; in a wider domain a narrower quantity is indexed (``r[J]``) or
+broadcast (``[:, None]``).
 """
 
 from __future__ import annotations
@@ -23,8 +25,10 @@ from sympy.printing.numpy import NumPyPrinter
 __all__ = ["c_kernel", "numpy_kernel", "kept", "symbols_used"]
 
 _C_INDEX = {"joint": "[i]", "actuator": "[a]", "estimate": "[a * NP + k]", "param": "[k]",
-            "row": "[k]", "scalar": ""}
-_RANK = {"joint": 0, "actuator": 1, "actuator_sum": 2, "estimate": 2}
+            "row": "[k]", "scalar": "", "coef": "[a * NB + b]", "basis": "[b]",
+            "frequency": "[j]"}
+_RANK = {"joint": 0, "actuator": 1, "actuator_sum": 2, "estimate": 2, "basis_sum": 2,
+         "basis": 2, "clock": 0, "frequency": 0}
 
 
 class _CPrinter(C99CodePrinter):
@@ -107,14 +111,15 @@ def _numpy_access(name: str, kind: str, domain: str) -> str:
 def numpy_kernel(kernel, sizes: dict) -> list:
     """``[(name, numpy expression)]`` of one kernel, vectorised over its domain.
 
-    ``actuator_sum`` outputs are summed over the estimate entries (the last axis).
+    ``actuator_sum`` and ``basis_sum`` outputs are summed over the estimate entries or the
+    basis functions (the last axis).
     """
     access = {name: _numpy_access(name, kind, kernel.domain) for name, kind in sizes.items()}
     out = []
     for name, expr in kernel.outputs:
         code = _one_line(_NumpyPrinter(access).doprint(expr))
         access.setdefault(name, name)
-        if kernel.domain == "actuator_sum":
+        if kernel.domain in ("actuator_sum", "basis_sum"):
             code = f"numpy.sum({code}, axis=1)"
         out.append((name, code))
     return out

@@ -19,28 +19,43 @@ Actuators are numbered joint-major, ``a = 0 .. n_act - 1``; actuator ``a`` drive
 ``joint_of[a]`` (:func:`derive.description.actuator_table`). The estimates of actuator ``a``
 are row ``a`` of an ``(n_act, NP)`` row-major block, ``NP = max(p, pb)``; a law estimating
 ``np <= NP`` parameters (the standard ``p`` or the base ``pb``) uses the first ``np`` columns
-of each row and leaves the others unchanged (zero rates).
+of each row and leaves the others unchanged (zero rates). Likewise the failure estimates
+of actuator ``a`` are row ``a`` of an ``(n_act, NB)`` block, ``NB = MAX_BASIS``, of which the
+first ``nb`` (the basis in use, set at run time) are used.
 
 Kernels
 -------
 :data:`KERNELS` is an ordered tuple of :class:`Kernel`; each computes named outputs from
 scalar symbols, for every index of its domain:
 
+``frequency`` (``j < n_freq``)
+    the known signals ``f_sin = sin(omega_j t)``, ``f_cos = cos(omega_j t)`` of the failure
+    basis (docs/algorithms.md 4.7); the caller arranges them into ``f``: ``1`` first when
+    the constant is in the basis, then ``sin, cos`` per frequency (``nb`` entries);
 ``joint`` (``i``)
     the velocity-limited error ``e_sat`` (``e`` itself while ``e_limit`` is off), the
     errors ``r``, ``v``, ``vd`` and the dead-zoned ``rho``; then the regressor
     ``y = Y(q, qd, v, vd)`` is evaluated (glue);
 ``actuator_sum`` (``a``, summed over ``k < np``)
     the regressor-estimate product ``Y_theta``;
+``basis_sum`` (``a``, summed over ``b < nb``)
+    the failure term ``p_f = p_hat_ij^T f(t)`` and ``gff = gamma_ij |f(t)|^2``;
 ``actuator`` (``a``, with ``i = joint_of[a]``)
-    the command ``u`` and the offset estimate's rate ``dp`` and step ``p_next``;
+    the command ``u`` and the step length ``h``;
+``basis`` (``a``, ``b < nb``)
+    the failure estimates' rate ``dp`` and step ``p_next``;
 ``estimate`` (``a``, ``k < np``)
-    the parameter estimates' rate ``dtheta`` and step ``theta_next``.
+    the parameter estimates' rate ``dtheta`` and step ``theta_next``;
+``clock`` (once, last)
+    the controller's clock after the step, ``t_next = t + dt``.
+
+With the constant basis alone (``f = (1)``, the model (3.5)) every formula reduces exactly,
+in floating point, to the law without a basis (products with 1.0 and sums with one term).
 
 A symbol in a kernel is a signal (:data:`SIGNALS`), a state (:data:`STATE`), a parameter
 (:data:`PARAMETERS`) or an output of an earlier kernel, indexed by its own size: ``rho`` in
-the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``.
-The C step replaces the estimates as it goes (:data:`STEP`: ``p_hat`` in the ``actuator``
+the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``,
+``f`` in the ``basis`` domain ``f[b]``. The C step replaces the estimates as it goes (:data:`STEP`: ``p_hat`` in the ``basis``
 kernel, ``theta_hat`` entry by entry in the ``estimate`` kernel), so a kernel reads a state
 only up to the kernel that replaces it; the commands see the estimates before the step.
 
@@ -68,7 +83,7 @@ from derive.contract import ControllerLaw
 from derive.law import LawParameter, clip, sym
 
 __all__ = ["Kernel", "PARAMETERS", "SIGNALS", "STATE", "OUTPUTS", "KERNELS", "INTERMEDIATE",
-           "STEP", "RHS", "SIZES", "concurrent_law"]
+           "STEP", "RHS", "SIZES", "MAX_FREQUENCIES", "MAX_BASIS", "concurrent_law"]
 
 
 @dataclass(frozen=True)
@@ -77,7 +92,8 @@ class Kernel:
 
     Attributes
     ----------
-    domain : {"joint", "actuator_sum", "actuator", "estimate"}
+    domain : {"clock", "frequency", "joint", "actuator_sum", "basis_sum", "actuator", \
+"basis", "estimate"}
     outputs : tuple of (str, sympy.Expr)
         In evaluation order; a later formula may use an earlier output of the same kernel.
         Outputs that are not among the law's quantities (``OUTPUTS``, ``INTERMEDIATE``) are
@@ -90,8 +106,15 @@ class Kernel:
 
 _INF = float("inf")
 
-#: Named sizes of the law's quantities (see :class:`LawParameter`).
-SIZES = ("joint", "actuator", "estimate", "param", "scalar")
+#: Named sizes of the law's quantities (see :class:`LawParameter`): ``coef`` is one entry per
+#: basis function per actuator (``(n_act, NB)`` row-major, the first ``nb`` in use),
+#: ``basis`` one per basis function (``NB``), ``frequency`` one per frequency (``NF``).
+SIZES = ("joint", "actuator", "estimate", "param", "scalar", "coef", "basis", "frequency")
+#: Most frequencies of the failure basis, ``NF``: the basis is ``1`` (optional), then
+#: ``sin(omega_j t), cos(omega_j t)`` for ``j < n_freq <= NF``.
+MAX_FREQUENCIES = 4
+#: Most basis functions, ``NB = 1 + 2 NF``.
+MAX_BASIS = 1 + 2 * MAX_FREQUENCIES
 
 #: Gains and options of the law, in the order of the C struct.
 PARAMETERS = (
@@ -116,9 +139,9 @@ PARAMETERS = (
                  "", "project_theta", -_INF),
     LawParameter("theta_max", "param", "upper bound of every theta_hat_ij", "mixed", _INF,
                  "", "project_theta", _INF),
-    LawParameter("p_min", "actuator", "lower bound of p_hat_ij", "N m | N", -_INF,
+    LawParameter("p_min", "coef", "lower bound of p_hat_ijk", "N m | N", -_INF,
                  "", "project_p", -_INF),
-    LawParameter("p_max", "actuator", "upper bound of p_hat_ij", "N m | N", _INF,
+    LawParameter("p_max", "coef", "upper bound of p_hat_ijk", "N m | N", _INF,
                  "", "project_p", _INF),
     LawParameter("u_max", "actuator", "torque saturation |u_ij| <= u_max, with anti-windup",
                  "N m | N", _INF, "positive", "saturate", _INF),
@@ -129,6 +152,9 @@ PARAMETERS = (
                  "weight of the last step's velocity error in vd (0: off, 1: delayed)", "1",
                  0.0, "nonnegative", off=0.0),
     LawParameter("dt", "scalar", "control period (forward-Euler step)", "s", 1e-3, "positive"),
+    LawParameter("omega", "frequency",
+                 "frequencies of the failure basis sin(omega_j t), cos(omega_j t), j < n_freq",
+                 "rad/s", 1.0, "positive"),
 )
 
 #: Measured and reference signals, each ``(n,)``: ``(name, meaning, units)``.
@@ -139,26 +165,34 @@ SIGNALS = (("q", "joint positions", "rad | m"),
            ("qdd_ref", "reference accelerations", "rad/s^2 | m/s^2"))
 #: Estimates: ``(name, size, meaning)``.
 STATE = (("theta_hat", "estimate", "parameter estimates, one row of NP per actuator"),
-         ("p_hat", "actuator", "failure-compensation estimates"),
+         ("p_hat", "coef", "failure-compensation estimates, one row of NB per actuator: the "
+                           "coefficient of each basis function"),
          ("theta_init", "estimate", "initial estimates theta_hat_ij(0), the leak's target"),
-         ("ed_last", "joint", "velocity error qd - qd_ref of the last step (rad/s | m/s)"))
+         ("ed_last", "joint", "velocity error qd - qd_ref of the last step (rad/s | m/s)"),
+         ("t", "scalar", "the controller's clock (s), advanced by dt each step"))
 #: Results of one evaluation: ``(name, size, meaning)``.
 OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | N)"),
            ("theta_next", "estimate", "theta_hat after one forward-Euler step, projected"),
-           ("p_next", "actuator", "p_hat after one forward-Euler step, projected"),
+           ("p_next", "coef", "p_hat after one forward-Euler step, projected"),
            ("dtheta", "estimate", "continuous-time rate of theta_hat (rhs)"),
-           ("dp", "actuator", "continuous-time rate of p_hat (rhs)"),
+           ("dp", "coef", "continuous-time rate of p_hat (rhs)"),
            ("r", "joint", "filtered tracking error r (rad/s | m/s)"),
-           ("ed", "joint", "velocity error qd - qd_ref (rad/s | m/s), kept as ed_last"))
+           ("ed", "joint", "velocity error qd - qd_ref (rad/s | m/s), kept as ed_last"),
+           ("t_next", "scalar", "the clock after the step (s)"))
 #: Intermediate quantities of the kernels: ``(name, size)``; ``y`` is row ``joint_of[a]`` of
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
+#: ``f`` is the basis at the clock, arranged by the caller from ``f_sin``, ``f_cos``
+#: (``1`` first when the constant is in the basis, then ``sin, cos`` per frequency).
 INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("y", "row"),
-                ("Y_theta", "actuator"), ("YGY", "actuator"), ("h", "actuator"))
+                ("f_sin", "frequency"), ("f_cos", "frequency"), ("f", "basis"),
+                ("Y_theta", "actuator"), ("YGY", "actuator"), ("p_f", "actuator"),
+                ("gff", "actuator"), ("h", "actuator"))
 
 
 #: What one discrete step keeps: ``{output: where it goes}`` (a state, or the ``r`` and ``u``
 #: the caller reads); the estimates are replaced by their projected Euler step.
-STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r", "ed": "ed_last"}
+STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r", "ed": "ed_last",
+        "t_next": "t"}
 #: What the continuous-time right-hand side returns (the state is not changed).
 RHS = ("u", "dtheta", "dp")
 
@@ -191,6 +225,10 @@ def _kernels() -> tuple:
     dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),
                                    ("YGY", sp.Mul(s["Gamma"], s["y"], s["y"],
                                                   evaluate=False))))
+    # the failure term p_hat_ij^T f(t) and gamma_ij |f(t)|^2 (the step ratio's share of
+    # p_hat); with the constant basis alone (f = 1) both are exactly p_hat_ij and gamma_ij
+    fsum = Kernel("basis_sum", (("p_f", s["p_hat"] * s["f"]),
+                                ("gff", sp.Mul(s["gamma"], s["f"], s["f"], evaluate=False))))
     ratio, u_raw = sym("ratio"), sym("u_raw")
     # anti-windup: no integration while the unsaturated command is beyond its limit and r_i
     # has the sign that pushes it further out (u_max = inf when saturation is off)
@@ -199,17 +237,21 @@ def _kernels() -> tuple:
     low = sp.And(sp.LessThan(u_raw, -s["u_max"], evaluate=False),
                  sp.StrictGreaterThan(s["r"], 0, evaluate=False), evaluate=False)
     actuator = Kernel("actuator", (
-        *clip("u", s["Y_theta"] + s["p_hat"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
-        # leak (docs/controller_defaults.md): p_hat_ij towards 0 at the rate leak (1/s, not
-        # scaled by gamma); leak = 0 is the law as written
-        ("dp", -s["gamma"] * (s["rho"] + s["sigma"] * s["p_hat"]) - s["leak"] * s["p_hat"]),
+        *clip("u", s["Y_theta"] + s["p_f"] - s["K"] * s["r"], -s["u_max"], s["u_max"]),
         # step-ratio limit of the sampled update (docs/controller_defaults.md): the Euler step
         # is dt * min(1, step_limit / ratio); step_limit = inf leaves it dt
-        ("ratio", s["dt"] * (s["YGY"] + s["gamma"]) / s["K"]),
+        ("ratio", s["dt"] * (s["YGY"] + s["gff"]) / s["K"]),
         ("h", sp.Piecewise((sp.Integer(0), high), (sp.Integer(0), low),
                            (s["dt"] * s["step_limit"] / ratio,
                             sp.StrictGreaterThan(ratio, s["step_limit"], evaluate=False)),
                            (s["dt"], True), evaluate=False)),
+    ))
+    basis = Kernel("basis", (
+        # p_hat_ijk' = -gamma_ij (f_k(t) rho_i + sigma p_hat_ijk) - leak p_hat_ijk: the
+        # general failure model (docs/algorithms.md 4.7); the leak pulls every coefficient
+        # towards 0 at the rate leak (1/s, not scaled by gamma); leak = 0 is the law as written
+        ("dp", -s["gamma"] * (s["f"] * s["rho"] + s["sigma"] * s["p_hat"])
+         - s["leak"] * s["p_hat"]),
         *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
@@ -219,7 +261,11 @@ def _kernels() -> tuple:
         *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),
     ))
-    return joint, dot, actuator, estimate
+    # the known signals of the failure basis at the controller's clock, and the clock's step
+    freq = Kernel("frequency", (("f_sin", sp.sin(s["omega"] * s["t"])),
+                                ("f_cos", sp.cos(s["omega"] * s["t"]))))
+    clock = Kernel("clock", (("t_next", s["t"] + s["dt"]),))
+    return freq, joint, dot, fsum, actuator, basis, estimate, clock
 
 
 #: The law, kernel by kernel, in evaluation order.
@@ -246,5 +292,6 @@ def concurrent_law(actuators, p: int, pb: int) -> ControllerLaw:
         regressors=(("regressor", int(p)), ("base_regressor", int(pb))),
         step=dict(STEP), rhs=RHS,
         sizes={"n": len(acts), "n_act": len(joint_of), "p": int(p), "pb": int(pb),
-               "n_max": max(int(p), int(pb))},
+               "n_max": max(int(p), int(pb)), "n_basis": MAX_BASIS,
+               "n_freq": MAX_FREQUENCIES},
         actuators=acts, joint_of=joint_of, m_of=m_of)

@@ -6,6 +6,8 @@
 #define NJ 3
 #define NA 6
 #define NP 30
+#define NB 9
+#define NF 4
 
 /* the actuator table: joint of each actuator (0-based) and actuator count of that joint */
 static const int joint_of[NA] = { 0, 0, 1, 1, 2, 2 };
@@ -27,6 +29,9 @@ static int violates(const double *x, int count, int stride, int used, int positi
 int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0) {
     int a, k, np = g->use_base ? 9 : 30;
+    /* the failure basis: the constant and/or 1 .. NF frequencies, at least one function */
+    if (g->n_freq < 0 || g->n_freq > NF || (g->basis_constant ? 1 : 0) + 2 * g->n_freq < 1)
+        return -1;
     if (violates(g->lam, NJ, 1, 1, 1)) return -1;
     if (g->limit_error && violates(g->e_limit, NJ, 1, 1, 1)) return -1;
     if (violates(g->K, NA, 1, 1, 1)) return -1;
@@ -39,13 +44,15 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     if (g->limit_step && violates(&g->step_limit, 1, 1, 1, 1)) return -1;
     if (violates(&g->vd_delay, 1, 1, 1, 0)) return -1;
     if (violates(&g->dt, 1, 1, 1, 1)) return -1;
+    if (violates(g->omega, 1, NF, g->n_freq, 1)) return -1;
     s->g = *g;
     for (a = 0; a < NA; ++a) {
         for (k = 0; k < NP; ++k)
             s->theta_hat[a * NP + k] = s->theta_init[a * NP + k] = k < np ? theta0[k] / m_of[a] : 0.0;
-        s->p_hat[a] = 0.0;
+        for (k = 0; k < NB; ++k) s->p_hat[a * NB + k] = 0.0;
     }
     for (k = 0; k < NJ; ++k) s->r[k] = s->ed_last[k] = 0.0;
+    s->t = 0.0;
     return 0;
 }
 
@@ -55,9 +62,20 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], YGY[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
-    int i, a, k, status, last = -1;
+    int i, a, k, b, j, nb = 0, status, last = -1;
+    for (j = 0; j < g->n_freq; ++j) {
+        {
+            const double f_sin_ = sin(g->omega[j]*s->t);
+            const double f_cos_ = cos(g->omega[j]*s->t);
+            f_sin[j] = f_sin_;
+            f_cos[j] = f_cos_;
+        }
+    }
+    /* the basis f(t): 1 (when in use), then sin, cos of each frequency */
+    if (g->basis_constant) f[nb++] = 1.0;
+    for (j = 0; j < g->n_freq; ++j) { f[nb++] = f_sin[j]; f[nb++] = f_cos[j]; }
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -195,437 +213,121 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) YGY_ += g->Gamma[a * NP + k]*y[k]*y[k];
             YGY[a] = YGY_;
         }
-        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+        {
+            double p_f_ = 0.0;
+            for (b = 0; b < nb; ++b) p_f_ += f[b]*s->p_hat[a * NB + b];
+            p_f[a] = p_f_;
+        }
+        {
+            double gff_ = 0.0;
+            for (b = 0; b < nb; ++b) gff_ += f[b]*f[b]*g->gamma[a];
+            gff[a] = gff_;
+        }
+        if (g->saturate && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double ratio_ = g->dt*(YGY[a] + gff[a])/g->K[a];
             const double h_ = ((u_raw_ >= g->u_max[a] && s->r[i] < 0) ? (0) : ((u_raw_ <= -g->u_max[a] && s->r[i] > 0) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt))));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((p_next_raw_ < g->p_min[a]) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((p_next_lo_ > g->p_max[a]) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
             h[a] = h_;
-            s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+        if (g->saturate && !(g->limit_step)) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
             const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
             h[a] = h_;
-            s->p_hat[a] = p_next_;
         } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+        if (!(g->saturate) && g->limit_step) {
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
+            const double ratio_ = g->dt*(YGY[a] + gff[a])/g->K[a];
             const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
             u[a] = u_;
             h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p) && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p && !(g->saturate) && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = ((g->p_min[a] > p_next_raw_) ? (g->p_min[a]) : (p_next_raw_));
-            const double p_next_ = ((g->p_max[a] < p_next_lo_) ? (g->p_max[a]) : (p_next_lo_));
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && g->saturate && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt)));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && g->saturate && !(g->limit_step)) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double h_ = (((g->u_max[a] <= -u_raw_ || g->u_max[a] <= u_raw_) && (g->u_max[a] <= u_raw_ || s->r[i] > 0) && (s->r[i] > 0 || s->r[i] < 0) && (g->u_max[a] <= -u_raw_ || s->r[i] < 0)) ? (0) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && !(g->project_p) && !(g->saturate) && g->limit_step) {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i];
-            const double ratio_ = g->dt*(YGY[a] + g->gamma[a])/g->K[a];
-            const double h_ = ((ratio_ > g->step_limit) ? (g->dt*g->step_limit/ratio_) : (g->dt));
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
-            u[a] = u_;
-            h[a] = h_;
-            s->p_hat[a] = p_next_;
         } else
         {
-            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_raw_ = -g->K[a]*s->r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i];
             const double h_ = g->dt;
-            const double p_next_raw_ = dp_*h_ + s->p_hat[a];
-            const double p_next_lo_ = p_next_raw_;
-            const double p_next_ = p_next_lo_;
             u[a] = u_;
             h[a] = h_;
-            s->p_hat[a] = p_next_;
+        }
+        if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = ((p_next_raw_ < g->p_min[a * NB + b]) ? (g->p_min[a * NB + b]) : (p_next_raw_));
+                const double p_next_ = ((p_next_lo_ > g->p_max[a * NB + b]) ? (g->p_max[a * NB + b]) : (p_next_lo_));
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p)) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = p_next_raw_;
+                const double p_next_ = p_next_lo_;
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
+                const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p)) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = p_next_raw_;
+                const double p_next_ = p_next_lo_;
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
+                const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p)) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = p_next_raw_;
+                const double p_next_ = p_next_lo_;
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
+                const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
+                s->p_hat[a * NB + b] = p_next_;
+            }
+        } else
+        {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
+                const double p_next_lo_ = p_next_raw_;
+                const double p_next_ = p_next_lo_;
+                s->p_hat[a * NB + b] = p_next_;
+            }
         }
         if (g->sigma != 0.0 && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
@@ -700,6 +402,10 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             }
         }
 }
+    {
+        const double t_next_ = g->dt + s->t;
+        s->t = t_next_;
+    }
     return 0;
 }
 
@@ -708,9 +414,20 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], y[30], Y_theta[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
-    int i, a, k, status, last = -1;
+    int i, a, k, b, j, nb = 0, status, last = -1;
+    for (j = 0; j < g->n_freq; ++j) {
+        {
+            const double f_sin_ = sin(g->omega[j]*s->t);
+            const double f_cos_ = cos(g->omega[j]*s->t);
+            f_sin[j] = f_sin_;
+            f_cos[j] = f_cos_;
+        }
+    }
+    /* the basis f(t): 1 (when in use), then sin, cos of each frequency */
+    if (g->basis_constant) f[nb++] = 1.0;
+    for (j = 0; j < g->n_freq; ++j) { f[nb++] = f_sin[j]; f[nb++] = f_cos[j]; }
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -835,69 +552,46 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             for (k = 0; k < np; ++k) Y_theta_ += s->theta_hat[a * NP + k]*y[k];
             Y_theta[a] = Y_theta_;
         }
-        if (g->sigma != 0.0 && g->leak != 0.0 && g->saturate) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+        {
+            double p_f_ = 0.0;
+            for (b = 0; b < nb; ++b) p_f_ += f[b]*s->p_hat[a * NB + b];
+            p_f[a] = p_f_;
+        }
+        if (g->saturate) {
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = ((u_raw_ < -g->u_max[a]) ? (-g->u_max[a]) : (u_raw_));
             const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
             u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (g->sigma != 0.0 && g->leak != 0.0 && !(g->saturate)) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]) - g->leak*s->p_hat[a];
-            u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && g->saturate) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->saturate)) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*(s->p_hat[a]*g->sigma + rho[i]);
-            u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && g->saturate) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->saturate)) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = u_raw_;
-            const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i] - g->leak*s->p_hat[a];
-            u[a] = u_;
-            dp[a] = dp_;
-        } else
-        if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->saturate) {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
-            const double u_lo_ = ((g->u_max[a] < -u_raw_) ? (-g->u_max[a]) : (u_raw_));
-            const double u_ = ((u_lo_ > g->u_max[a]) ? (g->u_max[a]) : (u_lo_));
-            const double dp_ = -g->gamma[a]*rho[i];
-            u[a] = u_;
-            dp[a] = dp_;
         } else
         {
-            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + s->p_hat[a];
+            const double u_raw_ = -g->K[a]*r[i] + Y_theta[a] + p_f[a];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
-            const double dp_ = -g->gamma[a]*rho[i];
             u[a] = u_;
-            dp[a] = dp_;
+        }
+        if (g->sigma != 0.0 && g->leak != 0.0) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                dp[a * NB + b] = dp_;
+            }
+        } else
+        if (g->sigma != 0.0 && !(g->leak != 0.0)) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                dp[a * NB + b] = dp_;
+            }
+        } else
+        if (!(g->sigma != 0.0) && g->leak != 0.0) {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                dp[a * NB + b] = dp_;
+            }
+        } else
+        {
+            for (b = 0; b < nb; ++b) {
+                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                dp[a * NB + b] = dp_;
+            }
         }
         if (g->sigma != 0.0 && g->leak != 0.0) {
             for (k = 0; k < np; ++k) {
@@ -924,6 +618,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             }
         }
         for (k = np; k < NP; ++k) dtheta[a * NP + k] = 0.0;  /* entries not estimated */
+        for (b = nb; b < NB; ++b) dp[a * NB + b] = 0.0;     /* basis functions not in use */
 }
     return 0;
 }

@@ -4,8 +4,10 @@
  *
  * Joint i is driven by m_i actuators in parallel (m = [2, 2, 2], 6 in all),
  * numbered joint-major: actuator a = (all actuators of joint 1, then joint 2, ...). Every
- * actuator, failed or not, commands u_ij = Y_i theta_hat_ij + p_hat_ij - K_ij r_i and adapts
- * its estimates theta_hat_ij, p_hat_ij; the law, its options and its discrete step are
+ * actuator, failed or not, commands u_ij = Y_i theta_hat_ij + p_hat_ij^T f(t) - K_ij r_i and
+ * adapts its estimates theta_hat_ij, p_hat_ij; f(t) is the failure basis (the constant 1
+ * and/or sin, cos of up to PLANAR3_CC_NF frequencies omega, at the state's clock t; the
+ * constant alone is the paper's stuck-at-a-constant model); the law, its options and its discrete step are
  * specified in docs/algorithms.md of failsafe-dyn (its formulas are printed from the one
  * definition in derive/arm/law.py). It evaluates planar3_regressor (standard
  * parameters) or planar3_base_regressor (base parameters) of planar3.h.
@@ -37,10 +39,14 @@ extern "C" {
 #define PLANAR3_CC_NJ 3
 #define PLANAR3_CC_NA 6
 #define PLANAR3_CC_NP 30
+#define PLANAR3_CC_NB 9  /* most failure basis functions */
+#define PLANAR3_CC_NF 4  /* most frequencies of the failure basis */
 
 /** Gains and options (set by the caller before init). */
 typedef struct {
     int use_base;      /* 0: standard, 1: base parameters */
+    int basis_constant;  /* 1: the constant f = 1 is the first basis function */
+    int n_freq;        /* 0 .. NF: then sin(omega_j t), cos(omega_j t), j < n_freq */
     int limit_error;  /* 0: off; on: uses e_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
@@ -56,39 +62,42 @@ typedef struct {
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
-    double p_min[PLANAR3_CC_NA];  /* lower bound of p_hat_ij, N m | N */
-    double p_max[PLANAR3_CC_NA];  /* upper bound of p_hat_ij, N m | N */
+    double p_min[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* lower bound of p_hat_ijk, N m | N */
+    double p_max[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* upper bound of p_hat_ijk, N m | N */
     double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, with anti-windup, N m | N, > 0 */
     double step_limit;  /* cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij, 1, > 0 */
     double vd_delay;  /* weight of the last step's velocity error in vd (0: off, 1: delayed), 1, >= 0 */
     double dt;  /* control period (forward-Euler step), s, > 0 */
+    double omega[PLANAR3_CC_NF];  /* frequencies of the failure basis sin(omega_j t), cos(omega_j t), j < n_freq, rad/s, > 0 */
 } planar3_concurrent_gains;
 
 /** Controller state: gains plus the estimates of every actuator. */
 typedef struct {
     planar3_concurrent_gains g;
     double theta_hat[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* row a: actuator a */
-    double p_hat[PLANAR3_CC_NA];
+    double p_hat[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* row a: actuator a, nb used */
     double r[PLANAR3_CC_NJ];                    /* filtered error r of the last step */
     double ed_last[PLANAR3_CC_NJ];              /* velocity error of the last step */
     double theta_init[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* theta_hat at init: the leak's target */
+    double t;                                    /* the controller's clock (s), + dt per step */
 } planar3_concurrent_state;
 
-/** Copy the gains, set theta_hat_ij = theta_init_ij = theta0 / m_i and p_hat_ij = 0.
+/** Copy the gains, set theta_hat_ij = theta_init_ij = theta0 / m_i, p_hat_ij = 0 and t = 0.
  *  theta0: initial estimate of the whole theta (30 or 9 values per use_base).
- *  Returns 0, or -1 when a gain in use violates its condition (see the struct). */
+ *  Returns 0, or -1 when a gain in use violates its condition (see the struct) or the basis
+ *  is empty or has more than PLANAR3_CC_NF frequencies. */
 int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0);
 
 /** Commands u (6, joint-major) at the current estimates, then one forward-Euler step
- *  of the update laws over g.dt (projection applied after the step). Returns 0 or the
+ *  of the update laws over g.dt (projection applied after the step), t += dt. Returns 0 or the
  *  status of the regressor. */
 int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u);
 
 /** Continuous-time right-hand side, for users with their own integrators: commands u
- *  (6), dtheta (6 x PLANAR3_CC_NP, row per actuator) and dp (6);
+ *  (6), dtheta (6 x PLANAR3_CC_NP, row per actuator) and dp (6 x PLANAR3_CC_NB);
  *  the state is not changed. Returns 0 or the status of the regressor. */
 int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,

@@ -1,4 +1,3 @@
-# generated from runtime/concurrent.py, do not edit
 """Python side of the generated concurrent-actuation controller.
 
 Part of ``runtime/``, which every generated package carries as its subpackage ``_runtime``; it
@@ -24,6 +23,7 @@ import numpy as np
 
 from . import concurrent_gains as gains_rule
 from .binding import CompiledController, StepFunctions, bound_class, gains_struct
+from .failure_basis import coefficient_box, parse_failure_basis
 
 __all__ = ["ConcurrentController", "make_controller_class"]
 
@@ -34,20 +34,23 @@ _UNSET = object()  # "not given": distinct from None, which turns an option off
 
 
 def _sizes(cfg: dict) -> dict:
-    n, na, nmax = cfg["n"], cfg["n_act"], cfg["n_max"]
-    return {"joint": n, "actuator": na, "estimate": na * nmax, "param": nmax, "scalar": 1}
+    n, na, nmax, nb = cfg["n"], cfg["n_act"], cfg["n_max"], cfg["n_basis"]
+    return {"joint": n, "actuator": na, "estimate": na * nmax, "param": nmax, "scalar": 1,
+            "coef": na * nb, "basis": nb, "frequency": cfg["n_freq"]}
 
 
 def _struct_types(cfg: dict):
     """``(Gains, State)`` ctypes structures, field for field as in ``<robot>_concurrent.h``."""
     d = ctypes.c_double
     size = _sizes(cfg)
-    Gains = gains_struct(cfg["parameters"], cfg["switches"], size, flags=("use_base",))
+    Gains = gains_struct(cfg["parameters"], cfg["switches"], size,
+                         flags=("use_base", "basis_constant", "n_freq"))
 
     class State(ctypes.Structure):
         _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
-                    ("p_hat", d * size["actuator"]), ("r", d * size["joint"]),
-                    ("ed_last", d * size["joint"]), ("theta_init", d * size["estimate"])]
+                    ("p_hat", d * size["coef"]), ("r", d * size["joint"]),
+                    ("ed_last", d * size["joint"]), ("theta_init", d * size["estimate"]),
+                    ("t", d)]
 
     return Gains, State
 
@@ -74,9 +77,19 @@ class ConcurrentController(CompiledController):
     theta_bounds : (lo, hi) of scalars or (np,) arrays, or None, optional
         Box projection of each actuator's estimate (sets ``theta_min``, ``theta_max``);
         ``None`` turns it off.
-    p_bounds : (lo, hi) floats or (n_act,) arrays, or None, optional
-        Bounds of each ``p_hat_ij`` (sets ``p_min``, ``p_max``), independent of
-        ``theta_bounds``; ``None`` turns them off.
+    p_bounds : (lo, hi) floats, (n_act,) or (n_act, nb) arrays, or None, optional
+        Bounds of each ``p_hat_ijk`` (sets ``p_min``, ``p_max``), independent of
+        ``theta_bounds``; ``None`` turns them off. Per actuator they bound the constant
+        coefficient and give each ``sin``/``cos`` coefficient ``+-(hi - lo) / 2``
+        (:func:`.failure_basis.coefficient_box`).
+    failure_basis : None, "constant" or dict, optional
+        The known signals ``f(t)`` of the general failure model ``tau_ij(t) = sum_k
+        taubar_ijk f_k(t)`` (docs/algorithms.md 4.7 of failsafe-dyn): ``{"constant": True,
+        "frequencies": [omega_1, ...]}`` (rad/s, at most :attr:`MAX_FREQUENCIES`) is the
+        basis ``1, sin omega_1 t, cos omega_1 t, ...``; ``None`` or ``"constant"`` (default)
+        the constant alone, the law as without a basis. ``p_hat`` then holds one estimate
+        per basis function per actuator and the controller keeps its own clock (``t``,
+        advanced by ``dt`` each step, set by :meth:`reset`).
     u_max : float or (n_act,) array_like, or None, optional
         Per-actuator torque saturation; ``None`` turns it off.
     defaults : {"model", "law"}
@@ -97,7 +110,10 @@ class ConcurrentController(CompiledController):
 
     Notes
     -----
-    ``step`` returns the commands ``u`` (n_act,) ordered joint-major. Every actuator keeps
+    ``step`` returns the commands ``u`` (n_act,) ordered joint-major. ``p_hat`` (and
+    ``p_min``, ``p_max``, the ``dp`` of :meth:`rhs`) are ``(n_act,)`` with the constant basis
+    alone, as for the paper's model, and ``(n_act, nb)`` otherwise (``p_hat_basis`` is
+    always ``(n_act, nb)``). Every actuator keeps
     integrating its estimates whether it failed or not. Each law parameter is also a read-only
     attribute (``ctrl.lam`` (n,), ``ctrl.Gamma`` (n_act, np), ``ctrl.sigma`` float, ...).
     """
@@ -112,18 +128,29 @@ class ConcurrentController(CompiledController):
     FALLBACK = "casadi"
     #: ``{name: (size, default, check, switch)}`` of the law's parameters.
     PARAMETERS: dict = {}
+    #: Most frequencies of ``failure_basis`` the generated C holds (``<ROBOT>_CC_NF``).
+    MAX_FREQUENCIES: int = 0
 
     def __init__(self, theta0=None, use_base=False, theta_bounds=_UNSET, p_bounds=_UNSET,
-                 u_max=_UNSET, defaults="model", velocity_noise=0.0, **gains):
+                 u_max=_UNSET, defaults="model", velocity_noise=0.0, failure_basis=None,
+                 **gains):
         cfg = self._cfg
+        self.failure_basis = parse_failure_basis(failure_basis, cfg["n_freq"])
+        self.nb = self.failure_basis.size
+        if "omega" in gains:
+            raise TypeError("give the basis frequencies through failure_basis="
+                            "{'frequencies': [...]}")
+        unknown = sorted(set(gains) - set(self.PARAMETERS))
+        if unknown:
+            raise TypeError(f"unknown controller parameters {unknown}; known: "
+                            f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds, "
+                            f"failure_basis")
+        gains["omega"] = (list(self.failure_basis.frequencies)
+                          + [1.0] * (cfg["n_freq"] - len(self.failure_basis.frequencies)))
         self.velocity_noise = float(velocity_noise)
         self.use_base = bool(use_base)
         self.np = cfg["pb"] if self.use_base else cfg["p"]
         self._Gains, self._State = _struct_types(cfg)
-        unknown = sorted(set(gains) - set(self.PARAMETERS))
-        if unknown:
-            raise TypeError(f"unknown controller parameters {unknown}; known: "
-                            f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds")
         if defaults not in ("model", "law"):
             raise ValueError(f"defaults must be 'model' or 'law', got {defaults!r}")
         options = {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "u_max": u_max}
@@ -135,7 +162,8 @@ class ConcurrentController(CompiledController):
         if theta_bounds is not None:
             explicit["theta_min"], explicit["theta_max"] = theta_bounds
         if p_bounds is not None:
-            explicit["p_min"], explicit["p_max"] = p_bounds
+            explicit["p_min"], explicit["p_max"] = coefficient_box(
+                *p_bounds, cfg["n_act"], self.failure_basis)
         explicit["u_max"] = u_max
         clash = sorted(k for k in explicit if k in gains)
         if clash:
@@ -160,12 +188,18 @@ class ConcurrentController(CompiledController):
                     word = "positive" if prm["check"] == "positive" else "non-negative"
                     raise ValueError(f"{prm['name']} must be {word}")
         for prm in cfg["parameters"]:  # read-only attributes in the caller's shapes
-            value = self._used(prm["size"], self._values[prm["name"]]).copy()
+            value = self._used(prm["size"], self._values[prm["name"]])
+            value = (self._coef(value) if prm["size"] == "coef" else value).copy()
             value.flags.writeable = False
             setattr(self, prm["name"], float(value[0]) if prm["size"] == "scalar" else value)
         self._state = self._State()
         self._c = None
         self.reset(theta0)
+
+    def _coef(self, a):
+        """A ``(n_act, nb)`` coefficient array in the caller's shape (``(n_act,)`` for the
+        constant basis alone)."""
+        return a[:, 0] if self.failure_basis.is_constant else a
 
     def _model_defaults(self, gains: dict, options: dict) -> None:
         """Fill what the caller left out (in place) from :meth:`default_gains`."""
@@ -221,8 +255,16 @@ class ConcurrentController(CompiledController):
                 "theta_bounds": b["theta_bounds"], "p_bounds": b["p_bounds"], "dt": float(dt)}
 
     def _shaped(self, name, kind, value, size):
-        """The full-size float64 array of one parameter (``(n_act, NP)`` for estimates)."""
+        """The full-size float64 array of one parameter (``(n_act, NP)`` for estimates,
+        ``(n_act, NB)`` for basis coefficients)."""
         nmax = self._cfg["n_max"]
+        if kind == "coef":
+            a = np.zeros((self._cfg["n_act"], self._cfg["n_basis"]))
+            v = np.asarray(value, dtype=float)
+            if self.failure_basis.is_constant and v.shape == (self._cfg["n_act"],):
+                v = v[:, None]
+            a[:, :self.nb] = _broadcast(v, (self._cfg["n_act"], self.nb), name)
+            return a
         if kind == "estimate":
             a = np.zeros((self._cfg["n_act"], nmax))
             a[:, :self.np] = _broadcast(value, (self._cfg["n_act"], self.np), name)
@@ -239,12 +281,26 @@ class ConcurrentController(CompiledController):
             return a[:, :self.np]
         if kind == "param":
             return a[:self.np]
+        if kind == "coef":
+            return a[:, :self.nb]
+        if kind == "frequency":
+            return a[:len(self.failure_basis.frequencies)]
         return a
 
     # -- state -----------------------------------------------------------------------------
-    def reset(self, theta0=None):
+    def reset(self, theta0=None, t0=0.0):
         """Restart from ``theta0`` (see the class parameters); ``p_hat = 0``. The initial
-        shares ``theta0 / m_i`` are also the leak's target."""
+        shares ``theta0 / m_i`` are also the leak's target.
+
+        Parameters
+        ----------
+        theta0 : (np,) array_like, optional
+        t0 : float
+            The controller's clock (s) at the next step, the time of the failure basis.
+        """
+        t0 = float(t0)
+        if not np.isfinite(t0):
+            raise ValueError(f"t0 must be a finite time (s), got {t0}")
         if theta0 is None:
             theta0 = self._theta_nominal
             if self.use_base:
@@ -254,6 +310,8 @@ class ConcurrentController(CompiledController):
             raise ValueError(f"theta0 must have shape ({self.np},), got {theta0.shape}")
         g = self._state.g
         g.use_base = int(self.use_base)
+        g.basis_constant = int(self.failure_basis.constant)
+        g.n_freq = len(self.failure_basis.frequencies)
         for s, on in self._on.items():
             setattr(g, s, int(on))
         for name, value in self._values.items():
@@ -270,6 +328,7 @@ class ConcurrentController(CompiledController):
         self._view(self._state.p_hat)[:] = 0.0
         self._view(self._state.r)[:] = 0.0
         self._view(self._state.ed_last)[:] = 0.0
+        self._state.t = t0
 
     @staticmethod
     def _view(carray) -> np.ndarray:
@@ -283,15 +342,24 @@ class ConcurrentController(CompiledController):
         """Estimates (n_act, np), one row per actuator (a copy)."""
         return self._theta_block()[:, :self.np].copy()
 
-    @property
-    def p_hat(self) -> np.ndarray:
-        """Offset estimates (n_act,) (a copy)."""
-        return self._view(self._state.p_hat).copy()
+    def _p_block(self) -> np.ndarray:
+        return self._view(self._state.p_hat).reshape(self._cfg["n_act"], self._cfg["n_basis"])
 
     @property
-    def r(self) -> np.ndarray:
-        """Filtered tracking error ``r`` (n,) of the last step."""
-        return self._view(self._state.r).copy()
+    def p_hat_basis(self) -> np.ndarray:
+        """Failure estimates (n_act, nb): the coefficient of each basis function (a copy)."""
+        return self._p_block()[:, :self.nb].copy()
+
+    @property
+    def p_hat(self) -> np.ndarray:
+        """Failure estimates (a copy): (n_act,) with the constant basis alone, else
+        (n_act, nb)."""
+        return self._coef(self.p_hat_basis)
+
+    @property
+    def t(self) -> float:
+        """The controller's clock (s): the time of the next step."""
+        return float(self._state.t)
 
     # -- stepping --------------------------------------------------------------------------
     def _bind(self):
@@ -313,15 +381,17 @@ class ConcurrentController(CompiledController):
     def _law_outputs(self, signals):
         """The law's outputs at the current state, by the numpy kernels (fallback).
 
-        Returns ``u, theta_next (n_act * NP), p_next, dtheta (n_act * NP), dp, r, ed``.
+        Returns ``u, theta_next (n_act * NP), p_next (n_act * NB), dtheta (n_act * NP),
+        dp (n_act * NB), r, ed, t_next``.
         """
         cfg, npu = self._cfg, self.np
-        ns = {"numpy": np, "J": np.asarray(cfg["joint_of"])}
+        ns = {"numpy": np, "J": np.asarray(cfg["joint_of"]), "t": float(self._state.t)}
         for name, x in zip(_SIGNALS, signals):
             ns[name] = np.asarray(x, dtype=float).reshape(cfg["n"])
         th = self._theta_block()
         ns["theta_hat"] = th[:, :npu].copy()
-        ns["p_hat"] = self._view(self._state.p_hat).copy()
+        pb = self._p_block()
+        ns["p_hat"] = pb[:, :self.nb].copy()
         ns["ed_last"] = self._view(self._state.ed_last).copy()
         ns["theta_init"] = self._view(self._state.theta_init).reshape(th.shape)[:, :npu].copy()
         for prm in cfg["parameters"]:
@@ -332,18 +402,22 @@ class ConcurrentController(CompiledController):
         for domain, outputs in self._kernels:
             for name, code in outputs:
                 ns[name] = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
+            if domain == "frequency":  # the basis f(t): 1 (in use), then sin, cos per omega
+                pairs = np.stack([np.broadcast_to(ns[k], ns["omega"].shape)
+                                  for k in ("f_sin", "f_cos")], axis=1).reshape(-1)
+                ns["f"] = np.concatenate([[1.0] if self.failure_basis.constant else [], pairs])
             if domain == "joint":
                 ns["Y"] = np.asarray(self._regressor(ns["q"], ns["qd"], ns["v"], ns["vd"]),
                                      dtype=float).reshape(cfg["n"], npu)
         full = []
-        for name, fill in (("theta_next", th), ("dtheta", np.zeros_like(th))):
+        for name, fill, used in (("theta_next", th, npu), ("dtheta", np.zeros_like(th), npu),
+                                 ("p_next", pb, self.nb), ("dp", np.zeros_like(pb), self.nb)):
             block = fill.copy()
-            block[:, :npu] = ns[name]
+            block[:, :used] = ns[name]
             full.append(block.reshape(-1))
         u = np.broadcast_to(ns["u"], (cfg["n_act"],)).copy()
-        p_next = np.broadcast_to(ns["p_next"], (cfg["n_act"],)).copy()
-        dp = np.broadcast_to(ns["dp"], (cfg["n_act"],)).copy()
-        return u, full[0], p_next, full[1], dp, ns["r"].copy(), ns["ed"].copy()
+        return (u, full[0], full[2], full[1], full[3], ns["r"].copy(), ns["ed"].copy(),
+                float(ns["t_next"]))
 
     def _call(self, which, signals, outputs):
         if not self._compiled():
@@ -358,23 +432,26 @@ class ConcurrentController(CompiledController):
         u = np.empty(self._cfg["n_act"])
         if self._call(0, (q, qd, q_ref, qd_ref, qdd_ref), [u]):
             return u
-        u, th, ph, _, _, r, ed = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+        u, th, ph, _, _, r, ed, t_next = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
         self._view(self._state.theta_hat)[:] = th
         self._view(self._state.p_hat)[:] = ph
         self._view(self._state.r)[:] = r
         self._view(self._state.ed_last)[:] = ed
+        self._state.t = t_next
         return u
 
     def rhs(self, q, qd, q_ref, qd_ref, qdd_ref):
-        """Continuous-time right-hand side: ``(u (n_act,), dtheta (n_act, np), dp (n_act,))``.
+        """Continuous-time right-hand side at the clock: ``(u (n_act,), dtheta (n_act, np),
+        dp)``, ``dp`` shaped like :attr:`p_hat`.
 
         The estimates are not changed.
         """
-        na, nmax = self._cfg["n_act"], self._cfg["n_max"]
-        u, dth, dp = np.empty(na), np.empty(na * nmax), np.empty(na)
+        na, nmax, nbm = self._cfg["n_act"], self._cfg["n_max"], self._cfg["n_basis"]
+        u, dth, dp = np.empty(na), np.empty(na * nmax), np.empty(na * nbm)
         if not self._call(1, (q, qd, q_ref, qd_ref, qdd_ref), [u, dth, dp]):
-            u, _, _, dth, dp, _, _ = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
-        return u, dth.reshape(na, nmax)[:, :self.np].copy(), dp
+            u, _, _, dth, dp, _, _, _ = self._law_outputs((q, qd, q_ref, qd_ref, qdd_ref))
+        return (u, dth.reshape(na, nmax)[:, :self.np].copy(),
+                self._coef(dp.reshape(na, nbm)[:, :self.nb].copy()))
 
 
 def make_controller_class(library, config: dict, theta_nominal, base_map, package=None):
@@ -401,9 +478,11 @@ def make_controller_class(library, config: dict, theta_nominal, base_map, packag
     """
     params = {p["name"]: (p["size"], float(p["default"]), p["check"], p["switch"])
               for p in config["parameters"]}
+    params.pop("omega", None)  # set through failure_basis
     doc = (f"{library.robot}: adaptive failure-compensation controller of its "
            f"{config['n']} joints, {config['n_act']} actuators.")
     attrs = dict(_cfg=dict(config), _library=library,
                  _theta_nominal=np.asarray(theta_nominal, dtype=float),
-                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params)
+                 _base_map=np.asarray(base_map, dtype=float), PARAMETERS=params,
+                 MAX_FREQUENCIES=int(config["n_freq"]))
     return bound_class(ConcurrentController, doc, attrs)
