@@ -1,3 +1,4 @@
+# generated from runtime/concurrent.py, do not edit
 """Python side of the generated concurrent-actuation controller.
 
 Part of ``runtime/``, which every generated package carries as its subpackage ``_runtime``; it
