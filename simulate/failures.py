@@ -22,6 +22,14 @@ command, see docs/controller_defaults.md, "Loss of effectiveness"). A weak actua
 failing for the ``m_i - 1`` rule, and it is not flagged in ``failed``: the injector's ``gain``
 holds its factor.
 
+Time-varying failures (the general failure model, docs/algorithms.md 4.7): a ``stuck``,
+``lock`` or ``float`` entry may carry a ``profile`` of basis coefficients added to its constant,
+``tau_ij(t) = value + sum_k (sin_k sin(w_k t) + cos_k cos(w_k t))`` for ``t >= t_ij``, with
+``t`` the run's clock (the one the controller's own clock follows from 0):
+``{joint: 1, actuator: 2, time: 1.0, mode: stuck, value: 5,
+profile: {frequencies: [6.0], sin: [2.0], cos: [0.0]}}`` (rad/s and N m | N; ``sin`` and
+``cos`` default to zeros).
+
 Actuators are numbered joint-major in arrays: index ``k = sum(m_1..m_{i-1}) + (j - 1)``.
 At most ``m_i - 1`` actuators of joint ``i`` may fail (assumption (A.1)); :func:`parse_failures`
 rejects anything else with a :class:`~simulate.errors.ScenarioError`.
@@ -39,7 +47,7 @@ from derive.description import actuator_table
 from .errors import ScenarioError
 
 __all__ = ["FAILURE_MODES", "FailureEvent", "FailureInjector", "parse_failures",
-           "actuator_index", "check_admissible"]
+           "actuator_index", "check_admissible", "parse_profile"]
 
 #: Recognised failure modes (their order is the C loop's enum, simulate/fastloop.c).
 FAILURE_MODES = ("stuck", "lock", "float", "weak")
@@ -62,6 +70,9 @@ class FailureEvent:
         Stuck torque for ``mode == "stuck"`` (N m or N); ``None`` otherwise.
     factor : float or None
         Effectiveness ``0 < factor < 1`` for ``mode == "weak"``; ``None`` otherwise.
+    profile : tuple of (omega, sin, cos) or None
+        Oscillations added to the constant torque after the failure: ``sin sin(omega t) +
+        cos cos(omega t)`` per entry (rad/s, N m | N), ``t`` the run's clock; ``None``: none.
     """
 
     joint: int
@@ -70,13 +81,19 @@ class FailureEvent:
     mode: str = "stuck"
     value: Optional[float] = None
     factor: Optional[float] = None
+    profile: Optional[tuple] = None
 
     def as_dict(self) -> dict:
-        """Plain-data form (for JSON); ``factor`` only for a weak actuator."""
+        """Plain-data form (for JSON); ``factor`` only for a weak actuator, ``profile`` only
+        when given."""
         out = {"joint": self.joint, "actuator": self.actuator, "time": self.time,
                "mode": self.mode, "value": self.value}
         if self.factor is not None:
             out["factor"] = self.factor
+        if self.profile:
+            out["profile"] = {"frequencies": [w for w, _, _ in self.profile],
+                              "sin": [a for _, a, _ in self.profile],
+                              "cos": [b for _, _, b in self.profile]}
         return out
 
 
@@ -175,6 +192,54 @@ def event_factor(item, f: str, source: str, mode: str) -> Optional[float]:
     return factor
 
 
+def _numbers(raw, f: str, source: str, n=None) -> list:
+    if isinstance(raw, (str, bytes)) or not isinstance(raw, (list, tuple)):
+        raise ScenarioError(source, f, f"expected a list of numbers, got {raw!r}")
+    out = []
+    for k, x in enumerate(raw):
+        try:
+            x = float(x)
+        except (TypeError, ValueError):
+            raise ScenarioError(source, f"{f}[{k}]", f"{x!r} is not a number") from None
+        if not np.isfinite(x):
+            raise ScenarioError(source, f"{f}[{k}]", f"{x!r} is not finite")
+        out.append(x)
+    if n is not None and len(out) != n:
+        raise ScenarioError(source, f, f"{len(out)} entries for {n} frequencies")
+    return out
+
+
+def parse_profile(item, f: str, source: str, mode: str) -> Optional[tuple]:
+    """The ``profile`` of a failure entry ``f``: ``None`` when absent, else a tuple of
+    ``(omega, sin, cos)`` (rad/s, N m | N) from ``{frequencies: [...], sin: [...],
+    cos: [...]}`` (``sin``/``cos`` default to zeros, frequencies finite, > 0 and distinct);
+    only the constant modes take one."""
+    prof = item.get("profile")
+    if prof is None:
+        return None
+    where = f"{f}.profile"
+    if mode not in CONSTANT_MODES:
+        raise ScenarioError(source, where, f"mode {mode!r} takes no profile (only "
+                                           f"{', '.join(CONSTANT_MODES)} do)")
+    if not isinstance(prof, dict):
+        raise ScenarioError(source, where, "expected a mapping {frequencies: [rad/s, ...], "
+                                           f"sin: [...], cos: [...]}}, got {prof!r}")
+    unknown = set(prof) - {"frequencies", "sin", "cos"}
+    if unknown:
+        raise ScenarioError(source, where, f"unknown key(s) {sorted(unknown)}")
+    if "frequencies" not in prof:
+        raise ScenarioError(source, f"{where}.frequencies", "missing")
+    freqs = _numbers(prof["frequencies"], f"{where}.frequencies", source)
+    for k, w in enumerate(freqs):
+        if not w > 0 or w in freqs[:k]:
+            raise ScenarioError(source, f"{where}.frequencies[{k}]",
+                                f"{w!r} must be > 0 (rad/s) and appear once")
+    zeros = [0.0] * len(freqs)
+    sin = _numbers(prof.get("sin", zeros), f"{where}.sin", source, len(freqs))
+    cos = _numbers(prof.get("cos", zeros), f"{where}.cos", source, len(freqs))
+    return tuple(zip(freqs, sin, cos)) or None
+
+
 def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
                    field: str = "failures") -> list:
     """Validate a scenario's failure list and return :class:`FailureEvent` objects.
@@ -183,7 +248,8 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
     ----------
     spec : list of dict or None
         Each entry has ``joint`` and ``actuator`` (1-based), ``time`` (s), optional ``mode``
-        (default ``"stuck"``), for ``stuck`` ``value`` (N m) and for ``weak`` ``factor``.
+        (default ``"stuck"``), for ``stuck`` ``value`` (N m), for ``weak`` ``factor`` and
+        for the constant modes an optional ``profile`` (:func:`parse_profile`).
     actuators : sequence of int
         ``(m_1, ..., m_n)`` of the robot.
     source, field : str
@@ -208,7 +274,7 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
     events, seen = [], set()
     for k, item in enumerate(spec):
         f = f"{field}[{k}]"
-        check_event_keys(item, f, source, ("joint", "actuator"), extra=("factor",))
+        check_event_keys(item, f, source, ("joint", "actuator"), extra=("factor", "profile"))
         joint, act = item["joint"], item["actuator"]
         if not isinstance(joint, int) or not 1 <= joint <= n:
             raise ScenarioError(source, f"{f}.joint", f"{joint!r} is not a joint number 1..{n}")
@@ -218,10 +284,11 @@ def parse_failures(spec, actuators: Sequence[int], source: str = "<memory>",
                                 f"{act!r} is not an actuator of joint {joint} (1..{m})")
         time, mode, value = event_timing(item, f, source, FAILURE_MODES)
         factor = event_factor(item, f, source, mode)
+        profile = parse_profile(item, f, source, mode)
         if (joint, act) in seen:
             raise ScenarioError(source, f, f"actuator ({joint}, {act}) fails twice")
         seen.add((joint, act))
-        events.append(FailureEvent(joint, act, time, mode, value, factor))
+        events.append(FailureEvent(joint, act, time, mode, value, factor, profile))
     check_admissible(events, actuators, source, field)
     return sorted(events, key=lambda e: e.time)
 
@@ -239,7 +306,9 @@ class FailureInjector:
     -----
     The integrator calls :meth:`activate` at the start of every integration segment (segments
     are split at failure instants), passing the torques applied during the previous segment so
-    that ``lock`` can freeze them, and then :meth:`apply` to get the applied torques.
+    that ``lock`` can freeze them, and then :meth:`apply` to get the applied torques. With a
+    failure ``profile`` (:attr:`time_varying`) the applied torque depends on the time too:
+    :meth:`apply` takes it (default the last activation time).
     """
 
     def __init__(self, events: Sequence[FailureEvent], actuators: Sequence[int]):
@@ -255,6 +324,20 @@ class FailureInjector:
         self.stuck = np.zeros(self.n_act)
         self.gain = np.ones(self.n_act)
         self._next = 0
+        self._t = 0.0
+        self._profiles = []  # (actuator, omega (K,), sin (K,), cos (K,)) of failed ones
+
+    @property
+    def time_varying(self) -> bool:
+        """Whether some event carries a ``profile`` (the applied torque then varies in time)."""
+        return any(e.profile for e in self.events)
+
+    def oscillation(self, t: float) -> np.ndarray:
+        """``(M,)`` the profiles' part of the failed torques at time ``t`` (s), N m | N."""
+        out = np.zeros(self.n_act)
+        for k, w, a, b in self._profiles:
+            out[k] = np.sum(a * np.sin(w * t) + b * np.cos(w * t))
+        return out
 
     @property
     def times(self) -> list:
@@ -298,6 +381,10 @@ class FailureInjector:
                 val = (previous if previous is not None else command)[k]
             self.failed[k] = True
             self.stuck[k] = float(val)
+            if ev.profile:
+                w, a, b = (np.array(x, dtype=float) for x in zip(*ev.profile))
+                self._profiles.append((k, w, a, b))
+        self._t = float(t)
         return changed
 
     def next_time(self, after: float, tol: float = 1e-12) -> float:
@@ -307,7 +394,11 @@ class FailureInjector:
                 return ev.time
         return np.inf
 
-    def apply(self, command: np.ndarray) -> np.ndarray:
+    def apply(self, command: np.ndarray, t: Optional[float] = None) -> np.ndarray:
         """Applied torques ``(M,)``: the command for healthy actuators, ``gain * command`` for
-        weak ones, the stuck value for failed ones."""
-        return np.where(self.failed, self.stuck, self.gain * np.asarray(command, dtype=float))
+        weak ones, the stuck value (plus its profile at ``t``, default the last activation
+        time, s) for failed ones."""
+        stuck = self.stuck
+        if self._profiles:
+            stuck = stuck + self.oscillation(self._t if t is None else t)
+        return np.where(self.failed, stuck, self.gain * np.asarray(command, dtype=float))

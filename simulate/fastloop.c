@@ -18,6 +18,7 @@
 #define FL_MAXA 64     /* actuators */
 #define FL_MAXEV 64    /* failure events */
 #define FL_TOL 1e-12   /* time tolerance of the events (s), as simulate/failures.py */
+#define FL_MAXPROF 8   /* frequencies of a failure profile */
 
 typedef int (*fl_forward)(const double *q, const double *qd, const double *tau,
                           const double *theta, double *qdd);
@@ -31,18 +32,22 @@ typedef struct {
     /* configuration */
     int n, n_act, substeps, n_events;
     int np_used, np_stride;          /* estimated entries per row of theta_hat, row stride */
+    int nb_used, nb_stride;          /* the same for p_hat: basis functions in use, stride */
     double dt, quantum;              /* control period (s); encoder resolution (0: none) */
     int joint_of[FL_MAXA];           /* 0-based joint of each actuator, joint-major */
     double ev_time[FL_MAXEV];        /* failure instants (s), increasing */
     int ev_index[FL_MAXEV];          /* actuator index of each event */
     int ev_mode[FL_MAXEV];
     double ev_value[FL_MAXEV];       /* stuck torque (FL_STUCK), factor (FL_WEAK) */
+    int ev_nprof[FL_MAXEV];          /* frequencies of the event's profile (0: none) */
+    double ev_omega[FL_MAXEV][FL_MAXPROF], ev_sin[FL_MAXEV][FL_MAXPROF],
+        ev_cos[FL_MAXEV][FL_MAXPROF];  /* + sin_k sin(omega_k t) + cos_k cos(omega_k t) */
     const double *theta;             /* true parameters of the plant */
     fl_forward fd;
     fl_step step;
     void *ctrl;                      /* controller state struct */
     const double *theta_hat;         /* its estimates, n_act rows of np_stride */
-    const double *p_hat;             /* n_act */
+    const double *p_hat;             /* n_act rows of nb_stride */
     /* running state */
     long k;                          /* ticks done */
     int next_event, have_prev, status;
@@ -50,6 +55,8 @@ typedef struct {
     int failed[FL_MAXA];
     double stuck[FL_MAXA], prev_applied[FL_MAXA];
     double gain[FL_MAXA];            /* delivered share of the command: 1, or a weak factor */
+    int profile_of[FL_MAXA];         /* event whose profile a failed actuator follows, or -1 */
+    int n_profiles;                  /* failed actuators with a profile */
 } fl_loop;
 
 long fl_loop_size(void) { return (long)sizeof(fl_loop); }
@@ -65,6 +72,28 @@ static void activate(fl_loop *L, double t, const double *command) {
         else if (L->ev_mode[e] == FL_LOCK) val = L->have_prev ? L->prev_applied[a] : command[a];
         L->failed[a] = 1;
         L->stuck[a] = val;
+        if (L->ev_nprof[e] > 0) { L->profile_of[a] = e; L->n_profiles++; }
+    }
+}
+
+/* applied actuator torques at time t and their joint sums (FailureInjector.apply) */
+static void applied_torques(const fl_loop *L, const double *u, double t, double *applied,
+                            double *tau) {
+    int i, a, k;
+    for (i = 0; i < L->n; ++i) tau[i] = 0.0;
+    for (a = 0; a < L->n_act; ++a) {
+        if (L->failed[a]) {
+            const int e = L->profile_of[a];
+            double osc = 0.0;
+            if (e >= 0)
+                for (k = 0; k < L->ev_nprof[e]; ++k)
+                    osc += L->ev_sin[e][k] * sin(L->ev_omega[e][k] * t)
+                           + L->ev_cos[e][k] * cos(L->ev_omega[e][k] * t);
+            applied[a] = e >= 0 ? L->stuck[a] + osc : L->stuck[a];
+        } else {
+            applied[a] = L->gain[a] * u[a];
+        }
+        tau[L->joint_of[a]] += applied[a];
     }
 }
 
@@ -82,19 +111,25 @@ static int rhs(const fl_loop *L, const double *y, const double *tau, double *dy)
     return L->fd(y, y + L->n, tau, L->theta, dy + L->n);
 }
 
-/* one classical RK4 step of length h, in the operation order of simulate.loop.rk4_step */
-static int rk4(const fl_loop *L, double *x, const double *tau, double h) {
+/* one classical RK4 step of length h from t, in the operation order of
+ * simulate.loop.rk4_step; the joint torques tau, or with a failure profile active those at
+ * each stage's time (u the held command) */
+static int rk4(const fl_loop *L, double *x, const double *tau, const double *u, double t,
+               double h) {
     double k1[2 * FL_MAXJ], k2[2 * FL_MAXJ], k3[2 * FL_MAXJ], k4[2 * FL_MAXJ], y[2 * FL_MAXJ];
-    const int m = 2 * L->n;
+    double ap[FL_MAXA], tm[FL_MAXJ], tq[FL_MAXJ];
+    const int m = 2 * L->n, tv = L->n_profiles > 0;
     const double hh = 0.5 * h, h6 = h / 6.0;
     int i, st = 0;
-    st |= rhs(L, x, tau, k1);
+    if (tv) { applied_torques(L, u, t, ap, tq); applied_torques(L, u, t + hh, ap, tm); }
+    st |= rhs(L, x, tv ? tq : tau, k1);
     for (i = 0; i < m; ++i) y[i] = x[i] + hh * k1[i];
-    st |= rhs(L, y, tau, k2);
+    st |= rhs(L, y, tv ? tm : tau, k2);
     for (i = 0; i < m; ++i) y[i] = x[i] + hh * k2[i];
-    st |= rhs(L, y, tau, k3);
+    st |= rhs(L, y, tv ? tm : tau, k3);
     for (i = 0; i < m; ++i) y[i] = x[i] + h * k3[i];
-    st |= rhs(L, y, tau, k4);
+    if (tv) applied_torques(L, u, t + h, ap, tq);
+    st |= rhs(L, y, tv ? tq : tau, k4);
     for (i = 0; i < m; ++i) x[i] = x[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     return st;
 }
@@ -129,7 +164,7 @@ long fl_run(fl_loop *L, long steps, const double *ref, const double *nq, const d
             if (L->quantum > 0) qm[i] = nearbyint(qm[i] / L->quantum) * L->quantum;
         }
         for (a = 0; a < na; ++a) {  /* estimates before the step */
-            double nrm = 0.0;
+            double nrm = 0.0, pn = 0.0;
             const double *row = L->theta_hat + a * L->np_stride;
             for (c = 0; c < L->np_used; ++c) {
                 const double v = fabs(row[c]);
@@ -138,7 +173,12 @@ long fl_run(fl_loop *L, long steps, const double *ref, const double *nq, const d
             }
             nrm = sqrt(nrm);
             if (nrm > red[n + 1]) red[n + 1] = nrm;
-            if (fabs(L->p_hat[a]) > red[n + 2]) red[n + 2] = fabs(L->p_hat[a]);
+            for (c = 0; c < L->nb_used; ++c) {  /* |p_hat_ij|, or its norm over the basis */
+                const double v = L->p_hat[a * L->nb_stride + c];
+                pn = L->nb_used == 1 ? fabs(v) : pn + v * v;
+            }
+            if (L->nb_used > 1) pn = sqrt(pn);
+            if (pn > red[n + 2]) red[n + 2] = pn;
         }
         L->status = L->step(L->ctrl, qm, qdm, r, r + n, r + 2 * n, u);
         if (L->status != 0) return j;
@@ -158,14 +198,11 @@ long fl_run(fl_loop *L, long steps, const double *ref, const double *nq, const d
             for (;;) {
                 double stop;
                 activate(L, lo, u);
-                for (i = 0; i < n; ++i) tau[i] = 0.0;
-                for (a = 0; a < na; ++a) {
-                    applied[a] = L->failed[a] ? L->stuck[a] : L->gain[a] * u[a];
-                    tau[L->joint_of[a]] += applied[a];
-                }
+                applied_torques(L, u, lo, applied, tau);
                 stop = next_time(L, lo);
                 if (hi < stop) stop = hi;
-                L->status = rk4(L, L->x, tau, stop - lo);
+                L->status = rk4(L, L->x, tau, u, lo, stop - lo);
+                if (L->n_profiles > 0) applied_torques(L, u, stop, applied, tau);
                 for (a = 0; a < na; ++a) L->prev_applied[a] = applied[a];
                 L->have_prev = 1;
                 if (L->status != 0) return j;

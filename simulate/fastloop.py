@@ -12,8 +12,8 @@ failure events. The timing model is that of :mod:`simulate.loop`, step for step:
   ``[t_k, t_{k+1})``;
 - a failure instant strictly inside a sub-step splits it, so each event takes effect at its
   own time, not rounded to the grid (events within 1e-12 s of a segment start act on that
-  segment); modes ``stuck``, ``lock``, ``float`` and ``weak`` as
-  :class:`~simulate.failures.FailureInjector`;
+  segment); modes ``stuck``, ``lock``, ``float``, ``weak`` and failure profiles
+  (evaluated at each RK4 stage) as :class:`~simulate.failures.FailureInjector`;
 - measurement noise: the additive draws of :class:`~simulate.noise.MeasurementNoise`
   (:meth:`~simulate.noise.MeasurementNoise.draws`, the same random sequence as its
   ``measure``) are made in numpy in chunks of ``chunk`` periods and added, and quantised to
@@ -23,7 +23,8 @@ failure events. The timing model is that of :mod:`simulate.loop`, step for step:
 
 Nothing is logged per tick unless asked (``log=True``): the loop returns, per block of ticks,
 ``max |e_i|`` per joint (true state at the ticks), the largest ``|theta_hat|`` entry and
-``||theta_hat_ij||`` and ``|p_hat_ij|`` (estimates each command was computed with, as
+``||theta_hat_ij||`` and ``|p_hat_ij|`` (its norm with a failure basis; estimates each
+command was computed with, as
 ``SimResult.theta_abs``, ``theta_norm`` and ``p_hat``) and the peak ``|u|`` commanded, plus the
 final state; memory stays at a few chunks of inputs whatever the duration. With the same
 inputs the states agree with :func:`simulate.arm.loop.simulate` (with the same package's
@@ -57,6 +58,8 @@ __all__ = ["c_available", "library", "package_for", "make_controller", "sample_r
 SOURCE = Path(__file__).resolve().with_name("fastloop.c")
 #: Sizes of the fixed arrays of the C struct (``FL_MAXJ``, ``FL_MAXA``, ``FL_MAXEV``).
 MAX_JOINTS, MAX_ACTUATORS, MAX_EVENTS = 16, 64, 64
+#: Most frequencies of a failure ``profile`` (``FL_MAXPROF``).
+MAX_PROFILE = 8
 _EXTRA_FLAGS = ("-ffp-contract=off",)  # no fused multiply-add: the operations of numpy
 _LIB = None
 _PACKAGES: dict = {}
@@ -67,11 +70,17 @@ class _Loop(ctypes.Structure):
 
     _fields_ = [("n", ctypes.c_int), ("n_act", ctypes.c_int), ("substeps", ctypes.c_int),
                 ("n_events", ctypes.c_int), ("np_used", ctypes.c_int),
-                ("np_stride", ctypes.c_int), ("dt", ctypes.c_double),
+                ("np_stride", ctypes.c_int), ("nb_used", ctypes.c_int),
+                ("nb_stride", ctypes.c_int), ("dt", ctypes.c_double),
                 ("quantum", ctypes.c_double), ("joint_of", ctypes.c_int * MAX_ACTUATORS),
                 ("ev_time", ctypes.c_double * MAX_EVENTS),
                 ("ev_index", ctypes.c_int * MAX_EVENTS), ("ev_mode", ctypes.c_int * MAX_EVENTS),
-                ("ev_value", ctypes.c_double * MAX_EVENTS), ("theta", ctypes.c_void_p),
+                ("ev_value", ctypes.c_double * MAX_EVENTS),
+                ("ev_nprof", ctypes.c_int * MAX_EVENTS),
+                ("ev_omega", ctypes.c_double * MAX_PROFILE * MAX_EVENTS),
+                ("ev_sin", ctypes.c_double * MAX_PROFILE * MAX_EVENTS),
+                ("ev_cos", ctypes.c_double * MAX_PROFILE * MAX_EVENTS),
+                ("theta", ctypes.c_void_p),
                 ("fd", ctypes.c_void_p), ("step", ctypes.c_void_p), ("ctrl", ctypes.c_void_p),
                 ("theta_hat", ctypes.c_void_p), ("p_hat", ctypes.c_void_p),
                 ("k", ctypes.c_long), ("next_event", ctypes.c_int),
@@ -80,7 +89,8 @@ class _Loop(ctypes.Structure):
                 ("failed", ctypes.c_int * MAX_ACTUATORS),
                 ("stuck", ctypes.c_double * MAX_ACTUATORS),
                 ("prev_applied", ctypes.c_double * MAX_ACTUATORS),
-                ("gain", ctypes.c_double * MAX_ACTUATORS)]
+                ("gain", ctypes.c_double * MAX_ACTUATORS),
+                ("profile_of", ctypes.c_int * MAX_ACTUATORS), ("n_profiles", ctypes.c_int)]
 
 
 def c_available() -> bool:
@@ -267,6 +277,7 @@ def _configure(package, controller, actuators, events, dt, substeps, theta_true,
     L = _Loop()
     L.n, L.n_act, L.substeps, L.n_events = n, n_act, max(1, int(substeps)), len(evs)
     L.np_used, L.np_stride = int(controller.np), int(cfg["n_max"])
+    L.nb_used, L.nb_stride = int(controller.nb), int(cfg["n_basis"])
     L.dt, L.quantum = float(dt), float(quantum)
     for a, i in enumerate(cfg["joint_of"]):
         L.joint_of[a] = int(i)
@@ -276,8 +287,15 @@ def _configure(package, controller, actuators, events, dt, substeps, theta_true,
         L.ev_mode[k] = FAILURE_MODES.index(ev.mode)
         L.ev_value[k] = (float(ev.value) if ev.mode == "stuck" else
                          float(ev.factor) if ev.mode == "weak" else 0.0)
+        prof = ev.profile or ()
+        if len(prof) > MAX_PROFILE:
+            raise ValueError(f"fastloop: at most {MAX_PROFILE} frequencies in a failure profile")
+        L.ev_nprof[k] = len(prof)
+        for j, (w, a_, b_) in enumerate(prof):
+            L.ev_omega[k][j], L.ev_sin[k][j], L.ev_cos[k][j] = float(w), float(a_), float(b_)
     for a in range(n_act):
         L.gain[a] = 1.0
+        L.profile_of[a] = -1
     theta = np.ascontiguousarray(theta_true, dtype=float).copy()
     if theta.shape != (len(package.THETA),):
         raise ValueError(f"theta_true must have {len(package.THETA)} entries")

@@ -16,6 +16,8 @@ Timing model
   the grid). Events at or before a segment start (within 1e-12 s) are active on that segment.
 - Applied actuator torques are the commands of healthy actuators and the stuck values of failed
   ones (:class:`~simulate.failures.FailureInjector`); joint torques are their per-joint sums.
+  A failure ``profile`` makes a failed torque a known function of time, evaluated at every
+  RK4 stage (not held over the period).
 - With a :class:`~simulate.noise.MeasurementNoise` the controller reads the noisy measurement
   of ``(q, qd)`` drawn at each tick; the logged state and errors are the true ones.
 - Samples are logged at the control ticks, ``t_k`` for ``k = 0 .. N - 1`` with
@@ -84,7 +86,13 @@ def hold_period(rhs: Callable, injector, u, x, t: float, h: float, substeps: int
             applied = injector.apply(u)
             tau = applied if torque is None else torque(applied)
             stop = min(b, injector.next_time(a))
-            x = rk4_step(lambda _t, y: rhs(y, tau), a, x, stop - a)
+            if getattr(injector, "time_varying", False):  # a failure profile: tau(t)
+                x = rk4_step(lambda t_, y: rhs(y, injector.apply(u, t_) if torque is None
+                                               else torque(injector.apply(u, t_))),
+                             a, x, stop - a)
+                applied = injector.apply(u, stop)
+            else:
+                x = rk4_step(lambda _t, y: rhs(y, tau), a, x, stop - a)
             prev = applied
             if stop >= b - 1e-15:
                 break

@@ -41,8 +41,10 @@ class SimResult:
     theta_abs : (N, M) ndarray
         ``max_k |theta_hat_ij,k|`` per actuator.
     p_hat : (N, M) ndarray
+        ``p_hat_ij``; with a failure basis the norm of actuator ij's coefficients.
     V : (N,) ndarray or None
-        Lyapunov function (4.7) of docs/algorithms.md, when requested.
+        Lyapunov function (4.7) of docs/algorithms.md, when requested (NaN under a failure
+        profile, ``None`` with a failure basis: it is the constant model's).
     theta_hat_final, p_hat_final : ndarray
         Estimates at the end of the run.
     actuators : tuple of int
@@ -84,7 +86,8 @@ class ArmRecorder:
     plant : Plant
         ``n`` joints, ``n_act`` = M actuators.
     controller : object
-        ``theta_hat`` (M, p), ``p_hat`` (M,), ``lam``; ``Gamma``, ``gamma`` for ``V``.
+        ``theta_hat`` (M, p), ``p_hat`` (M,) or (M, nb) (a failure basis: its norm per
+        actuator is logged, no ``V``), ``lam``; ``Gamma``, ``gamma`` for ``V``.
     trajectory : callable
         ``traj(t) -> (q_ref, qd_ref, qdd_ref)``, each (n,).
     n_ticks : int
@@ -99,7 +102,9 @@ class ArmRecorder:
         self.plant, self.trajectory, self.noise, self.theta_true = plant, trajectory, noise, \
             theta_true
         self.rhs, self.torque = plant.rhs, plant.joint_torque
-        self.want_V = theta_true is not None and hasattr(controller, "Gamma")
+        # V (docs/algorithms.md 4.5) is the constant model's: not with a failure basis
+        self.want_V = (theta_true is not None and hasattr(controller, "Gamma")
+                       and np.ndim(controller.p_hat) == 1)
         self.logs = {k: np.empty((N, n)) for k in ("q", "qd", "q_ref", "qd_ref", "e", "r")}
         self.u_cmd, self.u_act = np.empty((N, M)), np.empty((N, M))
         self.failed = np.zeros((N, M), dtype=bool)
@@ -132,7 +137,9 @@ class ArmRecorder:
         theta_before, p_before = self._before
         e = q - q_ref
         r = (qd - qd_ref) + self.lam * e
-        if self.want_V:
+        if self.want_V and getattr(injector, "time_varying", False):
+            self.V[k] = np.nan  # no constant ideal estimates under a failure profile
+        elif self.want_V:
             key = (injector.failed.tobytes(), injector.stuck.tobytes())
             if key != self._ideal_key:  # the ideal estimates change only with the pattern
                 self._ideal = ideal_estimates(self.theta_true, self.plant.actuators,
@@ -149,7 +156,8 @@ class ArmRecorder:
         self.failed[k] = injector.failed
         self.th_norm[k] = np.linalg.norm(theta_before, axis=1)
         self.th_abs[k] = np.abs(theta_before).max(axis=1)
-        self.p[k] = p_before
+        # p_hat_ij, or with a failure basis the norm of actuator ij's coefficients
+        self.p[k] = p_before if np.ndim(p_before) == 1 else np.linalg.norm(p_before, axis=1)
         return True
 
 

@@ -21,6 +21,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       u_max: null                # N m, torque saturation, scalar or one per actuator
       step_limit: 0.4            # cap of the sampled update's step ratio (null: off)
       vd_delay: 1.0              # last step's velocity error in vd (0 or null: off)
+      failure_basis: {constant: true, frequencies: [6.0]}   # rad/s: f(t) = 1, sin 6t, cos 6t
+                                 #   (the general failure model) [the constant alone]
     noise:                       # measurement noise, see simulate.noise [none]
       q: 1.0e-5                  # rad, standard deviation on q
       qd: 1.0e-3                 # rad/s, on q_dot
@@ -40,6 +42,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     initial_error: [0.0, ...]    # rad, added to q_ref(0) [zero]
     failures:                    # see simulate.failures.parse_failures
       - {joint: 1, actuator: 1, time: 2.0, mode: stuck, value: 8.0}
+      - {joint: 2, actuator: 1, time: 1.0, mode: stuck, value: 5.0,
+         profile: {frequencies: [6.0], sin: [2.0], cos: [0.0]}}   # + 2 sin(6 t) N m
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
     comparison: true             # also run the FixedController [true]
     backends: {plant: auto, regressor: auto}   # see simulate.robots
@@ -50,6 +54,8 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from typing import Optional
+
+from runtime.failure_basis import parse_failure_basis
 
 from ..errors import ScenarioError
 from ..failures import parse_failures
@@ -63,7 +69,7 @@ __all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_
 
 _TOP = COMMON_KEYS | {"backends"}
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "leak",
-               "deadzone", "u_max", "step_limit", "vd_delay", "e_limit"}
+               "deadzone", "u_max", "step_limit", "vd_delay", "e_limit", "failure_basis"}
 
 
 @dataclass
@@ -124,6 +130,11 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
     # a Gamma matrix may have zero or negative off-diagonal entries
     ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "gamma"),
                             matrix_ok=("Gamma",))
+    if ctrl.get("failure_basis") is not None:
+        try:
+            ctrl["failure_basis"] = parse_failure_basis(ctrl["failure_basis"]).as_dict()
+        except (TypeError, ValueError) as exc:
+            raise ScenarioError(source, "controller.failure_basis", str(exc)) from None
     common = common_fields(doc, source)
     backends = mapping_field(doc, "backends", source)
     from ..robots import BACKENDS

@@ -193,3 +193,26 @@ def test_long_run_and_sweep_give_the_same_figures_on_both_backends():
         for key in ("final_max", "peak_u", "theta_abs_max", "theta_norm_max", "p_abs_max"):
             assert rc[key] == pytest.approx(rp[key], rel=1e-6), key
         assert rc["worst_joint"] == rp["worst_joint"] and rc["finite"] == rp["finite"]
+
+
+#: a time-varying failure (a sine on a constant, inside a sub-step) beside a constant one
+EVENTS_PROFILE = [FailureEvent(1, 1, 0.5003, "stuck", 8.0, profile=((6.0, 3.0, -1.0),)),
+                  FailureEvent(2, 2, 1.00071, "lock", profile=((2.5, 0.0, 1.5), (9.0, 1.0, 0.0))),
+                  FailureEvent(3, 1, 0.25, "stuck", -2.0)]
+
+
+@pytest.mark.parametrize("basis", [None, {"constant": True, "frequencies": [6.0, 2.5]}])
+def test_c_loop_injects_failure_profiles_as_the_python_loop(setup, basis):
+    fast, res = _both(setup, 3, events=EVENTS_PROFILE, failure_basis=basis)
+    assert fast.steps == res.t.size and fast.finite
+    x = np.concatenate([res.q, res.qd], axis=1)
+    scale = np.max(np.abs(x))
+    assert np.max(np.abs(fast.x_log - x)) <= 1e-10 * scale
+    assert np.allclose(fast.u_log, res.u_cmd, rtol=1e-10, atol=1e-10)
+    assert np.allclose(fast.theta_hat_final, res.theta_hat_final, rtol=1e-10, atol=1e-12)
+    assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
+    assert fast.p_abs[0] == pytest.approx(np.abs(res.p_hat).max(), rel=1e-9)
+    # the Python loop applied the profile: the stuck torque plus 3 sin 6t - cos 6t
+    k = res.t.size - 1
+    t = res.t[k]
+    assert res.u_act[k, 0] == pytest.approx(8.0 + 3.0 * np.sin(6 * t) - np.cos(6 * t), abs=1e-12)
