@@ -255,6 +255,16 @@ class NumpyConcurrentController:
         return self._theta.copy()
 
     @property
+    def _p(self) -> np.ndarray:
+        """The failure estimates ``(M, nb)`` themselves (an ``(M,)`` value set is a column)."""
+        return self._p_coef
+
+    @_p.setter
+    def _p(self, value) -> None:
+        value = np.asarray(value, dtype=float)
+        self._p_coef = value.reshape(self.n_act, self.nb) if value.ndim == 1 else value
+
+    @property
     def p_hat_basis(self) -> np.ndarray:
         """``(M, nb)`` copy of the failure-compensation estimates, one per basis function."""
         return self._p.copy()

@@ -83,6 +83,17 @@ class FailureEvent:
     factor: Optional[float] = None
     profile: Optional[tuple] = None
 
+    def __post_init__(self):
+        if isinstance(self.profile, dict):  # the plain-data form of as_dict
+            p = self.profile
+            zeros = [0.0] * len(p["frequencies"])
+            object.__setattr__(self, "profile", tuple(
+                (float(w), float(a), float(b)) for w, a, b in
+                zip(p["frequencies"], p.get("sin", zeros), p.get("cos", zeros))) or None)
+        elif self.profile is not None:
+            object.__setattr__(self, "profile", tuple(
+                (float(w), float(a), float(b)) for w, a, b in self.profile) or None)
+
     def as_dict(self) -> dict:
         """Plain-data form (for JSON); ``factor`` only for a weak actuator, ``profile`` only
         when given."""

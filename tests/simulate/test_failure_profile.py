@@ -102,3 +102,8 @@ def test_a_sine_on_a_stuck_actuator_reconverges_with_the_basis_only():
     with_basis = run(frequency=6.0, amplitude=5.0, backend="c", basis=True)
     assert with_basis["worst"] < 1e-3 < without["worst"]
     assert with_basis["worst"] < 0.2 * without["worst"]
+
+
+def test_an_event_comes_back_from_its_plain_data():
+    ev = FailureEvent(2, 1, 0.5, "lock", profile=((3.0, 1.0, 0.5),))
+    assert FailureEvent(**ev.as_dict()) == ev
