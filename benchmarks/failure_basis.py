@@ -27,10 +27,11 @@ import numpy as np
 __all__ = ["scenario", "run", "main"]
 
 
-def scenario(frequency: float, amplitude: float, duration: float, basis: bool,
+def scenario(frequency: float, amplitude: float, duration: float, basis,
              failure: int = 1):
     """planar3's default scenario with the sine on one of its failures (0: joint 1's, 1: joint
-    3's), the basis on or off."""
+    3's); ``basis`` false (the constant alone), true (the constant and ``frequency``) or a
+    list of the basis frequencies (rad/s)."""
     from simulate.arm.scenario import default_scenario_path, load_scenario
 
     sc = load_scenario(default_scenario_path("planar3"))
@@ -39,8 +40,10 @@ def scenario(frequency: float, amplitude: float, duration: float, basis: bool,
     sc.failures_spec = spec
     sc.duration = float(duration)
     sc.controller = dict(sc.controller)
+    if basis is True:
+        basis = [frequency]
     if basis:
-        sc.controller["failure_basis"] = {"constant": True, "frequencies": [frequency]}
+        sc.controller["failure_basis"] = {"constant": True, "frequencies": list(basis)}
     return sc
 
 
@@ -87,6 +90,8 @@ def main(argv=None) -> int:
                     help="the failure made time-varying: 0 joint 1's (+20 N m from 2 s), "
                          "1 joint 3's (-5 N m from 4.5 s)")
     ap.add_argument("--duration", type=float, default=15.0, help="s")
+    ap.add_argument("--basis", type=float, nargs="+", default=None,
+                    help="the basis frequencies (rad/s) of the second run [--frequency]")
     ap.add_argument("--backend", choices=("python", "c"), default="python")
     a = ap.parse_args(argv)
     what = ("joint 1 actuator 1 stuck at 20", "from 2 s") if a.failure == 0 else (
@@ -95,9 +100,10 @@ def main(argv=None) -> int:
           f"{a.duration:g} s, backend {a.backend}")
     print(f"{'failure_basis':<32} {'final max |e_i| (rad), last 2 s':<40} {'worst':>9} "
           f"{'settled (s after last failure)':>30}")
-    for basis in (False, True):
+    for basis in (False, a.basis or [a.frequency]):
         r = run(a.frequency, a.amplitude, a.duration, a.backend, basis, a.failure)
-        name = (f"constant + {a.frequency:g} rad/s" if basis else "constant (default)")
+        name = (f"constant + {', '.join(f'{w:g}' for w in basis)} rad/s" if basis
+                else "constant (default)")
         print(f"{name:<32} {' '.join(f'{x:.2e}' for x in r['final']):<40} "
               f"{r['worst']:9.2e} {r['settle']:30.2f}")
     return 0

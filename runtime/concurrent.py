@@ -44,7 +44,7 @@ def _struct_types(cfg: dict):
     d = ctypes.c_double
     size = _sizes(cfg)
     Gains = gains_struct(cfg["parameters"], cfg["switches"], size,
-                         flags=("use_base", "basis_constant", "n_freq"))
+                         flags=("use_base", "no_constant", "n_freq"))
 
     class State(ctypes.Structure):
         _fields_ = [("g", Gains), ("theta_hat", d * size["estimate"]),
@@ -310,7 +310,7 @@ class ConcurrentController(CompiledController):
             raise ValueError(f"theta0 must have shape ({self.np},), got {theta0.shape}")
         g = self._state.g
         g.use_base = int(self.use_base)
-        g.basis_constant = int(self.failure_basis.constant)
+        g.no_constant = int(not self.failure_basis.constant)
         g.n_freq = len(self.failure_basis.frequencies)
         for s, on in self._on.items():
             setattr(g, s, int(on))

@@ -30,7 +30,7 @@ int planar3_concurrent_init(planar3_concurrent_state *s,
     const planar3_concurrent_gains *g, const double *theta0) {
     int a, k, np = g->use_base ? 9 : 30;
     /* the failure basis: the constant and/or 1 .. NF frequencies, at least one function */
-    if (g->n_freq < 0 || g->n_freq > NF || (g->basis_constant ? 1 : 0) + 2 * g->n_freq < 1)
+    if (g->n_freq < 0 || g->n_freq > NF || (g->no_constant ? 0 : 1) + 2 * g->n_freq < 1)
         return -1;
     if (violates(g->lam, NJ, 1, 1, 1)) return -1;
     if (g->limit_error && violates(g->e_limit, NJ, 1, 1, 1)) return -1;
@@ -74,7 +74,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         }
     }
     /* the basis f(t): 1 (when in use), then sin, cos of each frequency */
-    if (g->basis_constant) f[nb++] = 1.0;
+    if (!g->no_constant) f[nb++] = 1.0;
     for (j = 0; j < g->n_freq; ++j) { f[nb++] = f_sin[j]; f[nb++] = f_cos[j]; }
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {
@@ -426,7 +426,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         }
     }
     /* the basis f(t): 1 (when in use), then sin, cos of each frequency */
-    if (g->basis_constant) f[nb++] = 1.0;
+    if (!g->no_constant) f[nb++] = 1.0;
     for (j = 0; j < g->n_freq; ++j) { f[nb++] = f_sin[j]; f[nb++] = f_cos[j]; }
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->vd_delay != 0.0) {

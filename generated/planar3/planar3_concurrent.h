@@ -45,7 +45,7 @@ extern "C" {
 /** Gains and options (set by the caller before init). */
 typedef struct {
     int use_base;      /* 0: standard, 1: base parameters */
-    int basis_constant;  /* 1: the constant f = 1 is the first basis function */
+    int no_constant;   /* 0: the constant f = 1 is the first basis function; 1: not in it */
     int n_freq;        /* 0 .. NF: then sin(omega_j t), cos(omega_j t), j < n_freq */
     int limit_error;  /* 0: off; on: uses e_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
