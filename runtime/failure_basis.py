@@ -85,7 +85,18 @@ def parse_failure_basis(spec, max_frequencies: Optional[int] = None) -> FailureB
     constant = spec.get("constant", True)
     if not isinstance(constant, (bool, np.bool_)):
         raise TypeError(f"failure_basis['constant'] must be True or False, got {constant!r}")
-    raw = spec.get("frequencies", ())
+    freqs = _frequencies(spec.get("frequencies", ()))
+    if max_frequencies is not None and len(freqs) > max_frequencies:
+        raise ValueError(f"failure_basis: {len(freqs)} frequencies, at most {max_frequencies} "
+                         f"in the generated controller")
+    basis = FailureBasis(bool(constant), tuple(freqs))
+    if basis.size == 0:
+        raise ValueError("failure_basis is empty: give 'constant': True or a frequency")
+    return basis
+
+
+def _frequencies(raw) -> list:
+    """The checked ``frequencies`` of a ``failure_basis`` (rad/s)."""
     if raw is None:
         raw = ()
     if isinstance(raw, (str, bytes)) or not hasattr(raw, "__iter__"):
@@ -103,13 +114,7 @@ def parse_failure_basis(spec, max_frequencies: Optional[int] = None) -> FailureB
         if w in freqs:
             raise ValueError(f"failure_basis: frequency {w!r} appears twice")
         freqs.append(w)
-    if max_frequencies is not None and len(freqs) > max_frequencies:
-        raise ValueError(f"failure_basis: {len(freqs)} frequencies, at most {max_frequencies} "
-                         f"in the generated controller")
-    basis = FailureBasis(bool(constant), tuple(freqs))
-    if basis.size == 0:
-        raise ValueError("failure_basis is empty: give 'constant': True or a frequency")
-    return basis
+    return freqs
 
 
 def coefficient_box(lo, hi, n_act: int, basis: FailureBasis):

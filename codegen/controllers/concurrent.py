@@ -181,10 +181,6 @@ def concurrent_context(law, robot: str) -> dict:
         modes[mode] = {k.domain: _variants(law, k, sizes, base, stores) for k in law.kernels}
         modes[mode]["locals"] = _locals(law, mode, stores, count)
     (std, p), (basefn, pb) = law.regressors
-    py_params = [{"name": p_.name, "size": p_.size, "default": repr(float(p_.default)),
-                  "check": p_.check, "switch": p_.switch,
-                  "off": None if p_.off is None else repr(float(p_.off))}
-                 for p_ in law.parameters]
     return {
         "robot": robot, **{k: int(v) for k, v in sz.items()},
         "actuators": list(law.actuators), "joint_of": list(joint_of), "m_of": list(m_of),
@@ -192,16 +188,26 @@ def concurrent_context(law, robot: str) -> dict:
         "params": params, "switches": switches, "modes": modes,
         "rule": _rule_text(),
         "regressor": f"{robot}_{std}", "base_regressor": f"{robot}_{basefn}",
-        "py_config": {
-            "n": int(sz["n"]), "n_act": int(sz["n_act"]), "p": int(sz["p"]),
-            "pb": int(sz["pb"]), "n_max": int(sz["n_max"]), "n_basis": int(sz["n_basis"]),
-            "n_freq": int(sz["n_freq"]), "actuators": list(law.actuators),
-            "joint_of": list(joint_of), "m_of": list(m_of),
-            "regressors": [std, basefn], "switches": [s["name"] for s in switches],
-            "parameters": py_params,
-            "kernels": [{"domain": k.domain, "outputs": numpy_kernel(k, sizes)}
-                        for k in law.kernels]},
+        "py_config": _py_config(law, [s["name"] for s in switches], sizes),
     }
+
+
+def _py_config(law, switches: list, sizes: dict) -> dict:
+    """The plain data the package's Python class is built from (sizes, actuator table,
+    parameter table, the kernels printed as numpy)."""
+    sz = law.sizes
+    params = [{"name": p.name, "size": p.size, "default": repr(float(p.default)),
+               "check": p.check, "switch": p.switch,
+               "off": None if p.off is None else repr(float(p.off))} for p in law.parameters]
+    return {
+        "n": int(sz["n"]), "n_act": int(sz["n_act"]), "p": int(sz["p"]),
+        "pb": int(sz["pb"]), "n_max": int(sz["n_max"]), "n_basis": int(sz["n_basis"]),
+        "n_freq": int(sz["n_freq"]), "actuators": list(law.actuators),
+        "joint_of": list(law.joint_of), "m_of": list(law.m_of),
+        "regressors": [name for name, _ in law.regressors], "switches": switches,
+        "parameters": params,
+        "kernels": [{"domain": k.domain, "outputs": numpy_kernel(k, sizes)}
+                    for k in law.kernels]}
 
 
 def _rule_text() -> str:

@@ -197,13 +197,11 @@ STEP = {"u": "u", "theta_next": "theta_hat", "p_next": "p_hat", "r": "r", "ed": 
 RHS = ("u", "dtheta", "dp")
 
 
-def _kernels() -> tuple:
-    s = {name: sym(name) for name in
-         [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
-         + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
+def _joint_kernel(s: dict) -> Kernel:
+    """The errors of one joint (4.3), (5.3), (5.5), (6.2)."""
     ed, es, cap = s["ed"], sym("e_sat"), s["e_limit"]
     inside = sp.StrictLessThan(sp.Abs(s["q"] - s["q_ref"]), cap)
-    joint = Kernel("joint", (
+    return Kernel("joint", (
         ("ed", s["qd"] - s["qd_ref"]),
         # velocity-limited error (docs/algorithms.md (5.5)): e saturated at e_limit, so that
         # r -> 0 asks for |de/dt| <= lambda e_limit; e_limit = inf is the law as written
@@ -222,6 +220,13 @@ def _kernels() -> tuple:
                                                          evaluate=False)),
                              (s["r"], True), evaluate=False)),
     ))
+
+
+def _kernels() -> tuple:
+    s = {name: sym(name) for name in
+         [n for n, _, _ in SIGNALS] + [n for n, _, _ in STATE] + [p.name for p in PARAMETERS]
+         + [n for n, _, _ in OUTPUTS] + [n for n, _ in INTERMEDIATE]}
+    joint = _joint_kernel(s)
     dot = Kernel("actuator_sum", (("Y_theta", s["y"] * s["theta_hat"]),
                                    ("YGY", sp.Mul(s["Gamma"], s["y"], s["y"],
                                                   evaluate=False))))

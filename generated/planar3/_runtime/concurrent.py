@@ -136,18 +136,7 @@ class ConcurrentController(CompiledController):
                  u_max=_UNSET, defaults="model", velocity_noise=0.0, failure_basis=None,
                  **gains):
         cfg = self._cfg
-        self.failure_basis = parse_failure_basis(failure_basis, cfg["n_freq"])
-        self.nb = self.failure_basis.size
-        if "omega" in gains:
-            raise TypeError("give the basis frequencies through failure_basis="
-                            "{'frequencies': [...]}")
-        unknown = sorted(set(gains) - set(self.PARAMETERS))
-        if unknown:
-            raise TypeError(f"unknown controller parameters {unknown}; known: "
-                            f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds, "
-                            f"failure_basis")
-        gains["omega"] = (list(self.failure_basis.frequencies)
-                          + [1.0] * (cfg["n_freq"] - len(self.failure_basis.frequencies)))
+        self._set_basis(failure_basis, gains)
         self.velocity_noise = float(velocity_noise)
         self.use_base = bool(use_base)
         self.np = cfg["pb"] if self.use_base else cfg["p"]
@@ -201,6 +190,23 @@ class ConcurrentController(CompiledController):
         """A ``(n_act, nb)`` coefficient array in the caller's shape (``(n_act,)`` for the
         constant basis alone)."""
         return a[:, 0] if self.failure_basis.is_constant else a
+
+    def _set_basis(self, failure_basis, gains: dict) -> None:
+        """Resolve ``failure_basis`` (``self.failure_basis``, ``self.nb``), check the other
+        keywords' names and put the basis frequencies into ``gains["omega"]`` (padded)."""
+        nf = self._cfg["n_freq"]
+        self.failure_basis = parse_failure_basis(failure_basis, nf)
+        self.nb = self.failure_basis.size
+        if "omega" in gains:
+            raise TypeError("give the basis frequencies through failure_basis="
+                            "{'frequencies': [...]}")
+        unknown = sorted(set(gains) - set(self.PARAMETERS))
+        if unknown:
+            raise TypeError(f"unknown controller parameters {unknown}; known: "
+                            f"{sorted(self.PARAMETERS)}, theta_bounds, p_bounds, "
+                            f"failure_basis")
+        freqs = list(self.failure_basis.frequencies)
+        gains["omega"] = freqs + [1.0] * (nf - len(freqs))
 
     def _model_defaults(self, gains: dict, options: dict) -> None:
         """Fill what the caller left out (in place) from :meth:`default_gains`."""
