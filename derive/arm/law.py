@@ -55,9 +55,10 @@ in floating point, to the law without a basis (products with 1.0 and sums with o
 A symbol in a kernel is a signal (:data:`SIGNALS`), a state (:data:`STATE`), a parameter
 (:data:`PARAMETERS`) or an output of an earlier kernel, indexed by its own size: ``rho`` in
 the ``estimate`` domain means ``rho[joint_of[a]]``, ``theta_min`` means ``theta_min[k]``,
-``f`` in the ``basis`` domain ``f[b]``. The C step replaces the estimates as it goes (:data:`STEP`: ``p_hat`` in the ``basis``
-kernel, ``theta_hat`` entry by entry in the ``estimate`` kernel), so a kernel reads a state
-only up to the kernel that replaces it; the commands see the estimates before the step.
+``f`` in the ``basis`` domain ``f[b]``. The C step replaces the estimates as it goes
+(:data:`STEP`: ``p_hat`` in the ``basis`` kernel, ``theta_hat`` entry by entry in the
+``estimate`` kernel, the clock ``t`` last), so a kernel reads a state only up to the kernel
+that replaces it; the commands see the estimates before the step.
 
 Adding an option
 ----------------
@@ -146,7 +147,8 @@ PARAMETERS = (
     LawParameter("u_max", "actuator", "torque saturation |u_ij| <= u_max, with anti-windup",
                  "N m | N", _INF, "positive", "saturate", _INF),
     LawParameter("step_limit", "scalar",
-                 "cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij", "1", _INF,
+                 "cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij |f|^2) / K_ij", "1",
+                 _INF,
                  "positive", "limit_step", _INF),
     LawParameter("vd_delay", "scalar",
                  "weight of the last step's velocity error in vd (0: off, 1: delayed)", "1",

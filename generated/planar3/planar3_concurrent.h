@@ -6,9 +6,9 @@
  * numbered joint-major: actuator a = (all actuators of joint 1, then joint 2, ...). Every
  * actuator, failed or not, commands u_ij = Y_i theta_hat_ij + p_hat_ij^T f(t) - K_ij r_i and
  * adapts its estimates theta_hat_ij, p_hat_ij; f(t) is the failure basis (the constant 1
- * and/or sin, cos of up to PLANAR3_CC_NF frequencies omega, at the state's clock t; the
- * constant alone is the paper's stuck-at-a-constant model); the law, its options and its discrete step are
- * specified in docs/algorithms.md of failsafe-dyn (its formulas are printed from the one
+ * and/or sin, cos of up to PLANAR3_CC_NF frequencies omega, at the state's clock t;
+ * the constant alone, a zeroed no_constant and n_freq, is the paper's stuck-at-a-constant
+ * model); the law, its options and its discrete step are specified in docs/algorithms.md of failsafe-dyn (its formulas are printed from the one
  * definition in derive/arm/law.py). It evaluates planar3_regressor (standard
  * parameters) or planar3_base_regressor (base parameters) of planar3.h.
  *
@@ -16,7 +16,10 @@
  * actuator a's estimate of the standard parameters (30, order of PARAM_NAMES) when
  * use_base == 0, or of the base parameters (9, order of BASE_PARAM_NAMES) when
  * use_base == 1; only the first 30 or 9 entries of a row are used. Gamma and
- * theta_min/theta_max follow the same layout. An option with a switch is off while its
+ * theta_min/theta_max follow the same layout. Row a of p_hat (PLANAR3_CC_NB per row)
+ * holds actuator a's coefficient of each basis function, in the order 1 (unless no_constant),
+ * sin(omega_0 t), cos(omega_0 t), sin(omega_1 t), ...; only the first nb are used, and
+ * p_min/p_max follow the same layout. An option with a switch is off while its
  * switch is 0 (its fields are then ignored).
  * Saturation: u_max[a] is actuator a's own limit, not its joint's. A joint's effort limit is
  * the joint's total, shared by its actuators: the package's default rule
@@ -65,7 +68,7 @@ typedef struct {
     double p_min[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* lower bound of p_hat_ijk, N m | N */
     double p_max[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* upper bound of p_hat_ijk, N m | N */
     double u_max[PLANAR3_CC_NA];  /* torque saturation |u_ij| <= u_max, with anti-windup, N m | N, > 0 */
-    double step_limit;  /* cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij) / K_ij, 1, > 0 */
+    double step_limit;  /* cap of the step ratio dt (Y_i Gamma_ij Y_i^T + gamma_ij |f|^2) / K_ij, 1, > 0 */
     double vd_delay;  /* weight of the last step's velocity error in vd (0: off, 1: delayed), 1, >= 0 */
     double dt;  /* control period (forward-Euler step), s, > 0 */
     double omega[PLANAR3_CC_NF];  /* frequencies of the failure basis sin(omega_j t), cos(omega_j t), j < n_freq, rad/s, > 0 */
