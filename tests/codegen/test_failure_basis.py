@@ -28,7 +28,9 @@ def test_c_matches_the_oracle_with_a_basis(pkg, ref_regressor, options):
     r.reset(0.25)
     assert c.backend() == "c"
     assert c.p_hat.shape == (sum(pkg.ACTUATORS), 5)
-    _agree(c, r, 400, seed=7)
+    active = _agree(c, r, 400, seed=7)
+    if r.step_limit is not None:  # the options acted on the coefficients
+        assert active["step_limit"] > 0 and active["windup"] > 0 and active["deadzone"] > 0
     assert c.t == pytest.approx(r.t, abs=1e-15) and c.t == pytest.approx(0.25 + 400e-3)
     assert np.max(np.abs(c.p_hat[:, 1:])) > 1e-4  # the oscillating coefficients adapt
 
