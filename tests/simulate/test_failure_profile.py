@@ -107,3 +107,13 @@ def test_a_sine_on_a_stuck_actuator_reconverges_with_the_basis_only():
 def test_an_event_comes_back_from_its_plain_data():
     ev = FailureEvent(2, 1, 0.5, "lock", profile=((3.0, 1.0, 0.5),))
     assert FailureEvent(**ev.as_dict()) == ev
+
+
+def test_the_shipped_sine_scenario_reads():
+    from simulate.arm.scenario import load_scenario
+    from simulate.scenario_fields import default_scenario_path
+
+    sc = load_scenario(default_scenario_path("planar3", "sine"))
+    assert sc.controller["failure_basis"] == {"constant": True, "frequencies": [6.0]}
+    ev = sc.failures((2, 2, 2))
+    assert ev[1].profile == ((6.0, 5.0, 0.0),)
