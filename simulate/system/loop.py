@@ -5,7 +5,7 @@ the task-space :class:`SystemRecorder`): the controller runs every ``dt`` on the
 ``(x_c, ẋ_c, q)`` (with the scenario's ``noise``, :func:`coop_measurement`), its commands are
 held, the plant is integrated with RK4 on ``substeps`` sub-steps, split at failure instants.
 Logged at the control ticks: object pose and reference, errors ``e = x_c - xc_ref`` and ``r``,
-commanded and applied torques, the failure state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``,
+commanded and applied torques, the true joint speeds ``q̇`` (``qd``), the failure state, per actuator the norms of ``θ̂_j``, ``ρ̂_j``,
 ``K̂_j`` (over all pattern blocks, whatever their shapes), ``V`` (for the numpy oracle, with the
 active pattern's ideal estimates), and, on the closed chain, the internal (squeezing) force.
 """
@@ -41,6 +41,7 @@ class CoopResult:
     V: Optional[np.ndarray]
     internal_force: Optional[np.ndarray]
     guarded: np.ndarray
+    qd: Optional[np.ndarray] = None
     events: list = field(default_factory=list)
     dt: float = 0.0
     label: str = ""
@@ -111,7 +112,7 @@ class SystemRecorder:
         self.rhs, self.torque = plant.rhs, None
         self.every = max(int(estimate_every), 1)
         self.L = {k: np.full((N, n_c), np.nan) for k in ("xc", "xc_ref", "e", "r")}
-        self.U = {k: np.full((N, nm), np.nan) for k in ("u_cmd", "u_act", "th", "rho", "K")}
+        self.U = {k: np.full((N, nm), np.nan) for k in ("u_cmd", "u_act", "th", "rho", "K", "qd")}
         self.failed = np.zeros((N, nm), dtype=bool)
         self.want_V = lyapunov and hasattr(controller, "lyapunov")
         self.V = np.full(N, np.nan) if self.want_V else None
@@ -161,6 +162,7 @@ class SystemRecorder:
         L["r"][k] = (xcd - ref[1]) + self.lam * e
         ua = inj.apply(u)
         U["u_cmd"][k], U["u_act"][k] = u, ua
+        U["qd"][k] = self.plant.joint_rates(y)
         self.failed[k] = inj.failed
         if est is not None:
             for key, a in zip(("th", "rho", "K"), est):
@@ -208,7 +210,7 @@ def simulate_coop(setup, controller, label: str = "", lyapunov: bool = True,
     return CoopResult(t=np.arange(N) * dt, xc=L["xc"], xc_ref=L["xc_ref"], e=L["e"], r=L["r"],
                       u_cmd=U["u_cmd"], u_act=U["u_act"], failed=rec.failed,
                       theta_norm=U["th"], rho_norm=U["rho"], K_norm=U["K"], V=rec.V,
-                      internal_force=rec.Fint, guarded=rec.guarded, events=list(setup.events),
+                      internal_force=rec.Fint, guarded=rec.guarded, qd=U["qd"], events=list(setup.events),
                       dt=dt, label=label, task=setup.system.task, finite=rec.finite,
                       windows=None if W is None else {k: (v.tolist() if isinstance(v, np.ndarray)
                                                           else v) for k, v in W.items()})

@@ -56,6 +56,8 @@ def coop_metrics(res: CoopResult, threshold: float = 1e-3, final_window: float =
                             "max_all": float(np.max(final))},
            "torque": {"max_abs_cmd": np.nanmax(np.abs(res.u_cmd), axis=0).tolist(),
                       "max_abs_applied": np.nanmax(np.abs(res.u_act), axis=0).tolist()},
+           "joint_speed": {"max_abs": (None if res.qd is None else
+                                       np.nanmax(np.abs(res.qd), axis=0).tolist())},
            "finite": bool(res.finite)}
     if np.any(np.isfinite(res.theta_norm)):
         out["estimates"] = {"theta_norm_max": np.nanmax(res.theta_norm, axis=0).tolist(),

@@ -190,6 +190,11 @@ class TaskSpacePlant:
         xc, xcd, q = self._split(y)
         return xc.copy(), xcd.copy(), q.copy()
 
+    def joint_rates(self, y) -> np.ndarray:
+        """True joint speeds ``q̇ = E(x_c, q) ẋ_c`` ``(nm,)`` (rad/s | m/s)."""
+        xc, xcd, q = self._split(y)
+        return np.asarray(self.model.E(xc, q), dtype=float) @ xcd
+
     def inertia(self, xc, q):
         return np.asarray(self.model.task_inertia(xc, q, self.theta), dtype=float)
 
@@ -229,6 +234,10 @@ class ClosedChainPlant:
         xc = object_coordinates(self.system, T, self._last_xc)
         self._last_xc = xc
         return xc, np.asarray(xcd, dtype=float), q
+
+    def joint_rates(self, y) -> np.ndarray:
+        """True joint speeds ``q̇`` ``(nm,)`` (rad/s | m/s), part of the state."""
+        return np.asarray(y[self.nm:], dtype=float).copy()
 
     def inertia(self, xc, q):
         return self.c.task_inertia(self.system, xc, q, self.theta)
