@@ -25,7 +25,12 @@ no-failure block), on by default with the sizes of
 :func:`runtime.cooperative_gains.default_robustness` (``theta_bounds=None``,
 ``p_bounds=None``, ``sigma=0``, ``theta_leak=0``, ``K_leak=0`` turn them off); the box
 ``|K̂_jkl| <= K_max K_D,l``, on by default; off by default: a dead-zone (no adaptation while
-``max |r_l| < deadzone``, the leakage still acts) and the saturation ``|u_j| <= u_max``.
+``max |r_l| < deadzone``, the leakage still acts). The saturation ``|u_j| <= u_max`` is on by
+default at the arms' effort limits (the protective rule where a description gives none,
+:func:`runtime.cooperative_gains.default_u_max`; ``u_max=None``: off), with anti-windup: while
+the unsaturated command of the last :meth:`step` (0 before the first) is at or beyond
+``±u_max_j`` and ``s_j`` has the sign that pushes it further out, actuator ``j``'s gradient
+terms are held (every one of them moves ``u_j`` along ``−s_j``; leakages and boxes still act).
 Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
 ``v̇_x = xcdd_ref - λ (ė + w (ė_last - ė))`` takes the velocity error ``ė_last`` of the last
 :meth:`step` (0 before the first), whose measurement noise is independent of the current ``r``
@@ -86,6 +91,16 @@ class ReferenceSystemModel:
         self.N_JOINTS = int(system.n_joints)
         self.N_ARMS = int(system.n_arms)
         self.THETA = np.asarray(system.theta, dtype=float)
+        joints = [j for arm in system.arms for j in arm.description.joints]
+        #: Joint effort and velocity limits of the arms, arm-major (inf: none stated).
+        self.EFFORT_LIMITS = np.array([float(j.limits.get("effort", np.inf)) for j in joints])
+        self.VELOCITY_LIMITS = np.array([float(j.limits.get("velocity", np.inf))
+                                         for j in joints])
+        #: Per joint the stated limit of its one actuator, or None (a joint of an arm with
+        #: several actuators per joint is one actuator of the system, limited by its effort).
+        self.ACTUATOR_EFFORT = [[float(j.actuator_effort[0])]
+                                if j.actuators == 1 and j.actuator_effort else None
+                                for j in joints]
 
     def E(self, xc, q):
         n_c = self.N_TASK
@@ -186,8 +201,10 @@ class NumpyCooperativeController:
         Leak rate of ``K̂`` (1/s, times the pattern weight, not scaled by ``γ``) towards
         ``K̂(0)``; ``"auto"`` (default): the rule's ``1 / T_K``; 0: off.
     deadzone : float
-    u_max : float or (nm,) array_like, optional
-        Command saturation (N m).
+    u_max : float, (nm,) array_like, "auto" or None
+        Command saturation (N m), with anti-windup; ``"auto"`` (default): the arms' effort
+        limits (the model's ``EFFORT_LIMITS`` and ``ACTUATOR_EFFORT``), five torque scales
+        where none is stated (:func:`~runtime.cooperative_gains.default_u_max`); ``None``: off.
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in ``v̇_x`` (1, the default: the
         last step's ``ė``; 0: off).
@@ -205,7 +222,7 @@ class NumpyCooperativeController:
                  reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
-                 sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
+                 sigma="auto", deadzone: float = 0.0, u_max="auto", vd_delay: float = 1.0,
                  base_columns=None, base_map=None, theta_leak="auto", K_leak="auto"):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
@@ -264,6 +281,7 @@ class NumpyCooperativeController:
         self._K[:, 0, :] = self.K
         self._K0 = self._K.copy()
         self._ed_last = np.zeros(n_c)
+        self._u_last = np.zeros(nm)
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -307,11 +325,15 @@ class NumpyCooperativeController:
         self.last_cond = cond
         return E, Y, np.swapaxes(P, 0, 1), r     # P as (nm, N, n_c): row j of every P_k
 
-    def _command(self, E, Y, Pj, r):
+    def _unsaturated(self, E, Y, Pj, r):
+        """The command before the saturation, ``(nm,)`` (N m)."""
         z = np.einsum("jkp,cp->jkc", self._theta, Y)          # Y_x θ̂_jk
         z -= np.einsum("jki,ic->jkc", self._rho, E)           # Eᵀ ρ̂_jk
         z -= self._K * r                                      # K̂_jk ∘ r
-        u = np.einsum("jkc,jkc->j", Pj, z)
+        return np.einsum("jkc,jkc->j", Pj, z)
+
+    def _command(self, E, Y, Pj, r):
+        u = self._unsaturated(E, Y, Pj, r)
         if self.u_max is not None:
             u = np.clip(u, -self.u_max, self.u_max)
         return u
@@ -320,6 +342,12 @@ class NumpyCooperativeController:
         s = E @ r
         if self.deadzone > 0 and np.max(np.abs(r)) < self.deadzone:
             s = np.zeros_like(s)
+        if self.u_max is not None:
+            # anti-windup: every gradient term moves u_j along -s_j; hold actuator j's while
+            # its last unsaturated command is at a limit and s_j would push it further out
+            out = ((self._u_last >= self.u_max) & (s < 0)) | \
+                  ((self._u_last <= -self.u_max) & (s > 0))
+            s = np.where(out, 0.0, s)
         a = Pj * s[:, None, None]                             # P_k[j,:] s_j, (nm, N, n_c)
         th = -self.Gamma * np.einsum("jkc,cp->jkp", a, Y)
         rh = self.Gamma_rho * np.einsum("jkc,ic->jki", a, E)
@@ -360,12 +388,14 @@ class NumpyCooperativeController:
             Joint torque commands, arm-major (N m).
         """
         E, Y, Pj, r = self._evaluate(xc, xcd, q, xc_ref, xcd_ref, xcdd_ref)
-        u = self._command(E, Y, Pj, r)
+        u_free = self._unsaturated(E, Y, Pj, r)
+        u = u_free if self.u_max is None else np.clip(u_free, -self.u_max, self.u_max)
         th, rh, kd = self._rates(E, Y, Pj, r)
         self._theta += self.dt * th
         self._rho += self.dt * rh
         self._K += self.dt * kd
         self._ed_last = self._ed
+        self._u_last = u_free
         if self.theta_bounds is not None:
             np.clip(self._theta, *self.theta_bounds, out=self._theta)
         if self.p_bounds is not None:

@@ -50,7 +50,7 @@ _C_ACCESS = {
     "theta_max": "g->theta_max[p]", "p_min": "g->p_min[i]", "p_max": "g->p_max[i]",
     "K_max": "g_K_max", "u_max": "g->u_max[j]", "vd_delay": "g_vd_delay", "dt": "g_dt",
     "theta_hat": "th[b * NP + p]", "rho_hat": "rh[b * NA + i]", "K_hat": "kh[b * NC + c]",
-    "ed_last": "s->ed_last[c]",
+    "ed_last": "s->ed_last[c]", "u_last": "s->u_last[j]",
     "E_j": "E[j + NA * c]", "E_i": "E[i + NA * c]", "Y": "Yr[c * NP + p]", "rmax": "rmax",
     "P": "P[j * NC + c]", "w": "wk", "first": "first",
     "r": "r[c]", "v": "v[c]", "vd": "vd[c]", "sa": "sa[j]", "u_raw": "u_raw[j]",
@@ -74,7 +74,7 @@ def _stores(law, mode: str) -> dict:
     """``{output: C lvalue symbol}`` of a mode (what its kernels must write)."""
     if mode == "step":
         targets = {"theta_hat": "theta_hat", "rho_hat": "rho_hat", "K_hat": "K_hat", "u": "u",
-                   "ed_last": "ed_last"}
+                   "ed_last": "ed_last", "u_last": "u_last"}
         stores = {o: targets[t] for o, t in law.step.items()}
     else:
         stores = {o: o for o in law.rhs}

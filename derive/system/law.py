@@ -33,7 +33,10 @@ zero after initialisation); ``vd_delay = 0`` is the law as written (docs/coopera
 (1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
 and towards zero in the others, ``K̂_jk`` at the rate ``w_k K_leak`` (1/s, the pattern weight
 times ``K_leak``) towards ``K̂_jk(0)`` (``K`` in the no-failure block, zero elsewhere) and
-``ρ̂_jk`` at ``σ Γρ`` towards zero; each is off at zero.
+``ρ̂_jk`` at ``σ Γρ`` towards zero; each is off at zero. Anti-windup: while the last step's
+unsaturated command ``u_last_j`` is at or beyond its saturation ``±u_max_j`` and ``s_j`` has the
+sign that would push it further out, actuator ``j``'s gradient terms are held (``sa_j = 0``,
+:func:`_windup`); ``u_last`` is kept in the state (zero after initialisation).
 
 Kernels
 -------
@@ -128,7 +131,8 @@ PARAMETERS = (
                  "project_p", _INF),
     LawParameter("K_max", "scalar", "box |K_hat_jkl| <= K_max K_l (inf: off)", "1", 4.0,
                  "positive", off=_INF),
-    LawParameter("u_max", "actuator", "command saturation |u_j| <= u_max_j (inf: off)",
+    LawParameter("u_max", "actuator",
+                 "command saturation |u_j| <= u_max_j, with anti-windup (inf: off)",
                  "N m | N", _INF, "positive", "saturate", _INF),
     LawParameter("cond_max", "scalar", "online guard: bound on cond(Ebar_k^T Ebar_k)", "1",
                  1e3, "positive"),
@@ -149,7 +153,9 @@ SIGNALS = (("xc", "task", "measured object pose", "m | rad"),
 STATE = (("theta_hat", "jkp", "parameter estimates of actuator j in pattern block k"),
          ("rho_hat", "jki", "failure-torque estimates of actuator j in block k"),
          ("K_hat", "jkc", "feedback gains of actuator j in block k"),
-         ("ed_last", "c", "velocity error xcd - xcd_ref of the last step (m/s | rad/s)"))
+         ("ed_last", "c", "velocity error xcd - xcd_ref of the last step (m/s | rad/s)"),
+         ("u_last", "j", "unsaturated command of the last step (N m | N), for the "
+                         "anti-windup"))
 #: Results: ``(name, letters, meaning)``.
 OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
            ("theta_next", "jkp", "theta_hat after one Euler step, projected"),
@@ -165,11 +171,12 @@ LETTERS = {
     "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
     "sigma": "", "theta_leak": "", "theta_ref": "p", "K_leak": "", "deadzone": "",
     "theta_min": "p", "theta_max": "p", "p_min": "i", "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
-    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
+    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c", "u_last": "j",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
     "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",
     # kernel outputs
-    "ed": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j", "u": "j",
+    "ed": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j",
+    "u_unsat": "j", "u": "j",
     "PY": "jkp", "PE": "jki", "dtheta": "jkp", "drho": "jki", "dK": "jkc",
     "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
     "u_th": "jkp", "u_rho": "jki", "u_K": "jkc",
@@ -182,11 +189,29 @@ LEAKAGES = ("sigma", "theta_leak", "K_leak")
 
 #: What one discrete step keeps: ``{output: state or result}``.
 STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat",
-        "ed": "ed_last"}
+        "ed": "ed_last", "u_unsat": "u_last"}
 #: What the continuous-time right-hand side returns (the state is not changed).
 RHS = ("u", "dtheta", "drho", "dK")
 #: Outputs the glue reads after the kernel that computes them (kept in arrays).
 INTERMEDIATE = (("r", "c"), ("v", "c"), ("vd", "c"), ("sa", "j"), ("u_raw", "j"))
+
+
+def _windup(s: dict) -> tuple:
+    """The anti-windup branches of ``sa_j`` (docs/cooperative.md, "Torque and speed limits").
+
+    Every gradient term of actuator ``j``'s blocks moves its command along ``−s_j``
+    (``Σ_k (Γ w_k |PY_jk|² + Γρ w_k |PE_jk|² + γ w_k (P_k[j,:] ∘ r)²)`` times ``−s_j``), so
+    while the unsaturated command of the last step ``u_last_j`` is at or beyond ``+u_max_j``
+    and ``s_j < 0``, or at or beyond ``−u_max_j`` and ``s_j > 0``, the adaptation would push
+    it further out: ``sa_j = 0`` then (the leakages and boxes still act). ``u_max = inf``
+    (saturation off) never holds back. The last step's command is used because this step's
+    is the sum over every block, known only after the blocks' updates.
+    """
+    high = sp.And(sp.GreaterThan(s["u_last"], s["u_max"], evaluate=False),
+                  sp.StrictLessThan(s["s"], 0, evaluate=False), evaluate=False)
+    low = sp.And(sp.LessThan(s["u_last"], -s["u_max"], evaluate=False),
+                 sp.StrictGreaterThan(s["s"], 0, evaluate=False), evaluate=False)
+    return (sp.Integer(0), high), (sp.Integer(0), low)
 
 
 def _kernels() -> tuple:
@@ -206,8 +231,9 @@ def _kernels() -> tuple:
     # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)
     actuator = Kernel("j", (("s", s["E_j"] * s["r"], "c"),
                             ("sa", sp.Piecewise((sp.Integer(0), sp.StrictLessThan(
-                                s["rmax"], s["deadzone"], evaluate=False)), (s["s"], True),
-                                evaluate=False), "")), name="actuator")
+                                s["rmax"], s["deadzone"], evaluate=False)),
+                                *_windup(s), (s["s"], True), evaluate=False), "")),
+                      name="actuator")
     w = s["w"]
     theta = Kernel("jkp", (
         ("PY", s["P"] * s["Y"], "c"),
@@ -232,8 +258,9 @@ def _kernels() -> tuple:
         *((n, x, "") for n, x in clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
         {"u_K": "u_raw"}, name="gain")
-    command = Kernel("j", tuple((n, x, "") for n, x in clip("u", s["u_raw"], -s["u_max"],
-                                                              s["u_max"])), name="command")
+    command = Kernel("j", (("u_unsat", s["u_raw"], ""),
+                           *((n, x, "") for n, x in clip("u", s["u_raw"], -s["u_max"],
+                                                         s["u_max"]))), name="command")
     return task, actuator, theta, rho, gain, command
 
 

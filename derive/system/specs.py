@@ -71,6 +71,17 @@ def build_system_specs(model) -> list:
     return [FunctionSpec(name, *table[name], progs[name]) for name in SYSTEM_SPEC_ORDER]
 
 
+def _joint_limits(joint) -> dict:
+    """One joint's limits for ``params.json``: the description's, and ``actuator_effort``
+    (one value) when the arm drives the joint with one actuator of a stated limit. A joint
+    of an arm with several actuators per joint is one actuator of the system, limited by
+    the joint's ``effort``."""
+    out = {k: float(v) for k, v in sorted(joint.limits.items())}
+    if joint.actuators == 1 and joint.actuator_effort:
+        out["actuator_effort"] = [float(joint.actuator_effort[0])]
+    return out
+
+
 def build_system_metadata(model) -> PackageMetadata:
     """The package record of a system: its joints arm-major, the task-space base parameters."""
     from derive.system.latex import latex_names
@@ -89,7 +100,7 @@ def build_system_metadata(model) -> PackageMetadata:
         param_latex=[names[t] for t in model.theta], theta=[float(x) for x in s.theta],
         base_param_names=list(base.names), base_map=[[float(x) for x in r] for r in base.K],
         base_param_expressions=base.expression_strings(),
-        limits=[{k: float(v) for k, v in sorted(j.limits.items())} for j in joints],
+        limits=[_joint_limits(j) for j in joints],
         theta_base=[float(x) for x in base.K @ s.theta], notes=s.notes,
         system={"task": s.task, "n_task": s.n_c, "n_arms": s.n_arms,
                 "arm_joints": list(s.arm_joints),

@@ -15,7 +15,7 @@ from tests.reference.toy_system import ToySystem
 #: The update law without the default projection, leakage and delayed velocity error
 #: (docs/cooperative.md).
 BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0, theta_leak=0.0,
-            K_leak=0.0)
+            K_leak=0.0, u_max=None)
 
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
@@ -256,8 +256,10 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
     rng = np.random.default_rng(7)
     E = rng.normal(size=(6, 3)) * escale
     model = ToySystem(E, m=mass, inertia=0.15 * mass)
+    # no saturation: after the third failure actuator 0 must hold 68 N m (at m = 2), beyond
+    # the protective default of five single-failure torque scales (45 N m)
     ctrl = NumpyCooperativeController(model, theta0=0.7 * model.THETA, dt=1e-3,
-                                      cond_max=1e4)
+                                      cond_max=1e4, u_max=None)
     d = ctrl.default_gains
     np.testing.assert_allclose(d["K"], 0.7 * 300.0 * np.array([mass, mass, 0.15 * mass]))
     err = _run_toy(model, ctrl, {1: (1.0, 2.0 * mass), 3: (2.0, -1.5 * mass),
@@ -285,7 +287,9 @@ def test_default_boxes_and_sigma_hold_the_ideal_estimates():
     tau = E @ np.linalg.solve(E.T @ E, model.task_regressor(np.zeros(3), np.zeros(3), None,
                                                             np.zeros(3), np.zeros(3)) @ th)
     np.testing.assert_allclose(peak, np.abs(tau), rtol=1e-12)
-    np.testing.assert_allclose(c.p_bounds[1], 2 * peak.max())
+    np.testing.assert_allclose(c.p_bounds[1], c.u_max)     # the default saturation
+    unsat = NumpyCooperativeController(model, **base, u_max=None)
+    np.testing.assert_allclose(unsat.p_bounds[1], 2 * peak.max())
     assert c.sigma == pytest.approx(2.0 * 3e-5 * np.linalg.norm(E, axis=1).min() / peak.max())
     d = default_robustness(model, xs, qs, np.array([2.0]), u_max=7.0)
     np.testing.assert_array_equal(d["p_bounds"][1], np.full(6, 7.0))
