@@ -46,7 +46,8 @@ class FixedCooperativeController:
         ``E`` and ``task_regressor`` (see :mod:`reference.cooperative_controller`).
     theta : (p,) array_like
     lam, K : float or (n_c,) array_like
-    u_max : float, optional
+    u_max : float or (nm,) array_like, optional
+        Saturation of the commands (N m), the adaptive controller's.
     """
 
     def __init__(self, model, theta, lam, K, u_max=None):
@@ -113,10 +114,13 @@ class CoopSetup:
         return self.plant_cls(self.system, self.theta_true, model=self.model)
 
     def fixed(self, adaptive) -> FixedCooperativeController:
-        """Comparison controller with the adaptive one's ``λ`` and ``K_D`` (its ``lam`` and
-        ``K``, the gains it was built with)."""
+        """Comparison controller with the adaptive one's ``λ``, ``K_D`` and saturation (its
+        ``lam``, ``K`` and ``u_max``, the values it was built with)."""
+        u_max = getattr(adaptive, "u_max", None)
+        if u_max is not None and np.all(np.isinf(u_max)):
+            u_max = None
         return FixedCooperativeController(self.model, self.theta0, adaptive.lam, adaptive.K,
-                                          self.scenario.controller.get("u_max"))
+                                          u_max)
 
 
 def controller_summary(ctrl) -> dict:

@@ -14,25 +14,18 @@ from __future__ import annotations
 
 import logging
 import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 import codegen
 import derive
 from derive.system import load_system
 from reference.cooperative_controller import NumpyCooperativeController, ReferenceSystemModel
-from runtime import patterns as pat
+from tests.limited_system import limited_system
 
 logging.getLogger("derive.system").setLevel(logging.ERROR)
 CC = shutil.which("cc")
-ROBOTS = Path(__file__).resolve().parents[2] / "robots"
-#: The limits of the test system's arm: joint 1 with a per-actuator limit below its effort,
-#: joint 2 with an effort limit only, joint 3 with none (the protective rule applies).
-EFFORT = [120.0, 60.0, None]
-PER_ACTUATOR = [[100.0], None, None]
 
 
 @pytest.fixture(scope="module")
@@ -48,33 +41,12 @@ def ref_model():
     return ref
 
 
-def _limited_system(root: Path) -> Path:
-    """dual_planar3 with one-actuator planar3 arms that state effort limits."""
-    arm = yaml.safe_load((ROBOTS / "planar3.yaml").read_text())
-    arm["name"] = "planar3lim"
-    for j, eff, per in zip(arm["joints"], EFFORT, PER_ACTUATOR):
-        j["actuators"] = 1
-        if eff is not None:
-            j["limits"] = {"effort": eff, "velocity": 4.0}
-        if per is not None:
-            j["actuator_effort"] = per
-    root.mkdir(parents=True, exist_ok=True)
-    (root / "planar3lim.yaml").write_text(yaml.safe_dump(arm))
-    system = yaml.safe_load((ROBOTS / "dual_planar3.yaml").read_text())
-    system["name"] = "dual_planar3lim"
-    for a in system["arms"]:
-        a["robot"] = "planar3lim.yaml"
-    path = root / "dual_planar3lim.yaml"
-    path.write_text(yaml.safe_dump(system))
-    return path
-
-
 @pytest.fixture(scope="module")
 def limited(tmp_path_factory):
     """``(package, reference model)`` of the system with effort limits."""
     from codegen.pipeline import generate
     root = tmp_path_factory.mktemp("limited")
-    path = _limited_system(root / "robots")
+    path = limited_system(root / "robots")
     model = derive.load(str(path))
     generate(model, root / "pkg" / model.name)
     ref = ReferenceSystemModel(load_system(str(path)))

@@ -315,3 +315,49 @@ def test_theta_leak_makes_the_noise_driven_drift_settle():
     assert np.all(grow_off > 0.5 * grow_off[0])          # steady growth without the leak
     assert grow_on[-1] < 0.3 * grow_on[0] + 1e-12         # levelling off with it
     assert on[-1] < 0.6 * off[-1]
+
+
+def _peaks_within_limits(sc, effort, velocity=None):
+    """Run ``sc`` with the generated controller; its peak commands must stay within the
+    controller's saturation and the stated ``effort`` limits, its joint speeds within
+    ``velocity``; returns ``(controller, result, metrics)``."""
+    setup = build_coop(sc, impl="generated", progress=False)
+    ctrl = setup.adaptive()
+    res = simulate_coop(setup, ctrl, "adaptive")
+    m = coop_metrics(res, 1e-3, 0.5, 1e-3)
+    peak = np.asarray(m["torque"]["max_abs_cmd"])
+    assert np.all(peak <= np.asarray(ctrl.u_max) * (1 + 1e-12))
+    stated = np.isfinite(effort)
+    assert np.all(peak[stated] <= effort[stated] * (1 + 1e-12)), (peak, effort)
+    if velocity is not None:
+        speed = np.asarray(m["joint_speed"]["max_abs"])
+        lim = np.isfinite(velocity)
+        assert np.all(speed[lim] <= velocity[lim]), (speed, velocity)
+    return ctrl, res, m
+
+
+def test_start_off_the_reference_stays_within_the_torque_limits():
+    """dual_planar3 states no effort limits: the protective default saturation (five
+    single-failure torque scales, below 200 N m; before it the start peaked at 993 N m) holds
+    the start 3 cm off the reference and a failure at 1 s, and the run re-converges."""
+    sc = _scenario(duration=2.0, failures_spec=[
+        {"arm": 1, "joint": 2, "time": 1.0, "mode": "stuck", "value": 4.0}])
+    ctrl, res, m = _peaks_within_limits(sc, np.full(6, np.inf))
+    assert np.all(np.asarray(ctrl.u_max) < 200.0)
+    assert np.any(np.abs(res.u_cmd[:50]) >= np.asarray(ctrl.u_max) * (1 - 1e-12))  # saturated
+    assert m["finite"] and m["final_window_ok"], m["final_window"]
+
+
+def test_stated_effort_and_velocity_limits_hold_on_a_limited_system(tmp_path):
+    """The same start on a system whose arms state effort limits (100 N m per actuator on
+    joint 1, 60 N m on joint 2) and velocity limits (4 rad/s on joints 1 and 2): the peak
+    torques stay within them, the joint speeds within their limits."""
+    from tests.limited_system import EFFORT, PER_ACTUATOR, VELOCITY, limited_system
+    path = limited_system(tmp_path / "robots")
+    sc = _scenario(robot=str(path), duration=2.0, failures_spec=[
+        {"arm": 1, "joint": 2, "time": 1.0, "mode": "stuck", "value": 4.0}])
+    limit = [per[0] if per else (np.inf if e is None else e)
+             for e, per in zip(EFFORT, PER_ACTUATOR)] * 2
+    speed = [np.inf if v is None else v for v in VELOCITY] * 2
+    ctrl, res, m = _peaks_within_limits(sc, np.array(limit), np.array(speed))
+    assert m["finite"] and m["final_window_ok"], m["final_window"]
