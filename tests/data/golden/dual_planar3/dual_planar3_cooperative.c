@@ -58,6 +58,7 @@ int dual_planar3_cooperative_init(dual_planar3_cooperative_state *s,
     for (a = 0; a < nk * NA; ++a) s->h[a] = healthy[a];
     for (a = 0; a < nk; ++a) s->w[a] = weights[a];
     for (c = 0; c < NC; ++c) s->ed_last[c] = 0.0;
+    for (j = 0; j < NA; ++j) s->u_last[j] = 0.0;
     for (j = 0; j < NA; ++j)
         for (k = 0; k < n_patterns; ++k) {
             a = (long)j * nk + k;
@@ -128,10 +129,26 @@ int dual_planar3_cooperative_step(dual_planar3_cooperative_state *s, const doubl
     for (c = 0; c < NC; ++c)          /* the regressor row by row: Yr[c * NP + p] */
         for (p = 0; p < NP; ++p) Yr[c * NP + p] = Y[c + NC * p];
     for (c = 0; c < NC; ++c) if (fabs(r[c]) > rmax) rmax = fabs(r[c]);
-    if (g_deadzone != 0.0) {
+    if (g_deadzone != 0.0 && g_saturate) {
+        for (j = 0; j < NA; ++j) {
+            const double u_last_r = s->u_last[j];
+            const double u_max_r = g->u_max[j];
+            const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
+            const double sa_ = ((rmax < g_deadzone) ? (0) : ((u_last_r >= u_max_r && s_ < 0) ? (0) : ((u_last_r <= -u_max_r && s_ > 0) ? (0) : (s_))));
+            sa[j] = sa_;
+        }
+    } else if (g_deadzone != 0.0 && !(g_saturate)) {
         for (j = 0; j < NA; ++j) {
             const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
-            const double sa_ = ((rmax < g_deadzone) ? (0) : (s_));
+            const double sa_ = ((g_deadzone > rmax) ? (0) : (s_));
+            sa[j] = sa_;
+        }
+    } else if (!(g_deadzone != 0.0) && g_saturate) {
+        for (j = 0; j < NA; ++j) {
+            const double u_last_r = s->u_last[j];
+            const double u_max_r = g->u_max[j];
+            const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
+            const double sa_ = (((u_last_r >= u_max_r || s_ > 0 || rmax < 0) && (u_last_r >= u_max_r || u_last_r <= -u_max_r || rmax < 0) && (s_ > 0 || rmax < 0 || s_ < 0) && (u_last_r <= -u_max_r || rmax < 0 || s_ < 0)) ? (0) : (s_));
             sa[j] = sa_;
         }
     } else {
@@ -434,17 +451,21 @@ int dual_planar3_cooperative_step(dual_planar3_cooperative_state *s, const doubl
     if (g_saturate) {
         for (j = 0; j < NA; ++j) {
             const double u_max_r = g->u_max[j];
+            const double u_unsat_ = u_raw[j];
             const double u_raw_ = u_raw[j];
             const double u_lo_ = ((u_raw_ < -u_max_r) ? (-u_max_r) : (u_raw_));
             const double u_ = ((u_lo_ > u_max_r) ? (u_max_r) : (u_lo_));
+            s->u_last[j] = u_unsat_;
             u_raw[j] = u_raw_;
             u[j] = u_;
         }
     } else {
         for (j = 0; j < NA; ++j) {
+            const double u_unsat_ = u_raw[j];
             const double u_raw_ = u_raw[j];
             const double u_lo_ = u_raw_;
             const double u_ = u_lo_;
+            s->u_last[j] = u_unsat_;
             u_raw[j] = u_raw_;
             u[j] = u_;
         }
@@ -512,10 +533,26 @@ int dual_planar3_cooperative_rhs(const dual_planar3_cooperative_state *s, const 
     for (c = 0; c < NC; ++c)          /* the regressor row by row: Yr[c * NP + p] */
         for (p = 0; p < NP; ++p) Yr[c * NP + p] = Y[c + NC * p];
     for (c = 0; c < NC; ++c) if (fabs(r[c]) > rmax) rmax = fabs(r[c]);
-    if (g_deadzone != 0.0) {
+    if (g_deadzone != 0.0 && g_saturate) {
+        for (j = 0; j < NA; ++j) {
+            const double u_last_r = s->u_last[j];
+            const double u_max_r = g->u_max[j];
+            const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
+            const double sa_ = ((rmax < g_deadzone) ? (0) : ((u_last_r >= u_max_r && s_ < 0) ? (0) : ((u_last_r <= -u_max_r && s_ > 0) ? (0) : (s_))));
+            sa[j] = sa_;
+        }
+    } else if (g_deadzone != 0.0 && !(g_saturate)) {
         for (j = 0; j < NA; ++j) {
             const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
-            const double sa_ = ((rmax < g_deadzone) ? (0) : (s_));
+            const double sa_ = ((g_deadzone > rmax) ? (0) : (s_));
+            sa[j] = sa_;
+        }
+    } else if (!(g_deadzone != 0.0) && g_saturate) {
+        for (j = 0; j < NA; ++j) {
+            const double u_last_r = s->u_last[j];
+            const double u_max_r = g->u_max[j];
+            const double s_ = E[j + NA * 0]*r[0] + E[j + NA * 1]*r[1] + E[j + NA * 2]*r[2];
+            const double sa_ = (((u_last_r >= u_max_r || s_ > 0 || rmax < 0) && (u_last_r >= u_max_r || u_last_r <= -u_max_r || rmax < 0) && (s_ > 0 || rmax < 0 || s_ < 0) && (u_last_r <= -u_max_r || rmax < 0 || s_ < 0)) ? (0) : (s_));
             sa[j] = sa_;
         }
     } else {

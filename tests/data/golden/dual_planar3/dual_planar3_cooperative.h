@@ -54,7 +54,7 @@ typedef struct {
     double p_min[DUAL_PLANAR3_CO_NA];  /* lower bound of rho_hat_jk[i], N m | N, off: -INFINITY */
     double p_max[DUAL_PLANAR3_CO_NA];  /* upper bound of rho_hat_jk[i], N m | N, off: INFINITY */
     double K_max;  /* box |K_hat_jkl| <= K_max K_l (inf: off), 1, > 0, off: INFINITY */
-    double u_max[DUAL_PLANAR3_CO_NA];  /* command saturation |u_j| <= u_max_j (inf: off), N m | N, > 0, off: INFINITY */
+    double u_max[DUAL_PLANAR3_CO_NA];  /* command saturation |u_j| <= u_max_j, with anti-windup (inf: off), N m | N, > 0, off: INFINITY */
     double cond_max;  /* online guard: bound on cond(Ebar_k^T Ebar_k), 1, > 0 */
     double vd_delay;  /* weight of the last step's velocity error in vd (0: off, 1: delayed), 1, >= 0, off: 0.0 */
     double dt;  /* control period (forward-Euler step), s, > 0 */
@@ -72,6 +72,7 @@ typedef struct {
     double *h;            /* n_patterns * NA healthy masks */
     double *w;            /* n_patterns pattern weights */
     double ed_last[DUAL_PLANAR3_CO_NC];  /* velocity error xcd - xcd_ref of the last step */
+    double u_last[DUAL_PLANAR3_CO_NA];   /* unsaturated command of the last step (anti-windup) */
 } dual_planar3_cooperative_state;
 
 /** Doubles of the store for n_patterns patterns. */
@@ -79,7 +80,7 @@ long dual_planar3_cooperative_store_size(int n_patterns);
 
 /** Copy the gains, masks and weights into s and the store; theta_hat_j1 = theta0 (14 base
  *  parameters),
- *  K_hat_j1 = K, every other block, every rho_hat and ed_last zero. Returns 0, or -1 when a gain
+ *  K_hat_j1 = K, every other block, every rho_hat, ed_last and u_last zero. Returns 0, or -1 when a gain
  *  violates its condition, n_patterns < 1, a weight is not positive, a mask is not 0 or 1,
  *  or store_len is too small. */
 int dual_planar3_cooperative_init(dual_planar3_cooperative_state *s,
