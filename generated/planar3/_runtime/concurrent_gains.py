@@ -42,8 +42,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["default_gains", "default_bounds", "actuator_limits", "limits_from_metadata", "RULE",
-           "RULE_NOISY", "BOUNDS"]
+__all__ = ["default_gains", "default_bounds", "actuator_limits", "protected_limits",
+           "limits_from_metadata", "RULE", "RULE_NOISY", "BOUNDS"]
 
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
@@ -119,9 +119,25 @@ def limits_from_metadata(meta: dict, n: int) -> dict:
             "actuator_effort": [lim.get("actuator_effort") for lim in limits]}
 
 
-def _protected(limits, m, tau, u_scale):
-    """Per-actuator limits with the protective ``u_scale P_i`` where none is stated, or
-    ``None`` when no actuator is limited."""
+def protected_limits(limits, m, tau, u_scale):
+    """Per-actuator limits with the protective ``u_scale P_i`` where none is stated.
+
+    Parameters
+    ----------
+    limits : (M,) ndarray
+        Stated limits (:func:`actuator_limits`; ``inf``: none), N m or N.
+    m : (n,) array_like of int
+        Actuators per joint (``M = sum m``).
+    tau : (n,) ndarray
+        Torque scale ``P_i`` of each joint (N m or N).
+    u_scale : float
+        Factor of the protective limit (0: none where nothing is stated).
+
+    Returns
+    -------
+    list of float or None
+        ``M`` limits, or ``None`` when no actuator is limited.
+    """
     if u_scale > 0:  # a protective limit where the description gives none
         limits = np.where(np.isfinite(limits), limits, np.repeat(u_scale * tau, m))
     return limits.tolist() if np.any(np.isfinite(limits)) else None
@@ -205,7 +221,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     gamma = c["f_p"] * c["s_nom"] * kappa * per / dt
     Gamma = (1.0 - c["f_p"]) * c["s_nom"] * kappa * per / (dt * np.maximum(y2, 1e-300))
     sigma = lam * c["e_sigma"] / max(float(tau.max()), 1e-300)
-    u_max = _protected(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
+    u_max = protected_limits(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "leak": _leak(c["leak_time"]),

@@ -92,7 +92,10 @@ class CooperativeController(CompiledController):
         Leak rate of ``K̂`` (1/s, times the pattern weight) towards ``K`` in the no-failure
         block and towards zero in the others; ``"auto"`` (default): the rule's size; 0: off.
     deadzone : float
-    u_max : float or (nm,) array_like, optional
+    u_max : float, (nm,) array_like, "auto" or None
+        Command saturation (N m | N), with anti-windup; ``"auto"`` (default): the arms'
+        effort limits of the description (``EFFORT_LIMITS``, ``ACTUATOR_EFFORT``), five torque
+        scales where it gives none (the rule's ``default_u_max``, as the oracle); ``None``: off.
     vd_delay : float
         Weight of the last step's velocity error in the regressor's ``v̇_x`` (1, the default:
         the last step's ``ė``, whose noise is independent of the current ``r``; 0: off).
@@ -119,7 +122,7 @@ class CooperativeController(CompiledController):
                  dt: float = 1e-3, max_failures=None, patterns=None, pattern_weights=None,
                  reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
-                 sigma="auto", deadzone: float = 0.0, u_max=None, vd_delay: float = 1.0,
+                 sigma="auto", deadzone: float = 0.0, u_max="auto", vd_delay: float = 1.0,
                  theta_leak="auto", K_leak="auto"):
         pkg = self._pkg
         cfg = self._cfg
@@ -189,7 +192,7 @@ class CooperativeController(CompiledController):
             _fields_ = [("g", Gains), ("n_patterns", ctypes.c_int), ("guarded", ctypes.c_int),
                         ("boxed", ctypes.c_int), ("theta_hat", pd), ("rho_hat", pd),
                         ("K_hat", pd), ("h", pd),
-                        ("w", pd), ("ed_last", d * cfg["n_c"])]
+                        ("w", pd), ("ed_last", d * cfg["n_c"]), ("u_last", d * cfg["nm"])]
 
         self._State = State
         self._state = State()
@@ -203,6 +206,7 @@ class CooperativeController(CompiledController):
             self._views[name] = self._store[a:a + size].reshape(shape)
             a += size
         self._views["ed_last"] = np.ctypeslib.as_array(self._state.ed_last)
+        self._views["u_last"] = np.ctypeslib.as_array(self._state.u_last)
 
     def reset(self) -> None:
         """Estimates back to their initial values (``θ̂_j1 = θ_0``, ``K̂_j1 = K``, others 0)."""
@@ -241,6 +245,7 @@ class CooperativeController(CompiledController):
         v["h"][:] = self.masks
         v["w"][:] = self.pattern_weights
         v["ed_last"][:] = 0.0
+        v["u_last"][:] = 0.0
 
     @property
     def theta_hat(self) -> np.ndarray:
@@ -301,7 +306,7 @@ class CooperativeController(CompiledController):
     def _law_outputs(self, sig) -> dict:
         """The law's outputs at the current state by the numpy kernels (fallback)."""
         ns = {"numpy": np, "_al": _al, **dict(zip(_SIGNALS, sig)), **self._values}
-        for name in ("theta_hat", "rho_hat", "K_hat", "ed_last"):
+        for name in ("theta_hat", "rho_hat", "K_hat", "ed_last", "u_last"):
             ns[name] = self._views[name].copy()
         ns["w"] = self.pattern_weights
         ns["first"] = (np.arange(self.N) == 0).astype(float)

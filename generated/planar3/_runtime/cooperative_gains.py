@@ -34,10 +34,12 @@ from typing import Optional
 
 import numpy as np
 
+from . import concurrent_gains as _cg
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "base_box", "resolve_robustness", "ROBUST_RULE", "ROBUST_OPTIONS"]
+           "peak_torques", "arm_limits", "default_u_max", "base_box", "resolve_robustness",
+           "ROBUST_RULE", "ROBUST_OPTIONS"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
@@ -195,18 +197,92 @@ ROBUST_RULE = {"theta_scale": 1.5, "theta_rel": 0.2, "theta_abs": 0.02, "p_scale
                "e_sigma": 3e-5, "leak_time": 100.0, "K_leak_time": 10.0}
 
 
-def peak_torques(model, theta, xs, qs) -> np.ndarray:
+def peak_torques(model, theta, xs, qs, masks=None, cond_max=None) -> np.ndarray:
     """``max |E (EᵀE)⁻¹ Y_x θ|`` per actuator along the samples (N m), ``(nm,)``.
 
     The failure-free minimum-norm joint torques at the reference's rates (gravity included).
+    With ``masks`` (``(N, nm)`` healthy masks) the largest over those patterns of
+    ``|P_k Y_x θ|`` (the projections of :func:`runtime.patterns.projections`, guarded at
+    ``cond_max``): the torque each actuator is asked for when the others of a pattern have
+    failed, stuck torques aside.
     """
     peak = np.zeros(int(model.N_JOINTS))
     for x, q in zip(xs, qs):
         xc, xcd, xcdd = x[:, 0], x[:, 1], x[:, 2]
         E = np.asarray(model.E(xc, q), dtype=float)
         Y = np.asarray(model.task_regressor(xc, xcd, q, xcd, xcdd), dtype=float)
-        peak = np.maximum(peak, np.abs(E @ np.linalg.solve(E.T @ E, Y @ theta)))
+        if masks is None:
+            tau = np.abs(E @ np.linalg.solve(E.T @ E, Y @ theta))
+        else:
+            P = _pat.projections(E, masks, cond_max)[0]
+            tau = np.max(np.abs(P @ (Y @ theta)), axis=0)
+        peak = np.maximum(peak, tau)
     return peak
+
+
+def arm_limits(model) -> np.ndarray:
+    """The arms' effort limit of every actuator, arm-major (N m | N; ``inf``: none stated).
+
+    One actuator per joint, so the concurrent rule's
+    :func:`~.concurrent_gains.actuator_limits` with ``m_i = 1``: the description's
+    per-actuator limit where given (``ACTUATOR_EFFORT``: per joint ``None`` or one value),
+    else the joint's ``EFFORT_LIMITS``; a model without them states none.
+
+    Parameters
+    ----------
+    model : object
+        ``N_JOINTS``; optionally ``EFFORT_LIMITS`` ``(nm,)`` and ``ACTUATOR_EFFORT``.
+
+    Returns
+    -------
+    (nm,) ndarray
+    """
+    nm = int(model.N_JOINTS)
+    effort = getattr(model, "EFFORT_LIMITS", None)
+    per = getattr(model, "ACTUATOR_EFFORT", None)
+    return _cg.actuator_limits([1] * nm, None if effort is None else list(effort), per)
+
+
+def default_u_max(model, xs, qs, masks=None, cond_max=None, u_scale=None):
+    """The default saturation of the cooperative controller, ``(nm,)`` N m | N, or ``None``.
+
+    The concurrent rule's (:func:`~.concurrent_gains.protected_limits`, docs/cooperative.md
+    "Torque and speed limits"): each actuator at the arms' effort limit
+    (:func:`arm_limits`); where the description states none, ``u_scale`` times its torque
+    scale ``P_j``, ``u_scale`` the concurrent rule's (5). ``P_j`` is the largest torque
+    actuator ``j`` is asked for along the reference (gravity included, stuck torques aside)
+    with no failure or any single one (:func:`peak_torques` over those of ``masks``): the
+    concurrent rule gives each of a joint's actuators five times the joint's torque scale,
+    which is what it carries alone when its partner fails; here the partners are the other
+    actuators holding the object.
+
+    Parameters
+    ----------
+    model : object
+        As :func:`peak_torques` and :func:`arm_limits`.
+    xs, qs : ndarray
+        From :func:`reference_samples`.
+    masks : (N, nm) ndarray, optional
+        Healthy masks of the controller's patterns (those with at most one failure are
+        used); default the no-failure one only.
+    cond_max : float, optional
+        Guard of the projections (as in the controller).
+    u_scale : float, optional
+        Default ``concurrent_gains.RULE["u_scale"]``; 0: no protective limit.
+
+    Returns
+    -------
+    (nm,) ndarray or None
+        ``None`` when no actuator is limited.
+    """
+    c = float(_cg.RULE["u_scale"] if u_scale is None else u_scale)
+    limits = arm_limits(model)
+    single = None if masks is None else np.asarray(masks)[
+        np.sum(1.0 - np.asarray(masks), axis=1) <= 1]
+    tau = peak_torques(model, np.asarray(model.THETA, dtype=float), xs, qs, single, cond_max) \
+        if c > 0 and not np.all(np.isfinite(limits)) else np.zeros(limits.size)
+    out = _cg.protected_limits(limits, np.ones(limits.size, dtype=int), tau, c)
+    return None if out is None else np.asarray(out, dtype=float)
 
 
 def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:

@@ -105,6 +105,10 @@ def _options(model, out: dict, base_map, sizes, kw: dict) -> None:
     """Robustness options (``"auto"`` resolved), the other options, checked, into ``out``."""
     nm, _, p = sizes
     u_max = kw["u_max"]
+    if isinstance(u_max, str):
+        if u_max != "auto":
+            raise ValueError(f"u_max takes values, None or 'auto', not {u_max!r}")
+        u_max = rule.default_u_max(model, out["xs"], out["qs"], out["masks"], out["cond_max"])
     if u_max is not None:
         u_max = np.broadcast_to(np.asarray(u_max, dtype=float), (nm,)).copy()
         if np.any(np.isnan(u_max)) or np.any(u_max <= 0):
@@ -147,7 +151,8 @@ def resolve_options(model, theta_std, base_map=None, base_columns=None, p=None, 
         Every keyword of the controllers: ``dt``, ``cond_max``, ``max_failures``,
         ``patterns``, ``pattern_weights``, ``reference``, ``reference_duration``, ``xc0``,
         ``q0``, the :data:`GAINS`, the robustness options (``theta_bounds``, ``p_bounds``,
-        ``sigma``, ``theta_leak``, ``K_leak``), ``K_max``, ``deadzone``, ``u_max`` and
+        ``sigma``, ``theta_leak``, ``K_leak``), ``K_max``, ``deadzone``, ``u_max``
+        (``"auto"``: the arms' effort limits, :func:`~.cooperative_gains.default_u_max`) and
         ``vd_delay``; their meaning in the controllers' docstrings.
 
     Returns
