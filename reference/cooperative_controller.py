@@ -31,7 +31,9 @@ default at the arms' effort limits (the protective rule where a description give
 the unsaturated command of the last :meth:`step` (0 before the first) is at or beyond
 ``±u_max_j`` and ``s_j`` has the sign that pushes it further out, actuator ``j``'s gradient
 terms are held (every one of them moves ``u_j`` along ``−s_j``; leakages and boxes still act).
-Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
+Velocity-limited error (``e_limit``, on by default where the arms state velocity limits):
+``e`` clipped at ``±e_limit`` in ``r``, ``v_x`` and (its rate, ``ė`` inside the cap, 0
+outside) ``v̇_x``. Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
 ``v̇_x = xcdd_ref - λ (ė + w (ė_last - ė))`` takes the velocity error ``ė_last`` of the last
 :meth:`step` (0 before the first), whose measurement noise is independent of the current ``r``
 (docs/cooperative.md, "Bounded estimates under noise"); ``w = 0`` is the law as written.
@@ -130,11 +132,19 @@ class ReferenceSystemModel:
         return self._c.ik(self.system, xc, q0)
 
 
-def task_errors(lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref):
-    """Task-space errors: ``(e, e_dot, r, v_x, vd_x)``, each ``(n_c,)`` (m, rad; per s)."""
+def task_errors(lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref, e_limit=None):
+    """Task-space errors: ``(e, e_dot, r, v_x, vd_x)``, each ``(n_c,)`` (m, rad; per s).
+
+    With ``e_limit`` ``(n_c,)`` (m, rad) the velocity-limited error: ``e`` clipped at
+    ``±e_limit`` in ``r``, ``v_x`` and, through its rate (``ė`` inside, 0 outside), ``vd_x``.
+    """
     e = np.asarray(xc, dtype=float) - xc_ref
     ed = np.asarray(xcd, dtype=float) - xcd_ref
-    return e, ed, ed + lam * e, xcd_ref - lam * e, xcdd_ref - lam * ed
+    if e_limit is None:
+        return e, ed, ed + lam * e, xcd_ref - lam * e, xcdd_ref - lam * ed
+    es = np.clip(e, -e_limit, e_limit)
+    inside = np.abs(e) < e_limit
+    return e, ed, ed + lam * es, xcd_ref - lam * es, xcdd_ref - lam * np.where(inside, ed, 0.0)
 
 
 class NumpyCooperativeController:
@@ -208,6 +218,12 @@ class NumpyCooperativeController:
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in ``v̇_x`` (1, the default: the
         last step's ``ė``; 0: off).
+    e_limit : float, (n_c,) array_like, "auto" or None
+        Velocity-limited error (m, rad): ``e`` clipped at ``±e_limit`` in ``r``, ``v_x`` and
+        ``v̇_x``, so that the loop asks for a task-space error rate of at most
+        ``λ e_limit``; ``"auto"`` (default): from the arms' velocity limits where the
+        description states them, off where it states none
+        (:func:`~runtime.cooperative_gains.default_e_limit`); ``None``: off.
     base_columns : sequence of int, optional
         Run on the base parameters: the independent columns of ``Y_x`` (with ``base_map``).
         ``Gamma`` and ``theta_bounds`` are then in base coordinates (``p_b``), the default box
@@ -223,7 +239,8 @@ class NumpyCooperativeController:
                  cond_max: float = DEFAULT_COND_MAX, theta_bounds="auto", p_bounds="auto",
                  K_max: Optional[float] = DEFAULT_K_MAX,
                  sigma="auto", deadzone: float = 0.0, u_max="auto", vd_delay: float = 1.0,
-                 base_columns=None, base_map=None, theta_leak="auto", K_leak="auto"):
+                 base_columns=None, base_map=None, theta_leak="auto", K_leak="auto",
+                 e_limit="auto"):
         self.model = model
         self.n_c = n_c = int(model.N_TASK)
         self.nm = nm = int(model.N_JOINTS)
@@ -253,11 +270,12 @@ class NumpyCooperativeController:
             reference=reference, reference_duration=reference_duration, xc0=xc0, q0=q0,
             lam=lam, K=K, Gamma=Gamma, Gamma_rho=Gamma_rho, gamma=gamma,
             theta_bounds=theta_bounds, p_bounds=p_bounds, sigma=sigma, theta_leak=theta_leak,
-            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay)
+            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay,
+            e_limit=e_limit)
         for name in ("dt", "cond_max", "max_failures", "patterns", "excluded_patterns", "masks",
                      "N", "default_gains", "pattern_weights", "lam", "K", "default_robustness",
                      "theta_bounds", "p_bounds", "sigma", "theta_leak", "K_leak", "deadzone",
-                     "vd_delay", "u_max"):
+                     "vd_delay", "u_max", "e_limit"):
             setattr(self, name, o[name])
         self.reference_xc = o["xs"][:, :, 0]
         N = self.N
@@ -311,9 +329,11 @@ class NumpyCooperativeController:
 
     # -- evaluation -----------------------------------------------------------------------------
     def _evaluate(self, xc, xcd, q, xc_ref, xcd_ref, xcdd_ref):
-        e, ed, r, vx, vxd = task_errors(self.lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref)
+        e, ed, r, vx, vxd = task_errors(self.lam, xc, xcd, xc_ref, xcd_ref, xcdd_ref,
+                                        self.e_limit)
         if self.vd_delay:
-            vxd = vxd - self.lam * self.vd_delay * (self._ed_last - ed)
+            inside = 1.0 if self.e_limit is None else (np.abs(e) < self.e_limit)
+            vxd = vxd - self.lam * self.vd_delay * (self._ed_last - ed) * inside
         self._ed = ed
         E = np.asarray(self.model.E(xc, q), dtype=float).reshape(self.nm, self.n_c)
         Y = np.asarray(self.model.task_regressor(xc, xcd, q, vx, vxd), dtype=float)

@@ -12,10 +12,11 @@ __all__ = ["limited_system", "EFFORT", "PER_ACTUATOR", "VELOCITY"]
 ROBOTS = Path(__file__).resolve().parents[1] / "robots"
 #: The limits of the arm's joints (N m, rad/s; ``None``: none stated): joint 1 with a
 #: per-actuator limit below its effort, joint 2 with an effort limit only, joint 3 with none
-#: (the protective rule applies).
+#: (the protective rule applies); 2 rad/s on every joint, which the dual_planar3 start 3 cm
+#: off the reference exceeds without the velocity-limited error (3.65 rad/s).
 EFFORT = [120.0, 60.0, None]
 PER_ACTUATOR = [[100.0], None, None]
-VELOCITY = [4.0, 4.0, None]
+VELOCITY = [2.0, 2.0, 2.0]
 
 
 def limited_system(root: Path) -> Path:

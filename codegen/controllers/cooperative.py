@@ -42,7 +42,7 @@ __all__ = ["cooperative_context"]
 _C_ACCESS = {
     "xc": "xc[c]", "xcd": "xcd[c]", "xc_ref": "xc_ref[c]", "xcd_ref": "xcd_ref[c]",
     "xcdd_ref": "xcdd_ref[c]",
-    "lam": "g->lam[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
+    "lam": "g->lam[c]", "e_limit": "g->e_limit[c]", "K": "g->K[c]", "Gamma": "g->Gamma[j * NP + p]",
     "Gamma_rho": "g->Gamma_rho[j * NA + i]", "gamma": "g->gamma[j * NC + c]",
     "sigma": "g_sigma", "theta_leak": "g_theta_leak", "theta_ref": "g->theta_ref[p]",
     "K_leak": "g_K_leak",

@@ -26,7 +26,10 @@ rates
 ``−Γ Y_xᵀ P_k[j,:]ᵀ s_j``, ``Γρ E P_k[j,:]ᵀ s_j``, ``γ P_k[j,c] r_c s_j`` are
 ``−Γ s_j PY_jkp``, ``Γρ s_j PE_jki``, ``γ s_j P_k[j,c] r_c``: every estimate entry costs
 ``n_c`` multiply-adds and one update, and the ``nm × N p`` stacked matrix is never formed.
-The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
+The velocity-limited error ``sat(e)`` (``e`` clipped at ``±e_limit``, off at ``inf``) replaces
+``e`` in ``r = ė + λ sat(e)``, ``v_x = xcd_ref − λ sat(e)`` and, through its rate (``ė`` inside
+the cap, 0 outside), in ``v̇_x``. The regressor's
+``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
 (the default), the velocity error ``ė_last`` of the last step, kept in the state (``ed_last``,
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
 "Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
@@ -101,7 +104,11 @@ class Kernel:
 #: the bounds and the saturation also have a C switch (``int``, 0: off, the fields ignored),
 #: on which the generated loops are specialised, as are ``sigma`` and ``deadzone`` on 0.
 PARAMETERS = (
-    LawParameter("lam", "task", "lambda of r = de/dt + lambda e", "1/s", 1.0, "positive"),
+    LawParameter("lam", "task", "lambda of r = de/dt + lambda sat(e)", "1/s", 1.0, "positive"),
+    LawParameter("e_limit", "task",
+                 "velocity-limited error: e saturated at e_limit in r, v and vd (lambda "
+                 "e_limit caps the task-space error rate asked for)", "m | rad", _INF,
+                 "positive", "limit_error", _INF),
     LawParameter("K", "task", "K_D, initial feedback gain of the no-failure block",
                  "N s/m | N m s/rad", 1.0, "positive"),
     LawParameter("Gamma", "act_param", "diagonal Gamma_j of the theta_hat laws", "mixed", 1.0,
@@ -168,14 +175,14 @@ OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
 #: Index letters of every symbol a kernel reads or writes (outputs of the kernels included).
 LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
-    "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
+    "lam": "c", "e_limit": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
     "sigma": "", "theta_leak": "", "theta_ref": "p", "K_leak": "", "deadzone": "",
     "theta_min": "p", "theta_max": "p", "p_min": "i", "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
     "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c", "u_last": "j",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
     "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",
     # kernel outputs
-    "ed": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j",
+    "ed": "c", "e_sat": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j",
     "u_unsat": "j", "u": "j",
     "PY": "jkp", "PE": "jki", "dtheta": "jkp", "drho": "jki", "dK": "jkc",
     "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
@@ -216,16 +223,23 @@ def _windup(s: dict) -> tuple:
 
 def _kernels() -> tuple:
     s = {name: sym(name) for name in LETTERS}
-    e = s["xc"] - s["xc_ref"]
-    ed = s["ed"]
+    ed, es, cap = s["ed"], s["e_sat"], s["e_limit"]
+    inside = sp.StrictLessThan(sp.Abs(s["xc"] - s["xc_ref"]), cap)
+    # velocity-limited error (docs/cooperative.md, "Torque and speed limits"): e saturated at
+    # e_limit, so that r -> 0 asks for |de/dt| <= lambda e_limit and the joints for at most
+    # |E| lambda e_limit more than the reference; e_limit = inf is the law as written.
     # delayed velocity error in vd (docs/cooperative.md, "Bounded estimates under noise"):
     # vd_delay = 1 uses the last step's e_dot, whose noise is independent of this step's r;
-    # 0 is the law as written (the term vanishes)
+    # 0 is the law as written (the term vanishes); d sat(e)/dt is e_dot inside the cap, 0
+    # outside
     task = Kernel("c", (("ed", s["xcd"] - s["xcd_ref"], ""),
-                        ("r", ed + s["lam"] * e, ""),
-                        ("v", s["xcd_ref"] - s["lam"] * e, ""),
-                        ("vd", s["xcdd_ref"] - s["lam"] * (ed + s["vd_delay"]
-                                                          * (s["ed_last"] - ed)), "")),
+                        *((n, x, "") for n, x in clip("e_sat", s["xc"] - s["xc_ref"], -cap,
+                                                      cap)),
+                        ("r", ed + s["lam"] * es, ""),
+                        ("v", s["xcd_ref"] - s["lam"] * es, ""),
+                        ("vd", s["xcdd_ref"] - s["lam"] * sp.Piecewise(
+                            (ed + s["vd_delay"] * (s["ed_last"] - ed), inside),
+                            (sp.Integer(0), True), evaluate=False), "")),
                   name="task")
     # s_j = E_(j) r, then the dead-zone: no adaptation while max |r_c| < deadzone (the
     # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)

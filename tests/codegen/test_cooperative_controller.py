@@ -288,6 +288,33 @@ def test_c_without_leakage_skips_failed_rows_exactly(pkg, ref_model):
 
 
 @pytest.mark.skipif(CC is None, reason="no C compiler")
+def test_c_matches_the_oracle_with_the_velocity_limited_error(pkg, ref_model):
+    """e_limit on (the states' errors partly beyond it): C, the fallback's kernels and the
+    oracle step for step, and the rates."""
+    cap = np.array([0.03, 0.02, 0.05])
+    c, o = _pair(pkg, ref_model, e_limit=cap)
+    beyond = inside = 0
+    for xc, _, _, ref in _states(ref_model, 25):
+        beyond += int(np.any(np.abs(xc - ref[0]) > cap))
+        inside += int(np.all(np.abs(xc - ref[0]) < cap))
+    assert beyond and inside
+    _step_for_step(c, o, ref_model)
+    _rhs_agrees(c, o, ref_model, seed=12)
+    # fresh controllers: the cap changes the command only where an error is beyond it
+    capped, free = _pair(pkg, ref_model, e_limit=cap)[0], _pair(pkg, ref_model)[0]
+    for xc, xcd, q, ref in _states(ref_model, 25):
+        d = np.max(np.abs(capped.command(xc, xcd, q, *ref) - free.command(xc, xcd, q, *ref)))
+        assert (d > 1e-9) == bool(np.any(np.abs(xc - ref[0]) > cap)), d
+
+
+def test_fallback_matches_the_oracle_with_the_velocity_limited_error(fallback_pkg, ref_model):
+    c, o = _pair(fallback_pkg, ref_model, e_limit=np.array([0.03, 0.02, 0.05]))
+    assert c.backend() == "numpy"
+    _step_for_step(c, o, ref_model, steps=12)
+    _rhs_agrees(c, o, ref_model, seed=4)
+
+
+@pytest.mark.skipif(CC is None, reason="no C compiler")
 def test_c_matches_the_oracle_with_the_options_off(pkg, ref_model):
     """The loops specialised for the options off (no boxes, leakage, dead-zone, saturation)."""
     c, o = _pair(pkg, ref_model, theta_bounds=None, p_bounds=None, sigma=0.0, deadzone=0.0,

@@ -80,7 +80,8 @@ def test_package_carries_the_arms_effort_limits(limited):
     package, ref = limited
     np.testing.assert_array_equal(package.EFFORT_LIMITS, [120.0, 60.0, np.inf] * 2)
     assert package.ACTUATOR_EFFORT == ([100.0], None, None) * 2
-    np.testing.assert_array_equal(package.VELOCITY_LIMITS, [4.0, 4.0, np.inf] * 2)
+    np.testing.assert_array_equal(package.VELOCITY_LIMITS, [2.0, 2.0, 2.0] * 2)
+    np.testing.assert_array_equal(ref.VELOCITY_LIMITS, package.VELOCITY_LIMITS)
     np.testing.assert_array_equal(ref.EFFORT_LIMITS, package.EFFORT_LIMITS)
     assert ref.ACTUATOR_EFFORT == list(package.ACTUATOR_EFFORT)
 
@@ -101,6 +102,29 @@ def test_default_saturation_at_the_stated_limits_in_package_and_oracle(limited):
     assert np.all(np.isinf(off.u_max))
     assert NumpyCooperativeController(ref, dt=1e-3, reference=x, u_max=None,
                                       **ref.base).u_max is None
+
+
+def test_default_velocity_limited_error_from_the_arms_velocity_limits(limited, pkg,
+                                                                     ref_model):
+    """Where the arms state velocity limits: e_limit = β / λ with β the largest task-space
+    error rate that moves no joint faster than half its limit (the reference here is at rest:
+    β = min 0.5 v_max,j / Σ_c |E_jc|), in the generated class and the oracle alike; off for
+    dual_planar3, which states none."""
+    package, ref = limited
+    x = _reference(ref)
+    c = package.CooperativeController(dt=1e-3, reference=x)
+    o = NumpyCooperativeController(ref, dt=1e-3, reference=x, **ref.base)
+    beta, q = np.inf, None
+    for xc in x:
+        q = ref.ik(xc, q)
+        beta = min(beta, float(np.min(0.5 * 2.0 / np.sum(np.abs(ref.E(xc, q)), axis=1))))
+    np.testing.assert_allclose(o.e_limit, beta / o.lam, rtol=1e-9)
+    np.testing.assert_allclose(c.e_limit, o.e_limit, rtol=1e-9)
+    assert o.e_limit.shape == (3,) and np.all(o.e_limit < 0.01)
+    plain = pkg.CooperativeController(dt=1e-3, reference=_reference(ref_model))
+    assert np.all(np.isinf(plain.e_limit))
+    assert NumpyCooperativeController(ref_model, dt=1e-3, reference=_reference(ref_model),
+                                      **ref_model.base).e_limit is None
 
 
 def test_shipped_system_saturates_by_default_at_the_protective_rule(pkg, ref_model):

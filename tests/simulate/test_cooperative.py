@@ -350,14 +350,20 @@ def test_start_off_the_reference_stays_within_the_torque_limits():
 
 def test_stated_effort_and_velocity_limits_hold_on_a_limited_system(tmp_path):
     """The same start on a system whose arms state effort limits (100 N m per actuator on
-    joint 1, 60 N m on joint 2) and velocity limits (4 rad/s on joints 1 and 2): the peak
-    torques stay within them, the joint speeds within their limits."""
+    joint 1, 60 N m on joint 2) and velocity limits (2 rad/s): the peak torques stay within
+    them and, through the default velocity-limited error, the joint speeds within their
+    limits, which the same run without it exceeds."""
     from tests.limited_system import EFFORT, PER_ACTUATOR, VELOCITY, limited_system
     path = limited_system(tmp_path / "robots")
     sc = _scenario(robot=str(path), duration=2.0, failures_spec=[
         {"arm": 1, "joint": 2, "time": 1.0, "mode": "stuck", "value": 4.0}])
-    limit = [per[0] if per else (np.inf if e is None else e)
-             for e, per in zip(EFFORT, PER_ACTUATOR)] * 2
-    speed = [np.inf if v is None else v for v in VELOCITY] * 2
-    ctrl, res, m = _peaks_within_limits(sc, np.array(limit), np.array(speed))
+    limit = np.array([per[0] if per else (np.inf if e is None else e)
+                      for e, per in zip(EFFORT, PER_ACTUATOR)] * 2)
+    speed = np.array([np.inf if v is None else v for v in VELOCITY] * 2)
+    ctrl, res, m = _peaks_within_limits(sc, limit, speed)
+    assert np.all(np.isfinite(ctrl.e_limit))
     assert m["finite"] and m["final_window_ok"], m["final_window"]
+    free = replace(sc, controller={**sc.controller, "e_limit": None})
+    setup = build_coop(free, impl="generated", progress=False)
+    res = simulate_coop(setup, setup.adaptive(), "adaptive")
+    assert np.nanmax(np.abs(res.qd) / speed) > 1.5

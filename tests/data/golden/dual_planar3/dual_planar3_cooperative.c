@@ -29,6 +29,7 @@ int dual_planar3_cooperative_init(dual_planar3_cooperative_state *s,
     long a, nk = n_patterns;
     int j, k, c, p;
     if (violates(g->lam, 3, 1)) return -1;
+    if (g->limit_error && violates(g->e_limit, 3, 1)) return -1;
     if (violates(g->K, 3, 1)) return -1;
     if (violates(g->Gamma, 84, 1)) return -1;
     if (violates(g->Gamma_rho, 36, 1)) return -1;
@@ -85,19 +86,65 @@ int dual_planar3_cooperative_step(dual_planar3_cooperative_state *s, const doubl
     int i, j, k, c, p, status, guarded = 0;
     const int skip = g->sigma == 0.0 && g->theta_leak == 0.0 && g->K_leak == 0.0 && s->boxed;
     const double g_sigma = g->sigma, g_theta_leak = g->theta_leak, g_K_leak = g->K_leak, g_deadzone = g->deadzone, g_K_max = g->K_max, g_vd_delay = g->vd_delay, g_dt = g->dt;
-    const int g_project_theta = g->project_theta, g_project_p = g->project_p, g_saturate = g->saturate;
-    if (g_vd_delay != 0.0) {
+    const int g_limit_error = g->limit_error, g_project_theta = g->project_theta, g_project_p = g->project_p, g_saturate = g->saturate;
+    if (g_limit_error && g_vd_delay != 0.0) {
         for (c = 0; c < NC; ++c) {
             const double xcd_r = xcd[c];
             const double xcd_ref_r = xcd_ref[c];
-            const double lam_r = g->lam[c];
             const double xc_r = xc[c];
             const double xc_ref_r = xc_ref[c];
+            const double e_limit_r = g->e_limit[c];
+            const double lam_r = g->lam[c];
             const double ed_last_r = s->ed_last[c];
             const double xcdd_ref_r = xcdd_ref[c];
             const double ed_ = xcd_r - xcd_ref_r;
-            const double r_ = ed_ + lam_r*(xc_r - xc_ref_r);
-            const double v_ = -lam_r*(xc_r - xc_ref_r) + xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = ((e_sat_raw_ < -e_limit_r) ? (-e_limit_r) : (e_sat_raw_));
+            const double e_sat_ = ((e_sat_lo_ > e_limit_r) ? (e_limit_r) : (e_sat_lo_));
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
+            const double vd_ = -lam_r*((fabs(xc_r - xc_ref_r) < e_limit_r) ? (ed_ + g_vd_delay*(-ed_ + ed_last_r)) : (0)) + xcdd_ref_r;
+            s->ed_last[c] = ed_;
+            r[c] = r_;
+            v[c] = v_;
+            vd[c] = vd_;
+        }
+    } else if (g_limit_error && !(g_vd_delay != 0.0)) {
+        for (c = 0; c < NC; ++c) {
+            const double xcd_r = xcd[c];
+            const double xcd_ref_r = xcd_ref[c];
+            const double xc_r = xc[c];
+            const double xc_ref_r = xc_ref[c];
+            const double e_limit_r = g->e_limit[c];
+            const double lam_r = g->lam[c];
+            const double xcdd_ref_r = xcdd_ref[c];
+            const double ed_ = xcd_r - xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = ((e_limit_r < -e_sat_raw_) ? (-e_limit_r) : (e_sat_raw_));
+            const double e_sat_ = ((e_limit_r < e_sat_lo_) ? (e_limit_r) : (e_sat_lo_));
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
+            const double vd_ = -lam_r*((e_limit_r > fabs(xc_r - xc_ref_r)) ? (ed_) : (0)) + xcdd_ref_r;
+            s->ed_last[c] = ed_;
+            r[c] = r_;
+            v[c] = v_;
+            vd[c] = vd_;
+        }
+    } else if (!(g_limit_error) && g_vd_delay != 0.0) {
+        for (c = 0; c < NC; ++c) {
+            const double xcd_r = xcd[c];
+            const double xcd_ref_r = xcd_ref[c];
+            const double xc_r = xc[c];
+            const double xc_ref_r = xc_ref[c];
+            const double lam_r = g->lam[c];
+            const double ed_last_r = s->ed_last[c];
+            const double xcdd_ref_r = xcdd_ref[c];
+            const double ed_ = xcd_r - xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
             const double vd_ = -lam_r*(ed_ + g_vd_delay*(-ed_ + ed_last_r)) + xcdd_ref_r;
             s->ed_last[c] = ed_;
             r[c] = r_;
@@ -108,13 +155,16 @@ int dual_planar3_cooperative_step(dual_planar3_cooperative_state *s, const doubl
         for (c = 0; c < NC; ++c) {
             const double xcd_r = xcd[c];
             const double xcd_ref_r = xcd_ref[c];
-            const double lam_r = g->lam[c];
             const double xc_r = xc[c];
             const double xc_ref_r = xc_ref[c];
+            const double lam_r = g->lam[c];
             const double xcdd_ref_r = xcdd_ref[c];
             const double ed_ = xcd_r - xcd_ref_r;
-            const double r_ = ed_ + lam_r*(xc_r - xc_ref_r);
-            const double v_ = -lam_r*(xc_r - xc_ref_r) + xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
             const double vd_ = -ed_*lam_r + xcdd_ref_r;
             s->ed_last[c] = ed_;
             r[c] = r_;
@@ -491,19 +541,63 @@ int dual_planar3_cooperative_rhs(const dual_planar3_cooperative_state *s, const 
     int i, j, k, c, p, status, guarded = 0;
     const int skip = g->sigma == 0.0 && g->theta_leak == 0.0 && g->K_leak == 0.0 && s->boxed;
     const double g_sigma = g->sigma, g_theta_leak = g->theta_leak, g_K_leak = g->K_leak, g_deadzone = g->deadzone, g_vd_delay = g->vd_delay;
-    const int g_project_theta = g->project_theta, g_project_p = g->project_p, g_saturate = g->saturate;
-    if (g_vd_delay != 0.0) {
+    const int g_limit_error = g->limit_error, g_project_theta = g->project_theta, g_project_p = g->project_p, g_saturate = g->saturate;
+    if (g_limit_error && g_vd_delay != 0.0) {
         for (c = 0; c < NC; ++c) {
             const double xcd_r = xcd[c];
             const double xcd_ref_r = xcd_ref[c];
-            const double lam_r = g->lam[c];
             const double xc_r = xc[c];
             const double xc_ref_r = xc_ref[c];
+            const double e_limit_r = g->e_limit[c];
+            const double lam_r = g->lam[c];
             const double ed_last_r = s->ed_last[c];
             const double xcdd_ref_r = xcdd_ref[c];
             const double ed_ = xcd_r - xcd_ref_r;
-            const double r_ = ed_ + lam_r*(xc_r - xc_ref_r);
-            const double v_ = -lam_r*(xc_r - xc_ref_r) + xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = ((e_sat_raw_ < -e_limit_r) ? (-e_limit_r) : (e_sat_raw_));
+            const double e_sat_ = ((e_sat_lo_ > e_limit_r) ? (e_limit_r) : (e_sat_lo_));
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
+            const double vd_ = -lam_r*((fabs(xc_r - xc_ref_r) < e_limit_r) ? (ed_ + g_vd_delay*(-ed_ + ed_last_r)) : (0)) + xcdd_ref_r;
+            r[c] = r_;
+            v[c] = v_;
+            vd[c] = vd_;
+        }
+    } else if (g_limit_error && !(g_vd_delay != 0.0)) {
+        for (c = 0; c < NC; ++c) {
+            const double xcd_r = xcd[c];
+            const double xcd_ref_r = xcd_ref[c];
+            const double xc_r = xc[c];
+            const double xc_ref_r = xc_ref[c];
+            const double e_limit_r = g->e_limit[c];
+            const double lam_r = g->lam[c];
+            const double xcdd_ref_r = xcdd_ref[c];
+            const double ed_ = xcd_r - xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = ((e_limit_r < -e_sat_raw_) ? (-e_limit_r) : (e_sat_raw_));
+            const double e_sat_ = ((e_limit_r < e_sat_lo_) ? (e_limit_r) : (e_sat_lo_));
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
+            const double vd_ = -lam_r*((e_limit_r > fabs(xc_r - xc_ref_r)) ? (ed_) : (0)) + xcdd_ref_r;
+            r[c] = r_;
+            v[c] = v_;
+            vd[c] = vd_;
+        }
+    } else if (!(g_limit_error) && g_vd_delay != 0.0) {
+        for (c = 0; c < NC; ++c) {
+            const double xcd_r = xcd[c];
+            const double xcd_ref_r = xcd_ref[c];
+            const double xc_r = xc[c];
+            const double xc_ref_r = xc_ref[c];
+            const double lam_r = g->lam[c];
+            const double ed_last_r = s->ed_last[c];
+            const double xcdd_ref_r = xcdd_ref[c];
+            const double ed_ = xcd_r - xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
             const double vd_ = -lam_r*(ed_ + g_vd_delay*(-ed_ + ed_last_r)) + xcdd_ref_r;
             r[c] = r_;
             v[c] = v_;
@@ -513,13 +607,16 @@ int dual_planar3_cooperative_rhs(const dual_planar3_cooperative_state *s, const 
         for (c = 0; c < NC; ++c) {
             const double xcd_r = xcd[c];
             const double xcd_ref_r = xcd_ref[c];
-            const double lam_r = g->lam[c];
             const double xc_r = xc[c];
             const double xc_ref_r = xc_ref[c];
+            const double lam_r = g->lam[c];
             const double xcdd_ref_r = xcdd_ref[c];
             const double ed_ = xcd_r - xcd_ref_r;
-            const double r_ = ed_ + lam_r*(xc_r - xc_ref_r);
-            const double v_ = -lam_r*(xc_r - xc_ref_r) + xcd_ref_r;
+            const double e_sat_raw_ = xc_r - xc_ref_r;
+            const double e_sat_lo_ = e_sat_raw_;
+            const double e_sat_ = e_sat_lo_;
+            const double r_ = e_sat_*lam_r + ed_;
+            const double v_ = -e_sat_*lam_r + xcd_ref_r;
             const double vd_ = -ed_*lam_r + xcdd_ref_r;
             r[c] = r_;
             v[c] = v_;

@@ -36,10 +36,12 @@ extern "C" {
 
 /** Gains and options (set by the caller before init). */
 typedef struct {
+    int limit_error;  /* 0: off; on: uses e_limit */
     int project_theta;  /* 0: off; on: uses theta_min, theta_max */
     int project_p;  /* 0: off; on: uses p_min, p_max */
     int saturate;  /* 0: off; on: uses u_max */
-    double lam[DUAL_PLANAR3_CO_NC];  /* lambda of r = de/dt + lambda e, 1/s, > 0 */
+    double lam[DUAL_PLANAR3_CO_NC];  /* lambda of r = de/dt + lambda sat(e), 1/s, > 0 */
+    double e_limit[DUAL_PLANAR3_CO_NC];  /* velocity-limited error: e saturated at e_limit in r, v and vd (lambda e_limit caps the task-space error rate asked for), m | rad, > 0, off: INFINITY */
     double K[DUAL_PLANAR3_CO_NC];  /* K_D, initial feedback gain of the no-failure block, N s/m | N m s/rad, > 0 */
     double Gamma[DUAL_PLANAR3_CO_NA * DUAL_PLANAR3_CO_NP];  /* diagonal Gamma_j of the theta_hat laws, mixed, > 0 */
     double Gamma_rho[DUAL_PLANAR3_CO_NA * DUAL_PLANAR3_CO_NA];  /* diagonal Gamma_rho_j of the rho_hat laws, mixed, > 0 */
