@@ -99,6 +99,11 @@ class CooperativeController(CompiledController):
     vd_delay : float
         Weight of the last step's velocity error in the regressor's ``v̇_x`` (1, the default:
         the last step's ``ė``, whose noise is independent of the current ``r``; 0: off).
+    e_limit : float, (n_c,) array_like, "auto" or None
+        Velocity-limited error (m | rad): ``e`` clipped at ``±e_limit`` in ``r``, ``v_x``,
+        ``v̇_x``; ``"auto"`` (default): from the arms' velocity limits where stated
+        (``VELOCITY_LIMITS``; the rule's ``default_e_limit``, as the oracle), off where none
+        is; ``None``: off.
 
     Notes
     -----
@@ -123,7 +128,7 @@ class CooperativeController(CompiledController):
                  reference=None, reference_duration: float = 10.0, xc0=None, q0=None,
                  cond_max: float = 1e3, theta_bounds="auto", p_bounds="auto", K_max=4.0,
                  sigma="auto", deadzone: float = 0.0, u_max="auto", vd_delay: float = 1.0,
-                 theta_leak="auto", K_leak="auto"):
+                 theta_leak="auto", K_leak="auto", e_limit="auto"):
         pkg = self._pkg
         cfg = self._cfg
         self.nm, self.n_c, self.p = nm, n_c, p = cfg["nm"], cfg["n_c"], cfg["p"]
@@ -138,7 +143,8 @@ class CooperativeController(CompiledController):
             reference=reference, reference_duration=reference_duration, xc0=xc0, q0=q0,
             lam=lam, K=K, Gamma=Gamma, Gamma_rho=Gamma_rho, gamma=gamma,
             theta_bounds=theta_bounds, p_bounds=p_bounds, sigma=sigma, theta_leak=theta_leak,
-            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay)
+            K_leak=K_leak, K_max=K_max, deadzone=deadzone, u_max=u_max, vd_delay=vd_delay,
+            e_limit=e_limit)
         for name in ("dt", "cond_max", "max_failures", "patterns", "excluded_patterns", "masks",
                      "N", "default_gains", "pattern_weights", "default_robustness"):
             setattr(self, name, o[name])
@@ -154,6 +160,7 @@ class CooperativeController(CompiledController):
             "theta_min": lo_t, "theta_max": hi_t, "p_min": lo_p, "p_max": hi_p,
             "K_max": inf if o["K_max"] is None else o["K_max"],
             "u_max": np.full(nm, inf) if o["u_max"] is None else o["u_max"],
+            "e_limit": np.full(n_c, inf) if o["e_limit"] is None else o["e_limit"],
             "cond_max": self.cond_max, "vd_delay": o["vd_delay"], "dt": self.dt})
         self._values = values
         for name, v in values.items():

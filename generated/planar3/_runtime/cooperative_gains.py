@@ -38,8 +38,8 @@ from . import concurrent_gains as _cg
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "arm_limits", "default_u_max", "base_box", "resolve_robustness",
-           "ROBUST_RULE", "ROBUST_OPTIONS"]
+           "peak_torques", "arm_limits", "default_u_max", "default_e_limit", "base_box",
+           "resolve_robustness", "ROBUST_RULE", "ROBUST_OPTIONS", "V_SCALE"]
 
 
 def reference_samples(model, reference=None, duration: float = 10.0, xc0=None, q0=None,
@@ -283,6 +283,58 @@ def default_u_max(model, xs, qs, masks=None, cond_max=None, u_scale=None):
         if c > 0 and not np.all(np.isfinite(limits)) else np.zeros(limits.size)
     out = _cg.protected_limits(limits, np.ones(limits.size, dtype=int), tau, c)
     return None if out is None else np.asarray(out, dtype=float)
+
+
+#: Fraction of the velocity limits the loop may ask for (:func:`default_e_limit`).
+V_SCALE = 0.5
+
+
+def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
+    """The default velocity-limited error ``(n_c,)`` (m | rad), or ``None``.
+
+    Where the arms state joint velocity limits ``v_max,j`` (``VELOCITY_LIMITS``, ``inf``:
+    none): with ``r → 0`` the loop asks for ``|ė_c| ≤ λ_c e_limit,c = β``, so the joints
+    move at most ``|E_(j) ẋ_ref| + β Σ_c |E_jc|``; ``β`` is the largest rate (m/s | rad/s,
+    one for every coordinate) that keeps this within ``v_scale v_max,j`` along the reference
+    samples for every limited joint (half the limit: the other half is the transient's
+    overshoot). ``e_limit = β / λ``.
+
+    Parameters
+    ----------
+    model : object
+        ``E``, ``N_JOINTS``; optionally ``VELOCITY_LIMITS`` ``(nm,)``.
+    xs, qs : ndarray
+        From :func:`reference_samples`.
+    lam : (n_c,) array_like
+        ``λ`` of the controller (1/s).
+    v_scale : float
+        Fraction of the limits.
+
+    Returns
+    -------
+    (n_c,) ndarray or None
+        ``None`` when no joint states a velocity limit.
+
+    Raises
+    ------
+    ValueError
+        The reference alone asks a joint for more than ``v_scale`` of its limit.
+    """
+    vmax = getattr(model, "VELOCITY_LIMITS", None)
+    vmax = np.full(int(model.N_JOINTS), np.inf) if vmax is None else np.asarray(vmax, float)
+    lim = np.isfinite(vmax)
+    if not np.any(lim):
+        return None
+    beta = np.inf
+    for x, q in zip(xs, qs):
+        E = np.asarray(model.E(x[:, 0], q), dtype=float)
+        room = v_scale * vmax[lim] - np.abs(E @ x[:, 1])[lim]
+        if np.any(room <= 0):
+            j = int(np.flatnonzero(lim)[np.argmin(room)])
+            raise ValueError(f"the reference asks joint {j} for {abs(E[j] @ x[:, 1]):.3g}, more "
+                             f"than {v_scale:g} of its velocity limit {vmax[j]:.3g}")
+        beta = min(beta, float(np.min(room / np.sum(np.abs(E[lim]), axis=1))))
+    return beta / np.asarray(lam, dtype=float)
 
 
 def default_robustness(model, xs, qs, lam, u_max=None, **rule) -> dict:

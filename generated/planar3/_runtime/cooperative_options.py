@@ -101,6 +101,21 @@ def _box(bounds, n: int):
     return tuple(np.broadcast_to(np.asarray(b, dtype=float), (n,)).copy() for b in (lo, hi))
 
 
+def _e_limit(model, out: dict, value):
+    """``None`` or the velocity-limited error ``(n_c,)``: ``"auto"`` the rule's
+    (:func:`~.cooperative_gains.default_e_limit`), a value checked positive."""
+    if isinstance(value, str):
+        if value != "auto":
+            raise ValueError(f"e_limit takes values, None or 'auto', not {value!r}")
+        return rule.default_e_limit(model, out["xs"], out["qs"], out["lam"])
+    if value is None:
+        return None
+    a = np.broadcast_to(np.asarray(value, dtype=float), out["lam"].shape).copy()
+    if np.any(np.isnan(a)) or np.any(a <= 0):
+        raise ValueError("e_limit must be positive")
+    return a
+
+
 def _options(model, out: dict, base_map, sizes, kw: dict) -> None:
     """Robustness options (``"auto"`` resolved), the other options, checked, into ``out``."""
     nm, _, p = sizes
@@ -114,6 +129,7 @@ def _options(model, out: dict, base_map, sizes, kw: dict) -> None:
         if np.any(np.isnan(u_max)) or np.any(u_max <= 0):
             raise ValueError("u_max must be positive")
     out["u_max"] = u_max
+    out["e_limit"] = _e_limit(model, out, kw["e_limit"])
     robust, out["default_robustness"] = rule.resolve_robustness(
         model, out["xs"], out["qs"], out["lam"], u_max, base_map,
         {k: kw[k] for k in rule.ROBUST_OPTIONS})
@@ -152,8 +168,10 @@ def resolve_options(model, theta_std, base_map=None, base_columns=None, p=None, 
         ``patterns``, ``pattern_weights``, ``reference``, ``reference_duration``, ``xc0``,
         ``q0``, the :data:`GAINS`, the robustness options (``theta_bounds``, ``p_bounds``,
         ``sigma``, ``theta_leak``, ``K_leak``), ``K_max``, ``deadzone``, ``u_max``
-        (``"auto"``: the arms' effort limits, :func:`~.cooperative_gains.default_u_max`) and
-        ``vd_delay``; their meaning in the controllers' docstrings.
+        (``"auto"``: the arms' effort limits, :func:`~.cooperative_gains.default_u_max`),
+        ``e_limit`` (``"auto"``: from the arms' velocity limits,
+        :func:`~.cooperative_gains.default_e_limit`) and ``vd_delay``; their meaning in the
+        controllers' docstrings.
 
     Returns
     -------
@@ -163,7 +181,8 @@ def resolve_options(model, theta_std, base_map=None, base_columns=None, p=None, 
         ``(N, nm)``, ``N``, ``default_gains`` (``None`` when every gain is given),
         ``pattern_weights`` ``(N,)``, ``lam`` and ``K`` ``(n_c,)``, ``Gamma`` ``(nm, p)``,
         ``Gamma_rho`` ``(nm, nm)``, ``gamma`` ``(nm, n_c)`` (not yet times the weights),
-        ``u_max`` (``None`` or ``(nm,)``), ``theta_bounds`` (``None`` or ``(lo, hi)`` of
+        ``u_max`` (``None`` or ``(nm,)``), ``e_limit`` (``None`` or ``(n_c,)``),
+        ``theta_bounds`` (``None`` or ``(lo, hi)`` of
         ``(p,)``), ``p_bounds`` (``None`` or of ``(nm,)``), ``default_robustness``, ``K_max``
         (``None`` or the factor on ``K``), ``sigma``, ``theta_leak``, ``K_leak``,
         ``deadzone``, ``vd_delay`` (floats).
