@@ -14,7 +14,7 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
       K: [..]  Gamma: ..  Gamma_rho: ..  gamma: ..
       max_failures: 3  cond_max: 1000  K_max: 4
       theta_bounds: null  p_bounds: null  sigma: 0  theta_leak: 0  K_leak: 0  deadzone: 0
-      u_max: null
+      u_max: null  e_limit: null #   saturation, velocity-limited error [from the arms' limits]
       vd_delay: 1                #   last tick's velocity error in the regressor (0: off)
     true_parameters: {scale: 1.0}              # or values: [...]; structural error:
       object: {mass_factor: 1.3, com_offset: [0.05, 0.02, 0]}   # heavier object, COM off its
@@ -63,7 +63,7 @@ IMPLEMENTATIONS = ("generated", "oracle")
 _TOP = COMMON_KEYS | {"plant", "implementation"}
 _CONTROLLER = {"lam", "K", "Gamma", "Gamma_rho", "gamma", "max_failures", "cond_max", "K_max",
                "theta_bounds", "p_bounds", "sigma", "deadzone", "u_max", "pattern_weights",
-               "vd_delay", "theta_leak", "K_leak"}
+               "vd_delay", "theta_leak", "K_leak", "e_limit"}
 
 
 def default_coop_scenario_path(system: str, purpose: str = "default") -> str:
