@@ -345,3 +345,27 @@ def test_base_parameters_run_the_same_law_in_fewer_parameters():
                                    rtol=1e-10, atol=1e-10)
     with pytest.raises(ValueError, match="both"):
         NumpyCooperativeController(ref, base_columns=cols, **kw)
+
+
+def test_velocity_limited_error_from_the_velocity_limits_along_a_moving_reference():
+    """e_limit = β / λ, β = min over samples and limited joints of half the speed the
+    reference leaves over Σ_c |E_jc|; off without limits; a reference that alone reaches a
+    limit is refused, naming the joint."""
+    from runtime.cooperative_gains import reference_samples
+    model = _toy(seed=4)
+    ref = lambda t: (np.array([0.1 * np.sin(t), 0.0, 0.2 * np.sin(t)]),
+                     np.array([0.1 * np.cos(t), 0.0, 0.2 * np.cos(t)]), np.zeros(3))
+    base = dict(dt=1e-3, lam=[2.0, 3.0, 4.0], K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0,
+                max_failures=1, cond_max=1e12, reference=ref, reference_duration=6.0)
+    assert NumpyCooperativeController(model, **base).e_limit is None
+    model.VELOCITY_LIMITS = np.array([np.inf, 3.0, np.inf, 2.0, np.inf, 5.0])
+    c = NumpyCooperativeController(model, **base)
+    xs, _ = reference_samples(model, ref, 6.0)
+    E, lim = model.E(None, None), np.isfinite(model.VELOCITY_LIMITS)
+    beta = min(float(np.min(0.5 * (model.VELOCITY_LIMITS[lim] - np.abs(E @ x[:, 1])[lim])
+                            / np.sum(np.abs(E[lim]), axis=1))) for x in xs)
+    np.testing.assert_allclose(c.e_limit, beta / np.array([2.0, 3.0, 4.0]), rtol=1e-12)
+    assert NumpyCooperativeController(model, **base, e_limit=None).e_limit is None
+    model.VELOCITY_LIMITS = np.full(6, 1e-3)
+    with pytest.raises(ValueError, match="joint .* velocity limit"):
+        NumpyCooperativeController(model, **base)
