@@ -295,9 +295,10 @@ def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
     Where the arms state joint velocity limits ``v_max,j`` (``VELOCITY_LIMITS``, ``inf``:
     none): with ``r → 0`` the loop asks for ``|ė_c| ≤ λ_c e_limit,c = β``, so the joints
     move at most ``|E_(j) ẋ_ref| + β Σ_c |E_jc|``; ``β`` is the largest rate (m/s | rad/s,
-    one for every coordinate) that keeps this within ``v_scale v_max,j`` along the reference
-    samples for every limited joint (half the limit: the other half is the transient's
-    overshoot). ``e_limit = β / λ``.
+    one for every coordinate) that keeps ``β Σ_c |E_jc|`` within ``v_scale`` of the speed the
+    reference leaves, ``v_max,j − |E_(j) ẋ_ref|``, along the reference samples for every
+    limited joint (half of it: the other half is the transient's overshoot).
+    ``e_limit = β / λ``.
 
     Parameters
     ----------
@@ -318,7 +319,7 @@ def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
     Raises
     ------
     ValueError
-        The reference alone asks a joint for more than ``v_scale`` of its limit.
+        The reference alone asks a joint for its velocity limit or more.
     """
     vmax = getattr(model, "VELOCITY_LIMITS", None)
     vmax = np.full(int(model.N_JOINTS), np.inf) if vmax is None else np.asarray(vmax, float)
@@ -328,11 +329,11 @@ def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
     beta = np.inf
     for x, q in zip(xs, qs):
         E = np.asarray(model.E(x[:, 0], q), dtype=float)
-        room = v_scale * vmax[lim] - np.abs(E @ x[:, 1])[lim]
+        room = v_scale * (vmax[lim] - np.abs(E @ x[:, 1])[lim])
         if np.any(room <= 0):
             j = int(np.flatnonzero(lim)[np.argmin(room)])
-            raise ValueError(f"the reference asks joint {j} for {abs(E[j] @ x[:, 1]):.3g}, more "
-                             f"than {v_scale:g} of its velocity limit {vmax[j]:.3g}")
+            raise ValueError(f"the reference asks joint {j} for {abs(E[j] @ x[:, 1]):.3g}, at "
+                             f"or beyond its velocity limit {vmax[j]:.3g}")
         beta = min(beta, float(np.min(room / np.sum(np.abs(E[lim]), axis=1))))
     return beta / np.asarray(lam, dtype=float)
 
