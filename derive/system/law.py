@@ -26,14 +26,20 @@ rates
 ``−Γ Y_xᵀ P_k[j,:]ᵀ s_j``, ``Γρ E P_k[j,:]ᵀ s_j``, ``γ P_k[j,c] r_c s_j`` are
 ``−Γ s_j PY_jkp``, ``Γρ s_j PE_jki``, ``γ s_j P_k[j,c] r_c``: every estimate entry costs
 ``n_c`` multiply-adds and one update, and the ``nm × N p`` stacked matrix is never formed.
-The regressor's ``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
+The velocity-limited error ``sat(e)`` (``e`` clipped at ``±e_limit``, off at ``inf``) replaces
+``e`` in ``r = ė + λ sat(e)``, ``v_x = xcd_ref − λ sat(e)`` and, through its rate (``ė`` inside
+the cap, 0 outside), in ``v̇_x``. The regressor's
+``v̇_x = xcdd_ref − λ (ė + vd_delay (ė_last − ė))`` takes, with ``vd_delay = 1``
 (the default), the velocity error ``ė_last`` of the last step, kept in the state (``ed_last``,
 zero after initialisation); ``vd_delay = 0`` is the law as written (docs/cooperative.md,
 "Bounded estimates under noise"). The leakages: ``θ̂_jk`` leaks at the rate ``theta_leak``
 (1/s, not scaled by ``Γ``) towards ``theta_ref`` (the initial estimate) in the no-failure block
 and towards zero in the others, ``K̂_jk`` at the rate ``w_k K_leak`` (1/s, the pattern weight
 times ``K_leak``) towards ``K̂_jk(0)`` (``K`` in the no-failure block, zero elsewhere) and
-``ρ̂_jk`` at ``σ Γρ`` towards zero; each is off at zero.
+``ρ̂_jk`` at ``σ Γρ`` towards zero; each is off at zero. Anti-windup: while the last step's
+unsaturated command ``u_last_j`` is at or beyond its saturation ``±u_max_j`` and ``s_j`` has the
+sign that would push it further out, actuator ``j``'s gradient terms are held (``sa_j = 0``,
+:func:`_windup`); ``u_last`` is kept in the state (zero after initialisation).
 
 Kernels
 -------
@@ -98,7 +104,11 @@ class Kernel:
 #: the bounds and the saturation also have a C switch (``int``, 0: off, the fields ignored),
 #: on which the generated loops are specialised, as are ``sigma`` and ``deadzone`` on 0.
 PARAMETERS = (
-    LawParameter("lam", "task", "lambda of r = de/dt + lambda e", "1/s", 1.0, "positive"),
+    LawParameter("lam", "task", "lambda of r = de/dt + lambda sat(e)", "1/s", 1.0, "positive"),
+    LawParameter("e_limit", "task",
+                 "velocity-limited error: e saturated at e_limit in r, v and vd (lambda "
+                 "e_limit caps the task-space error rate asked for)", "m | rad", _INF,
+                 "positive", "limit_error", _INF),
     LawParameter("K", "task", "K_D, initial feedback gain of the no-failure block",
                  "N s/m | N m s/rad", 1.0, "positive"),
     LawParameter("Gamma", "act_param", "diagonal Gamma_j of the theta_hat laws", "mixed", 1.0,
@@ -128,7 +138,8 @@ PARAMETERS = (
                  "project_p", _INF),
     LawParameter("K_max", "scalar", "box |K_hat_jkl| <= K_max K_l (inf: off)", "1", 4.0,
                  "positive", off=_INF),
-    LawParameter("u_max", "actuator", "command saturation |u_j| <= u_max_j (inf: off)",
+    LawParameter("u_max", "actuator",
+                 "command saturation |u_j| <= u_max_j, with anti-windup (inf: off)",
                  "N m | N", _INF, "positive", "saturate", _INF),
     LawParameter("cond_max", "scalar", "online guard: bound on cond(Ebar_k^T Ebar_k)", "1",
                  1e3, "positive"),
@@ -149,7 +160,9 @@ SIGNALS = (("xc", "task", "measured object pose", "m | rad"),
 STATE = (("theta_hat", "jkp", "parameter estimates of actuator j in pattern block k"),
          ("rho_hat", "jki", "failure-torque estimates of actuator j in block k"),
          ("K_hat", "jkc", "feedback gains of actuator j in block k"),
-         ("ed_last", "c", "velocity error xcd - xcd_ref of the last step (m/s | rad/s)"))
+         ("ed_last", "c", "velocity error xcd - xcd_ref of the last step (m/s | rad/s)"),
+         ("u_last", "j", "unsaturated command of the last step (N m | N), for the "
+                         "anti-windup"))
 #: Results: ``(name, letters, meaning)``.
 OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
            ("theta_next", "jkp", "theta_hat after one Euler step, projected"),
@@ -162,14 +175,15 @@ OUTPUTS = (("u", "j", "commands at the current estimates (N m)"),
 #: Index letters of every symbol a kernel reads or writes (outputs of the kernels included).
 LETTERS = {
     "xc": "c", "xcd": "c", "xc_ref": "c", "xcd_ref": "c", "xcdd_ref": "c",
-    "lam": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
+    "lam": "c", "e_limit": "c", "K": "c", "Gamma": "jp", "Gamma_rho": "ji", "gamma": "jc",
     "sigma": "", "theta_leak": "", "theta_ref": "p", "K_leak": "", "deadzone": "",
     "theta_min": "p", "theta_max": "p", "p_min": "i", "p_max": "i", "K_max": "", "u_max": "j", "vd_delay": "", "dt": "",
-    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c",
+    "theta_hat": "jkp", "rho_hat": "jki", "K_hat": "jkc", "ed_last": "c", "u_last": "j",
     # glue: the model, the largest |r_c|, the projections, pattern weights, first-block flag
     "E_j": "jc", "E_i": "ic", "Y": "cp", "rmax": "", "P": "kjc", "w": "k", "first": "k",
     # kernel outputs
-    "ed": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j", "u": "j",
+    "ed": "c", "e_sat": "c", "r": "c", "v": "c", "vd": "c", "s": "j", "sa": "j", "u_raw": "j",
+    "u_unsat": "j", "u": "j",
     "PY": "jkp", "PE": "jki", "dtheta": "jkp", "drho": "jki", "dK": "jkc",
     "theta_next": "jkp", "rho_next": "jki", "K_next": "jkc",
     "u_th": "jkp", "u_rho": "jki", "u_K": "jkc",
@@ -182,32 +196,58 @@ LEAKAGES = ("sigma", "theta_leak", "K_leak")
 
 #: What one discrete step keeps: ``{output: state or result}``.
 STEP = {"u": "u", "theta_next": "theta_hat", "rho_next": "rho_hat", "K_next": "K_hat",
-        "ed": "ed_last"}
+        "ed": "ed_last", "u_unsat": "u_last"}
 #: What the continuous-time right-hand side returns (the state is not changed).
 RHS = ("u", "dtheta", "drho", "dK")
 #: Outputs the glue reads after the kernel that computes them (kept in arrays).
 INTERMEDIATE = (("r", "c"), ("v", "c"), ("vd", "c"), ("sa", "j"), ("u_raw", "j"))
 
 
+def _windup(s: dict) -> tuple:
+    """The anti-windup branches of ``sa_j`` (docs/cooperative.md, "Torque and speed limits").
+
+    Every gradient term of actuator ``j``'s blocks moves its command along ``−s_j``
+    (``Σ_k (Γ w_k |PY_jk|² + Γρ w_k |PE_jk|² + γ w_k (P_k[j,:] ∘ r)²)`` times ``−s_j``), so
+    while the unsaturated command of the last step ``u_last_j`` is at or beyond ``+u_max_j``
+    and ``s_j < 0``, or at or beyond ``−u_max_j`` and ``s_j > 0``, the adaptation would push
+    it further out: ``sa_j = 0`` then (the leakages and boxes still act). ``u_max = inf``
+    (saturation off) never holds back. The last step's command is used because this step's
+    is the sum over every block, known only after the blocks' updates.
+    """
+    high = sp.And(sp.GreaterThan(s["u_last"], s["u_max"], evaluate=False),
+                  sp.StrictLessThan(s["s"], 0, evaluate=False), evaluate=False)
+    low = sp.And(sp.LessThan(s["u_last"], -s["u_max"], evaluate=False),
+                 sp.StrictGreaterThan(s["s"], 0, evaluate=False), evaluate=False)
+    return (sp.Integer(0), high), (sp.Integer(0), low)
+
+
 def _kernels() -> tuple:
     s = {name: sym(name) for name in LETTERS}
-    e = s["xc"] - s["xc_ref"]
-    ed = s["ed"]
+    ed, es, cap = s["ed"], s["e_sat"], s["e_limit"]
+    inside = sp.StrictLessThan(sp.Abs(s["xc"] - s["xc_ref"]), cap)
+    # velocity-limited error (docs/cooperative.md, "Torque and speed limits"): e saturated at
+    # e_limit, so that r -> 0 asks for |de/dt| <= lambda e_limit and the joints for at most
+    # |E| lambda e_limit more than the reference; e_limit = inf is the law as written.
     # delayed velocity error in vd (docs/cooperative.md, "Bounded estimates under noise"):
     # vd_delay = 1 uses the last step's e_dot, whose noise is independent of this step's r;
-    # 0 is the law as written (the term vanishes)
+    # 0 is the law as written (the term vanishes); d sat(e)/dt is e_dot inside the cap, 0
+    # outside
     task = Kernel("c", (("ed", s["xcd"] - s["xcd_ref"], ""),
-                        ("r", ed + s["lam"] * e, ""),
-                        ("v", s["xcd_ref"] - s["lam"] * e, ""),
-                        ("vd", s["xcdd_ref"] - s["lam"] * (ed + s["vd_delay"]
-                                                          * (s["ed_last"] - ed)), "")),
+                        *((n, x, "") for n, x in clip("e_sat", s["xc"] - s["xc_ref"], -cap,
+                                                      cap)),
+                        ("r", ed + s["lam"] * es, ""),
+                        ("v", s["xcd_ref"] - s["lam"] * es, ""),
+                        ("vd", s["xcdd_ref"] - s["lam"] * sp.Piecewise(
+                            (ed + s["vd_delay"] * (s["ed_last"] - ed), inside),
+                            (sp.Integer(0), True), evaluate=False), "")),
                   name="task")
     # s_j = E_(j) r, then the dead-zone: no adaptation while max |r_c| < deadzone (the
     # leakage still acts); deadzone = 0 never holds back (rmax < 0 is false)
     actuator = Kernel("j", (("s", s["E_j"] * s["r"], "c"),
                             ("sa", sp.Piecewise((sp.Integer(0), sp.StrictLessThan(
-                                s["rmax"], s["deadzone"], evaluate=False)), (s["s"], True),
-                                evaluate=False), "")), name="actuator")
+                                s["rmax"], s["deadzone"], evaluate=False)),
+                                *_windup(s), (s["s"], True), evaluate=False), "")),
+                      name="actuator")
     w = s["w"]
     theta = Kernel("jkp", (
         ("PY", s["P"] * s["Y"], "c"),
@@ -232,8 +272,9 @@ def _kernels() -> tuple:
         *((n, x, "") for n, x in clip("K_next", s["K_hat"] + s["dt"] * s["dK"],
                                        -s["K_max"] * s["K"], s["K_max"] * s["K"]))),
         {"u_K": "u_raw"}, name="gain")
-    command = Kernel("j", tuple((n, x, "") for n, x in clip("u", s["u_raw"], -s["u_max"],
-                                                              s["u_max"])), name="command")
+    command = Kernel("j", (("u_unsat", s["u_raw"], ""),
+                           *((n, x, "") for n, x in clip("u", s["u_raw"], -s["u_max"],
+                                                         s["u_max"]))), name="command")
     return task, actuator, theta, rho, gain, command
 
 

@@ -15,7 +15,7 @@ from tests.reference.toy_system import ToySystem
 #: The update law without the default projection, leakage and delayed velocity error
 #: (docs/cooperative.md).
 BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0, theta_leak=0.0,
-            K_leak=0.0)
+            K_leak=0.0, u_max=None)
 
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
@@ -256,8 +256,10 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
     rng = np.random.default_rng(7)
     E = rng.normal(size=(6, 3)) * escale
     model = ToySystem(E, m=mass, inertia=0.15 * mass)
+    # no saturation: after the third failure actuator 0 must hold 68 N m (at m = 2), beyond
+    # the protective default of five single-failure torque scales (45 N m)
     ctrl = NumpyCooperativeController(model, theta0=0.7 * model.THETA, dt=1e-3,
-                                      cond_max=1e4)
+                                      cond_max=1e4, u_max=None)
     d = ctrl.default_gains
     np.testing.assert_allclose(d["K"], 0.7 * 300.0 * np.array([mass, mass, 0.15 * mass]))
     err = _run_toy(model, ctrl, {1: (1.0, 2.0 * mass), 3: (2.0, -1.5 * mass),
@@ -285,7 +287,9 @@ def test_default_boxes_and_sigma_hold_the_ideal_estimates():
     tau = E @ np.linalg.solve(E.T @ E, model.task_regressor(np.zeros(3), np.zeros(3), None,
                                                             np.zeros(3), np.zeros(3)) @ th)
     np.testing.assert_allclose(peak, np.abs(tau), rtol=1e-12)
-    np.testing.assert_allclose(c.p_bounds[1], 2 * peak.max())
+    np.testing.assert_allclose(c.p_bounds[1], c.u_max)     # the default saturation
+    unsat = NumpyCooperativeController(model, **base, u_max=None)
+    np.testing.assert_allclose(unsat.p_bounds[1], 2 * peak.max())
     assert c.sigma == pytest.approx(2.0 * 3e-5 * np.linalg.norm(E, axis=1).min() / peak.max())
     d = default_robustness(model, xs, qs, np.array([2.0]), u_max=7.0)
     np.testing.assert_array_equal(d["p_bounds"][1], np.full(6, 7.0))
@@ -341,3 +345,27 @@ def test_base_parameters_run_the_same_law_in_fewer_parameters():
                                    rtol=1e-10, atol=1e-10)
     with pytest.raises(ValueError, match="both"):
         NumpyCooperativeController(ref, base_columns=cols, **kw)
+
+
+def test_velocity_limited_error_from_the_velocity_limits_along_a_moving_reference():
+    """e_limit = β / λ, β = min over samples and limited joints of half the speed the
+    reference leaves over Σ_c |E_jc|; off without limits; a reference that alone reaches a
+    limit is refused, naming the joint."""
+    from runtime.cooperative_gains import reference_samples
+    model = _toy(seed=4)
+    ref = lambda t: (np.array([0.1 * np.sin(t), 0.0, 0.2 * np.sin(t)]),
+                     np.array([0.1 * np.cos(t), 0.0, 0.2 * np.cos(t)]), np.zeros(3))
+    base = dict(dt=1e-3, lam=[2.0, 3.0, 4.0], K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0,
+                max_failures=1, cond_max=1e12, reference=ref, reference_duration=6.0)
+    assert NumpyCooperativeController(model, **base).e_limit is None
+    model.VELOCITY_LIMITS = np.array([np.inf, 3.0, np.inf, 2.0, np.inf, 5.0])
+    c = NumpyCooperativeController(model, **base)
+    xs, _ = reference_samples(model, ref, 6.0)
+    E, lim = model.E(None, None), np.isfinite(model.VELOCITY_LIMITS)
+    beta = min(float(np.min(0.5 * (model.VELOCITY_LIMITS[lim] - np.abs(E @ x[:, 1])[lim])
+                            / np.sum(np.abs(E[lim]), axis=1))) for x in xs)
+    np.testing.assert_allclose(c.e_limit, beta / np.array([2.0, 3.0, 4.0]), rtol=1e-12)
+    assert NumpyCooperativeController(model, **base, e_limit=None).e_limit is None
+    model.VELOCITY_LIMITS = np.full(6, 1e-3)
+    with pytest.raises(ValueError, match="joint .* velocity limit"):
+        NumpyCooperativeController(model, **base)
