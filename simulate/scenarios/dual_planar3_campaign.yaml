@@ -20,6 +20,11 @@ implementation: generated
 controller:
   max_failures: 3
   cond_max: 1000.0
+  # no saturation: the campaign measures which patterns the law covers. planar3 states no
+  # effort limits, and at the protective default (five times each actuator's torque scale)
+  # the patterns that leave one arm alone re-converge too slowly for 12 s (32 of 41 measured;
+  # docs/campaigns.md)
+  u_max: null
 true_parameters: {scale: 1.0}
 initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
 trajectory:
