@@ -27,7 +27,8 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   measurement noise nobody declared settle instead of drifting (docs/controller_defaults.md);
 - ``e_limit = v_share v_max / lambda`` per joint: the velocity-limited error, so that the loop
   asks for an error rate of at most ``v_share`` times the joint's velocity limit ``v_max``
-  (``v_default`` where the description gives none);
+  (``v_default`` where the description gives none); off (``None``) while ``v_share = 0``, the
+  default (on panda's sweep it let the wrist drift, docs/controller_defaults.md);
 - ``adapt_limit = lambda e_adapt``: ``theta_hat`` learns from ``r`` saturated there, so that a
   transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
   faster than an error of ``e_adapt`` would (docs/controller_defaults.md);
@@ -53,7 +54,7 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "protected_limi
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
-            seed=0, v_share=0.3, v_default=2.0, e_adapt=1e-3,
+            seed=0, v_share=0.0, v_default=2.0, e_adapt=1e-3,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
@@ -191,7 +192,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
         ``lam`` (float, 1/s), ``K``, ``Gamma``, ``gamma`` (lists of ``M = sum m_i``,
         joint-major), ``sigma`` (float), ``leak`` (float, 1/s: ``1 / leak_time``, 0 for a
         ``leak_time`` of 0 or infinity), ``step_limit`` (float), ``u_max`` (list of ``M`` or
-        ``None``), ``vd_delay`` (float), ``e_limit`` (list of ``n``, rad or m),
+        ``None``), ``vd_delay`` (float), ``e_limit`` (list of ``n``, rad or m, or ``None``: off),
         ``adapt_limit`` (list of ``n``, rad/s or m/s), and the model figures the rule used: ``D_eff``, ``Y2``,
         ``torque_scale``, ``gravity_scale`` (largest ``|g_i(q)|``, N m or N) and ``tip_lever``
         (largest gravity torque of 1 kg at the last link's origin, N m/kg or N/kg), per joint,
@@ -246,7 +247,7 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
             "sigma": float(sigma), "leak": _leak(c["leak_time"]),
             "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
-            "e_limit": (c["v_share"] * v_max / lam).tolist(),
+            "e_limit": (c["v_share"] * v_max / lam).tolist() if c["v_share"] > 0 else None,
             "adapt_limit": [float(lam * c["e_adapt"])] * n, "v_max": v_max.tolist(),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
             "gravity_scale": grav.tolist(), "tip_lever": lever.tolist(),
