@@ -21,7 +21,8 @@ estimate). A ``weak`` actuator keeps working at a share ``kappa`` of its command
 counted as failed, and its capacity is ``kappa * u_max,ij`` (so it delivers ``kappa`` of the
 share its command asks). A controller without a saturation makes every run feasible. The rest
 of the limit is headroom for the feedback. Infeasible runs are simulated and stored like the
-others, but the report counts them apart (:func:`infeasible_joints`).
+others, but the report counts them apart (:func:`infeasible_joints`; the rule lives in
+:mod:`simulate.feasibility`, shared with :func:`simulate.sweep.sweep`).
 
 A run **re-converged** when its estimates stayed finite and, after its last failure, the
 tracking error fell below the scenario's threshold and stayed there: every joint's maximum
@@ -43,6 +44,7 @@ import numpy as np
 
 from ..errors import ScenarioError
 from ..failures import FailureEvent
+from ..feasibility import FEASIBLE_HEADROOM, infeasible_joints, model_torques
 from ..metrics import compute_metrics, to_jsonable
 from ..arm.run import DEFAULT_THRESHOLD, build, run_once
 from ..arm.scenario import Scenario
@@ -54,9 +56,6 @@ __all__ = ["admissible_patterns", "pattern_label", "draw_events", "peak_joint_to
            "run_controller", "run_setup",
            "concurrent_campaign", "default_package_dir", "ConcurrentContext"]
 
-#: Share of the working actuators' limits that a feasible run's load may take (the rest is
-#: headroom for the feedback), see the module docstring.
-FEASIBLE_HEADROOM = 0.9
 #: Range of the effectiveness factor of a drawn ``weak`` failure.
 WEAK_FACTORS = (0.2, 0.8)
 
@@ -89,76 +88,13 @@ def reference_torques(setup, samples: int = 400):
     spread over the scenario's duration (s).
     """
     times = np.linspace(0.0, setup.scenario.duration, samples)
-    tau = np.empty((samples, setup.robot.n))
-    for k, t in enumerate(times):
-        q, qd, qdd = setup.trajectory(t)
-        tau[k] = setup.robot.regressor(q, qd, qd, qdd) @ setup.theta_true
-    return times, tau
+    return times, model_torques(setup.robot.regressor, setup.theta_true, setup.trajectory,
+                                times)
 
 
 def peak_joint_torque(setup, samples: int = 400) -> np.ndarray:
     """``max_t |Y(q_ref, qd_ref, qd_ref, qdd_ref) theta_true|`` per joint (N m or N), ``(n,)``."""
     return np.max(np.abs(reference_torques(setup, samples)[1]), axis=0)
-
-
-def infeasible_joints(failures, times, tau, actuators, u_max,
-                      headroom: float = FEASIBLE_HEADROOM) -> list:
-    """Joints whose working actuators cannot carry the load the failures leave them.
-
-    Parameters
-    ----------
-    failures : list of dict
-        ``joint``, ``actuator`` (1-based), ``time`` (s), ``mode``, ``value`` (N m or N),
-        ``factor`` of a weak actuator.
-    times : (S,) array_like
-        Reference sample times (s).
-    tau : (S, n) array_like
-        Failure-free model torques at ``times`` (N m or N), :func:`reference_torques`.
-    actuators : sequence of int
-        ``(m_1, ..., m_n)``.
-    u_max : (M,) array_like or None
-        Per-actuator limits (joint-major); ``None``: no limit, nothing infeasible.
-    headroom : float
-        Share of the working actuators' limits the load may take.
-
-    Returns
-    -------
-    list of int
-        1-based joints where the rule of the module docstring fails, ascending.
-    """
-    if u_max is None:
-        return []
-    times, tau = np.asarray(times, dtype=float), np.asarray(tau, dtype=float)
-    u_max = np.asarray(u_max, dtype=float)
-    first = np.concatenate([[0], np.cumsum(actuators)[:-1]]).astype(int)
-    bad = []
-    for joint in sorted({int(f["joint"]) for f in failures}):
-        i, m = joint - 1, int(actuators[joint - 1])
-        own = sorted((f for f in failures if int(f["joint"]) == joint), key=lambda f: f["time"])
-        for k, t in enumerate(times):
-            active = [f for f in own if f["time"] <= t]
-            if not active:
-                continue
-            lost = [f for f in active if f["mode"] != "weak"]
-            delivered = sum(_delivered(f, times, tau[:, i], m) for f in lost)
-            share = {j: 1.0 for j in range(m)}
-            for f in active:
-                share[int(f["actuator"]) - 1] = float(f["factor"]) if f["mode"] == "weak" \
-                    else 0.0
-            cap = sum(share[j] * u_max[first[i] + j] for j in range(m))
-            if abs(tau[k, i] - delivered) > headroom * cap:
-                bad.append(joint)
-                break
-    return bad
-
-
-def _delivered(failure, times, tau_i, m: int) -> float:
-    """Torque a failed actuator delivers after its failure (rule of the module docstring)."""
-    if failure["mode"] == "stuck":
-        return float(failure["value"])
-    if failure["mode"] == "lock":
-        return float(np.interp(failure["time"], times, tau_i)) / m
-    return 0.0
 
 
 def draw_events(pattern, rng, peak, t_range, fraction: float = 0.5,
