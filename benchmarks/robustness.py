@@ -1,11 +1,16 @@
 """``make sweep`` and ``make noise``: the default concurrent controller on every shipped robot.
 
 ``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
-[--duration 30] [--options defaults] [--payloads 0 0.5 1]`` prints, per robot and payload (a
-point mass on the plant's last link, shares of that link's nominal mass, 5 cm out along its
-z axis; the controller's model has none), the worst final error without and with failures,
-the number of diverged runs, the peak torque and the largest estimates of the sweep
-of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
+[--duration 30] [--options defaults] [--payloads 0 0.5 1] [--payload-of link]`` prints, per
+robot and payload (a point mass on the plant's last link, 5 cm out along its z axis, shares
+of that link's nominal mass or, ``--payload-of capacity``, of what the arm can hold, the gain
+rule's payload bound :func:`simulate.sweep.payload_capacity`; the controller's model has
+none), the worst final error without and with failures (over the feasible draws: the draws
+the campaign's feasibility rule rejects are run but counted apart, column ``infeasible``),
+the number of diverged runs, the largest peak joint speed over the description's velocity
+limit (``speed_ratio``, ``-`` without limits) and peak error over the initial offset
+(``error_ratio``, starts 0.02-0.2 rad off at rest), the peak torque and the largest
+estimates of the sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
 3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
 per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
 option sets of :data:`OPTIONS` (``no-delay`` also available). Figures only, never pass/fail.
@@ -24,7 +29,7 @@ import sys
 import tempfile
 
 from simulate.noise import MeasurementNoise
-from simulate.sweep import format_rows, long_run, summarize, sweep
+from simulate.sweep import OFFSETS, format_rows, long_run, payload_capacity, summarize, sweep
 
 __all__ = ["run_sweep", "run_noise", "noise_table", "main", "ROBOTS", "NOISE_LEVELS"]
 
@@ -56,25 +61,32 @@ def _robot(name: str, tmp: str):
 
 
 def run_sweep(args) -> None:
-    cols = ["robot", "payload", "failures", "runs", "diverged", "worst_final", "worst_joint",
-            "worst_offset", "peak_u", "theta_abs_max", "p_abs_max"]
+    cols = ["robot", "payload", "payload_share", "failures", "runs", "diverged", "infeasible",
+            "worst_final", "worst_joint", "worst_offset", "speed_ratio", "error_ratio",
+            "peak_speed", "peak_u", "theta_abs_max", "p_abs_max"]
     rows = []
     with tempfile.TemporaryDirectory(prefix="sweep-") as tmp:
         for name in args.robots:
             robot, acts, package = _robot(name, tmp)
+            mass = payload_capacity(robot, acts) if args.payload_of == "capacity" else None
+            if args.payload_of == "capacity" and mass is None:
+                print(f"{name}: no payload bound (no effort limits), skipped", flush=True)
+                continue
             for label in args.options:
                 got = sweep(robot, duration=args.duration, references=args.references,
                             draws=args.draws, actuators=acts, seed=args.seed,
                             backend=args.backend, package=package, options=OPTIONS[label][0],
-                            payloads=args.payloads)
+                            payloads=args.payloads, payload_mass=mass)
                 for r in got:
                     r["options"] = label
                 rows += got
                 print(f"options {label}:\n" + format_rows(summarize(got), cols), flush=True)
-    print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets 0, 0.01, "
-          "0.05, 0.1 rad from rest; payload (kg) on the plant's last link, shares "
-          f"{args.payloads} of its mass, not in the model; targets: no failure < 3e-4, "
-          "failures < 1e-3 rad\n")
+    of = "what the arm can hold" if args.payload_of == "capacity" else "its mass"
+    print("\n== sweep summary: default gains, 1 kHz, theta0 = 0.7 theta, offsets "
+          f"{', '.join(f'{o:g}' for o in OFFSETS)} rad from rest; payload (kg) on the plant's "
+          f"last link, shares {args.payloads} of {of}, not in the model; infeasible draws "
+          "counted apart; targets (feasible runs): final error <= 3e-4 rad without failures, "
+          "<= 1e-3 rad with; speed_ratio <= 1, error_ratio <= 2\n")
     for label in args.options:
         if len(args.options) > 1:
             print(f"options {label}:")
@@ -142,6 +154,9 @@ def main(argv=None) -> int:
     s.add_argument("--payloads", nargs="*", type=float, default=[0.0, 0.5, 1.0],
                    help="payload on the plant's last link, shares of that link's nominal "
                         "mass (model error: the controller's model has none) [0 0.5 1]")
+    s.add_argument("--payload-of", choices=("link", "capacity"), default="link",
+                   help="the payload shares are of the last link's nominal mass (link) or of "
+                        "what the arm can hold, the rule's payload bound (capacity) [link]")
     s.add_argument("--backend", choices=("auto", "c", "python"), default="auto",
                    help="closed loop in C (simulate/fastloop.py) or Python; auto: C if "
                         "a compiler is there")

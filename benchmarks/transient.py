@@ -5,7 +5,7 @@
 of the sweep's first random reference on every joint, with the default gains (1 kHz,
 ``theta0 = 0.7 theta``, closed loop in C, :mod:`simulate.fastloop`), once without failures
 and once with one actuator stuck from 0.5 s (the noise benchmark's failure,
-:func:`simulate.sweep._feasible_stuck`), and prints per run
+:func:`simulate.sweep.feasible_stuck`), and prints per run
 
 - ``speed/limit``: the largest ``|q_dot_i| / v_max,i`` at the control ticks, with ``v_max``
   the description's joint velocity limits (``-`` where the description gives none; the peak
@@ -57,7 +57,7 @@ def transient_rows(name: str, offsets, duration: float = 3.0, plain: bool = Fals
     from derive.arm import load_description
     from simulate import fastloop, robots
     from simulate.gains import robot_velocity_limits
-    from simulate.sweep import _feasible_stuck, random_reference
+    from simulate.sweep import feasible_stuck, random_reference
 
     acts = tuple(max(2, m) for m in load_description(name).actuators)
     rows = []
@@ -69,7 +69,7 @@ def transient_rows(name: str, offsets, duration: float = 3.0, plain: bool = Fals
         vmax = robot_velocity_limits(name, robot.n)
         over = {"e_limit": None, "adapt_limit": None} if plain else {}
         traj = random_reference(robot, np.random.default_rng(0))
-        stuck = dataclasses.replace(_feasible_stuck(robot, acts, traj, duration), time=0.5)
+        stuck = dataclasses.replace(feasible_stuck(robot, acts, traj, duration), time=0.5)
         for label, events in (("none", []), ("1 stuck", [stuck])):
             for off in offsets:
                 e, qd, t = _run(robot, package, acts, traj, events, off, duration, over)

@@ -122,3 +122,103 @@ def test_model_error_axis_changes_the_plant_only():
     assert rows[0]["final_max"] != rows[2]["final_max"]
     assert {(s["payload"], s["failures"]) for s in summarize(rows)} == {
         (0.0, "none"), (0.0, "stuck"), (0.5, "none"), (0.5, "stuck")}
+
+
+def _c_robot():
+    from simulate import fastloop
+    if not fastloop.c_available():
+        pytest.skip("no C compiler")
+    return load_robot("planar3", plant="generated", regressor="generated")
+
+
+def test_rows_carry_speed_over_limit_and_error_over_offset(monkeypatch):
+    """With stated velocity limits (2 rad/s on joint 1, none on joint 2, 1 rad/s on joint 3)
+    the row's figures are those of the same run redone here: peak |q_dot| per joint from the
+    logged states, its ratio to the limits where there is one, the run's peak error over the
+    offset (``nan`` at offset 0)."""
+    from simulate import fastloop, sweep as sweep_mod
+    robot = _c_robot()
+    v_max = np.array([2.0, np.nan, 1.0])
+    monkeypatch.setattr(sweep_mod, "robot_velocity_limits", lambda name, n: v_max)
+    rows = sweep(robot, duration=1.0, references=1, draws=0, offsets=(0.0, 0.1), seed=5,
+                 substeps=1, backend="c", window=0.5)
+    assert [r["offset"] for r in rows] == [0.0, 0.1]
+    assert np.isnan(rows[0]["error_ratio"]) and rows[0]["peak_speed"] > 0
+    traj = sweep_mod.random_reference(robot, np.random.default_rng(5))
+    package = fastloop.package_for(robot.name, robot.actuators)
+    ctrl = fastloop.make_controller(package, robot, robot.actuators, 0.7 * robot.theta_nominal,
+                                    1e-3)
+    x0 = np.concatenate([traj(0.0)[0] + 0.1, np.zeros(3)])
+    res = fastloop.run(package, ctrl, traj, [], 1.0, 1e-3, 1, x0=x0,
+                       theta_true=robot.theta_nominal, log=True)
+    speed = np.abs(res.x_log[:, 3:]).max(axis=0)
+    q_ref = np.array([traj(1e-3 * k)[0] for k in range(res.x_log.shape[0])])
+    peak = np.abs(res.x_log[:, :3] - q_ref).max()
+    row = rows[1]
+    assert row["peak_speed"] == pytest.approx(speed.max(), rel=1e-9)
+    assert row["speed_ratio"] == pytest.approx(max(speed[0] / 2.0, speed[2] / 1.0), rel=1e-9)
+    assert row["peak_error"] == pytest.approx(peak, rel=1e-9)
+    assert row["error_ratio"] == pytest.approx(peak / 0.1, rel=1e-9)
+    summary = {s["failures"]: s for s in summarize(rows)}["none"]
+    assert summary["speed_ratio"] == pytest.approx(max(r["speed_ratio"] for r in rows))
+    assert summary["error_ratio"] == pytest.approx(row["error_ratio"])
+    # no velocity limit on any joint: no ratio
+    monkeypatch.setattr(sweep_mod, "robot_velocity_limits", lambda name, n: np.full(n, np.nan))
+    rows = sweep(robot, duration=0.2, references=1, draws=0, offsets=(0.1,), seed=5,
+                 substeps=1, backend="c", window=0.1)
+    assert np.isnan(rows[0]["speed_ratio"]) and rows[0]["peak_speed"] > 0
+
+
+def test_infeasible_draws_are_run_and_counted_apart(monkeypatch):
+    """A draw stuck far beyond what the other actuator of its joint can hold is marked
+    infeasible by the campaign's rule, counted in ``infeasible`` and left out of the worst
+    figures; a feasible draw beside it is not."""
+    from simulate import sweep as sweep_mod
+    from simulate.failures import FailureEvent
+    robot = _c_robot()
+    u_max = sweep_mod.controller_limits(robot, robot.actuators, 1e-3)
+    draws = iter([[FailureEvent(2, 1, 0.5, "stuck", 3.0 * float(u_max[3]))],
+                  [FailureEvent(2, 1, 0.5, "stuck", 0.0)]])
+    monkeypatch.setattr(sweep_mod, "random_failures", lambda *a, **k: next(draws))
+    rows = sweep(robot, duration=1.5, references=1, draws=2, offsets=(0.0, 0.05), seed=1,
+                 substeps=1, backend="c", window=0.5)
+    stuck = [r for r in rows if r["failures"]]
+    assert [r["feasible"] for r in stuck] == [False, False, True, True]
+    assert stuck[0]["infeasible_joints"] == [2] and stuck[2]["infeasible_joints"] == []
+    assert all(r["feasible"] for r in rows if not r["failures"])
+    s = {x["failures"]: x for x in summarize(rows)}
+    assert s["stuck"]["runs"] == 4 and s["stuck"]["infeasible"] == 2
+    assert s["none"]["infeasible"] == 0
+    # the infeasible runs lose the reference; the worst figure is that of the feasible ones
+    assert max(r["final_max"] for r in stuck[:2]) > max(r["final_max"] for r in stuck[2:])
+    assert s["stuck"]["worst_final"] == max(r["final_max"] for r in stuck[2:])
+
+
+def test_sweep_and_campaign_share_one_feasibility_rule(monkeypatch):
+    """The sweep's draws and the noise benchmark's stuck actuator are judged by the
+    campaign's function, the one of :mod:`simulate.feasibility`."""
+    from simulate import feasibility, sweep as sweep_mod
+    from simulate.campaign import concurrent
+    from simulate.failures import FailureEvent
+    assert concurrent.infeasible_joints is feasibility.infeasible_joints
+    assert sweep_mod.infeasible_joints is feasibility.infeasible_joints
+    assert concurrent.FEASIBLE_HEADROOM == feasibility.FEASIBLE_HEADROOM == 0.9
+    robot = load_robot("planar3")
+    calls = []
+
+    def spy(*a, **k):
+        calls.append(a[0])
+        return feasibility.infeasible_joints(*a, **k)
+    monkeypatch.setattr(sweep_mod, "infeasible_joints", spy)
+    traj = sweep_mod.random_reference(robot, np.random.default_rng(0))
+    u_max = np.full(6, 10.0)
+    ev = [FailureEvent(1, 2, 1.0, "stuck", 50.0)]
+    bad = sweep_mod.draw_infeasible(robot, robot.actuators, ev, traj, robot.theta_nominal,
+                                    4.0, u_max)
+    times = np.linspace(0.0, 4.0, 400)
+    tau = feasibility.model_torques(robot.regressor, robot.theta_nominal, traj, times)
+    assert bad == concurrent.infeasible_joints([ev[0].as_dict()], times, tau,
+                                               robot.actuators, u_max) == [1]
+    assert len(calls) == 1
+    sweep_mod.feasible_stuck(robot, robot.actuators, traj, 2.0)
+    assert len(calls) == 1 + robot.n
