@@ -1,16 +1,17 @@
 """``make sweep`` and ``make noise``: the default concurrent controller on every shipped robot.
 
 ``python -m benchmarks.robustness sweep [--robots ...] [--references 2] [--draws 2]
-[--duration 30] [--options defaults] [--payloads 0 0.5 1] [--payload-of link]`` prints, per
-robot and payload (a point mass on the plant's last link, 5 cm out along its z axis, shares
-of that link's nominal mass or, ``--payload-of capacity``, of what the arm can hold, the gain
-rule's payload bound :func:`simulate.sweep.payload_capacity`; the controller's model has
-none), the worst final error without and with failures (over the feasible draws: the draws
-the campaign's feasibility rule rejects are run but counted apart, column ``infeasible``),
-the number of diverged runs, the largest peak joint speed over the description's velocity
-limit (``speed_ratio``, ``-`` without limits) and peak error over the initial offset
-(``error_ratio``, starts 0.02-0.2 rad off at rest), the peak torque and the largest
-estimates of the sweep of :func:`simulate.sweep.sweep`; ``python -m benchmarks.robustness noise [--duration
+[--duration 30] [--options defaults] [--payloads 0 0.5 1] [--payload-of link] [--rows FILE]``
+prints, per robot and payload (a point mass on the plant's last link, 5 cm out along its z
+axis, shares of that link's nominal mass or, ``--payload-of capacity``, of what the arm can
+hold, the gain rule's payload bound :func:`simulate.sweep.payload_capacity`; the controller's
+model has none), the worst final error without and with failures (over the feasible draws:
+the draws the campaign's feasibility rule rejects are run but counted apart, column
+``infeasible``), the number of diverged runs, the largest peak joint speed over the
+description's velocity limit (``speed_ratio``, ``-`` without limits) and peak error over the
+initial offset (``error_ratio``; starts 0.02-0.2 rad off at rest), the peak torque and the
+largest estimates of the sweep of :func:`simulate.sweep.sweep` (``--rows``: every run's row
+as JSON); ``python -m benchmarks.robustness noise [--duration
 3600] [--window 600] [--levels 1e-5 1e-4] [--options defaults unstated off]`` prints the
 per-window estimate sizes of :func:`simulate.sweep.long_run` at two noise levels for the
 option sets of :data:`OPTIONS` (``no-delay`` also available). Figures only, never pass/fail.
@@ -25,6 +26,7 @@ minute per robot in C; the noise benchmark about 10 minutes.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import tempfile
 
@@ -91,6 +93,9 @@ def run_sweep(args) -> None:
         if len(args.options) > 1:
             print(f"options {label}:")
         print(format_rows(summarize([r for r in rows if r["options"] == label]), cols))
+    if args.rows:
+        with open(args.rows, "w") as fh:
+            json.dump(rows, fh, indent=1, default=float)
 
 
 def _series(values) -> str:
@@ -160,6 +165,7 @@ def main(argv=None) -> int:
     s.add_argument("--backend", choices=("auto", "c", "python"), default="auto",
                    help="closed loop in C (simulate/fastloop.py) or Python; auto: C if "
                         "a compiler is there")
+    s.add_argument("--rows", help="also write every run's row (JSON) to this file")
     n = sub.add_parser("noise")
     n.add_argument("--robots", nargs="*", default=list(ROBOTS))
     n.add_argument("--duration", type=float, default=3600.0)

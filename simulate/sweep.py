@@ -42,12 +42,14 @@ from .trajectories import SumOfSines
 __all__ = ["random_reference", "peak_gravity", "random_failures", "draw_infeasible",
            "controller_limits", "feasible_stuck", "sweep", "long_run", "summarize",
            "format_rows", "default_controller", "payload_theta", "payload_capacity",
-           "motion_figures", "PAYLOAD_COM", "OFFSETS"]
+           "motion_figures", "PAYLOAD_COM", "OFFSETS", "REFERENCE_SPEED_SHARE"]
 
 #: Where the sweep's payload sits in the last link's frame (m): on its z axis, 5 cm out.
 PAYLOAD_COM = (0.0, 0.0, 0.05)
 #: The sweep's initial offsets per joint from rest (rad or m): none, and 0.02 to 0.2.
 OFFSETS = (0.0, 0.02, 0.05, 0.1, 0.2)
+#: Share of a joint's velocity limit that the sweep's references may take.
+REFERENCE_SPEED_SHARE = 0.7
 #: Reference samples of the feasibility rule over a sweep run (as the campaign's).
 FEASIBILITY_SAMPLES = 400
 
@@ -74,14 +76,37 @@ def _ranges(robot):
     return lo, hi
 
 
-def random_reference(robot, rng, amplitude: float = 0.5) -> SumOfSines:
+def random_reference(robot, rng, amplitude: float = 0.5, v_max=None,
+                     speed_share: float = REFERENCE_SPEED_SHARE) -> SumOfSines:
     """Three sines per joint around the middle of its range, within 30 % of its half-span
-    (at most ``amplitude`` rad or m in all), frequencies 0.15-1.2 Hz, random phases."""
+    (at most ``amplitude`` rad or m in all), frequencies 0.15-1.2 Hz, random phases.
+
+    Parameters
+    ----------
+    robot : RobotModel
+    rng : numpy.random.Generator
+        Draws ``3 n`` frequencies then ``3 n`` phases (the same draws whatever ``v_max``).
+    amplitude : float
+        rad or m.
+    v_max : (n,) array_like, optional
+        Velocity limits (rad/s or m/s, ``nan``: none). Where given, a joint's amplitudes are
+        scaled down so that its speed bound ``sum_k 2 pi f_k a_k`` stays within
+        ``speed_share`` of the limit (an executable reference; the rest of the limit is for
+        the approach, cf. the rule's ``e_limit = 0.3 v_max / lambda``).
+    speed_share : float
+        Share of the velocity limit the reference may take.
+    """
     lo, hi = _ranges(robot)
     mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
     amp = np.minimum(0.3 * half, amplitude)[:, None] * np.array([0.55, 0.3, 0.15])
-    return SumOfSines(mid, amp, rng.uniform(0.15, 1.2, amp.shape),
-                      rng.uniform(0, 2 * np.pi, amp.shape))
+    freq = rng.uniform(0.15, 1.2, amp.shape)
+    phase = rng.uniform(0, 2 * np.pi, amp.shape)
+    if v_max is not None:
+        bound = np.sum(2 * np.pi * freq * amp, axis=1)
+        cap = speed_share * np.asarray(v_max, dtype=float)
+        scale = np.where(np.isfinite(cap) & (bound > cap), cap / np.maximum(bound, 1e-300), 1.0)
+        amp = amp * scale[:, None]
+    return SumOfSines(mid, amp, freq, phase)
 
 
 def peak_gravity(robot, samples: int = 200, seed: int = 0) -> np.ndarray:
@@ -329,7 +354,8 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
         run = (lambda *a, th=theta_true: _one_c(robot, package, acts, options, *a, th, v_max)) \
             if backend == "c" else \
             (lambda *a, pl=plant: _one(robot, pl, acts, make_controller, *a, v_max=v_max))
-        case = {"theta_true": theta_true, "u_max": u_max, "kg": kg, "share": float(share)}
+        case = {"theta_true": theta_true, "u_max": u_max, "kg": kg, "share": float(share),
+                "v_max": v_max}
         rows += _sweep_references(robot, acts, run, references, draws, offsets, failures,
                                   stuck_fraction, duration, dt, substeps, window, seed,
                                   progress, case)
@@ -338,14 +364,15 @@ def sweep(robot, dt: float = 1e-3, duration: float = 30.0, references: int = 2,
 
 def _sweep_references(robot, acts, run, references, draws, offsets, failures, stuck_fraction,
                       duration, dt, substeps, window, seed, progress, case) -> list:
-    """The rows of one payload (``case``: its ``theta_true``, ``u_max``, ``kg``, ``share``):
+    """The rows of one payload (``case``: its ``theta_true``, ``u_max``, ``kg``, ``share``,
+    ``v_max``, the velocity limits the references keep within :data:`REFERENCE_SPEED_SHARE`):
     the same references and failure draws for every payload (the generator restarts from
     ``seed``); each draw checked by the feasibility rule on that payload's plant."""
     rng = np.random.default_rng(seed)
     g_peak = peak_gravity(robot)
     rows = []
     for k in range(references):
-        traj = random_reference(robot, rng)
+        traj = random_reference(robot, rng, v_max=case["v_max"])
         sets = [[]] + [random_failures(robot, acts, rng, failures,
                                        (1.0, 0.5 * duration), stuck_fraction, g_peak)
                        for _ in range(draws)]

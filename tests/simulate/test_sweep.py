@@ -144,7 +144,13 @@ def test_rows_carry_speed_over_limit_and_error_over_offset(monkeypatch):
                  substeps=1, backend="c", window=0.5)
     assert [r["offset"] for r in rows] == [0.0, 0.1]
     assert np.isnan(rows[0]["error_ratio"]) and rows[0]["peak_speed"] > 0
-    traj = sweep_mod.random_reference(robot, np.random.default_rng(5))
+    traj = sweep_mod.random_reference(robot, np.random.default_rng(5), v_max=v_max)
+    # the reference keeps within 70 % of the limits it is given (a bound on sum a_k 2 pi f_k)
+    ref_speed = np.abs(np.array([traj(t)[1] for t in np.arange(0.0, 30.0, 0.01)])).max(axis=0)
+    assert ref_speed[0] <= 0.7 * 2.0 + 1e-12 and ref_speed[2] <= 0.7 * 1.0 + 1e-12
+    free = sweep_mod.random_reference(robot, np.random.default_rng(5))
+    assert np.all(free.omega == traj.omega) and ref_speed[1] == pytest.approx(
+        np.abs(np.array([free(t)[1][1] for t in np.arange(0.0, 30.0, 0.01)])).max())
     package = fastloop.package_for(robot.name, robot.actuators)
     ctrl = fastloop.make_controller(package, robot, robot.actuators, 0.7 * robot.theta_nominal,
                                     1e-3)
