@@ -1,12 +1,17 @@
 """Robustness sweep and long noisy runs of the default concurrent controller.
 
 :func:`sweep` (can the sampled loop run away?): for one robot, default gains at
-the control period, ``theta0 = 0.7 theta``, random references inside the joint ranges, random
-failure draws (stuck actuators on distinct joints, stuck torque up to ``stuck_fraction`` of the
-joint's peak gravity torque over its range, at random times), initial offsets per joint from
-rest, and a model-error axis: a point payload on the last link of the plant (``payloads``:
-shares of a stated mass, by default the last link's own, 5 cm out along its frame's z axis,
-the flange axis of a DH arm), which the controller's model and ``theta0`` do not have.
+the control period, ``theta0 = 0.7 theta``, random references inside the joint ranges (within
+:data:`REFERENCE_SPEED_SHARE` of the description's velocity limits), random failure draws
+(stuck actuators on distinct joints, stuck torque up to ``stuck_fraction`` of the joint's peak
+gravity torque over its range, at random times), each judged by the campaign's feasibility
+rule (:mod:`simulate.feasibility`; infeasible draws are run and marked, and
+:func:`summarize` counts them apart), initial offsets per joint from rest (:data:`OFFSETS`),
+and a model-error axis: a point payload on the last link of the plant (``payloads``: shares
+of a stated mass, by default the last link's own, or :func:`payload_capacity`, what the arm
+can hold; 5 cm out along its frame's z axis, the flange axis of a DH arm), which the
+controller's model and ``theta0`` do not have. Each row carries the start-up figures of
+:func:`motion_figures` (peak speed over the velocity limit, peak error over the offset).
 :func:`long_run` (do the estimates drift under noise?): long runs with measurement noise, the
 estimates' sizes per window. Both return plain rows; :func:`format_rows` prints them.
 ``python -m benchmarks.robustness`` (``make sweep``, ``make noise``) runs the full versions;
@@ -537,6 +542,7 @@ def summarize(rows) -> list:
 
 
 def _nanmax(values) -> float:
+    """Largest value, ``nan`` entries left out (``inf`` kept); ``nan`` when none is left."""
     vals = [v for v in values if np.isfinite(v) or v == np.inf]
     return float(max(vals)) if vals else float("nan")
 

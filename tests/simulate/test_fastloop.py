@@ -190,7 +190,8 @@ def test_long_run_and_sweep_give_the_same_figures_on_both_backends():
     # C controller in C against the numpy controller in Python: rounding differences grow
     # along 2 s of closed loop from a 0.05 rad start (measured 3e-8 relative)
     for rc, rp in zip(*rows):
-        for key in ("final_max", "peak_u", "theta_abs_max", "theta_norm_max", "p_abs_max"):
+        for key in ("final_max", "peak_u", "theta_abs_max", "theta_norm_max", "p_abs_max",
+                    "peak_speed", "peak_error", "error_ratio"):
             assert rc[key] == pytest.approx(rp[key], rel=1e-6), key
         assert rc["worst_joint"] == rp["worst_joint"] and rc["finite"] == rp["finite"]
 
