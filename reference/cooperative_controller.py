@@ -31,7 +31,8 @@ default at the arms' effort limits (the protective rule where a description give
 the unsaturated command of the last :meth:`step` (0 before the first) is at or beyond
 ``±u_max_j`` and ``s_j`` has the sign that pushes it further out, actuator ``j``'s gradient
 terms are held (every one of them moves ``u_j`` along ``−s_j``; leakages and boxes still act).
-Velocity-limited error (``e_limit``, on by default where the arms state velocity limits):
+Velocity-limited error (``e_limit``, on by default: from the arms' velocity limits, 2 rad/s
+per joint where none is stated):
 ``e`` clipped at ``±e_limit`` in ``r``, ``v_x`` and (its rate, ``ė`` inside the cap, 0
 outside) ``v̇_x``. Delayed velocity error in ``v̇_x`` (``vd_delay``, on by default at 1): the regressor's
 ``v̇_x = xcdd_ref - λ (ė + w (ė_last - ė))`` takes the velocity error ``ė_last`` of the last
@@ -221,8 +222,8 @@ class NumpyCooperativeController:
     e_limit : float, (n_c,) array_like, "auto" or None
         Velocity-limited error (m, rad): ``e`` clipped at ``±e_limit`` in ``r``, ``v_x`` and
         ``v̇_x``, so that the loop asks for a task-space error rate of at most
-        ``λ e_limit``; ``"auto"`` (default): from the arms' velocity limits where the
-        description states them, off where it states none
+        ``λ e_limit``; ``"auto"`` (default): from the arms' velocity limits, the concurrent
+        rule's ``v_default`` (2 rad/s) where the description states none
         (:func:`~runtime.cooperative_gains.default_e_limit`); ``None``: off.
     base_columns : sequence of int, optional
         Run on the base parameters: the independent columns of ``Y_x`` (with ``base_map``).

@@ -104,26 +104,49 @@ def test_default_saturation_at_the_stated_limits_in_package_and_oracle(limited):
                                       **ref.base).u_max is None
 
 
-def test_default_velocity_limited_error_from_the_arms_velocity_limits(limited, pkg,
-                                                                     ref_model):
+def _beta_at_rest(model, x, vmax) -> float:
+    """The largest task-space error rate that moves no joint faster than half its limit
+    ``vmax`` ``(nm,)`` along the samples ``x`` of a reference at rest."""
+    beta, q = np.inf, None
+    for xc in x:
+        q = model.ik(xc, q)
+        beta = min(beta, float(np.min(0.5 * vmax / np.sum(np.abs(model.E(xc, q)), axis=1))))
+    return beta
+
+
+def test_default_velocity_limited_error_from_the_arms_velocity_limits(limited):
     """Where the arms state velocity limits: e_limit = β / λ with β the largest task-space
     error rate that moves no joint faster than half its limit (the reference here is at rest:
-    β = min 0.5 v_max,j / Σ_c |E_jc|), in the generated class and the oracle alike; off for
-    dual_planar3, which states none."""
+    β = min 0.5 v_max,j / Σ_c |E_jc|), in the generated class and the oracle alike."""
     package, ref = limited
     x = _reference(ref)
     c = package.CooperativeController(dt=1e-3, reference=x)
     o = NumpyCooperativeController(ref, dt=1e-3, reference=x, **ref.base)
-    beta, q = np.inf, None
-    for xc in x:
-        q = ref.ik(xc, q)
-        beta = min(beta, float(np.min(0.5 * 2.0 / np.sum(np.abs(ref.E(xc, q)), axis=1))))
-    np.testing.assert_allclose(o.e_limit, beta / o.lam, rtol=1e-9)
+    np.testing.assert_allclose(o.e_limit, _beta_at_rest(ref, x, np.full(6, 2.0)) / o.lam,
+                               rtol=1e-9)
     np.testing.assert_allclose(c.e_limit, o.e_limit, rtol=1e-9)
     assert o.e_limit.shape == (3,) and np.all(o.e_limit < 0.01)
-    plain = pkg.CooperativeController(dt=1e-3, reference=_reference(ref_model))
-    assert np.all(np.isinf(plain.e_limit))
-    assert NumpyCooperativeController(ref_model, dt=1e-3, reference=_reference(ref_model),
+
+
+def test_default_velocity_limited_error_without_stated_limits(pkg, ref_model):
+    """dual_planar3 states no velocity limits: the concurrent rule's v_default (2 rad/s,
+    ``concurrent_gains.RULE``, the one constant) for every joint, equal in the generated class
+    and the oracle; ``e_limit=None`` turns it off in both."""
+    from runtime.concurrent_gains import RULE
+    from runtime.cooperative_gains import joint_velocity_limits
+    assert RULE["v_default"] == 2.0
+    assert np.all(np.isinf(pkg.VELOCITY_LIMITS))
+    np.testing.assert_array_equal(joint_velocity_limits(pkg), np.full(6, RULE["v_default"]))
+    np.testing.assert_array_equal(joint_velocity_limits(ref_model), joint_velocity_limits(pkg))
+    x = _reference(ref_model)
+    c = pkg.CooperativeController(dt=1e-3, reference=x)
+    o = NumpyCooperativeController(ref_model, dt=1e-3, reference=x, **ref_model.base)
+    want = _beta_at_rest(ref_model, x, np.full(6, RULE["v_default"])) / o.lam
+    np.testing.assert_allclose(o.e_limit, want, rtol=1e-9)
+    np.testing.assert_allclose(c.e_limit, o.e_limit, rtol=1e-9)
+    assert np.all(np.isinf(pkg.CooperativeController(dt=1e-3, reference=x,
+                                                      e_limit=None).e_limit))
+    assert NumpyCooperativeController(ref_model, dt=1e-3, reference=x, e_limit=None,
                                       **ref_model.base).e_limit is None
 
 
@@ -141,9 +164,11 @@ def test_shipped_system_saturates_by_default_at_the_protective_rule(pkg, ref_mod
 
 def _held(c, xc, xcd, q, ref) -> np.ndarray:
     """Actuators whose last unsaturated command is beyond its limit in the direction
-    ``s_j = E_(j) r`` pushes (the anti-windup condition)."""
+    ``s_j = E_(j) r`` pushes (the anti-windup condition; ``r`` with the velocity-limited
+    error)."""
     E = np.asarray(c._pkg.E(xc, q), dtype=float)
-    s = E @ ((xcd - ref[1]) + c.lam * (xc - ref[0]))
+    e = np.clip(xc - ref[0], -c.e_limit, c.e_limit)       # the velocity-limited error
+    s = E @ ((xcd - ref[1]) + c.lam * e)
     u = c._views["u_last"]
     return ((u >= c.u_max) & (s < 0)) | ((u <= -c.u_max) & (s > 0))
 
@@ -156,8 +181,9 @@ def test_anti_windup_holds_a_saturated_actuators_adaptation(pkg, ref_model, back
     if backend == "c" and CC is None:
         pytest.skip("no C compiler")
     x0 = np.asarray(ref_model.system.object_pose, dtype=float)
+    # e_limit off: the random states' full errors drive every command beyond u_max
     opts = dict(dt=1e-3, xc0=x0, sigma=0.0, theta_leak=0.0, K_leak=0.0, max_failures=1,
-                u_max=np.full(6, 0.5), theta0=0.7 * pkg.THETA)
+                u_max=np.full(6, 0.5), theta0=0.7 * pkg.THETA, e_limit=None)
     c = pkg.CooperativeController(**opts)
     if backend == "numpy":
         c._c = None

@@ -12,10 +12,10 @@ from reference.cooperative_controller import NumpyCooperativeController
 from tests.reference.toy_system import ToySystem
 
 
-#: The update law without the default projection, leakage and delayed velocity error
-#: (docs/cooperative.md).
+#: The update law without the default projection, leakage, delayed velocity error,
+#: saturation and velocity-limited error (docs/cooperative.md).
 BARE = dict(sigma=0.0, theta_bounds=None, p_bounds=None, vd_delay=0.0, theta_leak=0.0,
-            K_leak=0.0, u_max=None)
+            K_leak=0.0, u_max=None, e_limit=None)
 
 def _toy(seed=0, **kw):
     E = np.random.default_rng(seed).normal(size=(6, 3))
@@ -91,7 +91,7 @@ def test_delayed_velocity_error_is_a_shift_of_the_reference_acceleration(delay):
     rng = np.random.default_rng(7)
     model = _toy()
     kw = dict(dt=1e-3, max_failures=3, Gamma=rng.uniform(0.5, 2, 2), Gamma_rho=2.0,
-              gamma=2.0, lam=[3.0, 4.0, 5.0], K=5.0, cond_max=1e12)
+              gamma=2.0, lam=[3.0, 4.0, 5.0], K=5.0, cond_max=1e12, e_limit=None)
     on = NumpyCooperativeController(model, **kw, vd_delay=delay)
     off = NumpyCooperativeController(model, **kw, vd_delay=0.0)
     lam = np.array([3.0, 4.0, 5.0])
@@ -257,9 +257,10 @@ def test_default_gains_converge_whatever_the_scale(mass, escale):
     E = rng.normal(size=(6, 3)) * escale
     model = ToySystem(E, m=mass, inertia=0.15 * mass)
     # no saturation: after the third failure actuator 0 must hold 68 N m (at m = 2), beyond
-    # the protective default of five single-failure torque scales (45 N m)
+    # the protective default of five single-failure torque scales (45 N m); no velocity-
+    # limited error: the toy's E is no joint map, its "joint speeds" have no limit to keep
     ctrl = NumpyCooperativeController(model, theta0=0.7 * model.THETA, dt=1e-3,
-                                      cond_max=1e4, u_max=None)
+                                      cond_max=1e4, u_max=None, e_limit=None)
     d = ctrl.default_gains
     np.testing.assert_allclose(d["K"], 0.7 * 300.0 * np.array([mass, mass, 0.15 * mass]))
     err = _run_toy(model, ctrl, {1: (1.0, 2.0 * mass), 3: (2.0, -1.5 * mass),
@@ -349,23 +350,39 @@ def test_base_parameters_run_the_same_law_in_fewer_parameters():
 
 def test_velocity_limited_error_from_the_velocity_limits_along_a_moving_reference():
     """e_limit = β / λ, β = min over samples and limited joints of half the speed the
-    reference leaves over Σ_c |E_jc|; off without limits; a reference that alone reaches a
-    limit is refused, naming the joint."""
+    reference leaves over Σ_c |E_jc|; without stated limits the concurrent rule's 2 rad/s,
+    raised to twice the reference's peak joint speed for a fast reference (never refused);
+    a reference that alone reaches a stated limit is refused, naming the joint."""
     from runtime.cooperative_gains import reference_samples
     model = _toy(seed=4)
     ref = lambda t: (np.array([0.1 * np.sin(t), 0.0, 0.2 * np.sin(t)]),
                      np.array([0.1 * np.cos(t), 0.0, 0.2 * np.cos(t)]), np.zeros(3))
     base = dict(dt=1e-3, lam=[2.0, 3.0, 4.0], K=5.0, Gamma=1.0, Gamma_rho=1.0, gamma=1.0,
                 max_failures=1, cond_max=1e12, reference=ref, reference_duration=6.0)
-    assert NumpyCooperativeController(model, **base).e_limit is None
+    xs, _ = reference_samples(model, ref, 6.0)
+    E = model.E(None, None)
+
+    def beta(vmax):
+        return min(float(np.min(0.5 * (vmax - np.abs(E @ x[:, 1]))
+                                / np.sum(np.abs(E), axis=1))) for x in xs)
+
+    np.testing.assert_allclose(NumpyCooperativeController(model, **base).e_limit,
+                               beta(np.full(6, 2.0)) / np.array([2.0, 3.0, 4.0]), rtol=1e-12)
     model.VELOCITY_LIMITS = np.array([np.inf, 3.0, np.inf, 2.0, np.inf, 5.0])
     c = NumpyCooperativeController(model, **base)
-    xs, _ = reference_samples(model, ref, 6.0)
-    E, lim = model.E(None, None), np.isfinite(model.VELOCITY_LIMITS)
-    beta = min(float(np.min(0.5 * (model.VELOCITY_LIMITS[lim] - np.abs(E @ x[:, 1])[lim])
-                            / np.sum(np.abs(E[lim]), axis=1))) for x in xs)
-    np.testing.assert_allclose(c.e_limit, beta / np.array([2.0, 3.0, 4.0]), rtol=1e-12)
+    vmax = np.array([2.0, 3.0, 2.0, 2.0, 2.0, 5.0])      # 2 rad/s where none is stated
+    np.testing.assert_allclose(c.e_limit, beta(vmax) / np.array([2.0, 3.0, 4.0]), rtol=1e-12)
     assert NumpyCooperativeController(model, **base, e_limit=None).e_limit is None
+    fast = lambda t: tuple(20.0 * v for v in ref(t))
+    del model.VELOCITY_LIMITS
+    xs_f, _ = reference_samples(model, fast, 6.0)
+    peak = np.max([np.abs(E @ x[:, 1]) for x in xs_f], axis=0)
+    assert np.any(peak > 2.0)
+    fast_kw = dict(base, reference=fast)
+    xs = xs_f
+    np.testing.assert_allclose(NumpyCooperativeController(model, **fast_kw).e_limit,
+                               beta(np.maximum(2.0, 2.0 * peak)) / np.array([2.0, 3.0, 4.0]),
+                               rtol=1e-12)
     model.VELOCITY_LIMITS = np.full(6, 1e-3)
     with pytest.raises(ValueError, match="joint .* velocity limit"):
         NumpyCooperativeController(model, **base)
