@@ -101,9 +101,9 @@ class CooperativeController(CompiledController):
         the last step's ``ė``, whose noise is independent of the current ``r``; 0: off).
     e_limit : float, (n_c,) array_like, "auto" or None
         Velocity-limited error (m | rad): ``e`` clipped at ``±e_limit`` in ``r``, ``v_x``,
-        ``v̇_x``; ``"auto"`` (default): from the arms' velocity limits where stated
-        (``VELOCITY_LIMITS``; the rule's ``default_e_limit``, as the oracle), off where none
-        is; ``None``: off.
+        ``v̇_x``; ``"auto"`` (default): from the arms' velocity limits (``VELOCITY_LIMITS``)
+        and the concurrent rule's 2 rad/s where none is stated (the rule's
+        ``default_e_limit``, as the oracle); ``None``: off.
 
     Notes
     -----

@@ -38,7 +38,8 @@ from . import concurrent_gains as _cg
 from . import patterns as _pat
 
 __all__ = ["default_gains", "reference_samples", "loop_rates", "default_robustness",
-           "peak_torques", "arm_limits", "default_u_max", "default_e_limit", "base_box",
+           "peak_torques", "arm_limits", "default_u_max", "joint_velocity_limits",
+           "default_e_limit", "base_box",
            "resolve_robustness", "ROBUST_RULE", "ROBUST_OPTIONS", "V_SCALE"]
 
 
@@ -289,16 +290,54 @@ def default_u_max(model, xs, qs, masks=None, cond_max=None, u_scale=None):
 V_SCALE = 0.5
 
 
-def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
+def joint_velocity_limits(model, xs=None, qs=None, v_default=None) -> np.ndarray:
+    """The joints' velocity limits ``(nm,)`` (rad/s | m/s), arm-major, with the default rule's.
+
+    The arms' stated limits (``VELOCITY_LIMITS``, ``inf``: none) and, for every joint that
+    states none, the concurrent rule's ``v_default`` (``concurrent_gains.RULE``, 2 rad/s),
+    as the concurrent controller sizes its ``e_limit`` (docs/cooperative.md, "Torque and speed
+    limits"). Given reference samples, a default limit is raised to twice the joint's peak
+    speed along the reference, ``2 max |E_(j) ẋ_ref|``, where that is more: a default never
+    refuses a reference (a stated limit does, :func:`default_e_limit`), and the reference
+    leaves at least half of it to the transient.
+
+    Parameters
+    ----------
+    model : object
+        ``N_JOINTS``; optionally ``VELOCITY_LIMITS`` ``(nm,)``; ``E`` with samples.
+    xs, qs : ndarray, optional
+        From :func:`reference_samples`.
+    v_default : float, optional
+        Default ``concurrent_gains.RULE["v_default"]``; ``inf``: no default (joints without a
+        stated limit stay unlimited).
+
+    Returns
+    -------
+    (nm,) ndarray
+        ``inf`` only where neither a limit is stated nor ``v_default`` is finite.
+    """
+    nm = int(model.N_JOINTS)
+    v = np.full(nm, float(_cg.RULE["v_default"] if v_default is None else v_default))
+    if xs is not None and np.all(np.isfinite(v)):
+        for x, q in zip(xs, qs):
+            E = np.asarray(model.E(x[:, 0], q), dtype=float)
+            v = np.maximum(v, 2.0 * np.abs(E @ x[:, 1]))
+    vmax = getattr(model, "VELOCITY_LIMITS", None)
+    vmax = np.full(nm, np.inf) if vmax is None else np.asarray(vmax, dtype=float).reshape(nm)
+    return np.where(np.isfinite(vmax) & (vmax > 0), vmax, v)
+
+
+def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE, v_default=None):
     """The default velocity-limited error ``(n_c,)`` (m | rad), or ``None``.
 
-    Where the arms state joint velocity limits ``v_max,j`` (``VELOCITY_LIMITS``, ``inf``:
-    none): with ``r → 0`` the loop asks for ``|ė_c| ≤ λ_c e_limit,c = β``, so the joints
-    move at most ``|E_(j) ẋ_ref| + β Σ_c |E_jc|``; ``β`` is the largest rate (m/s | rad/s,
-    one for every coordinate) that keeps ``β Σ_c |E_jc|`` within ``v_scale`` of the speed the
-    reference leaves, ``v_max,j − |E_(j) ẋ_ref|``, along the reference samples for every
-    limited joint (half of it: the other half is the transient's overshoot).
-    ``e_limit = β / λ``.
+    With the joints' velocity limits ``v_max,j`` (:func:`joint_velocity_limits`: the arms'
+    stated ones, the concurrent rule's ``v_default`` = 2 rad/s where none is stated, or twice
+    the reference's peak joint speed where that is more): with
+    ``r → 0`` the loop asks for ``|ė_c| ≤ λ_c e_limit,c = β``, so the joints move at most
+    ``|E_(j) ẋ_ref| + β Σ_c |E_jc|``; ``β`` is the largest rate (m/s | rad/s, one for every
+    coordinate) that keeps ``β Σ_c |E_jc|`` within ``v_scale`` of the speed the reference
+    leaves, ``v_max,j − |E_(j) ẋ_ref|``, along the reference samples for every limited joint
+    (half of it: the other half is the transient's overshoot). ``e_limit = β / λ``.
 
     Parameters
     ----------
@@ -310,19 +349,21 @@ def default_e_limit(model, xs, qs, lam, v_scale: float = V_SCALE):
         ``λ`` of the controller (1/s).
     v_scale : float
         Fraction of the limits.
+    v_default : float, optional
+        Limit of the joints that state none (rad/s | m/s); default the concurrent rule's
+        ``v_default``; ``inf``: those joints unlimited.
 
     Returns
     -------
     (n_c,) ndarray or None
-        ``None`` when no joint states a velocity limit.
+        ``None`` when no joint is limited (``v_default = inf`` and no stated limit).
 
     Raises
     ------
     ValueError
-        The reference alone asks a joint for its velocity limit or more.
+        The reference alone asks a joint for its stated velocity limit or more.
     """
-    vmax = getattr(model, "VELOCITY_LIMITS", None)
-    vmax = np.full(int(model.N_JOINTS), np.inf) if vmax is None else np.asarray(vmax, float)
+    vmax = joint_velocity_limits(model, xs, qs, v_default)
     lim = np.isfinite(vmax)
     if not np.any(lim):
         return None

@@ -169,8 +169,8 @@ def resolve_options(model, theta_std, base_map=None, base_columns=None, p=None, 
         ``q0``, the :data:`GAINS`, the robustness options (``theta_bounds``, ``p_bounds``,
         ``sigma``, ``theta_leak``, ``K_leak``), ``K_max``, ``deadzone``, ``u_max``
         (``"auto"``: the arms' effort limits, :func:`~.cooperative_gains.default_u_max`),
-        ``e_limit`` (``"auto"``: from the arms' velocity limits,
-        :func:`~.cooperative_gains.default_e_limit`) and ``vd_delay``; their meaning in the
+        ``e_limit`` (``"auto"``: from the arms' velocity limits, 2 rad/s where none is
+        stated, :func:`~.cooperative_gains.default_e_limit`) and ``vd_delay``; their meaning in the
         controllers' docstrings.
 
     Returns
