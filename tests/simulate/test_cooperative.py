@@ -348,6 +348,23 @@ def test_start_off_the_reference_stays_within_the_torque_limits():
     assert m["finite"] and m["final_window_ok"], m["final_window"]
 
 
+def test_default_velocity_limit_holds_the_joint_speeds_without_stated_limits():
+    """dual_planar3 states no velocity limits: the default rule (the concurrent rule's
+    2 rad/s per joint) keeps every joint within 2 rad/s from a start at rest 0.1 m and rad off
+    the reference (before it, with e_limit off, the same start reached 9.6 rad/s), and the
+    error re-converges."""
+    from runtime.concurrent_gains import RULE
+    sc = _scenario(duration=1.5, failures_spec=[], initial_error=[0.1, -0.1, 0.1])
+    setup = build_coop(sc, impl="generated", progress=False)
+    setup = replace(setup, xcd0=np.zeros(3))
+    ctrl = setup.adaptive()
+    assert np.all(np.isfinite(ctrl.e_limit))
+    res = simulate_coop(setup, ctrl, "adaptive", lyapunov=False)
+    speed = np.nanmax(np.abs(res.qd), axis=0)
+    assert res.finite and np.all(speed <= RULE["v_default"]), speed
+    assert np.max(np.abs(res.e[-200:])) < 1e-4
+
+
 def test_stated_effort_and_velocity_limits_hold_on_a_limited_system(tmp_path):
     """The same start on a system whose arms state effort limits (100 N m per actuator on
     joint 1, 60 N m on joint 2) and velocity limits (2 rad/s): the peak torques stay within
