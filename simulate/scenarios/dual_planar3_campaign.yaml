@@ -20,11 +20,12 @@ implementation: generated
 controller:
   max_failures: 3
   cond_max: 1000.0
-  # no saturation: the campaign measures which patterns the law covers. planar3 states no
-  # effort limits, and at the protective default (five times each actuator's torque scale)
-  # the patterns that leave one arm alone re-converge too slowly for 12 s (32 of 41 measured;
-  # docs/campaigns.md)
+  # no saturation and no velocity limit: the campaign measures which patterns the law
+  # covers. planar3 states no limits, and at the protective defaults (five times each
+  # actuator's torque scale, 2 rad/s per joint) patterns of three failures re-converge too
+  # slowly for 12 s (30 of 41 measured; 32 with the saturation alone; docs/campaigns.md)
   u_max: null
+  e_limit: null
 true_parameters: {scale: 1.0}
 initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
 trajectory:
