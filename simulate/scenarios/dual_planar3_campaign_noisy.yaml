@@ -23,6 +23,9 @@ implementation: generated
 controller:
   max_failures: 3
   cond_max: 1000.0
+  # as dual_planar3_campaign.yaml: no protective saturation, no default velocity limit
+  u_max: null
+  e_limit: null
 true_parameters: {scale: 1.0}
 initial_estimate: {scale: 0.7}        # theta0 = 0.7 theta_true
 trajectory:
