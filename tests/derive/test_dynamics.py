@@ -101,6 +101,9 @@ def check_model(desc, seed=0, k=3, base=True):
             (Yb,) = fb(q, qd, v, vd)
             _close(Yb @ (bp.K @ th), Y @ th, rtol=1e-9)
             Ws.append(Yb)
+            # the same state moving the other way: every Coulomb column sign(qd_i) takes both
+            # signs, so it is never the offset column over the few states drawn here
+            Ws.append(fb(q, -qd, -v, vd)[0])
         W = np.vstack(Ws)
         assert np.linalg.matrix_rank(W) == bp.count
     return model
