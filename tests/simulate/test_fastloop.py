@@ -59,18 +59,25 @@ def _both(setup, substeps, duration=3.0, events=EVENTS, blocks=None, chunk=20000
     return fast, res
 
 
-@pytest.mark.parametrize("substeps, events", [(1, EVENTS), (3, EVENTS), (2, EVENTS_GRID)])
-def test_c_loop_follows_the_python_loop(setup, substeps, events):
-    fast, res = _both(setup, substeps, events=events)
+def _assert_same_run(fast, res) -> float:
+    """The C loop's run equals the Python loop's: steps, state log, commands and final
+    estimates; returns the state scale the state tolerance is relative to."""
     assert fast.steps == res.t.size and fast.finite
-    assert res.failed[-1].sum() == len(events)
     x = np.concatenate([res.q, res.qd], axis=1)
     scale = np.max(np.abs(x))
     assert np.max(np.abs(fast.x_log - x)) <= 1e-10 * scale
-    assert np.max(np.abs(fast.x_final - res.x_final)) <= 1e-10 * scale
     assert np.allclose(fast.u_log, res.u_cmd, rtol=1e-10, atol=1e-10)
     assert np.allclose(fast.theta_hat_final, res.theta_hat_final, rtol=1e-10, atol=1e-12)
     assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
+    return scale
+
+
+@pytest.mark.parametrize("substeps, events", [(1, EVENTS), (3, EVENTS), (2, EVENTS_GRID)])
+def test_c_loop_follows_the_python_loop(setup, substeps, events):
+    fast, res = _both(setup, substeps, events=events)
+    assert res.failed[-1].sum() == len(events)
+    scale = _assert_same_run(fast, res)
+    assert np.max(np.abs(fast.x_final - res.x_final)) <= 1e-10 * scale
     # the run is not trivial: the noise moves the commands, the failures move the state
     assert np.ptp(res.e[:, 0]) > 1e-3
 
@@ -78,13 +85,7 @@ def test_c_loop_follows_the_python_loop(setup, substeps, events):
 @pytest.mark.parametrize("substeps", [1, 3])
 def test_c_loop_injects_weak_actuators_as_the_python_loop(setup, substeps):
     fast, res = _both(setup, substeps, events=EVENTS_WEAK)
-    assert fast.steps == res.t.size and fast.finite
-    x = np.concatenate([res.q, res.qd], axis=1)
-    scale = np.max(np.abs(x))
-    assert np.max(np.abs(fast.x_log - x)) <= 1e-10 * scale
-    assert np.allclose(fast.u_log, res.u_cmd, rtol=1e-10, atol=1e-10)
-    assert np.allclose(fast.theta_hat_final, res.theta_hat_final, rtol=1e-10, atol=1e-12)
-    assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
+    _assert_same_run(fast, res)
     # the Python loop applied factor * command to the weak actuators, and only to them
     k = res.t.size - 1
     assert res.u_act[k, 1] == 0.4 * res.u_cmd[k, 1] and res.u_act[k, 4] == 0.2 * res.u_cmd[k, 4]
@@ -205,13 +206,7 @@ EVENTS_PROFILE = [FailureEvent(1, 1, 0.5003, "stuck", 8.0, profile=((6.0, 3.0, -
 @pytest.mark.parametrize("basis", [None, {"constant": True, "frequencies": [6.0, 2.5]}])
 def test_c_loop_injects_failure_profiles_as_the_python_loop(setup, basis):
     fast, res = _both(setup, 3, events=EVENTS_PROFILE, failure_basis=basis)
-    assert fast.steps == res.t.size and fast.finite
-    x = np.concatenate([res.q, res.qd], axis=1)
-    scale = np.max(np.abs(x))
-    assert np.max(np.abs(fast.x_log - x)) <= 1e-10 * scale
-    assert np.allclose(fast.u_log, res.u_cmd, rtol=1e-10, atol=1e-10)
-    assert np.allclose(fast.theta_hat_final, res.theta_hat_final, rtol=1e-10, atol=1e-12)
-    assert np.allclose(fast.p_hat_final, res.p_hat_final, rtol=1e-10, atol=1e-10)
+    _assert_same_run(fast, res)
     assert fast.p_abs[0] == pytest.approx(np.abs(res.p_hat).max(), rel=1e-9)
     # the Python loop applied the profile: the stuck torque plus 3 sin 6t - cos 6t
     k = res.t.size - 1
