@@ -289,9 +289,10 @@ class NumpyConcurrentController:
         if self.vd_delay:
             vd = vd - self.lam * self.vd_delay * (self._ed_last - ed)
         if self.e_limit is not None:
-            es = np.clip(e, -self.e_limit, self.e_limit)
+            soft = 1.0 + np.abs(e) / self.e_limit
+            es = e / soft
             r, v = ed + self.lam * es, np.asarray(qd_ref, dtype=float) - self.lam * es
-            vd = np.where(np.abs(e) < self.e_limit, vd, qdd_ref)
+            vd = qdd_ref + (vd - qdd_ref) / soft**2
         self._ed = ed
         Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
         return Y, r
@@ -340,7 +341,7 @@ class NumpyConcurrentController:
             th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * rt[:, None])
             if self.sigma:
                 th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
-        p_dot = -self.gamma[:, None] * np.outer(ra, self.basis())
+        p_dot = -self.gamma[:, None] * np.outer(rt, self.basis())
         if self.sigma:
             p_dot -= self.sigma * self.gamma[:, None] * self._p
         if self.leak:

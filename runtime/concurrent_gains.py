@@ -27,9 +27,9 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   measurement noise nobody declared settle instead of drifting (docs/controller_defaults.md);
 - ``e_limit = v_share v_max / lambda`` per joint: the velocity-limited error, so that the loop
   asks for an error rate of at most ``v_share`` times the joint's velocity limit ``v_max``
-  (``v_default`` where the description gives none); off (``None``) while ``v_share = 0``, the
-  default (on panda's sweep it let the wrist drift, docs/controller_defaults.md);
-- ``adapt_limit = lambda e_adapt``: ``theta_hat`` learns from ``r`` saturated there, so that a
+  (``v_default`` where the description gives none; the description's limit bounds what a
+  start-up, a push or a failure asks for); off (``None``) with ``v_share = 0``;
+- ``adapt_limit = lambda e_adapt``: both estimates learn from ``r`` saturated there, so that a
   transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
   faster than an error of ``e_adapt`` would (docs/controller_defaults.md);
 - ``u_max``: each actuator saturates at its own effort limit: the description's per-actuator
@@ -54,7 +54,7 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "protected_limi
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
-            seed=0, v_share=0.0, v_default=2.0, e_adapt=1e-3,
+            seed=0, v_share=0.3, v_default=2.0, e_adapt=1e-3,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least

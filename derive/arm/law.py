@@ -189,7 +189,7 @@ OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | 
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
 #: ``f`` is the basis at the clock, arranged by the caller from ``f_sin``, ``f_cos``
 #: (``1`` first when the constant is in the basis, then ``sin, cos`` per frequency).
-INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("rho_theta", "joint"),
+INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("rho_sat", "joint"),
                 ("y", "row"),
                 ("f_sin", "frequency"), ("f_cos", "frequency"), ("f", "basis"),
                 ("Y_theta", "actuator"), ("YGY", "actuator"), ("p_f", "actuator"),
@@ -207,28 +207,30 @@ RHS = ("u", "dtheta", "dp")
 def _joint_kernel(s: dict) -> Kernel:
     """The errors of one joint (4.3), (5.3), (5.5), (6.2)."""
     ed, es, cap = s["ed"], sym("e_sat"), s["e_limit"]
-    inside = sp.StrictLessThan(sp.Abs(s["q"] - s["q_ref"]), cap)
+    # velocity-limited error (docs/algorithms.md (5.5)): the smooth saturation
+    # e_sat = e / (1 + |e| / e_limit), |e_sat| < e_limit, so that r -> 0 asks for
+    # |de/dt| < lambda e_limit; its slope w = 1 / (1 + |e| / e_limit)^2 is continuous, so vd
+    # (the derivative of v) has no jump; e_limit = inf gives w = 1 and e_sat = e exactly
+    soft = sym("e_soft")
     return Kernel("joint", (
         ("ed", s["qd"] - s["qd_ref"]),
-        # velocity-limited error (docs/algorithms.md (5.5)): e saturated at e_limit, so that
-        # r -> 0 asks for |de/dt| <= lambda e_limit; e_limit = inf is the law as written
-        *clip("e_sat", s["q"] - s["q_ref"], -cap, cap),
+        ("e_soft", 1 + sp.Abs(s["q"] - s["q_ref"]) / cap),
+        ("e_sat", (s["q"] - s["q_ref"]) / soft),
         ("r", ed + s["lam"] * es),
         ("v", s["qd_ref"] - s["lam"] * es),
         # delayed velocity error in vd (docs/controller_defaults.md): vd_delay = 1 uses the
         # last step's e_dot, whose noise is independent of this step's r; 0 is the law as
-        # written (the term vanishes); d sat(e)/dt is e_dot inside the cap, 0 outside
-        ("vd", s["qdd_ref"] - s["lam"] * sp.Piecewise(
-            (ed + s["vd_delay"] * (s["ed_last"] - ed), inside), (sp.Integer(0), True),
-            evaluate=False)),
+        # written (the term vanishes); d e_sat/dt = w e_dot
+        ("vd", s["qdd_ref"] - s["lam"] * (ed + s["vd_delay"] * (s["ed_last"] - ed))
+         / (soft * soft)),
         # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
         # (at r_i = 0 both branches are 0), so 0 is exactly "off"
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],
                                                          evaluate=False)),
                              (s["r"], True), evaluate=False)),
-        # adaptation limit (docs/controller_defaults.md): theta_hat learns from rho saturated
-        # at adapt_limit; p_hat from rho itself; adapt_limit = inf is the law as written
-        *clip("rho_theta", s["rho"], -s["adapt_limit"], s["adapt_limit"]),
+        # adaptation limit (docs/algorithms.md (5.6)): both estimates learn from rho saturated
+        # at adapt_limit; adapt_limit = inf is the law as written
+        *clip("rho_sat", s["rho"], -s["adapt_limit"], s["adapt_limit"]),
     ))
 
 
@@ -265,13 +267,13 @@ def _kernels() -> tuple:
         # p_hat_ijk' = -gamma_ij (f_k(t) rho_i + sigma p_hat_ijk) - leak p_hat_ijk: the
         # general failure model (docs/algorithms.md 4.7); the leak pulls every coefficient
         # towards 0 at the rate leak (1/s, not scaled by gamma); leak = 0 is the law as written
-        ("dp", -s["gamma"] * (s["f"] * s["rho"] + s["sigma"] * s["p_hat"])
+        ("dp", -s["gamma"] * (s["f"] * s["rho_sat"] + s["sigma"] * s["p_hat"])
          - s["leak"] * s["p_hat"]),
         *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))
     estimate = Kernel("estimate", (
         # leak of theta_hat_ij towards its initial share theta_init_ij (1/s, not scaled by Gamma)
-        ("dtheta", -s["Gamma"] * (s["y"] * s["rho_theta"] + s["sigma"] * s["theta_hat"])
+        ("dtheta", -s["Gamma"] * (s["y"] * s["rho_sat"] + s["sigma"] * s["theta_hat"])
          - s["leak"] * (s["theta_hat"] - s["theta_init"])),
         *clip("theta_next", s["theta_hat"] + s["h"] * s["dtheta"], s["theta_min"],
                s["theta_max"]),

@@ -528,29 +528,21 @@ _CONCURRENT_CONFIG = {'n': 3,
                               ('f_cos', 'numpy.cos(omega*t)')]},
                  {'domain': 'joint',
                   'outputs': [('ed', 'qd - qd_ref'),
-                              ('e_sat_raw', 'q - q_ref'),
-                              ('e_sat_lo',
-                               'numpy.select([numpy.less(e_sat_raw, -e_limit),True], '
-                               '[-e_limit,e_sat_raw], default=numpy.nan)'),
-                              ('e_sat',
-                               'numpy.select([numpy.greater(e_sat_lo, e_limit),True], '
-                               '[e_limit,e_sat_lo], default=numpy.nan)'),
+                              ('e_soft', '1 + abs(q - q_ref)/e_limit'),
+                              ('e_sat', '(q - q_ref)/e_soft'),
                               ('r', 'e_sat*lam + ed'),
                               ('v', '-e_sat*lam + qd_ref'),
-                              ('vd',
-                               '-lam*numpy.select([numpy.less(abs(q - q_ref), e_limit),True], '
-                               '[ed + vd_delay*(-ed + ed_last),0], default=numpy.nan) + '
-                               'qdd_ref'),
+                              ('vd', 'qdd_ref - lam*(ed + vd_delay*(-ed + ed_last))/e_soft**2'),
                               ('rho',
                                'numpy.select([numpy.less_equal(abs(r), deadzone),True], [0,r], '
                                'default=numpy.nan)'),
-                              ('rho_theta_raw', 'rho'),
-                              ('rho_theta_lo',
-                               'numpy.select([numpy.less(rho_theta_raw, -adapt_limit),True], '
-                               '[-adapt_limit,rho_theta_raw], default=numpy.nan)'),
-                              ('rho_theta',
-                               'numpy.select([numpy.greater(rho_theta_lo, adapt_limit),True], '
-                               '[adapt_limit,rho_theta_lo], default=numpy.nan)')]},
+                              ('rho_sat_raw', 'rho'),
+                              ('rho_sat_lo',
+                               'numpy.select([numpy.less(rho_sat_raw, -adapt_limit),True], '
+                               '[-adapt_limit,rho_sat_raw], default=numpy.nan)'),
+                              ('rho_sat',
+                               'numpy.select([numpy.greater(rho_sat_lo, adapt_limit),True], '
+                               '[adapt_limit,rho_sat_lo], default=numpy.nan)')]},
                  {'domain': 'actuator_sum',
                   'outputs': [('Y_theta', 'numpy.sum(theta_hat*Y[J], axis=1)'),
                               ('YGY', 'numpy.sum(Gamma*Y[J]*Y[J], axis=1)')]},
@@ -575,7 +567,7 @@ _CONCURRENT_CONFIG = {'n': 3,
                                'default=numpy.nan)')]},
                  {'domain': 'basis',
                   'outputs': [('dp',
-                               '-gamma[:, None]*(f*rho[J][:, None] + p_hat*sigma) - '
+                               '-gamma[:, None]*(f*rho_sat[J][:, None] + p_hat*sigma) - '
                                'leak*p_hat'),
                               ('p_next_raw', 'dp*h[:, None] + p_hat'),
                               ('p_next_lo',
@@ -586,7 +578,7 @@ _CONCURRENT_CONFIG = {'n': 3,
                                '[p_max,p_next_lo], default=numpy.nan)')]},
                  {'domain': 'estimate',
                   'outputs': [('dtheta',
-                               '-Gamma*(rho_theta[J][:, None]*Y[J] + sigma*theta_hat) - '
+                               '-Gamma*(rho_sat[J][:, None]*Y[J] + sigma*theta_hat) - '
                                'leak*(theta_hat - theta_init)'),
                               ('theta_next_raw', 'dtheta*h[:, None] + theta_hat'),
                               ('theta_next_lo',

@@ -63,7 +63,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], rho_theta[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -80,307 +80,291 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((e_sat_lo_ > g->e_limit[i]) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((rho_theta_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((rho_theta_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((rho_sat_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -444,7 +428,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((p_next_raw_ < g->p_min[a * NB + b]) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((p_next_lo_ > g->p_max[a * NB + b]) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -453,7 +437,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -462,7 +446,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -471,7 +455,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -480,7 +464,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -489,7 +473,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -498,7 +482,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -507,7 +491,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -516,7 +500,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((theta_next_raw_ < g->theta_min[k]) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((theta_next_lo_ > g->theta_max[k]) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -525,7 +509,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -534,7 +518,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -543,7 +527,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -552,7 +536,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -561,7 +545,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_theta)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -570,7 +554,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_theta) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k];
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = ((g->theta_min[k] > theta_next_raw_) ? (g->theta_min[k]) : (theta_next_raw_));
                 const double theta_next_ = ((g->theta_max[k] < theta_next_lo_) ? (g->theta_max[k]) : (theta_next_lo_));
@@ -579,7 +563,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k];
                 const double theta_next_raw_ = dtheta_*h[a] + s->theta_hat[a * NP + k];
                 const double theta_next_lo_ = theta_next_raw_;
                 const double theta_next_ = theta_next_lo_;
@@ -599,7 +583,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], rho_theta[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -616,291 +600,275 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((e_sat_raw_ < -g->e_limit[i]) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((e_sat_lo_ > g->e_limit[i]) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((fabs(q[i] - q_ref[i]) < g->e_limit[i]) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((rho_theta_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((rho_theta_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((rho_sat_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = ((g->e_limit[i] < -e_sat_raw_) ? (-g->e_limit[i]) : (e_sat_raw_));
-            const double e_sat_ = ((g->e_limit[i] < e_sat_lo_) ? (g->e_limit[i]) : (e_sat_lo_));
+            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*((g->e_limit[i] > fabs(q[i] - q_ref[i])) ? (ed_) : (0)) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = ((g->adapt_limit[i] < -rho_theta_raw_) ? (-g->adapt_limit[i]) : (rho_theta_raw_));
-            const double rho_theta_ = ((g->adapt_limit[i] < rho_theta_lo_) ? (g->adapt_limit[i]) : (rho_theta_lo_));
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
+            const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_sat_raw_ = q[i] - q_ref[i];
-            const double e_sat_lo_ = e_sat_raw_;
-            const double e_sat_ = e_sat_lo_;
+            const double e_soft_ = 1;
+            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = -ed_*g->lam[i] + qdd_ref[i];
+            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
-            const double rho_theta_raw_ = rho_;
-            const double rho_theta_lo_ = rho_theta_raw_;
-            const double rho_theta_ = rho_theta_lo_;
+            const double rho_sat_raw_ = rho_;
+            const double rho_sat_lo_ = rho_sat_raw_;
+            const double rho_sat_ = rho_sat_lo_;
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho[i] = rho_;
-            rho_theta[i] = rho_theta_;
+            rho_sat[i] = rho_sat_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -932,49 +900,49 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 dp[a * NB + b] = dp_;
             }
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
                 dp[a * NB + b] = dp_;
             }
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
                 dp[a * NB + b] = dp_;
             }
         } else
         {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
                 dp[a * NB + b] = dp_;
             }
         }
         if (g->sigma != 0.0 && g->leak != 0.0) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]) - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0)) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_theta[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*(rho_sat[i]*y[k] + g->sigma*s->theta_hat[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0) {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k] - g->leak*(s->theta_hat[a * NP + k] - s->theta_init[a * NP + k]);
                 dtheta[a * NP + k] = dtheta_;
             }
         } else
         {
             for (k = 0; k < np; ++k) {
-                const double dtheta_ = -g->Gamma[a * NP + k]*rho_theta[i]*y[k];
+                const double dtheta_ = -g->Gamma[a * NP + k]*rho_sat[i]*y[k];
                 dtheta[a * NP + k] = dtheta_;
             }
         }

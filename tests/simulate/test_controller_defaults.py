@@ -173,18 +173,18 @@ def test_constructor_takes_what_is_left_out_from_the_model():
     for key in ("lam", "K", "gamma", "sigma", "leak", "step_limit", "vd_delay", "u_max",
                 "adapt_limit"):
         assert np.allclose(getattr(c, key), d[key]), key
-    assert d["e_limit"] is None
     assert c.leak == pytest.approx(1.0 / 1000.0)
-    # theta_hat learns from r up to lam * 1 mrad; the velocity-limited error is off unless the
-    # rule's v_share is given (then lam e_limit = v_share v_max, planar3 states no limits: the
-    # rule's 2 rad/s) (docs/controller_defaults.md)
-    assert c._on["limit_adaptation"] and not c._on["limit_error"]
+    # the estimates learn from r up to lam * 1 mrad; the velocity-limited error asks for at
+    # most v_share = 0.3 of the joint's velocity limit (planar3 states none: the rule's
+    # 2 rad/s) (docs/controller_defaults.md); v_share = 0 turns it off
+    assert c._on["limit_adaptation"] and c._on["limit_error"]
     assert np.allclose(c.adapt_limit, c.lam * 1e-3)
-    d3 = robot.ConcurrentController.default_gains(2e-3, v_share=0.3)
-    assert np.allclose(np.asarray(d3["e_limit"]) * d3["lam"], 0.3 * 2.0)
-    c3 = robot.ConcurrentController(dt=2e-3, e_limit=d3["e_limit"])
-    assert c3._on["limit_error"]
-    assert np.allclose(c.adapt_limit, c.lam * 1e-3)
+    assert np.allclose(np.asarray(d["e_limit"]) * d["lam"], 0.3 * 2.0)
+    assert np.allclose(c.e_limit, d["e_limit"])
+    d0 = robot.ConcurrentController.default_gains(2e-3, v_share=0.0)
+    assert d0["e_limit"] is None
+    c0 = robot.ConcurrentController(dt=2e-3, e_limit=d0["e_limit"])
+    assert not c0._on["limit_error"]
     off = robot.ConcurrentController(dt=2e-3, e_limit=None, adapt_limit=None)
     assert not off._on["limit_error"] and not off._on["limit_adaptation"]
     assert np.allclose(c.Gamma, d["Gamma"])
