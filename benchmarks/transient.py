@@ -68,7 +68,7 @@ def transient_rows(name: str, offsets, duration: float = 3.0, plain: bool = Fals
         robot = dataclasses.replace(robot, actuators=acts)
         vmax = robot_velocity_limits(name, robot.n)
         over = {"e_limit": None, "adapt_limit": None} if plain else {}
-        traj = random_reference(robot, np.random.default_rng(0))
+        traj = random_reference(robot, np.random.default_rng(0), v_max=vmax)
         stuck = dataclasses.replace(feasible_stuck(robot, acts, traj, duration), time=0.5)
         for label, events in (("none", []), ("1 stuck", [stuck])):
             for off in offsets:

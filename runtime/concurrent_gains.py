@@ -27,8 +27,11 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   measurement noise nobody declared settle instead of drifting (docs/controller_defaults.md);
 - ``e_limit = v_share v_max / lambda`` per joint: the velocity-limited error, so that the loop
   asks for an error rate of at most ``v_share`` times the joint's velocity limit ``v_max``
-  (``v_default`` where the description gives none; the description's limit bounds what a
-  start-up, a push or a failure asks for); off (``None``) with ``v_share = 0``;
+  (the description's limit bounds what a start-up, a push or a failure asks for); joints whose
+  description states no velocity limit are not limited (``e_limit = inf`` there, the law as
+  written) unless ``limit_unstated`` is true, then ``v_default`` stands in for the limit (the
+  cooperative rule's default, runtime/cooperative_gains.py); ``None`` where no joint is
+  limited or ``v_share = 0``;
 - ``adapt_limit = lambda e_adapt``: both estimates learn from ``r`` saturated there, so that a
   transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
   faster than an error of ``e_adapt`` would (docs/controller_defaults.md);
@@ -54,7 +57,7 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "protected_limi
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
-            seed=0, v_share=0.3, v_default=2.0, e_adapt=1e-3,
+            seed=0, v_share=0.3, v_default=2.0, limit_unstated=False, e_adapt=1e-3,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
@@ -242,12 +245,14 @@ def default_gains(mass_matrix, regressor, theta, actuators, dt, lower=None, uppe
     sigma = lam * c["e_sigma"] / max(float(tau.max()), 1e-300)
     u_max = protected_limits(actuator_limits(m, effort, actuator_effort), m, tau, c["u_scale"])
     v_max = _velocity_limits(velocity, n, c["v_default"])
+    v_cap = v_max if c["limit_unstated"] else _velocity_limits(velocity, n, np.inf)
     rep = lambda x: np.repeat(x, m).tolist()  # noqa: E731 - per joint to per actuator
     return {"lam": float(lam), "K": rep(K), "Gamma": rep(Gamma), "gamma": rep(gamma),
             "sigma": float(sigma), "leak": _leak(c["leak_time"]),
             "step_limit": float(c["step_limit"]), "u_max": u_max,
             "vd_delay": float(c["vd_delay"]),
-            "e_limit": (c["v_share"] * v_max / lam).tolist() if c["v_share"] > 0 else None,
+            "e_limit": ((c["v_share"] * v_cap / lam).tolist()
+                        if c["v_share"] > 0 and np.isfinite(v_cap).any() else None),
             "adapt_limit": [float(lam * c["e_adapt"])] * n, "v_max": v_max.tolist(),
             "D_eff": d_eff.tolist(), "Y2": y2.tolist(), "torque_scale": tau.tolist(),
             "gravity_scale": grav.tolist(), "tip_lever": lever.tolist(),
