@@ -4,7 +4,8 @@ Two document kinds share this module (robots/README.md documents them field by f
 
 - :data:`DH_SCHEMA`: a Denavit-Hartenberg table with inertial data per link;
 - :data:`URDF_WRAPPER_SCHEMA`: a URDF file plus what URDF cannot say (provenance notes, actuator
-  counts, friction, the chain's base and tip);
+  counts, friction, the chain's base and tip); :data:`MJCF_WRAPPER_SCHEMA` the same around an
+  MJCF file;
 - :data:`SYSTEM_SCHEMA`: several arms holding one rigid object (a cooperating system, recognised
   by its ``arms`` field; see :mod:`derive.system`).
 
@@ -25,7 +26,8 @@ from derive.checks import C_IDENTIFIER, show
 from derive.description import DescriptionError
 from derive.names import identifier_problem
 
-__all__ = ["DH_SCHEMA", "URDF_WRAPPER_SCHEMA", "SYSTEM_SCHEMA", "validate", "field_path"]
+__all__ = ["DH_SCHEMA", "URDF_WRAPPER_SCHEMA", "MJCF_WRAPPER_SCHEMA", "SYSTEM_SCHEMA", "validate",
+           "field_path"]
 
 _IDENT = {"type": "string", "pattern": C_IDENTIFIER.pattern}
 _NUMBER = {"type": "number"}
@@ -96,25 +98,33 @@ DH_SCHEMA = {
 
 _COUNT = {"type": "integer", "minimum": 1}
 
-#: Schema of a YAML wrapper around a URDF file.
-URDF_WRAPPER_SCHEMA = {
-    "$schema": "https://json-schema.org/draft/2020-12/schema",
-    **_record({
-        "name": _IDENT,
-        "notes": _NOTES,
-        "urdf": {"type": "string", "minLength": 1},
-        "base_link": {"type": "string", "minLength": 1},
-        "tip_link": {"type": "string", "minLength": 1},
-        "gravity": _GRAVITY,
-        "inertia_check": _INERTIA_CHECK,
-        "actuators": {"anyOf": [_COUNT, {"type": "array", "items": _COUNT},
-                                {"type": "object", "additionalProperties": _COUNT}]},
-        "friction": {"type": "object", "additionalProperties": _record(_EXTRAS)},
-        "actuator_effort": {"type": "object", "additionalProperties": _ACTUATOR_EFFORT},
-        "payload": _PAYLOAD,
-        "uncertainty": _UNCERTAINTY,
-    }, required=("name", "notes", "urdf")),
+#: Fields of a YAML wrapper besides the file it wraps (``urdf`` or ``mjcf``).
+_WRAPPER_FIELDS = {
+    "name": _IDENT,
+    "notes": _NOTES,
+    "base_link": {"type": "string", "minLength": 1},
+    "tip_link": {"type": "string", "minLength": 1},
+    "gravity": _GRAVITY,
+    "inertia_check": _INERTIA_CHECK,
+    "actuators": {"anyOf": [_COUNT, {"type": "array", "items": _COUNT},
+                            {"type": "object", "additionalProperties": _COUNT}]},
+    "friction": {"type": "object", "additionalProperties": _record(_EXTRAS)},
+    "actuator_effort": {"type": "object", "additionalProperties": _ACTUATOR_EFFORT},
+    "payload": _PAYLOAD,
+    "uncertainty": _UNCERTAINTY,
 }
+
+
+def _wrapper_schema(key: str) -> dict:
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema",
+            **_record({**_WRAPPER_FIELDS, key: {"type": "string", "minLength": 1}},
+                      required=("name", "notes", key))}
+
+
+#: Schema of a YAML wrapper around a URDF file.
+URDF_WRAPPER_SCHEMA = _wrapper_schema("urdf")
+#: Schema of a YAML wrapper around an MJCF file (the same fields, ``mjcf`` for ``urdf``).
+MJCF_WRAPPER_SCHEMA = _wrapper_schema("mjcf")
 
 _NUMBERS = {"type": "array", "items": _NUMBER, "minItems": 1}
 _OBJECT = _record({

@@ -5,7 +5,7 @@ dispatched by :mod:`derive.arm.description`) and of a system (:mod:`derive.syste
 take from here, and nothing here imports a reader:
 
 - :data:`ROBOTS_DIR`, :func:`resolve_path` (a bare name to ``robots/<name>.yaml``, ``.yml``,
-  then ``.urdf``), :func:`available_robots`, :func:`available_systems`;
+  ``.urdf``, then ``.xml``), :func:`available_robots`, :func:`available_systems`;
 - :func:`is_system_file`, which tells the two model kinds apart (a YAML mapping with an
   ``arms`` list is a cooperating system, anything else one arm);
 - :class:`YamlLoader` and :func:`read_yaml` (safe YAML with line numbers, duplicate keys and
@@ -30,8 +30,8 @@ from derive.description import DescriptionError
 from derive.schema import field_path
 
 __all__ = ["ROBOTS_DIR", "REPO_ROOT", "COMMAND_LINE", "YAML_SUFFIXES", "URDF_SUFFIXES",
-           "LoadOptions", "YamlLoader", "display_path", "read_yaml", "line_of",
-           "resolve_path", "is_system_file", "available_robots", "available_systems"]
+           "MJCF_SUFFIXES", "NAME_SUFFIXES", "LoadOptions", "YamlLoader", "display_path",
+           "read_yaml", "line_of", "resolve_path", "is_system_file", "available_robots", "available_systems"]
 
 
 @dataclass(frozen=True)
@@ -43,11 +43,11 @@ class LoadOptions:
     name : str, optional
         Robot name replacing the file's (``--name``); must obey :mod:`derive.names`.
     base, tip : str, optional
-        Chain ends of a URDF (``--base``, ``--tip``), replacing a wrapper's ``base_link`` and
-        ``tip_link``.
+        Chain ends of a URDF or MJCF (``--base``, ``--tip``), replacing a wrapper's
+        ``base_link`` and ``tip_link``.
     urdf_friction : bool
-        URDF ``<dynamics damping friction>`` as viscous and Coulomb columns (default on;
-        ``--no-urdf-friction``).
+        URDF ``<dynamics damping friction>`` (MJCF ``damping``, ``frictionloss``) as viscous
+        and Coulomb columns (default on; ``--no-urdf-friction``).
     keep_angles : bool
         Keep URDF angles near a multiple of pi/2 as written (``--keep-angles``).
     package_paths : tuple of str
@@ -76,6 +76,9 @@ ROBOTS_DIR = Path(__file__).resolve().parents[1] / "robots"
 REPO_ROOT = ROBOTS_DIR.parent
 YAML_SUFFIXES = (".yaml", ".yml")
 URDF_SUFFIXES = (".urdf", ".xacro")
+MJCF_SUFFIXES = (".xml", ".mjcf")
+#: Suffixes a bare robot name is looked up with, in order.
+NAME_SUFFIXES = YAML_SUFFIXES + (".urdf", ".xml")
 
 
 class YamlLoader(yaml.SafeLoader):
@@ -114,9 +117,8 @@ def available_robots() -> list:
     Cooperating-system files (:func:`is_system_file`) are listed by :func:`available_systems`
     instead.
     """
-    suffixes = YAML_SUFFIXES + (".urdf",)
     return sorted({p.stem for p in ROBOTS_DIR.iterdir()
-                   if p.suffix in suffixes and not is_system_file(p)})
+                   if p.suffix in NAME_SUFFIXES and not is_system_file(p)})
 
 
 def available_systems() -> list:
@@ -214,8 +216,8 @@ def read_yaml(path: Path, source: str):
 def resolve_path(name_or_path: Union[str, Path]) -> Path:
     """The file a robot or system name, or a path, stands for.
 
-    A bare name is looked up in :data:`ROBOTS_DIR` as ``<name>.yaml``, ``<name>.yml``, then
-    ``<name>.urdf``.
+    A bare name is looked up in :data:`ROBOTS_DIR` as ``<name>.yaml``, ``<name>.yml``,
+    ``<name>.urdf``, then ``<name>.xml`` (MJCF).
 
     Raises
     ------
@@ -226,7 +228,7 @@ def resolve_path(name_or_path: Union[str, Path]) -> Path:
     path = Path(text)
     if not isinstance(name_or_path, Path) and path.suffix == "" and "/" not in text \
             and "\\" not in text:
-        for suffix in YAML_SUFFIXES + (".urdf",):
+        for suffix in NAME_SUFFIXES:
             candidate = ROBOTS_DIR / f"{text}{suffix}"
             if candidate.is_file():
                 return candidate

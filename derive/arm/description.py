@@ -7,7 +7,9 @@ Accepted inputs (formats in robots/README.md):
 - a path to a DH YAML file (:mod:`derive.arm.dh`);
 - a path to a YAML wrapper around a URDF file (a document with an ``urdf`` field);
 - a path to a bare ``.urdf`` file (:mod:`derive.arm.urdf`), or a xacro file (``.xacro``,
-  :mod:`derive.arm.xacro`).
+  :mod:`derive.arm.xacro`);
+- a path to an MJCF file (``.xml``, ``.mjcf``, :mod:`derive.arm.mjcf`, read through MuJoCo),
+  bare or in a YAML wrapper with an ``mjcf`` field.
 
 This is the dispatch above the three readers; the file handling they share (YAML with line
 numbers, paths, :class:`~derive.sources.LoadOptions`) is :mod:`derive.sources`. Every problem
@@ -23,22 +25,33 @@ from typing import Optional, Union
 
 from derive.checks import check_identifier
 from derive.description import DescriptionError, RobotDescription, with_actuator_effort
-from derive.schema import URDF_WRAPPER_SCHEMA, validate
-from derive.sources import (COMMAND_LINE, URDF_SUFFIXES, YAML_SUFFIXES, LoadOptions,
-                            display_path, is_system_file, line_of, read_yaml, resolve_path)
+from derive.schema import MJCF_WRAPPER_SCHEMA, URDF_WRAPPER_SCHEMA, validate
+from derive.sources import (COMMAND_LINE, MJCF_SUFFIXES, URDF_SUFFIXES, YAML_SUFFIXES,
+                            LoadOptions, display_path, is_system_file, line_of, read_yaml,
+                            resolve_path)
 from derive.arm.dh import EXTRA_FIELDS, description_from_dh
+from derive.arm import mjcf as _mjcf
 from derive.arm import urdf as _urdf
 
 __all__ = ["load_description", "description_from_dict"]
 
 
+#: The wrapped file's field: its schema and the word for it in errors.
+_WRAPPED = {"urdf": (URDF_WRAPPER_SCHEMA, "URDF"), "mjcf": (MJCF_WRAPPER_SCHEMA, "MJCF")}
+
+
 def _wrapper_description(doc: dict, source: str, base_dir: Path,
                          options: LoadOptions) -> RobotDescription:
-    validate(doc, URDF_WRAPPER_SCHEMA, source)
-    urdf_path = base_dir / doc["urdf"]
+    if "urdf" in doc and "mjcf" in doc:
+        raise DescriptionError(source, "mjcf", "a wrapper names one file: give urdf or mjcf, "
+                                               "not both")
+    key = "urdf" if "urdf" in doc else "mjcf"
+    schema, word = _WRAPPED[key]
+    validate(doc, schema, source)
+    urdf_path = base_dir / doc[key]
     if not urdf_path.is_file():
-        raise DescriptionError(source, "urdf", f"URDF file {doc['urdf']!r} not found "
-                                               f"(looked in {display_path(base_dir)})")
+        raise DescriptionError(source, key, f"{word} file {doc[key]!r} not found "
+                                            f"(looked in {display_path(base_dir)})")
     friction = {joint: {kind: float(values[key]) for key, kind in EXTRA_FIELDS.items()
                         if key in values}
                 for joint, values in doc.get("friction", {}).items()}
@@ -82,20 +95,23 @@ def description_from_dict(doc, source: str = "<memory>",
         _check_name(options.name)
         if isinstance(doc, dict):
             doc = {**doc, "name": options.name}
-    if isinstance(doc, dict) and "urdf" in doc:
+    if isinstance(doc, dict) and ("urdf" in doc or "mjcf" in doc):
         return _wrapper_description(doc, source, Path(base_dir or "."), options)
     for flag, value in (("--base", options.base), ("--tip", options.tip)):
         if value is not None:
-            raise DescriptionError(COMMAND_LINE, flag, f"{flag} {value!r} applies to URDF "
-                                   f"descriptions only; {source} is a DH table")
+            raise DescriptionError(COMMAND_LINE, flag, f"{flag} {value!r} applies to URDF and "
+                                   f"MJCF descriptions only; {source} is a DH table")
     return description_from_dh(doc, source, keep_angles=options.keep_angles)
 
 
-def _from_urdf(options: LoadOptions, *args, **kwargs) -> RobotDescription:
-    """:func:`derive.arm.urdf.description_from_urdf`, with errors about chain ends given on the
+def _from_urdf(options: LoadOptions, path, *args, **kwargs) -> RobotDescription:
+    """:func:`derive.arm.urdf.description_from_urdf` (or, for an MJCF ``path``,
+    :func:`derive.arm.mjcf.description_from_mjcf`), with errors about chain ends given on the
     command line blamed on the command line (``--base``, ``--tip``)."""
+    reader = (_mjcf.description_from_mjcf if Path(path).suffix.lower() in MJCF_SUFFIXES
+              else _urdf.description_from_urdf)
     try:
-        return _urdf.description_from_urdf(*args, **kwargs)
+        return reader(path, *args, **kwargs)
     except DescriptionError as err:
         flag = {"base_link": ("--base", options.base), "tip_link": ("--tip", options.tip)}
         name, given = flag.get(err.field, (None, None))
@@ -152,10 +168,10 @@ def load_description(name_or_path: Union[str, Path],
     options = options or LoadOptions()
     if path.suffix.lower() in YAML_SUFFIXES:
         return _load_yaml(path, options)
-    if path.suffix.lower() in URDF_SUFFIXES:
+    if path.suffix.lower() in URDF_SUFFIXES + MJCF_SUFFIXES:
         name = _check_name(options.name) if options.name is not None else None
         return _from_urdf(options, path, source=display_path(path), name=name,
                           base_link=options.base, tip_link=options.tip,
                           options_source=display_path(path), **options.urdf_kwargs())
     raise DescriptionError(text, "", f"unsupported file type {path.suffix!r}; "
-                                     "expected .yaml, .yml, .urdf or .xacro")
+                                     "expected .yaml, .yml, .urdf, .xacro or .xml (MJCF)")

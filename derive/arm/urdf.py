@@ -44,7 +44,7 @@ from derive.checks import (check_identifier, check_inertial, rotation_from_rpy,
 from derive.description import DescriptionError, EXTRA_PARAM_KINDS, Joint, RobotDescription
 from derive.names import sanitize
 
-__all__ = ["parse_urdf", "description_from_urdf"]
+__all__ = ["parse_urdf", "description_from_urdf", "per_joint", "robot_name"]
 
 log = logging.getLogger(__name__)
 
@@ -340,7 +340,7 @@ def _dynamics(j, tree: _Tree) -> dict:
     return out
 
 
-def _per_joint(option, names: list, key: str, source: str, default):
+def per_joint(option, names: list, key: str, source: str, default):
     """Expand an ``actuators``/``friction`` option to one value per moving joint."""
     if option is None:
         return [default] * len(names)
@@ -388,8 +388,8 @@ def _joints(tree: _Tree, bodies: list, actuators, friction, urdf_friction: bool,
             options_source: str) -> tuple:
     """The :class:`Joint` records of ``bodies`` with their actuator counts and extras."""
     names = [j.name for j, _, _ in bodies]
-    counts = _per_joint(actuators, names, "actuators", options_source, 1)
-    extras = _per_joint(friction or None, names, "friction", options_source, {})
+    counts = per_joint(actuators, names, "actuators", options_source, 1)
+    extras = per_joint(friction or None, names, "friction", options_source, {})
     if urdf_friction:
         extras = [{**_dynamics(j, tree), **extra} for (j, _, _), extra in zip(bodies, extras)]
     return tuple(Joint(name=j.name, type=_MOVING[j.type], pre=pre, axis=_axis(j, tree),
@@ -399,16 +399,16 @@ def _joints(tree: _Tree, bodies: list, actuators, friction, urdf_friction: bool,
                  for (j, params, pre), count, extra in zip(bodies, counts, extras))
 
 
-def _robot_name(tree: _Tree, name: Optional[str], options_source: str, notices: list) -> str:
-    """The given ``name`` checked, or the URDF robot name made an identifier (noted)."""
+def robot_name(written: str, name: Optional[str], options_source: str, notices: list) -> str:
+    """The given ``name`` checked, or the name ``written`` in the file (URDF ``<robot
+    name>``, MJCF ``<mujoco model>``) made an identifier, the change noted in ``notices``."""
     if name:
         return check_identifier(name, options_source, "name")
-    written = tree.root_element.get("name", "")
-    robot_name = sanitize(written)
-    if robot_name != written:
+    sanitised = sanitize(written)
+    if sanitised != written:
         notices.append(f"robot name {written!r} is not usable as an identifier; using "
-                       f"{robot_name!r} (--name NAME chooses another)")
-    return robot_name
+                       f"{sanitised!r} (--name NAME chooses another)")
+    return sanitised
 
 
 def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[str] = None,
@@ -476,12 +476,12 @@ def description_from_urdf(path, *, source: Optional[str] = None, name: Optional[
     if not all(math.isfinite(v) for v in g):
         raise DescriptionError(options_source, "gravity", f"gravity must be finite, got {g}")
     notices = []
-    robot_name = _robot_name(tree, name, options_source, notices)
+    robot = robot_name(tree.root_element.get("name", ""), name, options_source, notices)
     if convert.locked:
         notices.append(f"joints off the chain {base} -> {tip} locked at 0 and merged into "
                        f"their bodies: {', '.join(convert.locked)}")
     if snap.report():
         notices.append(snap.report())
-    return RobotDescription(name=robot_name, joints=joints, gravity=g, base=sp.eye(4), tool=X,
+    return RobotDescription(name=robot, joints=joints, gravity=g, base=sp.eye(4), tool=X,
                             convention="urdf", source=source, notes=notes,
                             notices=tuple(notices))
