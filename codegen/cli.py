@@ -1,7 +1,8 @@
 """Command line: ``python -m codegen gen ROBOT [--out DIR] [--no-compile] [URDF options]``.
 
 ``ROBOT`` is a robot name under ``robots/`` or a description file (``.yaml``, ``.urdf``,
-``.xacro``), whatever ``derive.load`` accepts. Options for URDF input (docs/urdf.md):
+``.xacro``, ``.xml`` MJCF), whatever ``derive.load`` accepts. Options for URDF and MJCF input
+(docs/urdf.md, docs/mjcf.md):
 ``--name NAME``, ``--base LINK``, ``--tip LINK``, ``--no-urdf-friction``, ``--keep-angles``,
 ``--package-path DIR`` (repeatable). Stages, their timings and the loader's notices go to
 stderr. Any failure, at any stage, prints one paragraph (:mod:`codegen.errors`) and exits with
@@ -33,10 +34,13 @@ def _parser() -> argparse.ArgumentParser:
     g.add_argument("--name", default=None,
                    help="robot name to use instead of the file's (letters, digits, single "
                         "underscores, a letter first)")
-    g.add_argument("--base", default=None, metavar="LINK", help="URDF: base link of the chain")
-    g.add_argument("--tip", default=None, metavar="LINK", help="URDF: tip link of the chain")
+    g.add_argument("--base", default=None, metavar="LINK",
+                   help="URDF: base link of the chain; MJCF: base body")
+    g.add_argument("--tip", default=None, metavar="LINK",
+                   help="URDF: tip link of the chain; MJCF: tip body or site")
     g.add_argument("--no-urdf-friction", action="store_true",
-                   help="URDF: leave <dynamics damping friction> out of the model")
+                   help="URDF: leave <dynamics damping friction> out of the model (MJCF: "
+                        "damping and frictionloss)")
     g.add_argument("--keep-angles", action="store_true",
                    help="keep angles near a multiple of pi/2 as written (default: exact)")
     g.add_argument("--package-path", action="append", default=[], metavar="DIR",

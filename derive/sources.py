@@ -31,7 +31,8 @@ from derive.schema import field_path
 
 __all__ = ["ROBOTS_DIR", "REPO_ROOT", "COMMAND_LINE", "YAML_SUFFIXES", "URDF_SUFFIXES",
            "MJCF_SUFFIXES", "NAME_SUFFIXES", "LoadOptions", "YamlLoader", "display_path",
-           "read_yaml", "line_of", "resolve_path", "is_system_file", "available_robots", "available_systems"]
+           "read_yaml", "line_of", "resolve_path", "is_system_file", "available_robots",
+           "available_systems"]
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 """Names of the robots and cooperating systems shipped in robots/.
 
-Robots: every YAML description and bare URDF there; systems: the YAML files with an ``arms``
+Robots: every YAML description, bare URDF and MJCF file there; systems: the YAML files with an ``arms``
 list (a system file is recognised by that key, read here without the project's loaders).
 """
 
@@ -18,4 +18,5 @@ def _is_system(path: Path) -> bool:
 
 SHIPPED_SYSTEMS = sorted(p.stem for p in ROBOTS_DIR.glob("*.yaml") if _is_system(p))
 SHIPPED_ROBOTS = sorted(({p.stem for p in ROBOTS_DIR.glob("*.yaml")}
-                         | {p.stem for p in ROBOTS_DIR.glob("*.urdf")}) - set(SHIPPED_SYSTEMS))
+                         | {p.stem for p in ROBOTS_DIR.glob("*.urdf")}
+                         | {p.stem for p in ROBOTS_DIR.glob("*.xml")}) - set(SHIPPED_SYSTEMS))

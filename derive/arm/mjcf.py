@@ -55,24 +55,26 @@ class _Exact:
     def __init__(self, keep: bool):
         self.keep, self.changed, self.kept = keep, [], 0
 
+    def clean(self, T: np.ndarray) -> np.ndarray:
+        """``T`` (4x4) with its rotation replaced by the signed permutation within
+        :data:`SNAP_TOL` of it, if there is one (and not ``keep``)."""
+        T = np.array(T, dtype=float)
+        near = np.round(T[:3, :3])
+        diff = float(np.max(np.abs(T[:3, :3] - near)))
+        if not (diff <= SNAP_TOL and np.all(np.abs(near).sum(axis=0) == 1)
+                and np.all(np.abs(near).sum(axis=1) == 1)) or diff == 0.0:
+            return T
+        if self.keep:
+            self.kept += 1
+            return T
+        self.changed.append(diff)
+        T[:3, :3] = near + 0.0  # no -0.0
+        return T
+
     def __call__(self, T: np.ndarray) -> sp.Matrix:
-        R = np.asarray(T[:3, :3], dtype=float)
-        near = np.round(R)
-        diff = float(np.max(np.abs(R - near)))
-        snap = (diff <= SNAP_TOL and np.all(np.abs(near).sum(axis=0) == 1)
-                and np.all(np.abs(near).sum(axis=1) == 1))
-        if snap and diff > 0.0:
-            if self.keep:
-                self.kept += 1
-                snap = False
-            else:
-                self.changed.append(diff)
-        out = sp.eye(4)
-        for r in range(3):
-            for c in range(3):
-                out[r, c] = sp.Integer(int(near[r, c])) if snap else exact_number(R[r, c])
-            out[r, 3] = exact_number(T[r, 3])
-        return out
+        """The sympy 4x4 of ``T`` after :meth:`clean` (integral entries exact)."""
+        T = self.clean(T)
+        return sp.Matrix(4, 4, lambda r, c: exact_number(T[r, c]))
 
     def report(self) -> Optional[str]:
         if self.changed:
@@ -107,15 +109,15 @@ def _translation(p) -> np.ndarray:
 class _Chain:
     """The links of the chain ``base -> tip``: poses, merged bodies, groups of bodies."""
 
-    def __init__(self, tree: MjcfTree, base: int, path: list, physical: bool):
-        self.tree, self.physical = tree, physical
+    def __init__(self, tree: MjcfTree, base: int, path: list, physical: bool, exact: _Exact):
+        self.tree, self.physical, self.exact = tree, physical, exact
         self.links = []          # per link: {"joint": id, "pre": 4x4, "params": (10,)}
         self.groups = {b: -1 for b in tree.subtree(base)}  # body -> link it is merged into
         self.locked = []         # joint names locked at qpos0
         self.on_path = set(path)
         X = np.eye(4)            # current link frame (or base) -> current body frame
         for b in path:
-            X = self._body(b, X @ tree.body_transform(b))
+            X = self._body(b, X @ exact.clean(tree.body_transform(b)))
         self.tool_X = X
 
     def _body(self, b: int, X: np.ndarray) -> np.ndarray:
@@ -149,7 +151,7 @@ class _Chain:
                 if c in self.on_path:
                     continue
                 self.locked.extend(self.tree.joint_names[j] for j in self.tree.joints_of(c))
-                stack.append((c, T @ self.tree.body_transform(c)))
+                stack.append((c, T @ self.exact.clean(self.tree.body_transform(c))))
 
     def _params(self, b: int, X: np.ndarray) -> np.ndarray:
         """Standard parameters of body ``b`` in the link frame (``X``: link -> body)."""
@@ -296,10 +298,11 @@ def _gravity(tree: MjcfTree, gravity) -> tuple:
     return tuple(float(v) + 0.0 for v in tree.m.opt.gravity)
 
 
-def _world_to(tree: MjcfTree, body: int) -> np.ndarray:
+def _world_to(tree: MjcfTree, body: int, exact: _Exact) -> np.ndarray:
+    """4x4 world -> ``body`` (a body no joint moves)."""
     T = np.eye(4)
     for b in tree.path(0, body) or []:
-        T = T @ tree.body_transform(b)
+        T = T @ exact.clean(tree.body_transform(b))
     return T
 
 
@@ -325,24 +328,24 @@ def description_from_mjcf(path, *, source: Optional[str] = None, name: Optional[
     """
     source = source or str(path)
     options_source = options_source or source
-    tree = MjcfTree(compile_mjcf(Path(path), source), source)
+    tree = MjcfTree(compile_mjcf(Path(path), source), source, path)
     check_options(tree)
     base, tip, site = _ends(tree, base_link, tip_link, options_source)
     path_ = tree.path(base, tip)
     if path_ is None:
         raise DescriptionError(options_source, "tip_link", f"tip {tree.body_names[tip]!r} is "
                                f"not below base body {tree.body_names[base]!r}")
-    chain = _Chain(tree, base, path_, inertia_check == "physical")
+    exact, snap = _Exact(keep_angles), AngleSnapper(keep=keep_angles)
+    chain = _Chain(tree, base, path_, inertia_check == "physical", exact)
     if not chain.links:
         raise DescriptionError(options_source, "tip_link" if tip_link else "", "no joints "
                                f"between base body {tree.body_names[base]!r} and tip "
                                f"{tip_link or tree.body_names[tip]!r}")
     check_gravcomp(tree, chain.groups)
     check_couplings(tree, {link["joint"] for link in chain.links}, chain.groups)
-    exact, snap = _Exact(keep_angles), AngleSnapper(keep=keep_angles)
     joints = _joints(tree, chain, exact, snap, actuators, friction, urdf_friction,
                      options_source)
-    tool = chain.tool_X if site is None else chain.tool_X @ tree.site_transform(site)
+    tool = chain.tool_X if site is None else chain.tool_X @ exact.clean(tree.site_transform(site))
     notices = []
     written = tree.model_name or Path(path).stem
     robot = robot_name(written, name, options_source, notices)
@@ -352,7 +355,7 @@ def description_from_mjcf(path, *, source: Optional[str] = None, name: Optional[
                        f"positions (qpos0) and merged into their bodies: "
                        f"{', '.join(chain.locked)}")
     desc = RobotDescription(name=robot, joints=joints, gravity=_gravity(tree, gravity),
-                            base=exact(_world_to(tree, base)), tool=exact(tool),
+                            base=exact(_world_to(tree, base, exact)), tool=exact(tool),
                             convention="urdf", source=source, notes=notes)
     notices.extend(r for r in (exact.report(), snap.report()) if r)
     return replace(desc, notices=tuple(notices))

@@ -88,6 +88,8 @@ class MjcfTree:
     model : mujoco.MjModel
     source : str
         The file, named in errors.
+    path : path-like, optional
+        The file itself, searched for the line of an element named in an error.
 
     Attributes
     ----------
@@ -97,9 +99,9 @@ class MjcfTree:
         Child body ids of each body, in id order (document order).
     """
 
-    def __init__(self, model, source: str):
+    def __init__(self, model, source: str, path=None):
         mujoco = import_mujoco(source)
-        self.m, self.source = model, source
+        self.m, self.source, self.file = model, source, path
         obj = mujoco.mjtObj
 
         def names(kind, count, word):
@@ -122,8 +124,22 @@ class MjcfTree:
         self.model_name = bytes(model.names).split(b"\0", 1)[0].decode("utf-8", "replace")
 
     def error(self, kind: str, name: str, message: str) -> DescriptionError:
-        """DescriptionError about element ``<kind name=...>`` of the file."""
-        return DescriptionError(self.source, f"{kind}[{name}]", message)
+        """DescriptionError about element ``<kind name=...>`` of the file (with its line in
+        the main file where it is found there)."""
+        return DescriptionError(self.source, f"{kind}[{name}]", message + self._line(kind, name))
+
+    def _line(self, kind: str, name: str) -> str:
+        """`` (line N)`` of the named element in the main file, or ``""``."""
+        try:
+            from lxml import etree
+
+            root = etree.parse(str(self.file), etree.XMLParser(resolve_entities=False,
+                                                               no_network=True)).getroot()
+            where = f"//{kind}" if kind in ("body", "joint", "site") else f"//{kind}/*"
+            hits = root.xpath(f"{where}[@name=$n]", n=name)
+        except Exception:  # an unreadable file was reported by MuJoCo already
+            return ""
+        return f" (line {hits[0].sourceline})" if hits else ""
 
     def body_id(self, name: str):
         """Id of the body called ``name``, or ``None``."""
