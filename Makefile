@@ -6,6 +6,8 @@ STAMP  := $(VENV)/.installed
 ROBOT  ?= planar3
 OUT    ?=
 SCENARIO ?=
+# plant of `make sim` (a backend, or mujoco: MuJoCo reading the robot's MJCF or URDF file)
+PLANT ?=
 SAMPLES ?=
 # URDF options of `make gen` (docs/urdf.md): chain ends, robot name, ROS package directories
 # (space-separated), and further flags such as --keep-angles or --no-urdf-friction.
@@ -63,7 +65,8 @@ GEN_IF_ARM = grep -qs '^arms:' robots/$(ROBOT).yaml || test -f generated/$(ROBOT
 
 sim: $(STAMP)
 	@$(GEN_IF_ARM)
-	$(PY) -m simulate run $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT))
+	$(PY) -m simulate run $(ROBOT) $(if $(SCENARIO),--scenario $(SCENARIO)) $(if $(OUT),--out $(OUT)) \
+		$(if $(PLANT),--plant $(PLANT))
 
 campaign: $(STAMP)
 	@$(GEN_IF_ARM)

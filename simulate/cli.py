@@ -38,7 +38,9 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--scenario", help="scenario YAML (default "
                                            "simulate/scenarios/<robot>_default.yaml)")
         sp.add_argument("--out", help="output directory")
-        sp.add_argument("--plant", choices=backends, help="plant dynamics backend")
+        sp.add_argument("--plant", choices=backends + ("mujoco",),
+                        help="plant dynamics backend, or mujoco: MuJoCo reading the robot's "
+                             "MJCF or URDF file (single arms)")
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -87,13 +89,15 @@ def _checked_robot(sc, path, robot):
 
 
 def _arm_scenario(args):
-    from .arm.scenario import default_scenario_path, load_scenario
+    from .arm.scenario import default_scenario_path, load_scenario, with_plant
 
     path = args.scenario or default_scenario_path(args.robot)
     sc = _checked_robot(load_scenario(path), path, args.robot)
     backends = dict(sc.backends)
+    if getattr(args, "plant", None):
+        sc = with_plant(sc, "mujoco" if args.plant == "mujoco" else "model")
     for key in ("plant", "regressor"):
-        if getattr(args, key):
+        if getattr(args, key) and getattr(args, key) != "mujoco":
             backends[key] = getattr(args, key)
     sc = replace(sc, backends=backends)
     if args.duration:

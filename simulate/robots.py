@@ -61,6 +61,8 @@ class RobotModel:
         ``make_dynamics(theta) -> Dynamics`` with those true parameters.
     plant_backend, regressor_backend : str
         Which backends served them.
+    package : module or None
+        The generated package, when there is one.
     """
 
     name: str
@@ -72,6 +74,7 @@ class RobotModel:
     make_dynamics: Callable
     plant_backend: str = ""
     regressor_backend: str = ""
+    package: object = None
 
 
 def load_generated(name: str):
@@ -233,4 +236,4 @@ def load_robot(name: str, plant: str = "auto", regressor: str = "auto",
                       param_names=names,
                       regressor=_regressor(regressor, name, desc, gen, derive_model),
                       make_dynamics=_dynamics_factory(plant, desc, gen, derive_model, n),
-                      plant_backend=plant, regressor_backend=regressor)
+                      plant_backend=plant, regressor_backend=regressor, package=gen)

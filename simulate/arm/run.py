@@ -7,6 +7,7 @@ run times) and the PNG figures of :func:`simulate.arm.plots.plot_all`.
 from __future__ import annotations
 
 import os
+import sys
 import time
 from dataclasses import dataclass
 from typing import Optional
@@ -49,6 +50,9 @@ class RunSetup:
         (:func:`simulate.gains.robot_defaults`, docs/controller_defaults.md; told the rate
         noise of the scenario's ``noise`` section) with the scenario's ``controller`` keys
         overriding them.
+    plant_check : dict or None
+        With ``plant: mujoco``, MuJoCo's agreement with the generated model
+        (:func:`simulate.arm.mujoco_plant.agreement`).
     """
 
     scenario: Scenario
@@ -60,6 +64,7 @@ class RunSetup:
     events: list
     x0: np.ndarray
     gains: Optional[dict] = None
+    plant_check: Optional[dict] = None
 
     def adaptive(self, impl: str = "auto", package=None):
         """A fresh adaptive controller with the run's options (:attr:`options`).
@@ -118,7 +123,7 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
             raise ScenarioError(sc.source, "robot", str(exc)) from exc
     theta_true, theta0 = resolve_parameters(sc, robot.theta_nominal, robot.param_names,
                                            "arm", robot.n)
-    plant = Plant(robot.make_dynamics(theta_true), robot.actuators)
+    plant, check = _plant(sc, robot, theta_true)
     traj = make_trajectory(sc.trajectory, robot.n, sc.source, "trajectory", sc.base_dir)
     if events is None:
         events = sc.failures(robot.actuators)
@@ -131,7 +136,31 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
         q0 = q0 + err
     gains = scenario_options(sc, robot)
     return RunSetup(sc, robot, plant, theta_true, theta0, traj, list(events),
-                    np.concatenate([q0, qd0]), gains)
+                    np.concatenate([q0, qd0]), gains, check)
+
+
+def _plant(sc: Scenario, robot: RobotModel, theta_true) -> tuple:
+    """The run's plant and, for ``plant: mujoco``, MuJoCo's agreement with the generated
+    model (:func:`simulate.arm.mujoco_plant.agreement`, printed to stderr; ``None`` when
+    there is no generated package)."""
+    if sc.plant != "mujoco":
+        return Plant(robot.make_dynamics(theta_true), robot.actuators), None
+    from derive.arm import load_description
+
+    from ..robots import load_generated
+    from .mujoco_plant import MujocoPlant, agreement
+    try:
+        plant = MujocoPlant(load_description(sc.robot))
+    except (ImportError, ValueError, OSError) as exc:
+        raise ScenarioError(sc.source, "plant", str(exc)) from None
+    package = robot.package or load_generated(sc.robot)
+    if package is None:
+        return plant, None
+    check = agreement(plant, package)
+    print(f"plant: mujoco; MuJoCo vs the generated model at {check['states']} random states: "
+          f"max |M - D| = {check['mass_matrix']:.2e}, max |bias - (C qd + g)| = "
+          f"{check['bias']:.2e}", file=sys.stderr)
+    return plant, check
 
 
 def run_once(setup: RunSetup, controller, progress: bool = False, label: str = "",
@@ -204,6 +233,7 @@ def _document(sc: Scenario, setup: RunSetup, ctrl) -> dict:
             "actuators": list(setup.robot.actuators),
             "backends": {"plant": setup.robot.plant_backend,
                          "regressor": setup.robot.regressor_backend},
+            "plant": {"kind": sc.plant, "agreement": setup.plant_check},
             "controller": setup.gains,
             "controller_impl": ("oracle" if isinstance(ctrl, NumpyConcurrentController)
                                 else "generated"),
@@ -225,8 +255,10 @@ def summary_table(doc: dict) -> str:
     f = doc.get("fixed")
     n = len(a["final_window"]["max"])
     w = a["final_window"]["seconds"]
+    mujoco = doc.get("plant", {}).get("kind") == "mujoco"
     lines = [f"{doc['robot']} / {doc['scenario']}: {doc['duration_s']:g} s at "
-             f"{1 / doc['dt_s']:g} Hz, plant={doc['backends']['plant']}, "
+             f"{1 / doc['dt_s']:g} Hz, plant="
+             f"{'mujoco' if mujoco else doc['backends']['plant']}, "
              f"regressor={doc['backends']['regressor']}",
              f"{'joint':>5}  {'max|e| last %gs adaptive' % w:>26}  {'fixed':>10}  "
              f"{'RMS adaptive':>12}  {'RMS fixed':>10}"]

@@ -47,12 +47,15 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     metrics: {threshold: 1e-3, final_window: 2.0, target: 1e-3}
     comparison: true             # also run the FixedController [true]
     backends: {plant: auto, regressor: auto}   # see simulate.robots
+    plant: model                 # model [model]: the robot's dynamics from the backends
+                                 #   above; mujoco: MuJoCo reading the robot's MJCF or URDF
+                                 #   file (simulate.arm.mujoco_plant; no true_parameters)
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Optional
 
 from runtime.failure_basis import parse_failure_basis
@@ -65,9 +68,11 @@ from ..scenario_fields import (COMMON_KEYS, common_fields, controller_field,
                                resolve_parameters)
 
 __all__ = ["Scenario", "load_scenario", "scenario_from_dict", "default_scenario_path",
-           "resolve_parameters"]
+           "resolve_parameters", "with_plant", "PLANTS"]
 
-_TOP = COMMON_KEYS | {"backends"}
+_TOP = COMMON_KEYS | {"backends", "plant"}
+#: Values of the scenario key ``plant``.
+PLANTS = ("model", "mujoco")
 _CONTROLLER = {"lam", "K", "Gamma", "gamma", "theta_bounds", "p_bounds", "sigma", "leak",
                "deadzone", "u_max", "step_limit", "vd_delay", "e_limit",
                "adapt_limit", "failure_basis"}
@@ -86,6 +91,8 @@ class Scenario:
     controller : dict
         Keyword arguments for the controller (gains as given).
     true_parameters, initial_estimate, trajectory, metrics, backends : dict
+    plant : {"model", "mujoco"}
+        What integrates the arm: its dynamics from ``backends``, or MuJoCo.
     initial_error : list or None
     failures_spec : list
         Raw failure entries; :meth:`failures` checks them against the robot.
@@ -113,6 +120,7 @@ class Scenario:
     backends: dict
     noise: Optional[MeasurementNoise] = None
     base_dir: str = "."
+    plant: str = "model"
 
     def failures(self, actuators) -> list:
         """Failure events checked against the robot's ``(m_1, ..., m_n)``."""
@@ -143,8 +151,27 @@ def scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") -> Sc
         if key not in ("plant", "regressor") or val not in BACKENDS:
             raise ScenarioError(source, f"backends.{key}",
                                 f"{val!r}: expected plant/regressor in {BACKENDS}")
-    return Scenario(name=str(name), robot=robot, source=source, dt=1.0 / rate, substeps=sub,
-                    controller=ctrl, backends=backends, base_dir=base_dir, **common)
+    sc = Scenario(name=str(name), robot=robot, source=source, dt=1.0 / rate, substeps=sub,
+                  controller=ctrl, backends=backends, base_dir=base_dir, **common)
+    return with_plant(sc, doc.get("plant", "model"))
+
+
+def with_plant(sc: Scenario, plant: str) -> Scenario:
+    """``sc`` with ``plant`` (``"model"`` or ``"mujoco"``), checked.
+
+    Raises
+    ------
+    ScenarioError
+        For another value, and for ``mujoco`` with ``true_parameters`` other than the
+        nominal ones (MuJoCo's plant is the robot's file as MuJoCo reads it).
+    """
+    if plant not in PLANTS:
+        raise ScenarioError(sc.source, "plant", f"{plant!r}: expected one of {PLANTS}")
+    tp = sc.true_parameters
+    if plant == "mujoco" and (set(tp) - {"scale"} or tp.get("scale", 1.0) != 1.0):
+        raise ScenarioError(sc.source, "true_parameters", "with plant: mujoco the plant is "
+                            "the robot's file as MuJoCo reads it; remove true_parameters")
+    return replace(sc, plant=plant)
 
 
 def load_scenario(path: str) -> Scenario:
