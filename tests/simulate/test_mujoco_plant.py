@@ -1,0 +1,86 @@
+"""MuJoCo as the plant (scenario key ``plant: mujoco``, simulate/arm/mujoco_plant.py): its
+dynamics agree with the generated model, failures act on its actuators, and the concurrent
+controller closes the loop on it (a CI-sized run of robots/mjarm)."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("mujoco")
+
+from codegen import load  # noqa: E402
+from derive.arm import load_description  # noqa: E402
+from simulate.arm.mujoco_plant import MujocoPlant, agreement  # noqa: E402
+from simulate.arm.run import build, run_once  # noqa: E402
+from simulate.arm.scenario import load_scenario, scenario_from_dict  # noqa: E402
+from simulate.errors import ScenarioError  # noqa: E402
+from simulate.robots import load_robot  # noqa: E402
+from simulate.scenario_fields import default_scenario_path  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def mjarm(generated_package):
+    return load(generated_package("mjarm"))
+
+
+@pytest.mark.parametrize("name", ["mjarm", "arm6"])  # an MJCF file, and a URDF in MuJoCo
+def test_mujocos_mass_matrix_and_bias_are_the_generated_models(name, generated_package):
+    plant = MujocoPlant(load_description(name))
+    check = agreement(plant, load(generated_package(name)), states=6)
+    assert check["mass_matrix"] < 1e-10 and check["bias"] < 1e-10, check
+
+
+def test_one_motor_per_actuator_each_driving_its_joint():
+    plant = MujocoPlant(load_description("mjarm"))
+    assert plant.model.nu == plant.n_act == 6 and plant.model.nq == 4
+    u = np.array([1.0, 2.0, -3.0, 0.5, 4.0, -7.0])
+    plant.rhs(np.zeros(8), u)
+    np.testing.assert_allclose(plant.data.actuator_force, u)
+    np.testing.assert_allclose(plant.data.qfrc_actuator, [3.0, -2.5, 4.0, -7.0])
+
+
+def test_the_acceleration_is_mujocos_forward_dynamics(mjarm):
+    import mujoco
+
+    plant = MujocoPlant(load_description("mjarm"))
+    rng = np.random.default_rng(5)
+    q, qd = rng.uniform(-0.5, 0.5, (2, 4)) * np.array([1.0, 1.0, 1.0, 0.05])  # slide: m
+    u = rng.uniform(-5, 5, 6)
+    tau = np.bincount(plant.joint_of, weights=u, minlength=4)
+    x = np.concatenate([q, qd])
+    # inside the ranges and moving, MuJoCo's frictionloss constraint acts roughly as the
+    # model's Coulomb friction (its bound, opposing qd; softened by the constraint solver)
+    qdd = plant.rhs(x, u)[4:]
+    model = mjarm.forward_dynamics(q, qd, tau)
+    assert np.all(np.isfinite(qdd)) and np.abs(qdd - model).max() < 0.05 * np.abs(model).max()
+    # without it, the rest is the model's forward dynamics exactly
+    plant.model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_FRICTIONLOSS)
+    theta = np.array(mjarm.THETA)
+    theta[[i for i, n in enumerate(mjarm.PARAM_NAMES) if n.startswith("fc_")]] = 0.0
+    np.testing.assert_allclose(plant.rhs(x, u)[4:], mjarm.forward_dynamics(q, qd, tau, theta),
+                               rtol=0, atol=1e-9)
+
+
+def test_the_controller_closes_the_loop_on_mujoco(mjarm):
+    sc = load_scenario(default_scenario_path("mjarm"))
+    assert sc.plant == "mujoco"
+    from dataclasses import replace
+    sc = replace(sc, duration=1.5, failures_spec=[
+        {"joint": 1, "actuator": 1, "time": 0.5, "mode": "stuck", "value": 10.0}])
+    setup = build(sc, load_robot("mjarm", package=mjarm))
+    assert isinstance(setup.plant, MujocoPlant)
+    assert setup.plant_check["mass_matrix"] < 1e-10 and setup.plant_check["bias"] < 1e-10
+    res = run_once(setup, setup.adaptive("generated", mjarm))
+    assert np.all(np.isfinite(res.e))
+    assert np.abs(res.e[res.t > 1.0]).max() < 1e-3
+    assert res.u_act[-1, 0] == 10.0  # the failed MuJoCo actuator holds its stuck value
+
+
+def test_plant_mujoco_refuses_a_model_error_and_a_dh_table():
+    doc = {"robot": "mjarm", "plant": "mujoco", "true_parameters": {"scale": 1.1}}
+    with pytest.raises(ScenarioError, match="remove true_parameters"):
+        scenario_from_dict(doc, "x.yaml")
+    with pytest.raises(ScenarioError, match="expected one of"):
+        scenario_from_dict({"robot": "mjarm", "plant": "bullet"}, "x.yaml")
+    sc = scenario_from_dict({"robot": "planar3", "plant": "mujoco"}, "x.yaml")
+    with pytest.raises(ScenarioError, match="DH table"):
+        build(sc)
