@@ -4,7 +4,8 @@ The derived model is ``tau = D(q) qdd + C(q, qd) qd + g(q)`` plus, per joint, ro
 viscous and Coulomb friction. MuJoCo can add forces that do not fit it; each is refused with
 one error naming the file and the element rather than dropped:
 
-- joint stiffness (a spring towards ``springref``), ``stiffnesspoly`` and ``dampingpoly``;
+- joint stiffness (a spring towards ``springref``), and nonlinear stiffness or damping (more
+  than one coefficient, MuJoCo's ``jnt_stiffnesspoly``, ``dof_dampingpoly``);
 - gravity compensation (``gravcomp``) of a body moved by the chain;
 - fluid forces (``<option density|viscosity>`` above zero);
 - tendons with a chain joint among their joints, or with sites on bodies that move relative to
@@ -32,20 +33,21 @@ _OBJ_BODY, _OBJ_SITE = 1, 6
 
 
 def check_chain_joint(tree: MjcfTree, j: int) -> None:
-    """Refuse stiffness, ``stiffnesspoly`` and ``dampingpoly`` on chain joint ``j``."""
+    """Refuse stiffness and nonlinear stiffness or damping on chain joint ``j``."""
     m, name = tree.m, tree.joint_names[j]
     dof = int(m.jnt_dofadr[j])
     if float(m.jnt_stiffness[j]) != 0.0:
         raise tree.error("joint", name, f"joint {name!r} has stiffness "
                          f"{float(m.jnt_stiffness[j]):g} (a spring towards springref); joint "
                          "springs are not part of the derived model: set stiffness to 0")
-    for attr, what, idx in (("jnt_stiffnesspoly", "stiffnesspoly", j),
-                            ("dof_dampingpoly", "dampingpoly", dof)):
-        values = getattr(m, attr, None)
+    for attr, what, idx in (("jnt_stiffnesspoly", "stiffness", j),
+                            ("dof_dampingpoly", "damping", dof)):
+        values = getattr(m, attr, None)  # the higher coefficients of stiffness/damping="a b"
         if values is not None and np.any(np.asarray(values[idx]) != 0):
-            raise tree.error("joint", name, f"joint {name!r} has a nonzero {what} "
-                             f"{np.asarray(values[idx]).tolist()}; only linear damping "
-                             "(viscous friction) is part of the derived model")
+            raise tree.error("joint", name, f"joint {name!r} has a nonlinear {what} "
+                             f"(higher coefficients {np.asarray(values[idx]).tolist()}, "
+                             f"{attr}); only linear damping (viscous friction) and no "
+                             "stiffness are part of the derived model: give one value")
 
 
 def check_gravcomp(tree: MjcfTree, groups: dict) -> None:

@@ -55,6 +55,8 @@ _FINGERS = """<body name="f1" pos="0.3 0.02 0"><joint name="g1" type="slide" axi
 @pytest.mark.parametrize("parts, field, words", [
     ({"joint2": 'type="ball"'}, "joint[j2]", "of type 'ball' is on the chain"),
     ({"joint1": 'stiffness="3"'}, "joint[j1]", "stiffness 3"),
+    ({"joint1": 'damping="0.1 0.5"'}, "joint[j1]", "nonlinear damping"),
+    ({"joint2": 'stiffness="0 2"'}, "joint[j2]", "nonlinear stiffness"),
     ({"body1": 'gravcomp="1"'}, "body[l1]", "gravcomp 1"),
     ({"option": 'density="1.2"'}, "option[density]", "fluid forces"),
     ({"extra": '<tendon><fixed name="t"><joint joint="j1" coef="1"/><joint joint="j2" '
