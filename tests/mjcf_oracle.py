@@ -64,9 +64,11 @@ class MujocoOracle:
                 "passive": d.qfrc_passive[self.dof].copy(),
                 "inverse": d.qfrc_inverse[self.dof].copy(), "data": d}
 
-    def site_pose(self, name: str) -> np.ndarray:
-        """4x4 world pose of site ``name`` at the last state of :meth:`at`."""
+    def pose(self, kind: str, name: str) -> np.ndarray:
+        """4x4 world pose of the ``"site"`` or ``"body"`` ``name`` at the last state of
+        :meth:`at`."""
+        elem = self.d.site(name) if kind == "site" else self.d.body(name)
         T = np.eye(4)
-        T[:3, :3] = self.d.site(name).xmat.reshape(3, 3)
-        T[:3, 3] = self.d.site(name).xpos
+        T[:3, :3] = elem.xmat.reshape(3, 3)
+        T[:3, 3] = elem.xpos
         return T

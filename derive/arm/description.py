@@ -48,15 +48,15 @@ def _wrapper_description(doc: dict, source: str, base_dir: Path,
     key = "urdf" if "urdf" in doc else "mjcf"
     schema, word = _WRAPPED[key]
     validate(doc, schema, source)
-    urdf_path = base_dir / doc[key]
-    if not urdf_path.is_file():
+    wrapped = base_dir / doc[key]
+    if not wrapped.is_file():
         raise DescriptionError(source, key, f"{word} file {doc[key]!r} not found "
                                             f"(looked in {display_path(base_dir)})")
     friction = {joint: {kind: float(values[key]) for key, kind in EXTRA_FIELDS.items()
                         if key in values}
                 for joint, values in doc.get("friction", {}).items()}
     desc = _from_urdf(
-        options, urdf_path, source=display_path(urdf_path), name=doc["name"],
+        options, wrapped, source=display_path(wrapped), name=doc["name"],
         notes=doc["notes"].strip(),
         base_link=options.base or doc.get("base_link"), tip_link=options.tip or doc.get("tip_link"),
         gravity=doc.get("gravity"), actuators=doc.get("actuators"), friction=friction,

@@ -25,6 +25,8 @@ __all__ = ["HINGE", "SLIDE", "BALL", "FREE", "JOINT_TYPES", "import_mujoco", "Mj
            "quat_matrix", "compile_mjcf"]
 
 FREE, BALL, SLIDE, HINGE = 0, 1, 2, 3
+#: The name MuJoCo gives a model without ``<mujoco model>``.
+_DEFAULT_MODEL_NAME = "MuJoCo Model"
 #: MuJoCo joint type numbers to the words of MJCF.
 JOINT_TYPES = {FREE: "free", BALL: "ball", SLIDE: "slide", HINGE: "hinge"}
 
@@ -97,6 +99,8 @@ class MjcfTree:
         Per id; an unnamed element gets its kind and id: ``"body3"``, ``"joint0"``, ...
     children : dict of int to list of int
         Child body ids of each body, in id order (document order).
+    model_name : str
+        ``<mujoco model>``, ``""`` when the file has none.
     """
 
     def __init__(self, model, source: str, path=None):
@@ -122,23 +126,35 @@ class MjcfTree:
         for b in range(1, model.nbody):
             self.children[int(model.body_parentid[b])].append(b)
         self.model_name = bytes(model.names).split(b"\0", 1)[0].decode("utf-8", "replace")
+        if self.model_name == _DEFAULT_MODEL_NAME and self._root_get("model") is None:
+            self.model_name = ""  # no <mujoco model>: MuJoCo's placeholder is not a name
 
     def error(self, kind: str, name: str, message: str) -> DescriptionError:
         """DescriptionError about element ``<kind name=...>`` of the file (with its line in
         the main file where it is found there)."""
         return DescriptionError(self.source, f"{kind}[{name}]", message + self._line(kind, name))
 
-    def _line(self, kind: str, name: str) -> str:
-        """`` (line N)`` of the named element in the main file, or ``""``."""
+    def _root(self):
+        """The main file's lxml root element, or ``None`` (no file, or unreadable)."""
+        if self.file is None:
+            return None
         try:
             from lxml import etree
 
-            root = etree.parse(str(self.file), etree.XMLParser(resolve_entities=False,
+            return etree.parse(str(self.file), etree.XMLParser(resolve_entities=False,
                                                                no_network=True)).getroot()
-            where = f"//{kind}" if kind in ("body", "joint", "site") else f"//{kind}/*"
-            hits = root.xpath(f"{where}[@name=$n]", n=name)
         except Exception:  # an unreadable file was reported by MuJoCo already
-            return ""
+            return None
+
+    def _root_get(self, attr: str):
+        root = self._root()
+        return None if root is None else root.get(attr)
+
+    def _line(self, kind: str, name: str) -> str:
+        """`` (line N)`` of the named element in the main file, or ``""``."""
+        root = self._root()
+        where = f"//{kind}" if kind in ("body", "joint", "site") else f"//{kind}/*"
+        hits = [] if root is None else root.xpath(f"{where}[@name=$n]", n=name)
         return f" (line {hits[0].sourceline})" if hits else ""
 
     def body_id(self, name: str):

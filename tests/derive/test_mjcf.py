@@ -12,9 +12,8 @@ import pytest
 
 pytest.importorskip("mujoco")
 
-from codegen import cli, load  # noqa: E402
+from codegen import load  # noqa: E402
 from derive.arm.description import load_description  # noqa: E402
-from derive.description import DescriptionError  # noqa: E402
 from derive.sources import LoadOptions  # noqa: E402
 from tests.mjcf_oracle import MujocoOracle  # noqa: E402
 
@@ -23,10 +22,10 @@ DATA = ROOT / "tests" / "data" / "mjcf"
 MJARM = ROOT / "robots" / "mjarm.xml"
 TOL = 1e-10
 
-#: (description given to the loader, MJCF file MuJoCo reads, tip site or None)
-CASES = {"mjarm": ("mjarm", MJARM, "tcp"),
-         "forms": (str(DATA / "forms_tip.yaml"), DATA / "forms.xml", "tip"),
-         "twin2": (str(DATA / "twin2.xml"), DATA / "twin2.xml", None)}
+#: (description given to the loader, MJCF file MuJoCo reads, (kind, name) of the tip)
+CASES = {"mjarm": ("mjarm", MJARM, ("site", "tcp")),
+         "forms": (str(DATA / "forms_tip.yaml"), DATA / "forms.xml", ("site", "tip")),
+         "twin2": (str(DATA / "twin2.xml"), DATA / "twin2.xml", ("body", "tool"))}
 
 
 @pytest.fixture(scope="module", params=sorted(CASES))
@@ -84,13 +83,11 @@ def test_inverse_dynamics_is_mj_inverse_plus_coulomb(case):
                                    rtol=0, atol=TOL)
 
 
-def test_tool_pose_is_the_tip_site(case):
-    pkg, oracle, site = case
-    if site is None:
-        pytest.skip("no site")
+def test_tool_pose_is_the_tip_site_or_body(case):
+    pkg, oracle, tip = case
     for q, qd, qdd in _states(pkg.N_JOINTS, count=4, seed=4):
         oracle.at(q, qd, qdd)
-        np.testing.assert_allclose(pkg.fk(q), oracle.site_pose(site), rtol=0, atol=TOL)
+        np.testing.assert_allclose(pkg.fk(q), oracle.pose(*tip), rtol=0, atol=TOL)
 
 
 # --- the mapping ----------------------------------------------------------------------------

@@ -148,3 +148,24 @@ def test_without_mujoco_the_error_says_how_to_install_it(tmp_path, monkeypatch):
     monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco raises ImportError
     with pytest.raises(DescriptionError, match=r"needs the mujoco package.*pip install mujoco"):
         load_description(_write(tmp_path))
+
+
+def test_a_file_without_a_model_name_is_named_after_the_file(tmp_path):
+    path = _write(tmp_path)
+    path.write_text(path.read_text().replace('<mujoco model="bad">', "<mujoco>"))
+    assert load_description(path).name == "bad"
+
+
+def test_a_joints_effort_from_its_motors_when_the_counts_differ(tmp_path):
+    motors = ('<actuator><motor joint="j1" gear="5" forcerange="-2 2"/>'
+              '<motor joint="j2" gear="3"/></actuator>')
+    path = _write(tmp_path, extra=motors)
+    one = load_description(path)
+    assert one.actuators == (1, 1) and one.joints[0].actuator_effort == (10.0,)
+    assert one.joints[0].limits["effort"] == 10.0
+    assert "effort" not in one.joints[1].limits  # its motor has no force limit
+    doc = tmp_path / "w.yaml"
+    doc.write_text("name: w\nnotes: test\nmjcf: bad.xml\nactuators: 2\n")
+    two = load_description(doc).joints[0]
+    assert two.actuators == 2 and two.limits["effort"] == 10.0
+    assert two.actuator_limits() == (5.0, 5.0)
