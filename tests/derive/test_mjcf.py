@@ -136,3 +136,12 @@ def test_keep_angles_keeps_mujocos_rotations():
 def test_no_friction_option_leaves_damping_and_frictionloss_out():
     desc = load_description("mjarm", LoadOptions(urdf_friction=False))
     assert all(set(j.extras) == {"Ia"} for j in desc.joints)
+
+
+def test_the_mjcf_wrapper_schema_is_valid_draft_2020_12():
+    from jsonschema import Draft202012Validator
+
+    from derive.schema import MJCF_WRAPPER_SCHEMA
+    Draft202012Validator.check_schema(MJCF_WRAPPER_SCHEMA)
+    assert "mjcf" in MJCF_WRAPPER_SCHEMA["required"] and "urdf" not in \
+        MJCF_WRAPPER_SCHEMA["properties"]
