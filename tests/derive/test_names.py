@@ -77,5 +77,5 @@ def test_urdf_name_is_sanitised_and_reported_and_overridable():
 
 def test_yaml_name_can_be_replaced_on_the_command_line():
     assert load_description("planar3", LoadOptions(name="p3")).name == "p3"
-    with pytest.raises(DescriptionError, match="URDF descriptions only"):
+    with pytest.raises(DescriptionError, match="URDF and MJCF descriptions only"):
         load_description("planar3", LoadOptions(tip="link3"))
