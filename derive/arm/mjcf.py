@@ -18,8 +18,8 @@ and converts one chain of hinge and slide joints, with the rules of the URDF rea
 - ``armature`` is the rotor inertia ``Ia``, ``damping`` the viscous ``fv``, ``frictionloss``
   the Coulomb ``fc`` (each when nonzero; ``urdf_friction=False`` leaves out the last two);
 - ``range`` of a limited joint is its ``lower``/``upper``; ``actuatorfrcrange`` its
-  ``effort``; the actuators on a joint (``gear`` times ``forcerange``) its
-  ``actuator_effort`` and, unless given, its actuator count;
+  ``effort``; the actuators on a joint (``gear`` times ``forcerange``, or for a motor times
+  its gain and ``ctrlrange``) its ``actuator_effort`` and, unless given, its actuator count;
 - rotations within :data:`~derive.angles.SNAP_TOL` of a right-angle rotation are made exact
   (unless ``keep_angles``), as URDF angles are.
 
@@ -47,6 +47,7 @@ from derive.description import (EXTRA_PARAM_KINDS, DescriptionError, Joint, Robo
 __all__ = ["description_from_mjcf"]
 
 _TRN_JOINT, _TRN_JOINT_IN_PARENT = 0, 1
+_GAIN_FIXED, _BIAS_NONE = 0, 0
 
 
 class _Exact:
@@ -216,22 +217,41 @@ def _effort(tree: MjcfTree, j: int) -> dict:
     if bool(m.jnt_limited[j]):
         out.update(lower=float(m.jnt_range[j][0]), upper=float(m.jnt_range[j][1]))
     if bool(m.jnt_actfrclimited[j]):
-        lo, hi = (float(v) for v in m.jnt_actfrcrange[j])
-        if min(-lo, hi) > 0:
-            out["effort"] = min(-lo, hi)
+        effort = _bound(*(float(v) for v in m.jnt_actfrcrange[j]))
+        if effort is not None:
+            out["effort"] = effort
     return out
 
 
+def _bound(lo: float, hi: float):
+    """The magnitude a range ``[lo, hi]`` allows both ways, ``None`` unless ``lo < 0 < hi``."""
+    return min(-lo, hi) if min(-lo, hi) > 0 else None
+
+
+def _actuator_force_bound(m, a: int):
+    """Bound on actuator ``a``'s force (before its gear): ``forcerange`` where limited, and
+    for a motor (fixed gain, no bias) ``|gain| * ctrlrange`` where that is limited; the
+    tighter of the two, ``None`` without either."""
+    bounds = []
+    if bool(m.actuator_forcelimited[a]):
+        bounds.append(_bound(*(float(v) for v in m.actuator_forcerange[a])))
+    if bool(m.actuator_ctrllimited[a]) and int(m.actuator_gaintype[a]) == _GAIN_FIXED \
+            and int(m.actuator_biastype[a]) == _BIAS_NONE:
+        ctrl = _bound(*(float(v) for v in m.actuator_ctrlrange[a]))
+        bounds.append(abs(float(m.actuator_gainprm[a][0])) * ctrl if ctrl else None)
+    bounds = [b for b in bounds if b is not None]
+    return min(bounds) if bounds else None
+
+
 def _actuator_limits(tree: MjcfTree, j: int) -> list:
-    """Per MJCF actuator on joint ``j``: its joint-side limit ``|gear| * forcerange`` (N m or
-    N), ``None`` where it has no force limit."""
+    """Per MJCF actuator on joint ``j``: its joint-side limit ``|gear|`` times its force bound
+    (:func:`_actuator_force_bound`; N m or N), ``None`` where it has none."""
     m, out = tree.m, []
     for a in range(m.nu):
         if int(m.actuator_trntype[a]) in (_TRN_JOINT, _TRN_JOINT_IN_PARENT) \
                 and int(m.actuator_trnid[a][0]) == j:
-            lo, hi = (float(v) for v in m.actuator_forcerange[a])
-            limited = bool(m.actuator_forcelimited[a]) and min(-lo, hi) > 0
-            out.append(abs(float(m.actuator_gear[a][0])) * min(-lo, hi) if limited else None)
+            bound = _actuator_force_bound(m, a)
+            out.append(abs(float(m.actuator_gear[a][0])) * bound if bound else None)
     return out
 
 

@@ -11,7 +11,8 @@ one error naming the file and the element rather than dropped:
 - tendons with a chain joint among their joints, or with sites on bodies that move relative to
   each other along the chain; equality constraints on chain joints, or welding/connecting
   bodies that move relative to each other (a closed loop);
-- actuators that act through a site or a body moved by the chain (not per joint).
+- actuators that act through a site (also a slider-crank's) or a body moved by the chain (not
+  per joint).
 
 Couplings among locked joints (a gripper's fingers tied by a tendon or an equality) are fine:
 those joints do not move in the model. ``groups`` maps each body id to the link it is merged
@@ -27,7 +28,7 @@ from derive.arm.mjcf_model import MjcfTree
 __all__ = ["check_chain_joint", "check_gravcomp", "check_options", "check_couplings"]
 
 _WRAP_JOINT, _WRAP_SITE = 1, 3
-_TRN_SITE, _TRN_BODY = 4, 5
+_TRN_SLIDER_CRANK, _TRN_SITE, _TRN_BODY = 2, 4, 5
 _EQ_CONNECT, _EQ_WELD, _EQ_JOINT, _EQ_TENDON = 0, 1, 2, 3
 _OBJ_BODY, _OBJ_SITE = 1, 6
 
@@ -123,6 +124,7 @@ def _check_actuators(tree: MjcfTree, groups: dict) -> None:
     for a in range(m.nu):
         kind, target = int(m.actuator_trntype[a]), int(m.actuator_trnid[a][0])
         body = {_TRN_SITE: lambda: int(m.site_bodyid[target]),
+                _TRN_SLIDER_CRANK: lambda: int(m.site_bodyid[target]),
                 _TRN_BODY: lambda: target}.get(kind, lambda: None)()
         group = groups.get(body) if body is not None else None
         if group is not None and group >= 0:

@@ -169,3 +169,15 @@ def test_a_joints_effort_from_its_motors_when_the_counts_differ(tmp_path):
     two = load_description(doc).joints[0]
     assert two.actuators == 2 and two.limits["effort"] == 10.0
     assert two.actuator_limits() == (5.0, 5.0)
+
+
+def test_a_motors_ctrlrange_bounds_its_force(tmp_path):
+    motors = ('<actuator><motor joint="j1" gear="50" ctrlrange="-1 1"/>'
+              '<motor joint="j2" gear="4" ctrlrange="-2 2" forcerange="-1 1"/>'
+              '<position joint="j2" kp="10" ctrlrange="-1 1"/></actuator>')
+    desc = load_description(_write(tmp_path, extra=motors))
+    assert desc.joints[0].actuator_effort == (50.0,)        # gear x ctrlrange (gain 1)
+    assert desc.actuators == (1, 2) and desc.joints[1].actuator_effort == ()  # position: none
+    doc = tmp_path / "w.yaml"
+    doc.write_text("name: w\nnotes: test\nmjcf: bad.xml\nactuators: [1, 1]\n")
+    assert load_description(doc).joints[1].limits == {}  # one of its two has no bound
