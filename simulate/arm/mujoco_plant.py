@@ -13,6 +13,12 @@ controller drives:
   wrapper's ``friction`` reaches the plant this way);
 - contacts are disabled and gravity is the description's.
 
+A DH table has no file MuJoCo reads: its chain is built from the description
+(:func:`simulate.mjspec.add_chain`, body frames the DH link frames, no joint ranges). The
+scenario's model error (``true_parameters``: a ``payload``, link mass factors ``links``) is
+put into MuJoCo as bodies welded to the links (:func:`simulate.mjspec.add_inertial_body`), not
+into the generated model; ``scale`` other than 1 and ``values`` are refused.
+
 MuJoCo then gives the state derivative (``mj_forward``: its mass matrix, bias forces, passive
 forces, actuation and constraints: joint limits, ``frictionloss``, ``actuatorfrcrange``); the
 project's RK4 integrates it with the failure timing of :mod:`simulate.loop`. ``mujoco`` is
@@ -26,31 +32,26 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .plant import Plant
+from ..mjspec import (add_chain, add_inertial_body, full_mass_matrix, import_mujoco,
+                      set_joint_extras)
+from ..model_error import payload_params
+from .plant import Plant, joint_of_actuator
 
-__all__ = ["MujocoPlant", "description_file", "import_mujoco", "agreement"]
+__all__ = ["MujocoPlant", "description_file", "import_mujoco", "agreement", "mujoco_spec"]
 
-#: Description extras (derive.description.EXTRA_PARAM_KINDS) and their MuJoCo joint attributes.
-_EXTRA_ATTRIBUTES = {"Ia": "armature", "fv": "damping", "fc": "frictionloss"}
-
-
-def import_mujoco():
-    """The ``mujoco`` module, or an ImportError saying how to install it."""
-    try:
-        import mujoco
-    except ImportError:
-        raise ImportError("plant: mujoco needs the mujoco package; install it with 'pip "
-                          "install mujoco' (or pip install -e '.[mujoco]')") from None
-    return mujoco
+#: ``true_parameters`` keys MuJoCo's plant builds as bodies (the others are refused).
+MODEL_ERROR_KEYS = ("payload", "links")
 
 
-def description_file(desc) -> Path:
-    """The MJCF or URDF file a description was read from (a wrapper's ``mjcf``/``urdf``).
+def description_file(desc):
+    """The MJCF or URDF file a description was read from (a wrapper's ``mjcf``/``urdf``), or
+    ``None`` for a DH table (MuJoCo then gets the chain built from the description,
+    :func:`simulate.mjspec.add_chain`).
 
     Raises
     ------
     ValueError
-        For a DH table (no file MuJoCo can read).
+        For a xacro file.
     """
     from derive.sources import REPO_ROOT
 
@@ -60,8 +61,7 @@ def description_file(desc) -> Path:
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
         key = next((k for k in ("mjcf", "urdf") if isinstance(doc, dict) and k in doc), None)
         if key is None:
-            raise ValueError(f"{desc.source} is a DH table; plant: mujoco needs a robot "
-                             "described by an MJCF or URDF file")
+            return None
         path = path.parent / doc[key]
     if path.suffix.lower() == ".xacro":
         raise ValueError(f"{path.name}: plant: mujoco reads MJCF and URDF files, not xacro "
@@ -69,8 +69,9 @@ def description_file(desc) -> Path:
     return path
 
 
-def _spec(desc, path: Path):
-    """The MjSpec of the arm as the module docstring changes it."""
+def _file_spec(desc, path: Path):
+    """The MjSpec of the robot's own file, changed as the module docstring says, and each
+    link's body with the link frame in it: ``[(MjsBody, (4, 4)), ...]``."""
     mujoco = import_mujoco()
     spec = mujoco.MjSpec.from_file(str(path))
     chain = {j.name: j for j in desc.joints}
@@ -79,16 +80,61 @@ def _spec(desc, path: Path):
     for joint in list(spec.joints):
         if joint.name not in chain:
             spec.delete(joint)
-    for joint in desc.joints:
+    links = []
+    for k, joint in enumerate(desc.joints):
         mj_joint = spec.joint(joint.name)
-        for kind, attr in _EXTRA_ATTRIBUTES.items():
-            value = float(joint.extras.get(kind, 0.0))
-            if np.ndim(getattr(mj_joint, attr)):  # mujoco >= 3.4: polynomial coefficients
-                coefficients = np.zeros(np.shape(getattr(mj_joint, attr)))
-                coefficients[0] = value
-                setattr(mj_joint, attr, coefficients)
-            else:
-                setattr(mj_joint, attr, value)
+        set_joint_extras(mj_joint, joint.extras)
+        frame = np.eye(4)
+        frame[:3, 3] = mj_joint.pos  # MJCF: link frame at the anchor, body axes (docs/mjcf.md)
+        later = desc.joints[k + 1:k + 2]
+        shared = bool(later) and spec.joint(later[0].name).parent.name == mj_joint.parent.name
+        links.append((mj_joint.parent, None if shared else frame))
+    return spec, links
+
+
+def _dh_spec(desc):
+    """An MjSpec of a DH table's arm, built from the description (link frame = body frame)."""
+    mujoco = import_mujoco()
+    spec = mujoco.MjSpec()
+    bodies, _ = add_chain(spec, desc)
+    return spec, [(b, np.eye(4)) for b in bodies]
+
+
+def _add_model_error(links, desc, tp: dict) -> None:
+    """Bodies for ``true_parameters``' ``payload`` and ``links`` (simulate/model_error.py),
+    welded to the links' bodies: a payload as given, a link mass factor ``F > 1`` as a body
+    of ``(F - 1)`` times the link's standard parameters."""
+    n = desc.n
+
+    def body_of(link: int, field: str):
+        body, frame = links[link - 1]
+        if frame is None:
+            raise ValueError(f"true_parameters.{field}: link {link} shares its MuJoCo body "
+                             "with the next joint; put the body on the body's last link")
+        return body, frame
+    for link, spec in (tp.get("links") or {}).items():
+        factor = float(spec["mass"])
+        if factor < 1.0:
+            raise ValueError(f"true_parameters.links.{link}: plant: mujoco adds the extra mass "
+                             f"as a body, so the factor must be >= 1 (got {factor:g})")
+        body, frame = body_of(link, f"links.{link}")
+        add_inertial_body(body, f"link{link}_extra", (factor - 1.0) *
+                          np.asarray(desc.joints[link - 1].inertial, dtype=float), frame)
+    if "payload" in tp:
+        p = tp["payload"]
+        body, frame = body_of(int(p.get("link", n)), "payload")
+        add_inertial_body(body, "payload", payload_params(p["mass"], p["com"], p.get("inertia")),
+                          frame)
+
+
+def mujoco_spec(desc, true_parameters=None):
+    """The MjSpec of the arm MuJoCo simulates (module docstring), with the model error of
+    ``true_parameters`` (``payload``, ``links``) as added bodies."""
+    mujoco = import_mujoco()
+    path = description_file(desc)
+    spec, links = _dh_spec(desc) if path is None else _file_spec(desc, path)
+    _add_model_error(links, desc, true_parameters or {})
+    for joint in desc.joints:
         for k in range(joint.actuators):
             motor = spec.add_actuator(name=f"{joint.name}_a{k + 1}", target=joint.name,
                                       trntype=mujoco.mjtTrn.mjTRN_JOINT)
@@ -105,20 +151,21 @@ class MujocoPlant(Plant):
     ----------
     desc : RobotDescription
         The arm (joint names, actuator counts, extras, gravity; ``source`` its file).
+    true_parameters : dict, optional
+        The scenario's ``true_parameters`` (``payload`` and ``links`` become bodies).
 
     Attributes
     ----------
     model, data : mujoco.MjModel, mujoco.MjData
     """
 
-    def __init__(self, desc):
+    def __init__(self, desc, true_parameters=None):
         self.mj = import_mujoco()
-        self.model = _spec(desc, description_file(desc)).compile()
+        self.model = mujoco_spec(desc, true_parameters).compile()
         self.data = self.mj.MjData(self.model)
         self.actuators = tuple(int(m) for m in desc.actuators)
         self.n, self.n_act = desc.n, sum(self.actuators)
         self.dynamics = None
-        from .plant import joint_of_actuator
         self.joint_of = joint_of_actuator(self.actuators)
         ids = [self.model.joint(j.name).id for j in desc.joints]
         self.qadr = np.array([int(self.model.jnt_qposadr[j]) for j in ids])
@@ -147,12 +194,7 @@ class MujocoPlant(Plant):
     def mass_matrix(self, q: np.ndarray) -> np.ndarray:
         """MuJoCo's ``M(q)`` (n, n), armature included."""
         self._set(q, np.zeros(self.n))
-        M = np.zeros((self.model.nv, self.model.nv))
-        try:
-            self.mj.mj_fullM(self.model, self.data, M)  # mujoco >= 3.3
-        except TypeError:
-            self.mj.mj_fullM(self.model, M, self.data.qM)
-        return M[np.ix_(self.dof, self.dof)]
+        return full_mass_matrix(self.model, self.data)[np.ix_(self.dof, self.dof)]
 
     def bias(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """MuJoCo's ``qfrc_bias`` ``C(q, qd) qd + g(q)`` (n,)."""

@@ -150,7 +150,7 @@ def _plant(sc: Scenario, robot: RobotModel, theta_true) -> tuple:
     from ..robots import load_generated
     from .mujoco_plant import MujocoPlant, agreement
     try:
-        plant = MujocoPlant(load_description(sc.robot))
+        plant = MujocoPlant(load_description(sc.robot), sc.true_parameters)
     except (ImportError, ValueError, OSError) as exc:
         raise ScenarioError(sc.source, "plant", str(exc)) from None
     package = robot.package or load_generated(sc.robot)

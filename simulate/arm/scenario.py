@@ -49,7 +49,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     backends: {plant: auto, regressor: auto}   # see simulate.robots
     plant: model                 # model [model]: the robot's dynamics from the backends
                                  #   above; mujoco: MuJoCo reading the robot's MJCF or URDF
-                                 #   file (simulate.arm.mujoco_plant; no true_parameters)
+                                 #   file or DH table (simulate.arm.mujoco_plant;
+                                 #   true_parameters: payload and links only)
 """
 
 from __future__ import annotations
@@ -162,15 +163,18 @@ def with_plant(sc: Scenario, plant: str) -> Scenario:
     Raises
     ------
     ScenarioError
-        For another value, and for ``mujoco`` with ``true_parameters`` other than the
-        nominal ones (MuJoCo's plant is the robot's file as MuJoCo reads it).
+        For another value, and for ``mujoco`` with ``true_parameters`` ``scale`` other than 1
+        or ``values`` (MuJoCo's plant is the robot as MuJoCo reads it; a ``payload`` and
+        ``links`` factors are added to it as bodies, simulate/arm/mujoco_plant.py).
     """
     if plant not in PLANTS:
         raise ScenarioError(sc.source, "plant", f"{plant!r}: expected one of {PLANTS}")
     tp = sc.true_parameters
-    if plant == "mujoco" and (set(tp) - {"scale"} or tp.get("scale", 1.0) != 1.0):
+    if plant == "mujoco" and (set(tp) - {"scale", "payload", "links"}
+                              or tp.get("scale", 1.0) != 1.0):
         raise ScenarioError(sc.source, "true_parameters", "with plant: mujoco the plant is "
-                            "the robot's file as MuJoCo reads it; remove true_parameters")
+                            "the robot as MuJoCo reads it, changed only by a payload or link "
+                            "mass factors (added bodies); remove scale and values")
     return replace(sc, plant=plant)
 
 
