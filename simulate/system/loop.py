@@ -48,6 +48,7 @@ class CoopResult:
     task: str = "planar"
     finite: bool = True
     windows: Optional[dict] = None
+    closure: Optional[dict] = None
 
 
 def coop_measurement(noise):
@@ -212,5 +213,6 @@ def simulate_coop(setup, controller, label: str = "", lyapunov: bool = True,
                       theta_norm=U["th"], rho_norm=U["rho"], K_norm=U["K"], V=rec.V,
                       internal_force=rec.Fint, guarded=rec.guarded, qd=U["qd"], events=list(setup.events),
                       dt=dt, label=label, task=setup.system.task, finite=rec.finite,
+                      closure=getattr(plant, "closure", None),
                       windows=None if W is None else {k: (v.tolist() if isinstance(v, np.ndarray)
                                                           else v) for k, v in W.items()})

@@ -16,6 +16,10 @@ Two plants with the same interface (state ``y``, ``rhs(y, tau)``, ``measure(y) -
     arm-major. The object pose and rates are measured through arm 1's kinematics and grasp
     (``reference.cooperative.object_state``).
 
+:class:`~simulate.system.mujoco_plant.MujocoSystemPlant` (``plant: mujoco``)
+    MuJoCo: the arms, the object a free body, the grasps weld equalities
+    (simulate/system/mujoco_plant.py).
+
 Failures (:class:`CoopFailure`): actuator ``j`` (arm-major) applies its command until its
 failure time, then a constant: ``stuck`` at a given value, ``lock`` at the torque applied just
 before, ``float`` at zero; so ``τ = v + σ (τ̄ - v)``.
@@ -249,5 +253,8 @@ class ClosedChainPlant:
         return float(self.c.internal_force(self.system, q, W))
 
 
+from .mujoco_plant import MujocoSystemPlant  # noqa: E402  (it imports this module lazily)
+
 #: Plant classes by scenario name.
-PLANTS = {"closed_chain": ClosedChainPlant, "task_space": TaskSpacePlant}
+PLANTS = {"closed_chain": ClosedChainPlant, "task_space": TaskSpacePlant,
+          "mujoco": MujocoSystemPlant}

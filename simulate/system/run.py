@@ -6,6 +6,7 @@ table.
 from __future__ import annotations
 
 import os
+import sys
 import time
 from typing import Optional
 
@@ -17,7 +18,7 @@ from .metrics import coop_metrics
 from .scenario import CoopScenario
 from .setup import build_coop, controller_summary
 
-__all__ = ["run_coop_scenario", "coop_summary"]
+__all__ = ["run_coop_scenario", "coop_summary", "plant_check"]
 
 
 def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress: bool = True,
@@ -29,6 +30,7 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     out_dir = out_dir or os.path.join("sim_out", sc.robot, sc.name)
     t0 = time.perf_counter()
     setup = build_coop(sc, impl=impl, progress=progress)
+    check = plant_check(setup)
     ctrl = setup.adaptive()
     t_setup = time.perf_counter() - t0
     thr, window, target = metric_settings(sc.metrics)
@@ -37,6 +39,7 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
     cpu = {"adaptive": time.process_time() - c1}
     results = {"adaptive": adaptive}
     doc = _document(sc, setup, ctrl)
+    doc["plant_check"] = check
     doc.update(adaptive=coop_metrics(adaptive, thr, window, target),
                runtime_s={"setup": t_setup, "adaptive": time.perf_counter() - t1})
     if sc.comparison:
@@ -46,7 +49,9 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
         doc["runtime_s"]["fixed"] = time.perf_counter() - t2
         cpu["fixed"] = time.process_time() - c2
         doc["fixed"] = coop_metrics(fixed, thr, window, target)
+        doc["fixed"]["closure"] = fixed.closure
         results["fixed"] = fixed
+    doc["adaptive"]["closure"] = adaptive.closure
     doc["ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in doc["runtime_s"].items()
                                  if k != "setup"}
     doc["cpu_ms_per_simulated_s"] = {k: 1e3 * v / sc.duration for k, v in cpu.items()}
@@ -55,6 +60,20 @@ def run_coop_scenario(sc: CoopScenario, out_dir: Optional[str] = None, progress:
         from .plots import plot_coop_all
         return plot_coop_all(adaptive, out, results.get("fixed"), thr)
     return write_run(doc, results, out_dir, figures if plots else None)
+
+
+def plant_check(setup) -> Optional[dict]:
+    """With ``plant: mujoco``, MuJoCo's agreement with the controller's model (the generated
+    package, or the numpy reference for the oracle) at five random states
+    (:func:`simulate.system.mujoco_plant.system_agreement`), printed to stderr; else ``None``."""
+    if setup.scenario.plant != "mujoco":
+        return None
+    from .mujoco_plant import system_agreement
+    check = system_agreement(setup.plant(), setup.model)
+    print(f"plant: mujoco; MuJoCo vs the {setup.model_backend} model at {check['states']} "
+          f"random states: max |J^T M J - D| = {check['task_inertia']:.2e}, max |J^T (M J' xcd"
+          f" + bias) - (C xcd + g)| = {check['task_bias']:.2e}", file=sys.stderr)
+    return check
 
 
 def _document(sc: CoopScenario, setup, ctrl) -> dict:
@@ -89,6 +108,9 @@ def coop_summary(doc: dict) -> str:
         what = f"stuck {ev['value']:+.3g}" if ev["mode"] == "stuck" else ev["mode"]
         lines.append(f"failure arm {ev['arm']} joint {ev['joint']} {what} at {ev['time']:g} s"
                      f" -> re-converged after {'NEVER' if rc is None else f'{rc:.3f} s'}")
+    if a.get("closure"):
+        lines.append(f"grasp closure (MuJoCo welds): max {a['closure']['position']:.2e} m, "
+                     f"{a['closure']['rotation']:.2e} rad")
     if "internal_force" in a:
         lines.append(f"internal force: max {a['internal_force']['max']:.3g}")
     lines.append(f"target max|e| < {a['final_window']['target']} in the last {w:g} s: "

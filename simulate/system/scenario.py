@@ -7,7 +7,8 @@ Schema (every key but ``robot`` optional; defaults in brackets)::
     duration: 20.0               # s [10]
     control_rate: 1000           # Hz [1000]
     substeps: 4                  # RK4 steps per control period [4]
-    plant: closed_chain          # closed_chain | task_space [closed_chain]
+    plant: closed_chain          # closed_chain | task_space | mujoco [closed_chain]; mujoco:
+                                 #   simulate.system.mujoco_plant (true_parameters: object)
     implementation: generated    # generated | oracle [generated], see below
     controller:                  # CooperativeController keywords; gains left out are
       lam: 60                    #   computed from the system (docs/cooperative.md)
@@ -137,6 +138,12 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     plant = doc.get("plant", "closed_chain")
     if plant not in PLANTS:
         raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
+    tp = doc.get("true_parameters") or {}
+    if plant == "mujoco" and isinstance(tp, dict) and (set(tp) - {"scale", "object"}
+                                                       or tp.get("scale", 1.0) != 1.0):
+        raise ScenarioError(source, "true_parameters", "with plant: mujoco the arms are their "
+                            "descriptions' and only the object may differ (object: ...); "
+                            "remove scale and values")
     ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "Gamma_rho",
                                                       "gamma", "cond_max", "K_max"),
                             skip_null=True)
