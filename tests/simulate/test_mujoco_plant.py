@@ -75,12 +75,46 @@ def test_the_controller_closes_the_loop_on_mujoco(mjarm):
     assert res.u_act[-1, 0] == 10.0  # the failed MuJoCo actuator holds its stuck value
 
 
-def test_plant_mujoco_refuses_a_model_error_and_a_dh_table():
+def test_plant_mujoco_refuses_a_scaled_model():
     doc = {"robot": "mjarm", "plant": "mujoco", "true_parameters": {"scale": 1.1}}
-    with pytest.raises(ScenarioError, match="remove true_parameters"):
+    with pytest.raises(ScenarioError, match="remove scale and values"):
         scenario_from_dict(doc, "x.yaml")
     with pytest.raises(ScenarioError, match="expected one of"):
         scenario_from_dict({"robot": "mjarm", "plant": "bullet"}, "x.yaml")
-    sc = scenario_from_dict({"robot": "planar3", "plant": "mujoco"}, "x.yaml")
-    with pytest.raises(ScenarioError, match="DH table"):
-        build(sc)
+
+
+def test_a_dh_table_is_built_in_mujoco_from_its_description(generated_package):
+    plant = MujocoPlant(load_description("planar3"))
+    assert plant.model.nu == 6 and plant.model.nq == 3
+    check = agreement(plant, load(generated_package("planar3")), states=6)
+    assert check["mass_matrix"] < 1e-10 and check["bias"] < 1e-10, check
+
+
+#: A payload off the axes with a full inertia, and a heavier link: the model error of
+#: simulate/model_error.py, as bodies added to MuJoCo's model.
+MODEL_ERROR = {"payload": {"mass": 0.15, "com": [0.03, 0.02, -0.01],
+                           "inertia": [1e-3, 2e-3, 3e-3]},
+               "links": {2: {"mass": 1.2}}}
+
+
+@pytest.mark.parametrize("name", ["planar3", "mjarm", "arm6"])  # DH, MJCF, URDF
+def test_a_payload_in_mujoco_is_the_reference_plants_payload(name):
+    from simulate.model_error import ARM_KEYS, apply_model_error
+
+    robot = load_robot(name, plant="reference")
+    theta = apply_model_error(robot.theta_nominal, robot.param_names, MODEL_ERROR, ARM_KEYS,
+                              robot.n)
+    reference = robot.make_dynamics(theta)
+    plant = MujocoPlant(load_description(name), MODEL_ERROR)
+    nominal = MujocoPlant(load_description(name))
+    rng = np.random.default_rng(3)
+    for _ in range(4):
+        q = rng.uniform(-1, 1, robot.n)
+        D = reference.mass_matrix(q)
+        np.testing.assert_allclose(plant.mass_matrix(q), D, rtol=0, atol=1e-10)
+        assert np.abs(nominal.mass_matrix(q) - D).max() > 1e-4   # the bodies matter
+
+
+def test_a_link_lighter_than_described_is_refused():
+    with pytest.raises(ValueError, match="must be >= 1"):
+        MujocoPlant(load_description("planar3"), {"links": {2: {"mass": 0.9}}})
