@@ -139,6 +139,10 @@ def build(sc: Scenario, robot: Optional[RobotModel] = None, events=None) -> RunS
                     np.concatenate([q0, qd0]), gains, check)
 
 
+#: MuJoCo agreement checks made in this process, by robot and true parameters.
+_CHECKED: dict = {}
+
+
 def _plant(sc: Scenario, robot: RobotModel, theta_true) -> tuple:
     """The run's plant and, for ``plant: mujoco``, MuJoCo's agreement with the generated
     model (:func:`simulate.arm.mujoco_plant.agreement`, printed to stderr; ``None`` when
@@ -156,7 +160,10 @@ def _plant(sc: Scenario, robot: RobotModel, theta_true) -> tuple:
     package = robot.package or load_generated(sc.robot)
     if package is None:
         return plant, None
-    check = agreement(plant, package)
+    key = (sc.robot, repr(sc.true_parameters))
+    if key in _CHECKED:  # a campaign's runs: printed once per process
+        return plant, _CHECKED[key]
+    check = _CHECKED[key] = agreement(plant, package)
     print(f"plant: mujoco; MuJoCo vs the generated model at {check['states']} random states: "
           f"max |M - D| = {check['mass_matrix']:.2e}, max |bias - (C qd + g)| = "
           f"{check['bias']:.2e}", file=sys.stderr)

@@ -255,8 +255,9 @@ def run_pattern(ctx: ConcurrentContext, spec, failures: list, packages: dict) ->
 
 
 def _definition(sc: Scenario) -> dict:
-    keys = ("name", "robot", "duration", "dt", "substeps", "controller", "true_parameters",
-            "initial_estimate", "trajectory", "initial_error", "metrics", "backends")
+    keys = ("name", "robot", "duration", "dt", "substeps", "plant", "controller",
+            "true_parameters", "initial_estimate", "trajectory", "initial_error", "metrics",
+            "backends")
     return to_jsonable({k: getattr(sc, k) for k in keys})
 
 

@@ -301,3 +301,16 @@ def test_command_line_on_an_existing_scheduler_with_progress(tmp_path, client2, 
 
     table = pq.read_table(str(out / "results.parquet"))
     assert sorted(table.column("run_key").to_pylist()) == sorted(r["run_key"] for r in rows)
+
+
+def test_a_campaign_runs_on_the_mujoco_plant(tmp_path, client1):
+    """plant: mujoco (mjarm's default scenario): the workers build MuJoCo's plant themselves."""
+    pytest.importorskip("mujoco")
+    sc = load_scenario(default_scenario_path("mjarm"))
+    assert sc.plant == "mujoco"
+    sc = replace(sc, duration=1.5, metrics={**sc.metrics, "final_window": 0.5})
+    camp = concurrent_campaign(sc, max_patterns=2)
+    assert camp.definition["scenario"]["plant"] == "mujoco"
+    out = run_campaign(camp, str(tmp_path / "out"), client=client1, progress=False,
+                       report=False)
+    assert out["runs"] == 2 and out["errors"] == 0, _rows(out["store"])[0]["error"]
