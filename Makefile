@@ -21,7 +21,7 @@ SCHEDULER ?=
 RESUME ?=
 MAX_PATTERNS ?=
 
-.PHONY: gen test bench sim campaign sweep noise noise-coop venv clean
+.PHONY: gen test bench mujoco-bench sim campaign sweep noise noise-coop venv clean
 
 venv: $(STAMP)
 
@@ -41,6 +41,11 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+# MuJoCo as the plant against the project's own loops (benchmarks/mujoco.py), about 30 s.
+mujoco-bench: $(STAMP)
+	@test -f generated/mjarm/__init__.py || $(PY) -m codegen gen robots/mjarm.xml --tip tcp
+	$(PY) -m benchmarks.mujoco
 
 sweep: $(STAMP)
 	$(PY) -m benchmarks.robustness sweep

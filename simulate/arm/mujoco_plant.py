@@ -202,15 +202,19 @@ class MujocoPlant(Plant):
         return self.data.qfrc_bias[self.dof].copy()
 
 
-def agreement(plant: MujocoPlant, package, states: int = 5, seed: int = 0) -> dict:
+def agreement(plant: MujocoPlant, package, states: int = 5, seed: int = 0,
+              theta=None) -> dict:
     """Largest differences of MuJoCo's mass matrix and bias forces from the generated model's
-    ``inertia`` and ``coriolis qd + gravity`` at random states (``q``, ``qd`` uniform in
-    [-1, 1] rad | m and rad/s | m/s): ``{"mass_matrix": ..., "bias": ..., "states": n}``."""
+    ``inertia`` and ``coriolis qd + gravity`` at ``theta`` (default the package's ``THETA``;
+    the run passes its true parameters, which a payload's bodies change) at random states
+    (``q``, ``qd`` uniform in [-1, 1] rad | m and rad/s | m/s):
+    ``{"mass_matrix": ..., "bias": ..., "states": n}``."""
     rng = np.random.default_rng(seed)
+    th = np.asarray(package.THETA if theta is None else theta, dtype=float)
     dm = db = 0.0
     for _ in range(states):
         q, qd = rng.uniform(-1.0, 1.0, (2, plant.n))
-        dm = max(dm, float(np.abs(plant.mass_matrix(q) - package.inertia(q)).max()))
-        ours = package.coriolis(q, qd) @ qd + package.gravity(q)
+        dm = max(dm, float(np.abs(plant.mass_matrix(q) - package.inertia(q, th)).max()))
+        ours = package.coriolis(q, qd, th) @ qd + package.gravity(q, th)
         db = max(db, float(np.abs(plant.bias(q, qd) - ours).max()))
     return {"mass_matrix": dm, "bias": db, "states": states}

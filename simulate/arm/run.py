@@ -163,8 +163,9 @@ def _plant(sc: Scenario, robot: RobotModel, theta_true) -> tuple:
     key = (sc.robot, repr(sc.true_parameters))
     if key in _CHECKED:  # a campaign's runs: printed once per process
         return plant, _CHECKED[key]
-    check = _CHECKED[key] = agreement(plant, package)
-    print(f"plant: mujoco; MuJoCo vs the generated model at {check['states']} random states: "
+    check = _CHECKED[key] = agreement(plant, package, theta=theta_true)
+    print(f"plant: mujoco; MuJoCo vs the generated model (the plant's parameters) at "
+          f"{check['states']} random states: "
           f"max |M - D| = {check['mass_matrix']:.2e}, max |bias - (C qd + g)| = "
           f"{check['bias']:.2e}", file=sys.stderr)
     return plant, check

@@ -118,3 +118,14 @@ def test_a_payload_in_mujoco_is_the_reference_plants_payload(name):
 def test_a_link_lighter_than_described_is_refused():
     with pytest.raises(ValueError, match="must be >= 1"):
         MujocoPlant(load_description("planar3"), {"links": {2: {"mass": 0.9}}})
+
+
+def test_the_run_checks_mujoco_at_the_plants_parameters(generated_package):
+    """planar3's default scenario has a payload: MuJoCo's model with its body against the
+    generated model at the true parameters (not the nominal ones)."""
+    from simulate.arm.scenario import with_plant
+
+    sc = with_plant(load_scenario(default_scenario_path("planar3")), "mujoco")
+    assert "payload" in sc.true_parameters
+    setup = build(sc, load_robot("planar3", package=load(generated_package("planar3"))))
+    assert setup.plant_check["mass_matrix"] < 1e-10 and setup.plant_check["bias"] < 1e-10
