@@ -44,7 +44,7 @@ bench: $(STAMP)
 
 # MuJoCo as the plant against the project's own loops (benchmarks/mujoco.py), about 30 s.
 mujoco-bench: $(STAMP)
-	@test -f generated/mjarm/__init__.py || $(PY) -m codegen gen robots/mjarm.xml --tip tcp
+	@test -f generated/mjarm/__init__.py || $(PY) -m codegen gen mjarm
 	$(PY) -m benchmarks.mujoco
 
 sweep: $(STAMP)
