@@ -39,8 +39,8 @@ def build_parser() -> argparse.ArgumentParser:
                                            "simulate/scenarios/<robot>_default.yaml)")
         sp.add_argument("--out", help="output directory")
         sp.add_argument("--plant", choices=backends + ("mujoco",),
-                        help="plant dynamics backend, or mujoco: MuJoCo reading the robot's "
-                             "MJCF or URDF file (single arms)")
+                        help="plant dynamics backend, or mujoco: MuJoCo (an arm's MJCF or "
+                             "URDF file or DH table; a cooperating system: mujoco only)")
         sp.add_argument("--regressor", choices=backends, help="controller regressor backend")
         sp.add_argument("--duration", type=float, help="override the duration (s)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -113,6 +113,13 @@ def _system_scenario(args):
     sc = _checked_robot(load_coop_scenario(path), path, args.robot)
     if getattr(args, "duration", None):
         sc = replace(sc, duration=args.duration)
+    plant = getattr(args, "plant", None)
+    if plant:
+        if plant != "mujoco":
+            raise ScenarioError("<command line>", "--plant", "a cooperating system takes "
+                                "--plant mujoco only (else the scenario's `plant`)")
+        from .system.scenario import with_coop_plant
+        sc = with_coop_plant(sc, plant)
     return sc
 
 
@@ -192,10 +199,9 @@ def _system(args) -> int:
     from .campaign.cooperative import cooperative_campaign
 
     modes = campaign_modes(args, system=True)
-    for opt in ("plant", "regressor"):
-        if getattr(args, opt, None):
-            raise ScenarioError("<command line>", f"--{opt}", "not used by the campaign of a "
-                                "cooperating system (the plant is the scenario's `plant`)")
+    if getattr(args, "regressor", None):
+        raise ScenarioError("<command line>", "--regressor", "not used by the campaign of a "
+                            "cooperating system")
     camp = cooperative_campaign(sc, samples=args.samples, seed=args.seed,
                                 max_patterns=args.max_patterns, modes=modes,
                                 fraction=args.fraction, impl=impl,

@@ -45,7 +45,7 @@ and the joint positions ``q`` with the same ``n_q`` level rounded to the encoder
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Optional
 
 from ..errors import ScenarioError
@@ -55,7 +55,7 @@ from ..scenario_fields import (COMMON_KEYS, common_fields, controller_field,
                                default_scenario_path, header_fields, read_yaml)
 from .plant import PLANTS, CoopFailure
 
-__all__ = ["CoopScenario", "load_coop_scenario", "coop_scenario_from_dict",
+__all__ = ["CoopScenario", "load_coop_scenario", "with_coop_plant", "coop_scenario_from_dict",
            "parse_coop_failures", "default_coop_scenario_path", "IMPLEMENTATIONS"]
 
 #: Adaptive controller implementations of a cooperative run (scenario ``implementation``).
@@ -138,12 +138,8 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     plant = doc.get("plant", "closed_chain")
     if plant not in PLANTS:
         raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
-    tp = doc.get("true_parameters") or {}
-    if plant == "mujoco" and isinstance(tp, dict) and (set(tp) - {"scale", "object"}
-                                                       or tp.get("scale", 1.0) != 1.0):
-        raise ScenarioError(source, "true_parameters", "with plant: mujoco the arms are their "
-                            "descriptions' and only the object may differ (object: ...); "
-                            "remove scale and values")
+    if plant == "mujoco":
+        _check_mujoco_parameters(doc.get("true_parameters") or {}, source)
     ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "Gamma_rho",
                                                       "gamma", "cond_max", "K_max"),
                             skip_null=True)
@@ -158,6 +154,24 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     return CoopScenario(name=str(name), robot=robot, source=source, dt=1.0 / rate,
                         substeps=sub, plant=plant, controller=ctrl, base_dir=base_dir,
                         raw=dict(doc), implementation=impl, **common)
+
+
+def _check_mujoco_parameters(tp, source: str) -> None:
+    """On MuJoCo only the object may differ from the description (simulate/system/
+    mujoco_plant.py builds the arms from their descriptions)."""
+    if isinstance(tp, dict) and (set(tp) - {"scale", "object"} or tp.get("scale", 1.0) != 1.0):
+        raise ScenarioError(source, "true_parameters", "with plant: mujoco the arms are their "
+                            "descriptions' and only the object may differ (object: ...); "
+                            "remove scale and values")
+
+
+def with_coop_plant(sc: CoopScenario, plant: str) -> CoopScenario:
+    """``sc`` on another plant (``--plant mujoco``), checked as the scenario key is."""
+    if plant not in PLANTS:
+        raise ScenarioError(sc.source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
+    if plant == "mujoco":
+        _check_mujoco_parameters(sc.true_parameters, sc.source)
+    return replace(sc, plant=plant)
 
 
 def load_coop_scenario(path: str) -> CoopScenario:

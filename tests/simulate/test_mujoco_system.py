@@ -74,3 +74,14 @@ def test_only_the_object_may_differ_on_mujoco():
     doc = {"robot": "dual_planar3", "plant": "mujoco", "true_parameters": {"scale": 1.1}}
     with pytest.raises(ScenarioError, match="remove scale and values"):
         coop_scenario_from_dict(doc, "x.yaml")
+
+
+def test_plant_mujoco_from_the_command_line(capsys):
+    from simulate.cli import main
+    from simulate.system.scenario import default_coop_scenario_path, with_coop_plant
+
+    sc = with_coop_plant(load_coop_scenario(default_coop_scenario_path("dual_planar3")),
+                         "mujoco")
+    assert sc.plant == "mujoco" and "object" in sc.true_parameters
+    assert main(["run", "dual_planar3", "--plant", "reference", "--no-plots"]) == 2
+    assert "--plant mujoco only" in capsys.readouterr().err
