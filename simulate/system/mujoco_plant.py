@@ -11,8 +11,8 @@ One MuJoCo model holds the whole system:
   of the true parameters: a heavier object or one with its COM moved, simulate/model_error.py,
   is this body's mass, COM and inertia, not a change of the generated model), its frame a site;
 - per arm a ``weld`` equality between its grasp site and the object's site: the rigid grasp,
-  with :data:`WELD_SOLREF`, :data:`WELD_SOLIMP` and :data:`WELD_INVWEIGHT_SCALE` (docs/mjcf.md, "Cooperating systems", says
-  why and what closure they hold);
+  with :data:`WELD_SOLREF`, :data:`WELD_SOLIMP` and :data:`WELD_INVWEIGHT_SCALE`
+  (docs/mjcf.md, "A cooperating system", says why and what closure they hold);
 - contacts off, gravity the system's.
 
 The state is MuJoCo's ``(qpos, qvel)``: arm-major joints, then the object's position and
