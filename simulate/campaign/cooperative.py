@@ -102,7 +102,8 @@ def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck",
                 impl: Optional[str] = None, package_dir=None) -> dict:
     """One campaign run: the scenario with the failures of ``pattern`` instead of its own.
 
-    Returns the adaptive run's :func:`coop_metrics` (no figures, no comparison run); the
+    Returns the adaptive run's :func:`coop_metrics` (no figures, no comparison run; on
+    MuJoCo with the grasp residuals, ``closure``); the
     patterns a campaign should draw from are ``prepared(sc)[1].patterns``. The controller of
     :func:`prepared` is reset and reused.
     """
@@ -112,8 +113,11 @@ def run_pattern(sc: CoopScenario, pattern, times, values, mode: str = "stuck",
     ctrl.reset()
     res = simulate_coop(setup, ctrl, "adaptive", lyapunov=False)
     mc = sc.metrics
-    return coop_metrics(res, float(mc.get("threshold", 1e-3)),
-                        float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
+    out = coop_metrics(res, float(mc.get("threshold", 1e-3)),
+                       float(mc.get("final_window", 2.0)), float(mc.get("target", 1e-3)))
+    if res.closure is not None:  # plant: mujoco, the welds' largest grasp residuals
+        out["closure"] = res.closure
+    return out
 
 
 @dataclass(frozen=True)

@@ -85,3 +85,14 @@ def test_plant_mujoco_from_the_command_line(capsys):
     assert sc.plant == "mujoco" and "object" in sc.true_parameters
     assert main(["run", "dual_planar3", "--plant", "reference", "--no-plots"]) == 2
     assert "--plant mujoco only" in capsys.readouterr().err
+
+
+def test_a_campaign_run_on_mujoco():
+    """One run of a cooperative campaign (what each Dask worker does) on the MuJoCo plant."""
+    from simulate.campaign.cooperative import run_pattern
+
+    sc = load_coop_scenario(SCENARIO)
+    sc = replace(sc, duration=2.5, metrics={**sc.metrics, "final_window": 1.0})
+    m = run_pattern(sc, (4,), [1.0], [-2.0])
+    assert m["finite"] and m["final_window_ok"], m["final_window"]
+    assert m["closure"]["position"] < 1e-6
