@@ -129,3 +129,12 @@ def test_the_run_checks_mujoco_at_the_plants_parameters(generated_package):
     assert "payload" in sc.true_parameters
     setup = build(sc, load_robot("planar3", package=load(generated_package("planar3"))))
     assert setup.plant_check["mass_matrix"] < 1e-10 and setup.plant_check["bias"] < 1e-10
+
+
+def test_the_mujoco_benchmark_runs_its_three_loops():
+    from benchmarks.mujoco import bench_arm
+
+    rows = bench_arm("planar3", 0.6)
+    assert [r[1:3] for r in rows] == [["Python", "mujoco"], ["Python", "model"],
+                                      ["C loop", "model"]]
+    assert all(float(r[4]) > 0 for r in rows)
