@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..mjspec import add_chain, full_mass_matrix, import_mujoco, quat, set_inertial
+from .plant import object_coordinates
 
 __all__ = ["MujocoSystemPlant", "system_agreement", "system_spec", "WELD_SOLREF",
            "WELD_SOLIMP", "WELD_INVWEIGHT_SCALE"]
@@ -172,7 +173,6 @@ class MujocoSystemPlant:
         self.mj.mju_quat2Mat(R, qt)
         T = np.eye(4)
         T[:3, :3], T[:3, 3] = R.reshape(3, 3), y[nm:nm + 3]
-        from .plant import object_coordinates
         xc = object_coordinates(self.system, T, self._last_xc)
         self._last_xc = xc
         qvel = y[nq:]

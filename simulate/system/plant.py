@@ -33,7 +33,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 __all__ = ["CoopFailure", "CoopInjector", "TaskSpacePlant", "ClosedChainPlant",
-           "object_coordinates", "PLANTS"]
+           "object_coordinates", "PLANTS", "PLANT_NAMES"]
 
 
 @dataclass(frozen=True)
@@ -253,8 +253,8 @@ class ClosedChainPlant:
         return float(self.c.internal_force(self.system, q, W))
 
 
-from .mujoco_plant import MujocoSystemPlant  # noqa: E402  (it imports this module lazily)
-
-#: Plant classes by scenario name.
-PLANTS = {"closed_chain": ClosedChainPlant, "task_space": TaskSpacePlant,
-          "mujoco": MujocoSystemPlant}
+#: Plant classes by scenario name (``mujoco``'s, which imports this module, is added by
+#: :mod:`simulate.system.setup`).
+PLANTS = {"closed_chain": ClosedChainPlant, "task_space": TaskSpacePlant}
+#: Every value of a scenario's ``plant``.
+PLANT_NAMES = (*PLANTS, "mujoco")

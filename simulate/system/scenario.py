@@ -53,7 +53,7 @@ from ..failures import check_event_keys, event_timing
 from ..noise import MeasurementNoise
 from ..scenario_fields import (COMMON_KEYS, common_fields, controller_field,
                                default_scenario_path, header_fields, read_yaml)
-from .plant import PLANTS, CoopFailure
+from .plant import PLANT_NAMES, CoopFailure
 
 __all__ = ["CoopScenario", "load_coop_scenario", "with_coop_plant", "coop_scenario_from_dict",
            "parse_coop_failures", "default_coop_scenario_path", "IMPLEMENTATIONS"]
@@ -136,8 +136,8 @@ def coop_scenario_from_dict(doc, source: str = "<memory>", base_dir: str = ".") 
     """Check a cooperative scenario mapping (:class:`ScenarioError` naming file and field)."""
     robot, name, rate, sub = header_fields(doc, source, _TOP)
     plant = doc.get("plant", "closed_chain")
-    if plant not in PLANTS:
-        raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
+    if plant not in PLANT_NAMES:
+        raise ScenarioError(source, "plant", f"{plant!r} is not one of {sorted(PLANT_NAMES)}")
     if plant == "mujoco":
         _check_mujoco_parameters(doc.get("true_parameters") or {}, source)
     ctrl = controller_field(doc, source, _CONTROLLER, ("lam", "K", "Gamma", "Gamma_rho",
@@ -167,8 +167,9 @@ def _check_mujoco_parameters(tp, source: str) -> None:
 
 def with_coop_plant(sc: CoopScenario, plant: str) -> CoopScenario:
     """``sc`` on another plant (``--plant mujoco``), checked as the scenario key is."""
-    if plant not in PLANTS:
-        raise ScenarioError(sc.source, "plant", f"{plant!r} is not one of {sorted(PLANTS)}")
+    if plant not in PLANT_NAMES:
+        raise ScenarioError(sc.source, "plant", f"{plant!r} is not one of "
+                                                f"{sorted(PLANT_NAMES)}")
     if plant == "mujoco":
         _check_mujoco_parameters(sc.true_parameters, sc.source)
     return replace(sc, plant=plant)

@@ -22,6 +22,7 @@ import numpy as np
 from ..errors import ScenarioError
 from ..scenario_fields import resolve_parameters
 from ..trajectories import make_trajectory
+from .mujoco_plant import MujocoSystemPlant
 from .plant import PLANTS
 from .scenario import IMPLEMENTATIONS, CoopScenario
 
@@ -222,6 +223,7 @@ def build_coop(sc: CoopScenario, events=None, impl: Optional[str] = None,
                           f"{sc.source}: failures: the final pattern")
         except PatternError as exc:
             raise ScenarioError(sc.source, "failures", str(exc)) from exc
-    return CoopSetup(sc, system, model, PLANTS[sc.plant], theta_true, theta0, traj,
+    plant_cls = MujocoSystemPlant if sc.plant == "mujoco" else PLANTS[sc.plant]
+    return CoopSetup(sc, system, model, plant_cls, theta_true, theta0, traj,
                      list(events), np.asarray(xc0, dtype=float), np.asarray(xcd0, dtype=float),
                      model_backend, impl, package, package_dir)
