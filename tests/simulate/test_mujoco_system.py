@@ -50,10 +50,18 @@ def test_the_heavier_object_is_mujocos_free_body(system, package):
     # the generated model with the same (true) parameters is MuJoCo's, not the nominal one
     check = plant_check(setup)
     assert check["task_inertia"] < 1e-10 and check["task_bias"] < 1e-10, check
-    xc = system.object_pose
+    from reference import cooperative as coop
+
+    xc = system.object_pose + np.array([0.01, -0.02, 0.03])
     q = package.ik(xc)
-    D_mj, _ = plant.task_terms(xc, np.zeros(3), q)
-    assert np.abs(D_mj - package.task_inertia(xc, q)).max() > 0.1
+    xcd = np.array([0.1, -0.05, 0.2])
+    D_mj, b_mj = plant.task_terms(xc, xcd, q)
+    # the numpy reference with the same true parameters (simulate/model_error.py's)
+    th = setup.theta_true
+    np.testing.assert_allclose(D_mj, coop.task_inertia(system, xc, q, th), rtol=0, atol=1e-10)
+    np.testing.assert_allclose(b_mj, coop.task_coriolis(system, xc, xcd, q, th) @ xcd
+                               + coop.task_gravity(system, xc, q, th), rtol=0, atol=1e-10)
+    assert np.abs(D_mj - package.task_inertia(xc, q)).max() > 0.1   # not the nominal bar
 
 
 def test_the_generated_controller_closes_the_loop_on_mujoco():
