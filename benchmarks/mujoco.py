@@ -11,7 +11,8 @@ concurrent (single arms)
     whole closed loop in C on the generated forward dynamics (no MuJoCo counterpart);
 cooperative (systems)
     the Python loop (simulate/system/loop.py) with the generated C cooperative controller on
-    ``mujoco`` (simulate/system/mujoco_plant.py), ``closed_chain`` and ``task_space``.
+    ``mujoco`` (simulate/system/mujoco_plant.py), ``closed_chain`` and ``task_space`` (the
+    project has no C loop of the cooperative controller).
 
 Also the cost of one plant evaluation (µs per ``rhs`` call, best of 5). Process CPU time is
 given beside the wall time: the machine may be shared. Figures only.
