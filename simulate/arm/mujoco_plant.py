@@ -39,10 +39,6 @@ from .plant import Plant, joint_of_actuator
 
 __all__ = ["MujocoPlant", "description_file", "import_mujoco", "agreement", "mujoco_spec"]
 
-#: ``true_parameters`` keys MuJoCo's plant builds as bodies (the others are refused).
-MODEL_ERROR_KEYS = ("payload", "links")
-
-
 def description_file(desc):
     """The MJCF or URDF file a description was read from (a wrapper's ``mjcf``/``urdf``), or
     ``None`` for a DH table (MuJoCo then gets the chain built from the description,
@@ -112,8 +108,9 @@ def _add_model_error(links, desc, tp: dict) -> None:
             raise ValueError(f"true_parameters.{field}: link {link} shares its MuJoCo body "
                              "with the next joint; put the body on the body's last link")
         return body, frame
-    for link, spec in (tp.get("links") or {}).items():
-        factor = float(spec["mass"])
+
+    for link, entry in (tp.get("links") or {}).items():
+        factor = float(entry["mass"])
         if factor < 1.0:
             raise ValueError(f"true_parameters.links.{link}: plant: mujoco adds the extra mass "
                              f"as a body, so the factor must be >= 1 (got {factor:g})")
