@@ -187,8 +187,8 @@ class MujocoSystemPlant:
         return np.array(y[self.model.nq:self.model.nq + self.nm], dtype=float)
 
     def inertia(self, xc, q):
-        """Task-space inertia with the true parameters (the reference's, for ``V``)."""
-        return self.c.task_inertia(self.system, xc, q, self.theta)
+        """MuJoCo's task-space inertia ``Jᵀ M J`` ``(n_c, n_c)`` (for ``V``)."""
+        return self.task_terms(xc, np.zeros(self.n_c), q)[0]
 
     def internal_force(self, y, tau):
         return None
