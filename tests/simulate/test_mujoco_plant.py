@@ -138,3 +138,19 @@ def test_the_mujoco_benchmark_runs_its_three_loops():
     assert [r[1:3] for r in rows] == [["Python", "mujoco"], ["Python", "model"],
                                       ["C loop", "model"]]
     assert all(float(r[4]) > 0 for r in rows)
+
+
+def test_the_controller_closes_the_loop_on_a_dh_arm_with_a_payload_body(generated_package):
+    from dataclasses import replace
+
+    from simulate.arm.scenario import with_plant
+
+    pkg = load(generated_package("planar3"))
+    sc = with_plant(load_scenario(default_scenario_path("planar3")), "mujoco")
+    sc = replace(sc, duration=2.0, failures_spec=[
+        {"joint": 1, "actuator": 1, "time": 0.5, "mode": "stuck", "value": 20.0}])
+    setup = build(sc, load_robot("planar3", package=pkg))
+    assert setup.plant.model.body("payload").mass[0] == pytest.approx(0.15)
+    res = run_once(setup, setup.adaptive("generated", pkg))
+    assert np.all(np.isfinite(res.e)) and np.abs(res.e[res.t > 1.5]).max() < 1e-3
+    assert res.u_act[-1, 0] == 20.0
