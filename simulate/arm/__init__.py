@@ -4,6 +4,7 @@ Modules
 -------
 scenario  the single-arm scenario YAML schema (on :mod:`simulate.scenario_fields`)
 plant     ``Dynamics``/``Regressor`` protocols, the joint-space plant, backend adapters
+mujoco_plant  MuJoCo as the plant: the robot's MJCF/URDF file or its DH chain, payload bodies
 loop      :class:`ArmRecorder` on :func:`simulate.loop.sampled_loop`; ``simulate``, ``SimResult``
 run       one scenario end to end (adaptive and fixed runs, ``metrics.json``, summary table)
 plots     PNG figures of a run

@@ -4,6 +4,7 @@ Modules
 -------
 scenario  the cooperative scenario YAML schema (on :mod:`simulate.scenario_fields`)
 plant     task-space and closed-chain plants, actuator failures (``CoopFailure``, injector)
+mujoco_plant  MuJoCo as the plant: the arms, the object a free body, welded grasps
 package   the system's generated package, found or generated into a cache
 setup     the system, the controller of either implementation (generated, oracle), the run's
           parts (``build_coop``, ``CoopSetup``)
