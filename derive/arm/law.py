@@ -189,7 +189,7 @@ OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | 
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
 #: ``f`` is the basis at the clock, arranged by the caller from ``f_sin``, ``f_cos``
 #: (``1`` first when the constant is in the basis, then ``sin, cos`` per frequency).
-INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho", "joint"), ("rho_sat", "joint"),
+INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho_sat", "joint"),
                 ("y", "row"),
                 ("f_sin", "frequency"), ("f_cos", "frequency"), ("f", "basis"),
                 ("Y_theta", "actuator"), ("YGY", "actuator"), ("p_f", "actuator"),
@@ -230,7 +230,7 @@ def _joint_kernel(s: dict) -> Kernel:
                              (s["r"], True), evaluate=False)),
         # adaptation limit (docs/algorithms.md (5.6)): both estimates learn from rho saturated
         # at adapt_limit; adapt_limit = inf is the law as written
-        *clip("rho_sat", s["rho"], -s["adapt_limit"], s["adapt_limit"]),
+        *clip("rho_sat", sym("rho"), -s["adapt_limit"], s["adapt_limit"]),
     ))
 
 

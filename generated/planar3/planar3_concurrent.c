@@ -63,7 +63,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -93,7 +93,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -111,7 +110,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -129,7 +127,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -147,7 +144,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -165,7 +161,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -183,7 +178,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -201,7 +195,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -219,7 +212,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -237,7 +229,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -255,7 +246,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -273,7 +263,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -291,7 +280,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -309,7 +297,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -327,7 +314,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -345,7 +331,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         {
@@ -363,7 +348,6 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         }
     }
@@ -583,7 +567,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -612,7 +596,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -629,7 +612,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -646,7 +628,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -663,7 +644,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -680,7 +660,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -697,7 +676,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -714,7 +692,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -731,7 +708,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -748,7 +724,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -765,7 +740,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -782,7 +756,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
@@ -799,7 +772,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
@@ -816,7 +788,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
@@ -833,7 +804,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
@@ -850,7 +820,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         } else
         {
@@ -867,7 +836,6 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
-            rho[i] = rho_;
             rho_sat[i] = rho_sat_;
         }
     }

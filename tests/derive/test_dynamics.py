@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 
 import derive
 from derive.arm import load_description
+from derive.base_params import SIG_DIGITS
 from derive.arm.model import Model
 from reference import spatial as ref
 from reference.finite_diff import gradient
@@ -94,18 +95,24 @@ def check_model(desc, seed=0, k=3, base=True):
     if base:
         bp = model.base
         fb = model.program("base_regressor").lambdify()
-        Ws = []
+        Ws, pairs = [], []
         for q, qd, qdd, v, vd in _states(rng, desc, max(6, 3 * bp.count // max(desc.n, 1) + 2)):
             th = random_theta(rng, desc, physical=False)
             (Y,) = f["regressor"](q, qd, v, vd)
             (Yb,) = fb(q, qd, v, vd)
-            _close(Yb @ (bp.K @ th), Y @ th, rtol=1e-9)
+            pairs.append((Yb @ (bp.K @ th), Y @ th))
             Ws.append(Yb)
             # the same state moving the other way: every Coulomb column sign(qd_i) takes both
             # signs, so it is never the offset column over the few states drawn here
             Ws.append(fb(q, -qd, -v, vd)[0])
         W = np.vstack(Ws)
         assert np.linalg.matrix_rank(W) == bp.count
+        # the regrouping coefficients are rounded to SIG_DIGITS significant digits; a poorly
+        # identifiable base (derive warns) amplifies that rounding by its condition number
+        sv = np.linalg.svd(W / np.linalg.norm(W, axis=0), compute_uv=False)
+        rtol = max(1e-9, 10.0 ** (1 - SIG_DIGITS) * sv[0] / sv[-1])
+        for got, want in pairs:
+            _close(got, want, rtol=rtol)
     return model
 
 
