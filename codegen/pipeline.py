@@ -60,7 +60,7 @@ RUNTIME_PACKAGE = "_runtime"
 #: controllers' class names are reserved as well).
 RESERVED_NAMES = frozenset({"ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "PARAM_NAMES",
                             "THETA", "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
-                            "EFFORT_LIMITS", "VELOCITY_LIMITS"})
+                            "EFFORT_LIMITS", "VELOCITY_LIMITS", "POSITION_LIMITS"})
 _THETA = "theta"
 
 
@@ -294,8 +294,9 @@ def _context(robot: str, functions, meta: dict, controllers=()) -> dict:
 
 
 def _joint_limits(meta: dict) -> list:
-    """Per joint ``{"name", "effort", "velocity", "actuator_effort"}`` from the metadata, 0.0
-    (``[]`` for the per-actuator limits) where not given.
+    """Per joint ``{"name", "effort", "velocity", "lower", "upper", "actuator_effort"}`` from
+    the metadata: 0.0 (``[]`` for the per-actuator limits, ``None`` for the position limits)
+    where not given.
 
     ``meta["limits"]`` is one dict per joint (``derive.arm.specs.build_metadata``); anything else
     gives no limits.
@@ -306,6 +307,8 @@ def _joint_limits(meta: dict) -> list:
         per_joint = [{}] * len(meta["joint_names"])
     return [{"name": nm, "effort": float(lim.get("effort", 0.0)),
              "velocity": float(lim.get("velocity", 0.0)),
+             "lower": float(lim["lower"]) if "lower" in lim else None,
+             "upper": float(lim["upper"]) if "upper" in lim else None,
              "actuator_effort": [float(v) for v in lim.get("actuator_effort", [])]}
             for nm, lim in zip(meta["joint_names"], per_joint)]
 

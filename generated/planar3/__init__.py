@@ -19,7 +19,7 @@ from ._runtime import library as _library
 
 __all__ = [
     "ROBOT", "N_JOINTS", "JOINT_NAMES", "ACTUATORS", "EFFORT_LIMITS", "VELOCITY_LIMITS",
-    "PARAM_NAMES", "THETA",
+    "POSITION_LIMITS", "PARAM_NAMES", "THETA",
     "BASE_PARAM_NAMES", "BASE_MAP", "base_params", "backend",
     "ConcurrentController",
     "fk",
@@ -45,6 +45,9 @@ ACTUATORS = (2, 2, 2)
 EFFORT_LIMITS = _library.frozen_array([float('inf'), float('inf'), float('inf')])
 #: Velocity limit of each joint (rad/s | m/s), inf where none is given (read-only).
 VELOCITY_LIMITS = _library.frozen_array([float('inf'), float('inf'), float('inf')])
+#: Position limits ``(lower, upper)`` of each joint (rad | m), shape (n, 2), -inf / inf where
+#: the description gives none (read-only).
+POSITION_LIMITS = _library.frozen_array([[-float('inf'), float('inf')], [-float('inf'), float('inf')], [-float('inf'), float('inf')]])
 #: Names of the standard dynamic parameters, in the order of ``theta``.
 PARAM_NAMES = (
     "m_1",
