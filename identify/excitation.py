@@ -14,7 +14,6 @@ is compared with).
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -24,9 +23,9 @@ from .errors import IdentifyError
 from .fourier import FourierTrajectory, basis, random_trajectory, rest_matrix
 from .nlp import casadi_function, solve
 from .robot import Limits, joint_limits, load_package
+from .stack import condition_number, stacked_base_regressor
 
-__all__ = ["design", "Excitation", "condition_number", "stacked_base_regressor",
-           "DEFAULTS", "OBJECTIVE"]
+__all__ = ["design", "Excitation", "DEFAULTS", "OBJECTIVE"]
 
 #: Defaults of :func:`design` and ``python -m identify design``.
 DEFAULTS = {"harmonics": 5, "base_frequency": 0.1, "rate": 100.0, "seed": 0,
@@ -37,23 +36,6 @@ DEFAULTS = {"harmonics": 5, "base_frequency": 0.1, "rate": 100.0, "seed": 0,
 GRID, MARGIN = 20, 0.98
 #: What the NLP minimises, for the record.
 OBJECTIVE = "-log det of the information matrix of the base regressor, columns scaled to unit norm"
-
-
-def stacked_base_regressor(pkg, q, qd, qdd) -> np.ndarray:
-    """``W`` (N n, r): the package's base regressor ``Y_b(q, q̇, q̇, q̈)`` stacked over N
-    samples (each of shape (N, n); rad, rad/s, rad/s^2)."""
-    Y = np.asarray(pkg.base_regressor(q, qd, qd, qdd), dtype=float)
-    return Y.reshape(-1, Y.shape[-1])
-
-
-def condition_number(W) -> float:
-    """Condition number of ``W`` with its columns scaled to unit norm (``inf`` if a column is
-    zero)."""
-    norms = np.linalg.norm(W, axis=0)
-    if np.any(norms == 0):
-        return float("inf")
-    s = np.linalg.svd(W / norms, compute_uv=False)
-    return float(s[0] / s[-1]) if s[-1] > 0 else float("inf")
 
 
 @dataclass

@@ -63,9 +63,10 @@ class NlpResult(dict):
 
 
 def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
-          progress: bool = True, tol: float = 1e-6) -> NlpResult:
+          progress: bool = True, tol: float = 1e-6,
+          exact_hessian: bool = False) -> NlpResult:
     """Minimise ``f(x)`` subject to ``lbg <= g(x) <= ubg`` with IPOPT (limited-memory
-    Hessian), showing a tqdm bar of its iterations when ``progress``.
+    Hessian unless ``exact_hessian``), showing a tqdm bar of its iterations when ``progress``.
 
     Parameters
     ----------
@@ -81,6 +82,8 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
     progress : bool
     tol : float
         IPOPT's ``tol``.
+    exact_hessian : bool
+        Use CasADi's exact Hessian (small problems) instead of L-BFGS.
 
     Returns
     -------
@@ -88,12 +91,15 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
     """
     from tqdm import tqdm
 
-    nx, ng = int(x.numel()), int(g.numel()) if g is not None else 0
+    nx = int(x.numel())
+    ng = int(g.numel()) if g is not None else 0
     bar = tqdm(total=max_iter, desc=desc, unit="it", leave=False) if progress else None
     cb = _Progress(nx, ng, bar)
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
             "ipopt.max_iter": int(max_iter), "ipopt.tol": tol,
-            "ipopt.hessian_approximation": "limited-memory", "iteration_callback": cb}
+            "iteration_callback": cb}
+    if not exact_hessian:
+        opts["ipopt.hessian_approximation"] = "limited-memory"
     prob = {"x": x, "f": f}
     if ng:
         prob["g"] = g
