@@ -105,7 +105,7 @@ def min_eigenvalues(theta, n: int) -> np.ndarray:
 
 
 def consistent_fit(pkg, theta_ls, G, n_friction: int = 0, progress: bool = True,
-                   max_iter: int = 500) -> ConsistentFit:
+                   max_iter: int = 3000) -> ConsistentFit:
     """Physically consistent standard parameters nearest the fit (module docstring).
 
     Parameters

@@ -37,7 +37,9 @@ class LeastSquares:
     sigma_joint : (n,) ndarray
         Per joint residual standard deviation ``σ_i`` (the WLS weights are ``1 / σ_i``).
     information : (r, r) ndarray
-        ``cov⁻¹``: the metric the consistent fit measures distances in.
+        ``cov⁻¹``.
+    joint_weights : (n,) ndarray
+        The row weight of each joint's rows (ones for OLS, ``1 / σ_i`` for WLS).
     """
 
     theta: np.ndarray
@@ -47,6 +49,7 @@ class LeastSquares:
     residual_rms: np.ndarray
     sigma_joint: np.ndarray
     information: np.ndarray
+    joint_weights: np.ndarray
 
 
 def _solve(W, y, source):
@@ -73,7 +76,7 @@ def _result(W, tau, theta, scale, n):
     N = raw.shape[0]
     rms = np.sqrt(np.mean(raw ** 2, axis=0))
     sigma = np.sqrt(np.sum(raw ** 2, axis=0) / max(N - r, 1))
-    return LeastSquares(theta, std, rel, cov, rms, sigma, info)
+    return LeastSquares(theta, std, rel, cov, rms, sigma, info, 1.0 / scale[:n])
 
 
 def ols(W, tau, n: int, source: str = "<data>") -> LeastSquares:

@@ -93,7 +93,8 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
 
     nx = int(x.numel())
     ng = int(g.numel()) if g is not None else 0
-    bar = tqdm(total=max_iter, desc=desc, unit="it", leave=False) if progress else None
+    bar = tqdm(total=max_iter, desc=desc, unit="it", leave=False, disable=None) \
+        if progress else None
     cb = _Progress(nx, ng, bar)
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
             "ipopt.max_iter": int(max_iter), "ipopt.tol": tol,

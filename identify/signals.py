@@ -7,8 +7,9 @@ sosfiltfilt``) on the positions, then central differences (``numpy.gradient``, s
 at the ends). The torques (and any given velocities) go through the same filter, so that the
 regressor and the torques are distorted alike (parallel filtering). The cut-off is
 ``CUTOFF_SHARE`` of the Nyquist frequency, ``rate / 20`` (50 Hz at 1 kHz), unless given; the
-filtered signals are then decimated by ``floor(rate / (4 fc))`` (5 at the default cut-off:
-the new Nyquist frequency is twice the cut-off) and ``EDGE`` filter time constants
+filtered signals are then decimated by ``floor(rate / (2 fc))`` (10 at the default cut-off:
+the new Nyquist frequency is the cut-off, so that the filtered noise stays nearly white
+between the samples kept and the least-squares standard deviations hold) and ``EDGE`` filter time constants
 (``EDGE rate / fc`` samples) are dropped at each end, where the forward-backward filter's
 start-up transients sit. With velocities and accelerations in the file nothing is filtered
 unless asked for.
@@ -94,7 +95,7 @@ def prepare(meas: Measurements, cutoff=None, decimation=None, filtering="auto") 
     cutoff : float, optional
         Cut-off frequency (Hz); default :func:`default_cutoff`.
     decimation : int, optional
-        Keep every k-th filtered sample; default ``floor(rate / (4 cutoff))``.
+        Keep every k-th filtered sample; default ``floor(rate / (2 cutoff))``.
     filtering : {"auto", "on", "off"}
         ``auto``: filter when velocities or accelerations must be computed.
 
@@ -113,7 +114,7 @@ def prepare(meas: Measurements, cutoff=None, decimation=None, filtering="auto") 
     if not 0 < fc < rate / 2:
         raise IdentifyError(meas.source, "t", f"cut-off {fc:g} Hz is not between 0 and the "
                                               f"Nyquist frequency {rate / 2:g} Hz")
-    k = max(1, int(rate / (4 * fc))) if decimation is None else int(decimation)
+    k = max(1, int(rate / (2 * fc) + 1e-9)) if decimation is None else int(decimation)
     edge = int(np.ceil(EDGE * rate / fc))
     if meas.t.size <= 2 * edge + 3 * k * 10:
         raise IdentifyError(meas.source, "", f"has {meas.t.size} samples, too few to filter "

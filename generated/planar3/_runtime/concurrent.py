@@ -25,6 +25,7 @@ import numpy as np
 from . import concurrent_gains as gains_rule
 from .binding import CompiledController, StepFunctions, bound_class, gains_struct
 from .failure_basis import coefficient_box, parse_failure_basis
+from .identified import identified_start, read_identified, union_box
 
 __all__ = ["ConcurrentController", "make_controller_class"]
 
@@ -71,9 +72,13 @@ class ConcurrentController(CompiledController):
 
     Parameters
     ----------
-    theta0 : (np,) array_like, optional
+    theta0 : (np,) array_like or path-like, optional
         Initial estimate of the whole parameter vector (default the nominal ``THETA``, or its
-        base parameters when ``use_base``); each actuator starts with ``theta0 / m_i``.
+        base parameters when ``use_base``); each actuator starts with ``theta0 / m_i``. The
+        path of an ``identified.json`` (``python -m identify fit``) starts from its ``theta``
+        (``BASE_MAP @ theta`` when ``use_base``) and, unless ``theta_bounds`` is given, sizes
+        the projection box from the identified values and standard deviations
+        (runtime/identified.py; joined with the model rule's box for standard parameters).
     use_base : bool
         Estimate the base parameters (``np = pb``) instead of the standard ones (``np = p``).
     theta_bounds : (lo, hi) of scalars or (np,) arrays, or None, optional
@@ -147,8 +152,15 @@ class ConcurrentController(CompiledController):
         if defaults not in ("model", "law"):
             raise ValueError(f"defaults must be 'model' or 'law', got {defaults!r}")
         options = {"theta_bounds": theta_bounds, "p_bounds": p_bounds, "u_max": u_max}
+        box = None
+        if isinstance(theta0, (str, os.PathLike)):   # an identified.json (runtime/identified.py)
+            theta0, box = identified_start(read_identified(theta0), self._base_map,
+                                           self.use_base)
         if defaults == "model":
             self._model_defaults(gains, options)
+        if box is not None and theta_bounds is _UNSET:
+            options["theta_bounds"] = union_box(None if options["theta_bounds"] is _UNSET
+                                                else options["theta_bounds"], box)
         theta_bounds, p_bounds, u_max = (None if options[k] is _UNSET else options[k]
                                          for k in ("theta_bounds", "p_bounds", "u_max"))
         explicit = {"theta_min": None, "theta_max": None, "p_min": None, "p_max": None}
