@@ -9,9 +9,12 @@ every value a realisable body. The joint extras (rotor inertia, friction, offset
 friction columns of the fit are free.
 
 The NLP (IPOPT through CasADi, exact Hessian) minimises the data misfit in base-parameter
-space, ``(θ_b(θ) − θ̂_b)ᵀ G (θ_b(θ) − θ̂_b)`` with ``θ_b = BASE_MAP θ`` and ``G = WᵀW / ‖τ‖²``
-(the rise of the squared torque residual over the least-squares one, relative to the squared
-torques; the weighted ``W`` and ``τ`` of WLS), plus ``PULL`` times the mean squared relative
+space, ``(θ_b(θ) − θ̂_b)ᵀ G (θ_b(θ) − θ̂_b)`` with ``θ_b = BASE_MAP θ`` and ``G = W_wᵀW_w / s²``
+the inverse covariance of the WLS estimate (``W_w`` the weighted regressor, ``s²`` its
+residual variance, at least ``1e-12`` of the mean squared weighted torque so that noise-free
+data keep a finite scale): the misfit is the rise of the weighted residual sum of squares
+over the least-squares one in units of the residual variance (a χ², 1 for a shift of one
+standard deviation along one estimate), plus ``PULL`` times the mean squared relative
 distance of ``θ`` to the description's, which settles the directions the data cannot see.
 When the least-squares fit is itself realisable the misfit can vanish and the result equals
 it in base space up to the pull.
@@ -28,6 +31,10 @@ from .nlp import solve
 
 __all__ = ["ConsistentFit", "consistent_fit", "pseudo_inertia", "from_pseudo_inertia", "PULL"]
 
+#: Lower bound of the log-Cholesky diagonal: the optimum often lies on the boundary of the PSD
+#: cone (a rank-deficient pseudo-inertia), which the unbounded variables approach only as a
+#: logarithm goes to minus infinity; ``exp(2 LOG_FLOOR)`` (1e-16) is zero for any link.
+LOG_FLOOR = np.log(1e-8)
 #: Weight of the pull towards the description's parameters (relative to the data misfit).
 PULL = 1e-8
 
@@ -84,7 +91,7 @@ class ConsistentFit:
     theta_base : (r,) ndarray
         ``BASE_MAP @ theta`` (followed by the fit's friction columns, if any).
     misfit : float
-        The data term at the solution (0 when the LS fit is realisable).
+        The data term at the solution (χ²; 0 when the LS fit is realisable).
     min_eigenvalues : (n,) ndarray
         Smallest eigenvalue of each link's pseudo-inertia (kg m^2).
     nlp : dict
@@ -105,7 +112,7 @@ def min_eigenvalues(theta, n: int) -> np.ndarray:
 
 
 def consistent_fit(pkg, theta_ls, G, n_friction: int = 0, progress: bool = True,
-                   max_iter: int = 3000) -> ConsistentFit:
+                   max_iter: int = 500) -> ConsistentFit:
     """Physically consistent standard parameters nearest the fit (module docstring).
 
     Parameters
@@ -115,7 +122,7 @@ def consistent_fit(pkg, theta_ls, G, n_friction: int = 0, progress: bool = True,
     theta_ls : (r + n_friction,) array_like
         Least-squares base parameters (then the fit's friction coefficients).
     G : (r + n_friction, r + n_friction) array_like
-        ``WᵀW / ‖τ‖²`` of that fit.
+        The metric of the misfit (module docstring).
     n_friction : int
         Friction columns appended to the package's base regressor.
     progress : bool
@@ -140,8 +147,12 @@ def consistent_fit(pkg, theta_ls, G, n_friction: int = 0, progress: bool = True,
     f = misfit + PULL * pull
     z0 = np.concatenate([*(_log_cholesky(theta_d[10 * i:10 * i + 10]) for i in range(n)),
                          theta_d[10 * n:], np.asarray(theta_ls, dtype=float)[K.shape[0]:]])
+    lbx = np.full(z0.size, -np.inf)
+    for i in range(n):
+        lbx[10 * i:10 * i + 4] = LOG_FLOOR
+    z0[:10 * n] = np.where(lbx[:10 * n] > z0[:10 * n], LOG_FLOOR + 1.0, z0[:10 * n])
     res = solve(z, f, None, z0, [], [], max_iter=max_iter, desc=f"consistent {pkg.ROBOT}",
-                progress=progress, tol=1e-12, exact_hessian=True)
+                progress=progress, tol=1e-10, exact_hessian=True, lbx=lbx)
     evaluate = ca.Function("theta", [z], [theta, full, misfit])
     th, fb, mf = (np.asarray(v, dtype=float).reshape(-1) for v in evaluate(res["x"]))
     return ConsistentFit(th, fb, float(mf[0]), min_eigenvalues(th, n),

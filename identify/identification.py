@@ -147,7 +147,9 @@ def fit(robot, data, friction: bool = False, cutoff=None, decimation=None,
     second = wls(W, tau, n, meas.source, first)
     Ww = W * np.tile(second.joint_weights, pr.t.size)[:, None]
     tw = tau * np.tile(second.joint_weights, pr.t.size)
-    G = (Ww.T @ Ww) / float(tw @ tw)
+    res = tw - Ww @ second.theta
+    s2 = max(float(res @ res) / max(tw.size - Ww.shape[1], 1), 1e-12 * float(tw @ tw) / tw.size)
+    G = (Ww.T @ Ww) / s2
     cons = consistent_fit(pkg, second.theta, G, 2 * n if friction else 0, progress)
     names = list(pkg.BASE_PARAM_NAMES) + (_friction_names(n) if friction else [])
     return Identification(pkg.ROBOT, list(pkg.PARAM_NAMES), cons.theta, names, second.theta,

@@ -64,7 +64,7 @@ class NlpResult(dict):
 
 def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
           progress: bool = True, tol: float = 1e-6,
-          exact_hessian: bool = False) -> NlpResult:
+          exact_hessian: bool = False, options=None, lbx=None) -> NlpResult:
     """Minimise ``f(x)`` subject to ``lbg <= g(x) <= ubg`` with IPOPT (limited-memory
     Hessian unless ``exact_hessian``), showing a tqdm bar of its iterations when ``progress``.
 
@@ -84,6 +84,10 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
         IPOPT's ``tol``.
     exact_hessian : bool
         Use CasADi's exact Hessian (small problems) instead of L-BFGS.
+    options : dict, optional
+        Further IPOPT options (without the ``ipopt.`` prefix).
+    lbx : array_like, optional
+        Lower bounds of the variables.
 
     Returns
     -------
@@ -98,7 +102,9 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
     cb = _Progress(nx, ng, bar)
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
             "ipopt.max_iter": int(max_iter), "ipopt.tol": tol,
+            "ipopt.acceptable_tol": max(tol * 100, 1e-9), "ipopt.acceptable_iter": 10,
             "iteration_callback": cb}
+    opts.update({f"ipopt.{k}": v for k, v in (options or {}).items()})
     if not exact_hessian:
         opts["ipopt.hessian_approximation"] = "limited-memory"
     prob = {"x": x, "f": f}
@@ -107,6 +113,8 @@ def solve(x, f, g, x0, lbg, ubg, max_iter: int = 200, desc: str = "NLP",
     solver = ca.nlpsol("solver", "ipopt", prob, opts)
     start = time.perf_counter()
     args = {"x0": np.asarray(x0, dtype=float)}
+    if lbx is not None:
+        args["lbx"] = np.asarray(lbx, dtype=float)
     if ng:
         args.update(lbg=np.asarray(lbg, dtype=float), ubg=np.asarray(ubg, dtype=float))
     sol = solver(**args)
