@@ -19,7 +19,7 @@ SCHEDULER ?=
 RESUME ?=
 MAX_PATTERNS ?=
 
-.PHONY: gen test bench sim campaign sweep noise noise-coop venv clean
+.PHONY: gen test bench sim campaign sweep noise noise-coop venv clean identify-bench
 
 venv: $(STAMP)
 
@@ -39,6 +39,11 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks
+
+# Identification (docs/identification.md): excitation conditioning designed vs random, fit
+# errors against torque noise, NLP times; planar3 and PUMA 560, about 3 minutes.
+identify-bench: $(STAMP)
+	$(PY) -m benchmarks.identify
 
 sweep: $(STAMP)
 	$(PY) -m benchmarks.robustness sweep
