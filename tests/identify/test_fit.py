@@ -61,3 +61,11 @@ def test_filtered_derivatives_follow_the_trajectory_without_lag(generated_packag
             assert np.abs(got - want[keep]).max() / np.abs(want).max() < bound
         # the torques went through the same zero-phase filter: unchanged where smooth
         np.testing.assert_allclose(pr.tau, exact.tau[keep], atol=1e-5 * np.abs(exact.tau).max())
+    # and it removes white noise above the cut-off (a tenth of the Nyquist band passes)
+    noisy = measurements(pkg, seconds=5.0, rate=1000.0, noise=0.05, positions_only=True)
+    pr = prepare(noisy)
+    keep = np.searchsorted(exact.t, pr.t)
+    before = np.std(noisy.tau - exact.tau, axis=0)
+    after = np.std(pr.tau - exact.tau[keep], axis=0)
+    np.testing.assert_array_less(after, 0.45 * before)
+    np.testing.assert_array_less(0.2 * before, after)
