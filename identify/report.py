@@ -94,7 +94,7 @@ def _markdown(ident) -> str:
     for i in range(pr.tau.shape[1]):
         lines.append(f"| {i + 1} | {ident.ols.residual_rms[i]:.4g} | "
                      f"{ident.wls.residual_rms[i]:.4g} | {ident.wls.joint_weights[i]:.4g} |")
-    lines += ["", "| base parameter | OLS | WLS | σ (WLS) | σ/|θ| % | consistent |",
+    lines += ["", "| base parameter | OLS | WLS | σ (WLS) | σ/\\|θ\\| % | consistent |",
               "|---|---|---|---|---|---|"]
     for k, nm in enumerate(ident.base_param_names):
         rel = ident.theta_base_rel_std[k]
