@@ -139,6 +139,16 @@ def _objective(pkg, n, L, omega, samples, period):
     return x, f
 
 
+def _at_rest(x, n, L, frequency) -> FourierTrajectory:
+    """The trajectory of coefficients ``x`` projected onto the rest conditions exactly (IPOPT
+    meets them to its tolerance)."""
+    traj = FourierTrajectory.from_vector(x, n, L, frequency)
+    traj.a -= traj.a.mean(axis=1, keepdims=True)
+    ll = np.arange(1, L + 1)
+    traj.b -= np.outer(traj.b @ ll / (ll @ ll), ll)
+    return traj
+
+
 def _fit_into_limits(traj: FourierTrajectory, t, limits) -> FourierTrajectory:
     """Scale the series about ``q0`` where it exceeds a limit at a sample by rounding."""
     q, qd, qdd = traj.evaluate(t)
@@ -204,12 +214,8 @@ def design(robot, duration=None, harmonics=DEFAULTS["harmonics"],
     f0 = float(ca.Function("f", [x], [f])(start.vector()))
     res = solve(x, f, g, start.vector(), lbg, ubg, max_iter=max_iter,
                 desc=f"excitation {pkg.ROBOT}", progress=progress)
-    traj = FourierTrajectory.from_vector(res["x"], n, L, base_frequency)
-    traj.a -= traj.a.mean(axis=1, keepdims=True)           # rest exactly, not to IPOPT's tol
-    ll = np.arange(1, L + 1)
-    traj.b -= np.outer(traj.b @ ll / (ll @ ll), ll)
     t = np.arange(int(round(duration * rate)) + 1) / rate
-    traj = _fit_into_limits(traj, t, limits)
+    traj = _fit_into_limits(_at_rest(res["x"], n, L, base_frequency), t, limits)
     q, qd, qdd = traj.evaluate(t)
     cond = condition_number(stacked_base_regressor(pkg, q, qd, qdd))
     cond_random = condition_number(stacked_base_regressor(pkg, *start.evaluate(t)))
