@@ -48,7 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("data", help="CSV with t, q1..qn, tau1..taun (optional qd.., qdd..)")
     f.add_argument("--out", help="output directory [identify_out/<robot>]")
     f.add_argument("--friction", action="store_true",
-                   help="add viscous and Coulomb friction columns per joint")
+                   help="add viscous and Coulomb friction columns for the joints whose "
+                        "description has none")
     f.add_argument("--cutoff", type=float, help="filter cut-off, Hz [sample rate / 20]")
     f.add_argument("--write-urdf", action="store_true",
                    help="also write the URDF with identified inertials (URDF robots)")

@@ -17,7 +17,8 @@ from .errors import IdentifyError
 from .leastsq import LeastSquares, ols, wls
 from .robot import load_package
 from .signals import Prepared, prepare
-from .stack import condition_number, friction_columns, stacked_base_regressor
+from .stack import (condition_number, friction_columns, friction_names,
+                    stacked_base_regressor)
 
 __all__ = ["Identification", "Validation", "fit", "validate", "load_identified",
            "predict", "regressor_matrix"]
@@ -35,7 +36,7 @@ class Identification:
     theta : (p,) ndarray
         Physically consistent standard parameters (:mod:`identify.consistent`).
     base_param_names : list of str
-        The package's ``BASE_PARAM_NAMES``, then ``fv_i``, ``fc_i`` with ``friction``.
+        The package's ``BASE_PARAM_NAMES``, then the ``friction`` columns.
     theta_base, theta_base_std, theta_base_rel_std : (r,) ndarray
         WLS estimates, standard deviations and relative standard deviations (%).
     ols, wls : LeastSquares
@@ -48,7 +49,9 @@ class Identification:
         Samples used (after decimation and edge removal).
     prepared : Prepared
     source : str
-    friction : bool
+    friction : list of str
+        Friction columns added to the base regressor (``fv_i``, ``fc_i``; empty without
+        ``--friction``).
     """
 
     robot: str
@@ -66,7 +69,7 @@ class Identification:
     samples: int
     prepared: Prepared = field(repr=False)
     source: str = ""
-    friction: bool = False
+    friction: list = field(default_factory=list)
 
     def as_dict(self) -> dict:
         """The record written to ``identified.json``."""
@@ -84,20 +87,16 @@ class Identification:
                 "consistent_misfit": self.consistent.misfit,
                 "residual_rms": self.residual_rms.tolist(),
                 "condition_number": self.condition_number, "samples": int(self.samples),
-                "friction": bool(self.friction), "source": self.source,
+                "friction_columns": list(self.friction), "source": self.source,
                 "filter": {"rate": pr.rate, "cutoff": pr.cutoff, "decimation": pr.decimation,
                            "derived": list(pr.derived)}}
 
 
-def regressor_matrix(pkg, q, qd, qdd, friction: bool) -> np.ndarray:
-    """Stacked base regressor (N n, r), with the friction columns of
-    :func:`identify.stack.friction_columns` appended when ``friction``."""
+def regressor_matrix(pkg, q, qd, qdd, friction=()) -> np.ndarray:
+    """Stacked base regressor (N n, r), with the friction columns ``friction`` (names,
+    :func:`identify.stack.friction_columns`) appended."""
     W = stacked_base_regressor(pkg, q, qd, qdd)
-    return np.hstack([W, friction_columns(qd)]) if friction else W
-
-
-def _friction_names(n):
-    return [f"{k}_{i + 1}" for i in range(n) for k in ("fv", "fc")]
+    return np.hstack([W, friction_columns(qd, list(friction))]) if friction else W
 
 
 def _load(pkg, data, filtering, cutoff, decimation):
@@ -119,7 +118,8 @@ def fit(robot, data, friction: bool = False, cutoff=None, decimation=None,
     data : path-like or Measurements
         ``t, q1..qn, tau1..taun`` (optional ``qd``, ``qdd``; :mod:`identify.data`).
     friction : bool
-        Add viscous and Coulomb friction columns ``fv_i``, ``fc_i`` per joint.
+        Add viscous and Coulomb friction columns ``fv_i``, ``fc_i`` for every joint whose
+        description has none.
     cutoff, decimation, filtering
         As :func:`identify.signals.prepare` takes them.
     progress : bool
@@ -137,7 +137,8 @@ def fit(robot, data, friction: bool = False, cutoff=None, decimation=None,
     pkg = robot if hasattr(robot, "base_regressor") else load_package(robot)
     n = int(pkg.N_JOINTS)
     meas, pr = _load(pkg, data, filtering, cutoff, decimation)
-    W = regressor_matrix(pkg, pr.q, pr.qd, pr.qdd, friction)
+    extra = friction_names(pkg) if friction else []
+    W = regressor_matrix(pkg, pr.q, pr.qd, pr.qdd, extra)
     if W.shape[0] < MIN_SAMPLES * W.shape[1]:
         raise IdentifyError(meas.source, "", f"{pr.t.size} samples of {n} joints are too few "
                             f"for {W.shape[1]} parameters (at least {MIN_SAMPLES} rows per "
@@ -150,11 +151,11 @@ def fit(robot, data, friction: bool = False, cutoff=None, decimation=None,
     res = tw - Ww @ second.theta
     s2 = max(float(res @ res) / max(tw.size - Ww.shape[1], 1), 1e-12 * float(tw @ tw) / tw.size)
     G = (Ww.T @ Ww) / s2
-    cons = consistent_fit(pkg, second.theta, G, 2 * n if friction else 0, progress)
-    names = list(pkg.BASE_PARAM_NAMES) + (_friction_names(n) if friction else [])
+    cons = consistent_fit(pkg, second.theta, G, len(extra), progress)
+    names = list(pkg.BASE_PARAM_NAMES) + extra
     return Identification(pkg.ROBOT, list(pkg.PARAM_NAMES), cons.theta, names, second.theta,
                           second.std, second.rel_std, first, second, cons, second.residual_rms,
-                          condition_number(W), int(pr.t.size), pr, meas.source, friction)
+                          condition_number(W), int(pr.t.size), pr, meas.source, extra)
 
 
 
@@ -176,8 +177,7 @@ def load_identified(path) -> dict:
 def predict(pkg, rec: dict, q, qd, qdd) -> np.ndarray:
     """(N, n) torques of an identification record's base parameters at samples (N, n)."""
     n = int(pkg.N_JOINTS)
-    friction = bool(rec.get("friction", False))
-    W = regressor_matrix(pkg, q, qd, qdd, friction)
+    W = regressor_matrix(pkg, q, qd, qdd, rec.get("friction_columns", []))
     theta = np.asarray(rec["theta_base"], dtype=float)
     if theta.size != W.shape[1]:
         raise IdentifyError(rec.get("_source", "<record>"), "theta_base",

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["stacked_base_regressor", "condition_number", "friction_columns"]
+__all__ = ["stacked_base_regressor", "condition_number", "friction_columns",
+           "friction_names"]
 
 
 def stacked_base_regressor(pkg, q, qd, qdd) -> np.ndarray:
@@ -22,16 +23,25 @@ def stacked_base_regressor(pkg, q, qd, qdd) -> np.ndarray:
     return Y.reshape(-1, Y.shape[-1])
 
 
-def friction_columns(qd) -> np.ndarray:
-    """(N n, 2n) viscous and Coulomb friction columns ``[q̇_i, sign(q̇_i)]`` of each joint,
-    in the row order of :func:`stacked_base_regressor`."""
+def friction_names(pkg) -> list:
+    """Names ``fv_i``, ``fc_i`` of the viscous and Coulomb friction columns ``--friction``
+    adds: each joint's, except those its description already has (``PARAM_NAMES``)."""
+    have = set(pkg.PARAM_NAMES)
+    return [f"{k}_{i + 1}" for i in range(int(pkg.N_JOINTS)) for k in ("fv", "fc")
+            if f"{k}_{i + 1}" not in have]
+
+
+def friction_columns(qd, names) -> np.ndarray:
+    """(N n, len(names)) friction columns, ``q̇_i`` for ``fv_i`` and ``sign(q̇_i)`` for
+    ``fc_i``, in the row order of :func:`stacked_base_regressor`."""
     qd = np.asarray(qd, dtype=float)
     N, n = qd.shape
-    C = np.zeros((N, n, 2 * n))
-    idx = np.arange(n)
-    C[:, idx, 2 * idx] = qd
-    C[:, idx, 2 * idx + 1] = np.sign(qd)
-    return C.reshape(N * n, 2 * n)
+    C = np.zeros((N, n, len(names)))
+    for k, name in enumerate(names):
+        kind, joint = name.rsplit("_", 1)
+        i = int(joint) - 1
+        C[:, i, k] = qd[:, i] if kind == "fv" else np.sign(qd[:, i])
+    return C.reshape(N * n, len(names))
 
 
 def condition_number(W) -> float:

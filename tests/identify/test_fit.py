@@ -69,3 +69,16 @@ def test_filtered_derivatives_follow_the_trajectory_without_lag(generated_packag
     after = np.std(pr.tau - exact.tau[keep], axis=0)
     np.testing.assert_array_less(after, 0.45 * before)
     np.testing.assert_array_less(0.2 * before, after)
+
+
+def test_friction_columns_where_the_description_has_none(generated_package):
+    pkg = package(generated_package, "planar3")
+    meas = measurements(pkg, seconds=5.0, rate=200.0)
+    fv, fc = np.array([0.5, 0.3, 0.1]), np.array([1.0, 0.4, 0.2])
+    meas.tau = meas.tau + fv * meas.qd + fc * np.sign(meas.qd)
+    ident = fit(pkg, meas, friction=True, progress=False)
+    assert ident.base_param_names[-6:] == ["fv_1", "fc_1", "fv_2", "fc_2", "fv_3", "fc_3"]
+    np.testing.assert_allclose(ident.theta_base[-6:], np.ravel(np.column_stack([fv, fc])),
+                               atol=1e-8)
+    np.testing.assert_allclose(ident.theta_base[:-6], true_base(pkg), atol=1e-8)
+    np.testing.assert_allclose(ident.consistent.theta_base, ident.theta_base, atol=1e-6)
