@@ -133,3 +133,26 @@ def test_the_command_line_prints_no_traceback(planar3_dir, tmp_path):
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_the_readme_chain_with_the_measurement_example(planar3_dir, tmp_path):
+    """design, examples/identify_measure.py, fit, validate, as the README runs them."""
+    out = tmp_path / "run"
+    py = [sys.executable]
+
+    def run(*args):
+        proc = subprocess.run(py + list(args), cwd=ROOT, capture_output=True, text=True,
+                              timeout=300)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        return proc.stdout
+
+    run("-m", "identify", "design", "planar3", "--out", str(out), "--max-iter", "15",
+        "--no-progress")
+    assert "wrote" in run("examples/identify_measure.py", "planar3",
+                          str(out / "excitation.json"), "--periods", "1", "--rate", "500")
+    run("-m", "identify", "fit", "planar3", str(out / "measured.csv"), "--out", str(out),
+        "--no-progress")
+    text = run("-m", "identify", "validate", "planar3", str(out / "identified.json"),
+               str(out / "measured.csv"))
+    ratios = [float(line.split()[3]) for line in text.splitlines()[2:]]
+    assert len(ratios) == 3 and max(ratios) < 0.05
