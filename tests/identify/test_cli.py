@@ -156,3 +156,25 @@ def test_the_readme_chain_with_the_measurement_example(planar3_dir, tmp_path):
                str(out / "measured.csv"))
     ratios = [float(line.split()[3]) for line in text.splitlines()[2:]]
     assert len(ratios) == 3 and max(ratios) < 0.05
+
+
+def test_a_failure_while_writing_leaves_earlier_output(planar3_dir, good_csv, tmp_path,
+                                                       monkeypatch, capsys):
+    from identify import report
+    from identify.errors import IdentifyError
+
+    path, _ = good_csv
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "identified.json").write_text("earlier result")
+    original = report.write_identification
+
+    def failing(tmp, ident, tau):
+        original(tmp, ident, tau)                 # every file written, then a failure
+        raise IdentifyError(str(tmp), "", "disk full")
+    monkeypatch.setattr(report, "write_identification", failing)
+    code = main(["fit", planar3_dir, str(path), "--out", str(out), "--no-progress"])
+    _assert_one_paragraph(capsys, code, "disk full")
+    assert (out / "identified.json").read_text() == "earlier result"
+    assert [p.name for p in out.iterdir()] == ["identified.json"]
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
