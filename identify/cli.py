@@ -63,6 +63,17 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _nlp_outcome(nlp: dict, option: str) -> str:
+    """One phrase for how IPOPT ended: converged, or stopped at the iteration limit (the
+    result is still brought within the limits before it is written) and how to give it more."""
+    head = f"{nlp['iterations']} IPOPT iterations, {nlp['seconds']:.2f} s"
+    if nlp["status"] == "Maximum_Iterations_Exceeded":
+        return f"{head}: stopped at the iteration limit, not converged ({option} N gives more)"
+    if nlp["status"] in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
+        return f"{head}: converged"
+    return f"{head}: IPOPT status {nlp['status']}"
+
+
 def _out(args) -> Path:
     return Path(args.out) if args.out else Path("identify_out") / Path(str(args.robot)).name
 
@@ -82,8 +93,7 @@ def _design(args) -> int:
     print(f"{exc.robot}: {exc.t.size} samples over {exc.options['duration']:g} s, condition "
           f"number {exc.condition_number:.4g} (columns scaled to unit norm) against "
           f"{exc.random_condition_number:.4g} for a random Fourier trajectory of the same "
-          f"size; IPOPT {exc.nlp['status']} after {exc.nlp['iterations']} iterations, "
-          f"{exc.nlp['seconds']:.2f} s")
+          f"size; {_nlp_outcome(exc.nlp, '--max-iter')}")
     if exc.limits.defaulted:
         print(f"default limits (±π rad, 2 rad/s) for: {', '.join(exc.limits.defaulted)}")
     print(f"wrote {out}/excitation.csv, excitation.json, excitation.png")
