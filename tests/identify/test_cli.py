@@ -136,7 +136,8 @@ def test_the_command_line_prints_no_traceback(planar3_dir, tmp_path):
 
 
 def test_the_readme_chain_with_the_measurement_example(planar3_dir, tmp_path):
-    """design, examples/identify_measure.py, fit, validate, as the README runs them."""
+    """design, examples/identify_measure.py, fit, then validate on a second design, as the
+    README runs them."""
     out = tmp_path / "run"
     py = [sys.executable]
 
@@ -152,8 +153,14 @@ def test_the_readme_chain_with_the_measurement_example(planar3_dir, tmp_path):
                           str(out / "excitation.json"), "--periods", "1", "--rate", "500")
     run("-m", "identify", "fit", "planar3", str(out / "measured.csv"), "--out", str(out),
         "--no-progress")
+    # validated on a second trajectory the fit has not seen
+    check = tmp_path / "check"
+    run("-m", "identify", "design", "planar3", "--seed", "1", "--out", str(check),
+        "--max-iter", "15", "--no-progress")
+    run("examples/identify_measure.py", "planar3", str(check / "excitation.json"),
+        "--periods", "1", "--rate", "500", "--seed", "2")
     text = run("-m", "identify", "validate", "planar3", str(out / "identified.json"),
-               str(out / "measured.csv"))
+               str(check / "measured.csv"))
     ratios = [float(line.split()[3]) for line in text.splitlines()[2:]]
     assert len(ratios) == 3 and max(ratios) < 0.05
 
