@@ -21,7 +21,7 @@ SCHEDULER ?=
 RESUME ?=
 MAX_PATTERNS ?=
 
-.PHONY: gen test bench mujoco-bench sim campaign sweep noise noise-coop venv clean
+.PHONY: gen test bench mujoco-bench sim campaign sweep noise noise-coop venv clean identify-bench
 
 venv: $(STAMP)
 
@@ -46,6 +46,11 @@ bench: $(STAMP)
 mujoco-bench: $(STAMP)
 	@test -f generated/mjarm/__init__.py || $(PY) -m codegen gen mjarm
 	$(PY) -m benchmarks.mujoco
+
+# Identification (docs/identification.md): excitation conditioning designed vs random, fit
+# errors against torque noise, NLP times; planar3 and PUMA 560, about 3 minutes.
+identify-bench: $(STAMP)
+	$(PY) -m benchmarks.identify
 
 sweep: $(STAMP)
 	$(PY) -m benchmarks.robustness sweep
