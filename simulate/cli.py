@@ -95,7 +95,7 @@ def _arm_scenario(args):
     sc = _checked_robot(load_scenario(path), path, args.robot)
     backends = dict(sc.backends)
     if getattr(args, "plant", None):
-        sc = with_plant(sc, "mujoco" if args.plant == "mujoco" else "model")
+        sc = _renamed(sc, with_plant(sc, "mujoco" if args.plant == "mujoco" else "model"))
     for key in ("plant", "regressor"):
         if getattr(args, key) and getattr(args, key) != "mujoco":
             backends[key] = getattr(args, key)
@@ -119,8 +119,14 @@ def _system_scenario(args):
             raise ScenarioError("<command line>", "--plant", "a cooperating system takes "
                                 "--plant mujoco only (else the scenario's `plant`)")
         from .system.scenario import with_coop_plant
-        sc = with_coop_plant(sc, plant)
+        sc = _renamed(sc, with_coop_plant(sc, plant))
     return sc
+
+
+def _renamed(old, new):
+    """``new`` (``old`` on the plant the command line asks for), named ``<name>_<plant>``
+    when that plant is not the scenario's own, so its output folder is not the scenario's."""
+    return new if new.plant == old.plant else replace(new, name=f"{old.name}_{new.plant}")
 
 
 def campaign_modes(args, system: bool = False) -> tuple:

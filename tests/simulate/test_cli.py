@@ -105,3 +105,23 @@ def test_controller_option_names_the_implementation(given, arm, system):
         args = build_parser().parse_args([command, "planar3", "--controller", given])
         assert controller_impl(args) == arm
         assert controller_impl(args, auto=None) == system
+
+
+def test_a_plant_from_the_command_line_gets_its_own_output_folder():
+    """``--plant mujoco`` on a scenario of the project's own plant runs under
+    ``<name>_mujoco`` (its output does not replace the scenario's own run); the scenario's
+    own plant keeps the name."""
+    import argparse
+
+    from simulate.cli import _arm_scenario, _system_scenario
+
+    def args(robot, plant, **kw):
+        return argparse.Namespace(robot=robot, scenario=None, plant=plant, regressor=None,
+                                  duration=None, command="run", **kw)
+
+    own = load_scenario(default_scenario_path("planar3"))
+    sc = _arm_scenario(args("planar3", "mujoco"))
+    assert (sc.plant, sc.name) == ("mujoco", own.name + "_mujoco")
+    assert _arm_scenario(args("planar3", None)).name == own.name
+    sys_sc = _system_scenario(args("dual_planar3", "mujoco"))
+    assert sys_sc.plant == "mujoco" and sys_sc.name.endswith("_mujoco")
