@@ -9,7 +9,7 @@ of :func:`tracking_errors` and ``Y_i`` the ``i``-th row of ``Y(q, qd, v, vd)``, 
 ``(i, j)``, failed or not, computes
 
 ``u_ij = sat(Y_i theta_hat_ij + p_hat_ij^T f(t) - K_ij r_i)``
-(with the velocity-limited error on, ``e`` saturated at ``e_limit`` in ``r``, ``v`` and
+(with the velocity-limited error on, ``e`` bent towards ``e_limit`` in ``r``, ``v`` and
 ``vd``)
 
 ``theta_hat_ij' = -Gamma_ij (Y_i^T rho_i + sigma theta_hat_ij) - leak (theta_hat_ij - theta_hat_ij(0))``
@@ -22,7 +22,7 @@ starts at ``t0`` (:meth:`~NumpyConcurrentController.reset`) and advances by ``dt
 (3.5)),
 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise (in the
-``theta_hat`` rate saturated at ``+-adapt_limit_i`` when that option is on), from
+estimates' rates saturated at ``+-adapt_limit_i`` when that option is on), from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
 on (``vd_delay = 1``), the regressor's ``vd`` uses the velocity error ``e_dot`` of the last
 :meth:`~NumpyConcurrentController.step` (0 before the first) instead of the current one
@@ -167,12 +167,14 @@ class NumpyConcurrentController:
     step_limit : float, optional
         ``s_max > 0``, the cap of the step ratio of the sampled update; ``None`` disables it.
     e_limit : float or (n,) array_like, optional
-        Velocity-limited error: ``e`` is saturated at ``+-e_limit`` (rad or m) in ``r``,
-        ``v`` and ``vd`` (whose ``e_dot`` term is 0 while ``|e_i| >= e_limit_i``), so that
-        ``r = 0`` asks for ``|e_dot| <= lam e_limit``; ``None`` (default) disables it.
+        Velocity-limited error (docs/algorithms.md (5.5)): in ``r``, ``v`` and ``vd`` ``e``
+        is replaced by ``e`` while ``|e_i| <= e_limit_i / 2`` and by ``sign(e) c - c^2 / (4 e)``
+        (``c = e_limit_i``, rad or m) beyond, and ``vd``'s ``e_dot`` term is scaled by that
+        function's slope, so that ``r = 0`` asks for ``|e_dot| < lam e_limit``; ``None``
+        (default) disables it.
     adapt_limit : float or (n,) array_like, optional
-        Adaptation limit: ``theta_hat`` learns from ``rho_i`` saturated at ``+-adapt_limit_i``
-        (rad/s or m/s); ``p_hat`` from ``rho_i`` itself; ``None`` (default) disables it.
+        Adaptation limit: ``theta_hat`` and ``p_hat`` learn from ``rho_i`` saturated at
+        ``+-adapt_limit_i`` (rad/s or m/s); ``None`` (default) disables it.
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in
         ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
@@ -289,10 +291,13 @@ class NumpyConcurrentController:
         if self.vd_delay:
             vd = vd - self.lam * self.vd_delay * (self._ed_last - ed)
         if self.e_limit is not None:
-            soft = 1.0 + np.abs(e) / self.e_limit
-            es = e / soft
+            c = self.e_limit
+            core = np.abs(e) <= c / 2
+            with np.errstate(divide="ignore", invalid="ignore"):
+                es = np.where(core, e, np.sign(e) * c - c * c / (4 * e))
+                w = np.where(core, 1.0, c * c / (4 * e * e))
             r, v = ed + self.lam * es, np.asarray(qd_ref, dtype=float) - self.lam * es
-            vd = qdd_ref + (vd - qdd_ref) / soft**2
+            vd = qdd_ref + (vd - qdd_ref) * w
         self._ed = ed
         Y = np.asarray(self.regressor(q, qd, v, vd), dtype=float).reshape(self.n, self.p)
         return Y, r

@@ -121,8 +121,9 @@ MAX_BASIS = 1 + 2 * MAX_FREQUENCIES
 PARAMETERS = (
     LawParameter("lam", "joint", "lambda of r = de/dt + lambda sat(e)", "1/s", 5.0, "positive"),
     LawParameter("e_limit", "joint",
-                 "velocity-limited error: e saturated at e_limit in r, v and vd (lambda "
-                 "e_limit caps the error rate asked for)",
+                 "velocity-limited error: e in r, v and vd is e itself up to e_limit / 2 "
+                 "and bends towards e_limit beyond (lambda e_limit caps the error rate "
+                 "asked for)",
                  "rad | m", _INF, "positive", "limit_error", _INF),
     LawParameter("K", "actuator", "feedback gain K_ij", "N m s/rad | N s/m", 10.0, "positive"),
     LawParameter("Gamma", "estimate", "diagonal of the adaptation gain Gamma_ij", "mixed", 1.0,
@@ -137,8 +138,8 @@ PARAMETERS = (
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
                  "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("adapt_limit", "joint",
-                 "theta_hat learns from r_i saturated at adapt_limit (a transient's large r "
-                 "drives the parameter estimates no faster than an error of that size)",
+                 "theta_hat and p_hat learn from r_i saturated at adapt_limit (a transient's "
+                 "large r drives the estimates no faster than an error of that size)",
                  "rad/s | m/s", _INF, "positive", "limit_adaptation", _INF),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
                  "", "project_theta", -_INF),
@@ -207,22 +208,24 @@ RHS = ("u", "dtheta", "dp")
 def _joint_kernel(s: dict) -> Kernel:
     """The errors of one joint (4.3), (5.3), (5.5), (6.2)."""
     ed, es, cap = s["ed"], sym("e_sat"), s["e_limit"]
-    # velocity-limited error (docs/algorithms.md (5.5)): the smooth saturation
-    # e_sat = e / (1 + |e| / e_limit), |e_sat| < e_limit, so that r -> 0 asks for
-    # |de/dt| < lambda e_limit; its slope w = 1 / (1 + |e| / e_limit)^2 is continuous, so vd
-    # (the derivative of v) has no jump; e_limit = inf gives w = 1 and e_sat = e exactly
-    soft = sym("e_soft")
+    e, w = s["q"] - s["q_ref"], sym("e_slope")
+    # velocity-limited error (docs/algorithms.md (5.5)): e itself while |e| <= e_limit / 2,
+    # beyond that sign(e) e_limit - e_limit^2 / (4 e), which approaches e_limit with a
+    # continuous slope w, so that r -> 0 asks for |de/dt| < lambda e_limit and vd (the
+    # derivative of v) has no jump; e_limit = inf keeps the first branch: the law as written
+    core = sp.LessThan(sp.Abs(e), cap / 2, evaluate=False)
     return Kernel("joint", (
         ("ed", s["qd"] - s["qd_ref"]),
-        ("e_soft", 1 + sp.Abs(s["q"] - s["q_ref"]) / cap),
-        ("e_sat", (s["q"] - s["q_ref"]) / soft),
+        ("e_sat", sp.Piecewise((e, core), (sp.sign(e) * cap - cap * cap / (4 * e), True),
+                               evaluate=False)),
+        ("e_slope", sp.Piecewise((sp.Integer(1), core), (cap * cap / (4 * e * e), True),
+                                 evaluate=False)),
         ("r", ed + s["lam"] * es),
         ("v", s["qd_ref"] - s["lam"] * es),
         # delayed velocity error in vd (docs/controller_defaults.md): vd_delay = 1 uses the
         # last step's e_dot, whose noise is independent of this step's r; 0 is the law as
         # written (the term vanishes); d e_sat/dt = w e_dot
-        ("vd", s["qdd_ref"] - s["lam"] * (ed + s["vd_delay"] * (s["ed_last"] - ed))
-         / (soft * soft)),
+        ("vd", s["qdd_ref"] - s["lam"] * w * (ed + s["vd_delay"] * (s["ed_last"] - ed))),
         # dead-zone: no adaptation while |r_i| <= deadzone; deadzone = 0 leaves r unchanged
         # (at r_i = 0 both branches are 0), so 0 is exactly "off"
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],

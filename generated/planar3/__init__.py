@@ -531,11 +531,17 @@ _CONCURRENT_CONFIG = {'n': 3,
                               ('f_cos', 'numpy.cos(omega*t)')]},
                  {'domain': 'joint',
                   'outputs': [('ed', 'qd - qd_ref'),
-                              ('e_soft', '1 + abs(q - q_ref)/e_limit'),
-                              ('e_sat', '(q - q_ref)/e_soft'),
+                              ('e_sat',
+                               'numpy.select([numpy.less_equal(abs(q - q_ref), '
+                               '(1/2)*e_limit),True], [q - q_ref,-e_limit**2/(4*q - 4*q_ref) + '
+                               'e_limit*numpy.sign(q - q_ref)], default=numpy.nan)'),
+                              ('e_slope',
+                               'numpy.select([numpy.less_equal(abs(q - q_ref), '
+                               '(1/2)*e_limit),True], [1,e_limit**2/((q - q_ref)*(4*q - '
+                               '4*q_ref))], default=numpy.nan)'),
                               ('r', 'e_sat*lam + ed'),
                               ('v', '-e_sat*lam + qd_ref'),
-                              ('vd', 'qdd_ref - lam*(ed + vd_delay*(-ed + ed_last))/e_soft**2'),
+                              ('vd', '-e_slope*lam*(ed + vd_delay*(-ed + ed_last)) + qdd_ref'),
                               ('rho',
                                'numpy.select([numpy.less_equal(abs(r), deadzone),True], [0,r], '
                                'default=numpy.nan)'),

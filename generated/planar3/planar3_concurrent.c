@@ -80,11 +80,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((fabs(q[i] - q_ref[i]) <= (1.0/2.0)*g->e_limit[i]) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((fabs(q[i] - q_ref[i]) <= (1.0/2.0)*g->e_limit[i]) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -97,11 +97,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -114,11 +114,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -131,11 +131,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -148,11 +148,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -165,11 +165,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -182,11 +182,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -199,11 +199,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -216,11 +216,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -233,11 +233,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -250,11 +250,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -267,11 +267,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -284,11 +284,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -301,11 +301,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -318,11 +318,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -335,11 +335,11 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -584,11 +584,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     for (i = 0; i < NJ; ++i) {
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((fabs(q[i] - q_ref[i]) <= (1.0/2.0)*g->e_limit[i]) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((fabs(q[i] - q_ref[i]) <= (1.0/2.0)*g->e_limit[i]) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= g->deadzone) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -600,11 +600,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -616,11 +616,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -632,11 +632,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -648,11 +648,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -664,11 +664,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -680,11 +680,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -696,11 +696,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1 + fabs(q[i] - q_ref[i])/g->e_limit[i];
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (q[i] - q_ref[i]) : (-pow(g->e_limit[i], 2)/(4*q[i] - 4*q_ref[i]) + g->e_limit[i]*(((q[i] - q_ref[i]) > 0) - ((q[i] - q_ref[i]) < 0))));
+            const double e_slope_ = ((g->e_limit[i] >= 2*fabs(q[i] - q_ref[i])) ? (1) : (pow(g->e_limit[i], 2)/((q[i] - q_ref[i])*(4*q[i] - 4*q_ref[i]))));
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -712,11 +712,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -728,11 +728,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -744,11 +744,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -760,11 +760,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((g->deadzone >= fabs(r_)) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -776,11 +776,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -792,11 +792,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
@@ -808,11 +808,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i]))/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*g->lam[i]*(ed_ + g->vd_delay*(-ed_ + s->ed_last[i])) + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
@@ -824,11 +824,11 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
-            const double e_soft_ = 1;
-            const double e_sat_ = (q[i] - q_ref[i])/e_soft_;
+            const double e_sat_ = q[i] - q_ref[i];
+            const double e_slope_ = 1;
             const double r_ = e_sat_*g->lam[i] + ed_;
             const double v_ = -e_sat_*g->lam[i] + qd_ref[i];
-            const double vd_ = qdd_ref[i] - ed_*g->lam[i]/pow(e_soft_, 2);
+            const double vd_ = -e_slope_*ed_*g->lam[i] + qdd_ref[i];
             const double rho_ = ((fabs(r_) <= 0) ? (0) : (r_));
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;

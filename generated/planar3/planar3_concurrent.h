@@ -57,14 +57,14 @@ typedef struct {
     int saturate;  /* 0: off; on: uses u_max */
     int limit_step;  /* 0: off; on: uses step_limit */
     double lam[PLANAR3_CC_NJ];  /* lambda of r = de/dt + lambda sat(e), 1/s, > 0 */
-    double e_limit[PLANAR3_CC_NJ];  /* velocity-limited error: e saturated at e_limit in r, v and vd (lambda e_limit caps the error rate asked for), rad | m, > 0 */
+    double e_limit[PLANAR3_CC_NJ];  /* velocity-limited error: e in r, v and vd is e itself up to e_limit / 2 and bends towards e_limit beyond (lambda e_limit caps the error rate asked for), rad | m, > 0 */
     double K[PLANAR3_CC_NA];  /* feedback gain K_ij, N m s/rad | N s/m, > 0 */
     double Gamma[PLANAR3_CC_NA * PLANAR3_CC_NP];  /* diagonal of the adaptation gain Gamma_ij, mixed, > 0 */
     double gamma[PLANAR3_CC_NA];  /* adaptation gain gamma_ij of p_hat_ij, mixed, > 0 */
     double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
     double leak;  /* leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 (0: off), 1/s, >= 0 */
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
-    double adapt_limit[PLANAR3_CC_NJ];  /* theta_hat learns from r_i saturated at adapt_limit (a transient's large r drives the parameter estimates no faster than an error of that size), rad/s | m/s, > 0 */
+    double adapt_limit[PLANAR3_CC_NJ];  /* theta_hat and p_hat learn from r_i saturated at adapt_limit (a transient's large r drives the estimates no faster than an error of that size), rad/s | m/s, > 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
     double p_min[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* lower bound of p_hat_ijk, N m | N */

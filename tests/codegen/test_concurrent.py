@@ -322,3 +322,39 @@ def test_the_bound_class_is_documented_and_backend_is_a_method(pkg):
     assert cls.__name__ == "ConcurrentController" and cls.__doc__.startswith("planar3: ")
     assert "Parameters" in cls.__doc__ and "theta0" in cls.__doc__
     assert pkg.backend() == cls().backend() == "c"
+
+
+def test_velocity_limited_error_is_the_law_inside_and_its_vd_the_derivative_of_v():
+    """(5.5) on the oracle, against finite differences: along ``e(t) = A sin(w t)`` crossing
+    ``e_limit / 2`` and going well beyond the cap, the ``vd`` handed to the regressor is
+    ``dv/dt`` (no jump anywhere), ``|v - qd_ref| < lam e_limit``, and inside half the cap the
+    controller is the law without the option."""
+    seen = []
+
+    def spy(q, qd, v, vd):
+        seen.append((np.array(v, float), np.array(vd, float)))
+        return np.zeros((3, 30))
+
+    lam, cap, A, w, h = 4.0, 0.1, 0.5, 3.0, 1e-6
+    ctrl = NumpyConcurrentController(spy, (2, 2, 2), np.zeros(30), 1e-3, lam=lam, K=15.0,
+                                     e_limit=cap)
+    plain = NumpyConcurrentController(spy, (2, 2, 2), np.zeros(30), 1e-3, lam=lam, K=15.0)
+    zero = np.zeros(3)
+    for t in np.linspace(0.0, 2.0, 157):
+        vs = []
+        for tk in (t - h, t, t + h):
+            e = A * np.sin(w * tk) * np.array([1.0, 0.3, 0.05])
+            ed = A * w * np.cos(w * tk) * np.array([1.0, 0.3, 0.05])
+            seen.clear()
+            ctrl.rhs(e, ed, zero, zero, zero)
+            vs.append(seen[-1])
+            if tk == t:
+                seen.clear()
+                u_plain = plain.rhs(e, ed, zero, zero, zero)[0]
+                u = ctrl.rhs(e, ed, zero, zero, zero)[0]
+        v_dot = (vs[2][0] - vs[0][0]) / (2 * h)
+        np.testing.assert_allclose(vs[1][1], v_dot, rtol=1e-5, atol=1e-6)
+        assert np.all(np.abs(vs[1][0]) < lam * cap)
+        inside = np.abs(A * np.sin(w * t) * np.array([1.0, 0.3, 0.05])) <= cap / 2
+        if inside.all():
+            np.testing.assert_allclose(u, u_plain, rtol=0, atol=1e-12)

@@ -423,8 +423,10 @@ class ConcurrentController(CompiledController):
                 value = np.full(value.shape, float(prm["off"]))
             ns[prm["name"]] = float(value[0]) if prm["size"] == "scalar" else value
         for domain, outputs in self._kernels:
-            for name, code in outputs:
-                ns[name] = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
+            # a selection evaluates every branch; one not taken may be inf - inf (e_limit off)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                for name, code in outputs:
+                    ns[name] = np.asarray(eval(code, ns), dtype=float)  # noqa: S307 - generated
             if domain == "frequency":  # the basis f(t): 1 (in use), then sin, cos per omega
                 pairs = np.stack([np.broadcast_to(ns[k], ns["omega"].shape)
                                   for k in ("f_sin", "f_cos")], axis=1).reshape(-1)
