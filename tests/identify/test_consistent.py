@@ -4,7 +4,7 @@ unrealisable base parameters, and the least-squares fit itself where it is reali
 import numpy as np
 import pytest
 
-from identify import fit
+from identify import fit, validate
 from identify.consistent import from_pseudo_inertia, min_eigenvalues, pseudo_inertia
 
 from .plant import measurements, package, true_base
@@ -26,11 +26,16 @@ def test_pseudo_inertia_round_trip():
                                atol=1e-15)
 
 
-def test_poor_excitation_gives_unrealisable_ls_and_a_consistent_fit(planar3):
-    # 1 s of slow motion in a tenth of the range, heavy torque noise
+@pytest.fixture(scope="module")
+def poor_fit(planar3):
+    """A fit from 1 s of slow motion in a tenth of the range with heavy torque noise."""
     meas = measurements(planar3, seconds=1.0, rate=1000.0, seed=1, noise=0.3, harmonics=2,
                         frequency=0.5, share=0.1)
-    ident = fit(planar3, meas, progress=False)
+    return fit(planar3, meas, progress=False)
+
+
+def test_poor_excitation_gives_unrealisable_ls_and_a_consistent_fit(planar3, poor_fit):
+    ident = poor_fit
     K, theta_d = np.asarray(planar3.BASE_MAP), np.asarray(planar3.THETA)
     # least squares in standard parameters (the description plus the minimum-norm change
     # that gives the LS base parameters) is no rigid body
@@ -46,6 +51,19 @@ def test_poor_excitation_gives_unrealisable_ls_and_a_consistent_fit(planar3):
     err_ls = ident.theta_base - true_base(planar3)
     err_c = ident.consistent.theta_base - true_base(planar3)
     assert np.linalg.norm(err_c) < np.linalg.norm(err_ls)
+
+
+def test_consistent_prediction_no_worse_on_validation_data(planar3, poor_fit):
+    # a fresh trajectory over 90 % of the range with 2 % torque noise, unseen by the fit:
+    # each joint's torque prediction error of the consistent base parameters is at most
+    # 1.05 times that of the (unrealisable) least-squares ones
+    rec = poor_fit.as_dict()
+    consistent = dict(rec, theta_base=poor_fit.consistent.theta_base.tolist())
+    for seed in (5, 6, 11):
+        val = measurements(planar3, seconds=5.0, rate=1000.0, seed=seed, noise=0.02,
+                           noise_seed=7)
+        ls, cons = validate(planar3, rec, val), validate(planar3, consistent, val)
+        np.testing.assert_array_less(cons.rms_error, 1.05 * ls.rms_error)
 
 
 def test_realisable_ls_is_kept(planar3):
