@@ -12,7 +12,7 @@ from identify.fourier import random_trajectory
 from identify.robot import joint_limits
 from reference import spatial
 
-__all__ = ["package", "torques", "trajectory", "measurements", "true_base", "write"]
+__all__ = ["package", "torques", "trajectory", "measurements", "sampled", "true_base", "write"]
 
 _CHAINS: dict = {}
 
@@ -41,11 +41,30 @@ def trajectory(pkg, seconds: float, rate: float, seed: int = 0, harmonics: int =
 
 def measurements(pkg, seconds=10.0, rate=1000.0, seed=0, noise=0.0, counts=0.0,
                  positions_only=False, noise_seed=1, **kw) -> Measurements:
-    """Reference-plant measurements of a random trajectory: torque noise ``noise`` times each
-    joint's torque RMS (a scalar or one per joint), positions rounded to ``counts`` per
-    revolution, velocities and accelerations left out when ``positions_only``."""
+    """Reference-plant measurements of a random trajectory (:func:`sampled`)."""
     t, q, qd, qdd = trajectory(pkg, seconds, rate, seed, **kw)
-    tau = torques(pkg.ROBOT, q, qd, qdd)
+    return sampled(pkg.ROBOT, t, q, qd, qdd, noise=noise, counts=counts,
+                   positions_only=positions_only, noise_seed=noise_seed)
+
+
+def sampled(robot: str, t, q, qd, qdd, theta=None, noise=0.0, counts=0.0,
+            positions_only=False, noise_seed=1) -> Measurements:
+    """Reference-plant measurements along samples ``t`` (N,), ``q, qd, qdd`` (N, n).
+
+    Parameters
+    ----------
+    robot : str
+        A robot of ``robots/``.
+    theta : (p,) array_like, optional
+        The plant's standard parameters; default the description's.
+    noise : float or (n,) array_like
+        Torque noise, times each joint's torque RMS (Gaussian, seed ``noise_seed``).
+    counts : float
+        Positions rounded to this many counts per revolution (0: not rounded).
+    positions_only : bool
+        Leave the velocities and accelerations out (the fit filters and differentiates).
+    """
+    tau = torques(robot, q, qd, qdd, theta)
     rng = np.random.default_rng(noise_seed)
     sigma = np.asarray(noise, dtype=float) * np.sqrt(np.mean(tau ** 2, axis=0))
     tau = tau + rng.standard_normal(tau.shape) * sigma
