@@ -23,6 +23,7 @@ import numpy as np
 from . import patterns as pat
 from .binding import CompiledController, StepFunctions, bound_class, gains_struct
 from .cooperative_options import resolve_options
+from .identified import is_per_arm, system_start
 
 __all__ = ["CooperativeController", "make_controller_class"]
 
@@ -56,9 +57,15 @@ class CooperativeController(CompiledController):
     gamma : float, (n_c,), (nm,) or (nm, n_c) array_like, optional
         ``γ_jl`` of the ``K̂`` laws. Every gain left out comes from the package's default-gain
         rule along the reference (with the pattern weights it computes).
-    theta0 : (p_std,) or (p,) array_like, optional
+    theta0 : (p_std,) or (p,) array_like, mapping or list, optional
         Initial estimate of the no-failure blocks: the standard parameters (mapped to the base
-        ones by ``BASE_MAP``) or the base parameters themselves; default ``THETA``.
+        ones by ``BASE_MAP``) or the base parameters themselves; default ``THETA``. Or
+        identifications per arm (``identified.json`` paths of ``python -m identify fit``, or
+        their records): a mapping ``{"arm1": path, ...}`` (keys also 1, 2, ...) or a list with
+        one entry per arm (``None``: that arm's description); each arm's standard parameters
+        are taken by name (``arm<k>_`` + the identified ones), the object's and the other
+        arms' stay the description's (runtime/identified.py, ``system_start``). The boxes
+        (``"auto"``) are then the rule's about this start.
     dt : float
         Control period (s).
     max_failures : int, optional
@@ -175,6 +182,11 @@ class CooperativeController(CompiledController):
         standard vector that has it at the independent columns and zeros elsewhere
         (``base_map`` is the identity on those columns)."""
         p, p_std = self.p, self.p_std
+        if isinstance(theta0, (str, bytes)) or hasattr(theta0, "__fspath__"):
+            raise ValueError("theta0: a cooperating system takes one identification per arm "
+                             "(a mapping {'arm1': path, ...} or a list of paths), not one file")
+        if is_per_arm(theta0):
+            theta0 = system_start(theta0, self._pkg.PARAM_NAMES, self._theta_nominal)
         th = np.asarray(self._theta_nominal if theta0 is None else theta0,
                         dtype=float).reshape(-1)
         if th.shape == (p_std,):

@@ -9,16 +9,23 @@ physically consistent fit) and ``σ`` the WLS standard deviations; for standard 
 ``σ`` is mapped back through the pseudo-inverse of ``BASE_MAP`` (correlations ignored), which
 says nothing about the directions the data cannot see: those keep the caller's (the model
 rule's) box, and the result is the union of both boxes.
+
+A cooperating system's parameter vector holds its arms' parameters (``arm1_m_1``, ...) and the
+object's (``obj_m``, ...): :func:`system_start` fills each arm's from its own identification by
+name (``arm<k>_`` + the identified robot's ``param_names``) and keeps the description's values
+elsewhere (the object, and arms given no identification).
 """
 
 from __future__ import annotations
 
 import json
 import os
+from collections.abc import Mapping
 
 import numpy as np
 
-__all__ = ["read_identified", "identified_start", "union_box", "SIGMAS"]
+__all__ = ["read_identified", "identified_start", "union_box", "is_per_arm", "system_start",
+           "SIGMAS"]
 
 #: Standard deviations each box extends beyond the identified values.
 SIGMAS = 4.0
@@ -72,3 +79,84 @@ def union_box(a, b):
         return b if a is None else a
     return (np.minimum(np.asarray(a[0], dtype=float), np.asarray(b[0], dtype=float)),
             np.maximum(np.asarray(a[1], dtype=float), np.asarray(b[1], dtype=float)))
+
+
+def is_per_arm(theta0) -> bool:
+    """Whether a cooperating system's ``theta0`` is given per arm (a mapping, or a list of
+    ``identified.json`` paths, records or ``None``) rather than as one parameter vector."""
+    if isinstance(theta0, Mapping):
+        return True
+    return isinstance(theta0, (list, tuple)) and any(
+        x is None or isinstance(x, (str, os.PathLike, Mapping)) for x in theta0)
+
+
+def _arm_prefixes(param_names) -> list:
+    """``["arm1_", "arm2_", ...]``: the arm prefixes of a system's parameter names."""
+    heads = dict.fromkeys(s.split("_", 1)[0] for s in param_names)
+    return [f"{h}_" for h in heads if h.startswith("arm") and h[3:].isdigit()]
+
+
+def _per_arm(theta0, prefixes) -> dict:
+    """``{prefix: path, record or None}`` from a mapping (keys ``"arm1"`` or 1-based ints) or
+    a list (one entry per arm)."""
+    if not isinstance(theta0, Mapping):
+        if len(theta0) != len(prefixes):
+            raise ValueError(f"theta0: {len(theta0)} identifications for {len(prefixes)} "
+                             "arms (one per arm, None to keep an arm's description)")
+        return dict(zip(prefixes, theta0))
+    out = dict.fromkeys(prefixes)
+    for key, val in theta0.items():
+        pre = f"arm{key}_" if isinstance(key, int) else f"{key}_"
+        if pre not in out:
+            raise ValueError(f"theta0: no arm {key!r} in the system (its arms: "
+                             f"{', '.join(p[:-1] for p in prefixes)})")
+        out[pre] = val
+    return out
+
+
+def system_start(theta0, param_names, theta_nominal) -> np.ndarray:
+    """A cooperating system's standard parameters from per-arm identifications.
+
+    Parameters
+    ----------
+    theta0 : mapping or sequence
+        Per arm an ``identified.json`` path, its record (:func:`read_identified`) or ``None``
+        (the description's values): a mapping with keys ``"arm1"``, ``"arm2"``, ... (or 1, 2,
+        ...) or a list with one entry per arm.
+    param_names : sequence of str
+        The system package's ``PARAM_NAMES`` (``arm<k>_<name>``, ``obj_<name>``).
+    theta_nominal : (p_std,) array_like
+        The system package's ``THETA`` (kept for the object and arms without one).
+
+    Returns
+    -------
+    (p_std,) ndarray
+
+    Raises
+    ------
+    ValueError
+        An arm the system does not have, a count other than the arms', or an identification
+        whose parameter names are not those of the arm's (named, with the file).
+    """
+    names = list(param_names)
+    index = {s: k for k, s in enumerate(names)}
+    theta = np.array(theta_nominal, dtype=float)
+    for pre, ident in _per_arm(theta0, _arm_prefixes(names)).items():
+        if ident is None:
+            continue
+        rec = ident if isinstance(ident, Mapping) else read_identified(ident)
+        where = rec.get("_source", ident if not isinstance(ident, Mapping) else "<record>")
+        got = [pre + s for s in rec.get("param_names", [])]
+        want = [s for s in names if s.startswith(pre)]
+        if sorted(got) != sorted(want):
+            extra = sorted(set(got) - set(want))
+            missing = sorted(set(want) - set(got))
+            raise ValueError(f"{where}: the identified parameters do not match arm "
+                             f"{pre[:-1]}'s (identified for {rec.get('robot', '?')!r}); "
+                             f"not in the system: {extra[:5] or 'none'}, not identified: "
+                             f"{missing[:5] or 'none'}")
+        values = np.asarray(rec["theta"], dtype=float)
+        if values.size != len(got):
+            raise ValueError(f"{where}: {values.size} values of theta for {len(got)} names")
+        theta[[index[s] for s in got]] = values
+    return theta
