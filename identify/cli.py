@@ -110,7 +110,7 @@ def _fit(args) -> int:
     ident = fit(pkg, args.data, friction=args.friction, cutoff=args.cutoff,
                 progress=not args.no_progress)
     pr = ident.prepared
-    tau_pred = predict(pkg, ident.as_dict(), pr.q, pr.qd, pr.qdd)
+    tau_pred = predict(pkg, ident.as_dict(), pr.q, pr.qd, pr.qdd, prepared=pr)
     out = _out(args)
     with staged(out) as tmp:
         files = write_identification(tmp, ident, tau_pred)

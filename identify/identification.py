@@ -21,7 +21,7 @@ from .stack import (condition_number, friction_columns, friction_names,
                     stacked_base_regressor)
 
 __all__ = ["Identification", "Validation", "fit", "validate", "load_identified",
-           "predict", "regressor_matrix"]
+           "predict", "regressor_matrix", "prepared_regressor"]
 
 
 @dataclass
@@ -99,6 +99,17 @@ def regressor_matrix(pkg, q, qd, qdd, friction=()) -> np.ndarray:
     return np.hstack([W, friction_columns(qd, list(friction))]) if friction else W
 
 
+def prepared_regressor(pkg, pr: Prepared, friction=()) -> np.ndarray:
+    """Stacked regressor (N n, r) of prepared data: at the samples when nothing was filtered,
+    else evaluated at every sample of the file and filtered and decimated as the torques
+    (parallel filtering, :mod:`identify.signals`)."""
+    if pr.full is None:
+        return regressor_matrix(pkg, pr.q, pr.qd, pr.qdd, friction)
+    W = regressor_matrix(pkg, *pr.full, friction)
+    n = pr.q.shape[1]
+    return pr.reduce(W.reshape(-1, n, W.shape[1])).reshape(-1, W.shape[1])
+
+
 def _load(pkg, data, filtering, cutoff, decimation):
     n = int(pkg.N_JOINTS)
     meas = data if isinstance(data, Measurements) else read_csv(data, n, pkg.ROBOT)
@@ -138,7 +149,7 @@ def fit(robot, data, friction: bool = False, cutoff=None, decimation=None,
     n = int(pkg.N_JOINTS)
     meas, pr = _load(pkg, data, filtering, cutoff, decimation)
     extra = friction_names(pkg) if friction else []
-    W = regressor_matrix(pkg, pr.q, pr.qd, pr.qdd, extra)
+    W = prepared_regressor(pkg, pr, extra)
     if W.shape[0] < MIN_SAMPLES * W.shape[1]:
         raise IdentifyError(meas.source, "", f"{pr.t.size} samples of {n} joints are too few "
                             f"for {W.shape[1]} parameters (at least {MIN_SAMPLES} rows per "
@@ -174,10 +185,14 @@ def load_identified(path) -> dict:
     return rec
 
 
-def predict(pkg, rec: dict, q, qd, qdd) -> np.ndarray:
-    """(N, n) torques of an identification record's base parameters at samples (N, n)."""
+def predict(pkg, rec: dict, q, qd, qdd, prepared: Prepared = None) -> np.ndarray:
+    """(N, n) torques of an identification record's base parameters at samples (N, n), or of
+    ``prepared`` data (its regressor filtered as its torques, :func:`prepared_regressor`;
+    ``q, qd, qdd`` are then ignored)."""
     n = int(pkg.N_JOINTS)
-    W = regressor_matrix(pkg, q, qd, qdd, rec.get("friction_columns", []))
+    extra = rec.get("friction_columns", [])
+    W = prepared_regressor(pkg, prepared, extra) if prepared is not None else \
+        regressor_matrix(pkg, q, qd, qdd, extra)
     theta = np.asarray(rec["theta_base"], dtype=float)
     if theta.size != W.shape[1]:
         raise IdentifyError(rec.get("_source", "<record>"), "theta_base",
@@ -234,7 +249,7 @@ def validate(robot, identified, data, cutoff=None, filtering: str = "auto") -> V
         raise IdentifyError(rec.get("_source", "<record>"), "robot",
                             f"identifies {rec['robot']!r}, not {pkg.ROBOT!r}")
     _, pr = _load(pkg, data, filtering, cutoff, None)
-    pred = predict(pkg, rec, pr.q, pr.qd, pr.qdd)
+    pred = predict(pkg, rec, pr.q, pr.qd, pr.qdd, prepared=pr)
     err = np.sqrt(np.mean((pr.tau - pred) ** 2, axis=0))
     meas = np.sqrt(np.mean(pr.tau ** 2, axis=0))
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -13,6 +13,12 @@ between the samples kept and the least-squares standard deviations hold) and ``E
 (``EDGE rate / fc`` samples) are dropped at each end, where the forward-backward filter's
 start-up transients sit. With velocities and accelerations in the file nothing is filtered
 unless asked for.
+
+Parallel filtering is exact when the regressor is filtered rather than evaluated at the
+filtered signals: the fit evaluates the regressor at every sample of the file (from the
+filtered positions and their derivatives, :attr:`Prepared.full`) and passes its columns
+through the same filter and decimation as the torques (:meth:`Prepared.reduce`), so that
+``filter(τ) = filter(Y) θ`` holds for every term, Coulomb friction's ``sign(q̇)`` included.
 """
 
 from __future__ import annotations
@@ -51,6 +57,11 @@ class Prepared:
         Kept every ``decimation``-th filtered sample.
     derived : list of str
         What was computed rather than read (``"qd"``, ``"qdd"``).
+    full : tuple of (M, n) ndarray or None
+        ``(q, qd, qdd)`` filtered at every sample of the file (``None`` when nothing was
+        filtered).
+    keep : (N,) ndarray of int or None
+        The samples of the file kept.
     """
 
     t: np.ndarray
@@ -62,6 +73,14 @@ class Prepared:
     cutoff: object
     decimation: int
     derived: list
+    full: object = None
+    keep: object = None
+
+    def reduce(self, x) -> np.ndarray:
+        """``x`` (M, ...) at every sample of the file through the torques' filter, at the
+        kept samples (N, ...); ``x`` itself when nothing was filtered."""
+        x = np.asarray(x, dtype=float)
+        return x if self.cutoff is None else _lowpass(x, self.rate, self.cutoff)[self.keep]
 
 
 def default_cutoff(rate: float) -> float:
@@ -127,4 +146,4 @@ def prepare(meas: Measurements, cutoff=None, decimation=None, filtering="auto") 
     tau = _lowpass(meas.tau, rate, fc)
     keep = np.arange(edge, meas.t.size - edge, k)
     return Prepared(meas.t[keep], q[keep], qd[keep], qdd[keep], tau[keep], rate, fc, k,
-                    derived)
+                    derived, (q, qd, qdd), keep)
