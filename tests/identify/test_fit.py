@@ -82,3 +82,18 @@ def test_friction_columns_where_the_description_has_none(generated_package):
                                atol=1e-8)
     np.testing.assert_allclose(ident.theta_base[:-6], true_base(pkg), atol=1e-8)
     np.testing.assert_allclose(ident.consistent.theta_base, ident.theta_base, atol=1e-6)
+
+
+def test_parallel_filtering_is_exact_for_coulomb_friction(generated_package):
+    # positions only, no noise: the regressor is filtered as the torques, so the
+    # discontinuous sign(qd) of Coulomb friction is fitted without bias
+    pkg = package(generated_package, "planar3")
+    exact = measurements(pkg, seconds=10.0, rate=1000.0)
+    fc = np.array([1.0, 0.4, 0.2])
+    meas = measurements(pkg, seconds=10.0, rate=1000.0, positions_only=True)
+    meas.tau = meas.tau + fc * np.sign(exact.qd)
+    ident = fit(pkg, meas, friction=True, progress=False)
+    coulomb = [k for k, s in enumerate(ident.base_param_names) if s.startswith("fc_")]
+    np.testing.assert_allclose(ident.theta_base[coulomb], fc, rtol=2e-3)
+    np.testing.assert_allclose(ident.theta_base[:len(pkg.BASE_PARAM_NAMES)], true_base(pkg),
+                               rtol=0, atol=2e-3 * np.abs(true_base(pkg)).max())
