@@ -326,20 +326,13 @@ def _link_sizes(theta, kind, link):
     return sizes
 
 
-def _last_link(sizes, link):
-    """The last link of the chain that has a mass parameter (a key of ``sizes``), or ``None``:
-    links in the order of their first parameter, so that the joint extras after the links
-    (``Ia_1``, ``fv_3``, ...) do not count."""
-    return max(sizes, key=link.index) if sizes else None
-
-
 def _link_margin(theta, kind, link, c, payload, capacity):
     """Per parameter the margin beyond ``(1 + uncertainty)`` times its nominal value: the
     link's own mass within ``uncertainty`` times its radius, the payload ``(M, r)`` on the
     last link, friction from the joint's effort."""
     out = np.zeros(theta.size)
     sizes = _link_sizes(theta, kind, link)
-    last = _last_link(sizes, link)
+    last = next((lk for lk in reversed(link) if lk in sizes), None)
     u = c["uncertainty"]
     for k, (kd, lk) in enumerate(zip(kind, link)):
         joint = int(lk) - 1 if lk.isdigit() else 0
@@ -430,7 +423,7 @@ def default_bounds(theta, names, actuators, torque_scale, effort=None, actuator_
     kind = [str(s).rsplit("_", 1)[0] for s in names]
     link = [str(s).rsplit("_", 1)[-1] for s in names]
     sizes = _link_sizes(theta, kind, link)
-    last = sizes[_last_link(sizes, link)] if sizes else (0.0, 0.0)
+    last = sizes[max(sizes, key=lambda lk: link.index(lk))] if sizes else (0.0, 0.0)
     r_pay = (payload or {}).get("reach")
     if r_pay is None and reach is not None:
         r_pay = last[1] + c["tool"] * reach

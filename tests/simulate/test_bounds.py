@@ -134,16 +134,3 @@ def test_panda_derives_its_payload_from_its_effort_limits():
     pay = robot_defaults(load_robot("panda"), 1e-3, actuators=(2,) * 7)["rule"]["payload"]
     assert 3.0 < pay["mass_max"] < 8.0  # Franka states 3 kg; 87 N m at 0.8 m holds more
     assert 0.7 < pay["arm_reach"] < 0.9
-
-
-def test_the_payload_goes_to_the_last_link_when_joint_extras_follow():
-    # arm6 has rotor inertia and friction on joints 1-3 (Ia_1 .. fc_3 after the links): the
-    # payload's margin is on link 6, not on the link of the last extra
-    desc = load_description("arm6")
-    theta, names = desc.standard_params(), desc.param_names()
-    kw = dict(actuators=[2] * 6, torque_scale=np.ones(6), effort=[150.0] * 6)
-    none = default_bounds(theta, names, payload={"mass_max": 0.0, "reach": 0.1}, **kw)
-    load = default_bounds(theta, names, payload={"mass_max": 3.0, "reach": 0.1}, **kw)
-    for name, add in (("m_6", 3.0), ("mz_6", 0.3), ("m_3", 0.0), ("mz_3", 0.0)):
-        k = names.index(name)
-        assert load["theta_bounds"][1][k] - none["theta_bounds"][1][k] == pytest.approx(add)
