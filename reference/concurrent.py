@@ -22,7 +22,8 @@ starts at ``t0`` (:meth:`~NumpyConcurrentController.reset`) and advances by ``dt
 (3.5)),
 
 with ``rho_i = 0`` while ``|r_i| <= deadzone`` and ``rho_i = r_i`` otherwise (in the
-estimates' rates saturated at ``+-adapt_limit_i`` when that option is on), from
+``theta_hat`` rate saturated at ``+-adapt_limit_i`` and in the ``p_hat`` rate at
+``+-lam_i e_limit_i`` when those options are on), from
 ``theta_hat_ij(0) = theta0 / m_i`` and ``p_hat_ij(0) = 0``. With the delayed velocity error
 on (``vd_delay = 1``), the regressor's ``vd`` uses the velocity error ``e_dot`` of the last
 :meth:`~NumpyConcurrentController.step` (0 before the first) instead of the current one
@@ -173,8 +174,9 @@ class NumpyConcurrentController:
         function's slope, so that ``r = 0`` asks for ``|e_dot| < lam e_limit``; ``None``
         (default) disables it.
     adapt_limit : float or (n,) array_like, optional
-        Adaptation limit: ``theta_hat`` and ``p_hat`` learn from ``rho_i`` saturated at
-        ``+-adapt_limit_i`` (rad/s or m/s); ``None`` (default) disables it.
+        Adaptation limit: ``theta_hat`` learns from ``rho_i`` saturated at ``+-adapt_limit_i``
+        (rad/s or m/s); ``None`` (default) disables it. (``p_hat`` learns from ``rho_i``
+        saturated at ``+-lam_i e_limit_i`` while the velocity-limited error is on.)
     vd_delay : float
         Weight ``w >= 0`` of the last step's velocity error in
         ``vd = qdd_ref - lam ((1 - w) e_dot + w e_dot_last)``; 0 or ``None`` (the default
@@ -346,7 +348,11 @@ class NumpyConcurrentController:
             th_dot = -np.einsum("mpk,mk->mp", self.Gamma, Yj * rt[:, None])
             if self.sigma:
                 th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
-        p_dot = -self.gamma[:, None] * np.outer(rt, self.basis())
+        # the offsets learn from rho saturated at lam e_limit, the largest error rate the
+        # velocity-limited error asks for (rho itself where that option is off)
+        rp = ra if self.e_limit is None else np.clip(
+            ra, -(self.lam * self.e_limit)[self.joint_of], (self.lam * self.e_limit)[self.joint_of])
+        p_dot = -self.gamma[:, None] * np.outer(rp, self.basis())
         if self.sigma:
             p_dot -= self.sigma * self.gamma[:, None] * self._p
         if self.leak:

@@ -138,8 +138,8 @@ PARAMETERS = (
     LawParameter("deadzone", "scalar", "no adaptation while |r_i| <= deadzone (0: off)",
                  "rad/s | m/s", 0.0, "nonnegative", off=0.0),
     LawParameter("adapt_limit", "joint",
-                 "theta_hat and p_hat learn from r_i saturated at adapt_limit (a transient's "
-                 "large r drives the estimates no faster than an error of that size)",
+                 "theta_hat learns from r_i saturated at adapt_limit (a transient's large r "
+                 "drives the parameter estimates no faster than an error of that size)",
                  "rad/s | m/s", _INF, "positive", "limit_adaptation", _INF),
     LawParameter("theta_min", "param", "lower bound of every theta_hat_ij", "mixed", -_INF,
                  "", "project_theta", -_INF),
@@ -190,7 +190,7 @@ OUTPUTS = (("u", "actuator", "actuator commands at the current estimates (N m | 
 #: the regressor (size "row": ``np`` entries that depend on the actuator through its joint).
 #: ``f`` is the basis at the clock, arranged by the caller from ``f_sin``, ``f_cos``
 #: (``1`` first when the constant is in the basis, then ``sin, cos`` per frequency).
-INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho_sat", "joint"),
+INTERMEDIATE = (("v", "joint"), ("vd", "joint"), ("rho_sat", "joint"), ("rho_p", "joint"),
                 ("y", "row"),
                 ("f_sin", "frequency"), ("f_cos", "frequency"), ("f", "basis"),
                 ("Y_theta", "actuator"), ("YGY", "actuator"), ("p_f", "actuator"),
@@ -231,9 +231,11 @@ def _joint_kernel(s: dict) -> Kernel:
         ("rho", sp.Piecewise((sp.Integer(0), sp.LessThan(sp.Abs(s["r"]), s["deadzone"],
                                                          evaluate=False)),
                              (s["r"], True), evaluate=False)),
-        # adaptation limit (docs/algorithms.md (5.6)): both estimates learn from rho saturated
-        # at adapt_limit; adapt_limit = inf is the law as written
+        # adaptation limit (docs/algorithms.md (5.6)): theta_hat learns from rho saturated at
+        # adapt_limit, p_hat from rho saturated at lam e_limit (the largest error rate the
+        # velocity-limited error asks for); either at inf is the law as written
         *clip("rho_sat", sym("rho"), -s["adapt_limit"], s["adapt_limit"]),
+        *clip("rho_p", sym("rho"), -s["lam"] * cap, s["lam"] * cap),
     ))
 
 
@@ -270,7 +272,7 @@ def _kernels() -> tuple:
         # p_hat_ijk' = -gamma_ij (f_k(t) rho_i + sigma p_hat_ijk) - leak p_hat_ijk: the
         # general failure model (docs/algorithms.md 4.7); the leak pulls every coefficient
         # towards 0 at the rate leak (1/s, not scaled by gamma); leak = 0 is the law as written
-        ("dp", -s["gamma"] * (s["f"] * s["rho_sat"] + s["sigma"] * s["p_hat"])
+        ("dp", -s["gamma"] * (s["f"] * s["rho_p"] + s["sigma"] * s["p_hat"])
          - s["leak"] * s["p_hat"]),
         *clip("p_next", s["p_hat"] + s["h"] * s["dp"], s["p_min"], s["p_max"]),
     ))

@@ -551,7 +551,14 @@ _CONCURRENT_CONFIG = {'n': 3,
                                '[-adapt_limit,rho_sat_raw], default=numpy.nan)'),
                               ('rho_sat',
                                'numpy.select([numpy.greater(rho_sat_lo, adapt_limit),True], '
-                               '[adapt_limit,rho_sat_lo], default=numpy.nan)')]},
+                               '[adapt_limit,rho_sat_lo], default=numpy.nan)'),
+                              ('rho_p_raw', 'rho'),
+                              ('rho_p_lo',
+                               'numpy.select([numpy.less(rho_p_raw, -e_limit*lam),True], '
+                               '[-e_limit*lam,rho_p_raw], default=numpy.nan)'),
+                              ('rho_p',
+                               'numpy.select([numpy.greater(rho_p_lo, e_limit*lam),True], '
+                               '[e_limit*lam,rho_p_lo], default=numpy.nan)')]},
                  {'domain': 'actuator_sum',
                   'outputs': [('Y_theta', 'numpy.sum(theta_hat*Y[J], axis=1)'),
                               ('YGY', 'numpy.sum(Gamma*Y[J]*Y[J], axis=1)')]},
@@ -576,7 +583,7 @@ _CONCURRENT_CONFIG = {'n': 3,
                                'default=numpy.nan)')]},
                  {'domain': 'basis',
                   'outputs': [('dp',
-                               '-gamma[:, None]*(f*rho_sat[J][:, None] + p_hat*sigma) - '
+                               '-gamma[:, None]*(f*rho_p[J][:, None] + p_hat*sigma) - '
                                'leak*p_hat'),
                               ('p_next_raw', 'dp*h[:, None] + p_hat'),
                               ('p_next_lo',

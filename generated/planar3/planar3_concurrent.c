@@ -63,7 +63,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
+    double v[3], vd[3], rho_sat[3], rho_p[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], YGY[6], p_f[6], gff[6], h[6], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -89,11 +89,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((rho_sat_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -106,11 +110,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -123,11 +131,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -140,11 +152,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -157,11 +173,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -174,11 +194,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -191,11 +215,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -208,11 +236,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -225,11 +257,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -242,11 +278,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -259,11 +299,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -276,11 +320,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -293,11 +341,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -310,11 +362,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -327,11 +383,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
@@ -344,11 +404,15 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             s->ed_last[i] = ed_;
             s->r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -412,7 +476,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0 && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((p_next_raw_ < g->p_min[a * NB + b]) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((p_next_lo_ > g->p_max[a * NB + b]) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -421,7 +485,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && g->leak != 0.0 && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -430,7 +494,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma);
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -439,7 +503,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0) && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma);
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -448,7 +512,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i] - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -457,7 +521,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0 && !(g->project_p)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i] - g->leak*s->p_hat[a * NB + b];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -466,7 +530,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         if (!(g->sigma != 0.0) && !(g->leak != 0.0) && g->project_p) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = ((g->p_min[a * NB + b] > p_next_raw_) ? (g->p_min[a * NB + b]) : (p_next_raw_));
                 const double p_next_ = ((g->p_max[a * NB + b] < p_next_lo_) ? (g->p_max[a * NB + b]) : (p_next_lo_));
@@ -475,7 +539,7 @@ int planar3_concurrent_step(planar3_concurrent_state *s, const double *q,
         } else
         {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i];
                 const double p_next_raw_ = dp_*h[a] + s->p_hat[a * NB + b];
                 const double p_next_lo_ = p_next_raw_;
                 const double p_next_ = p_next_lo_;
@@ -567,7 +631,7 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
     const double *qd, const double *q_ref, const double *qd_ref, const double *qdd_ref,
     double *u, double *dtheta, double *dp) {
     const planar3_concurrent_gains *g = &s->g;
-    double v[3], vd[3], rho_sat[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
+    double v[3], vd[3], rho_sat[3], rho_p[3], y[30], f_sin[4], f_cos[4], f[9], Y_theta[6], p_f[6], r[3], Y[NJ * NP];
     const int np = g->use_base ? 9 : 30;
     int i, a, k, b, j, nb = 0, status, last = -1;
     for (j = 0; j < g->n_freq; ++j) {
@@ -593,10 +657,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((rho_sat_raw_ < -g->adapt_limit[i]) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((rho_sat_lo_ > g->adapt_limit[i]) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -609,10 +677,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -625,10 +697,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -641,10 +717,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -657,10 +737,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -673,10 +757,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -689,10 +777,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (g->limit_error && !(g->deadzone != 0.0) && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -705,10 +797,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -g->e_limit[i]*g->lam[i]) ? (-g->e_limit[i]*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > g->e_limit[i]*g->lam[i]) ? (g->e_limit[i]*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -721,10 +817,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -737,10 +837,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -753,10 +857,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && g->deadzone != 0.0 && !(g->limit_adaptation) && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -769,10 +877,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -785,10 +897,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && g->limit_adaptation && !(g->vd_delay != 0.0)) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -801,10 +917,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = ((g->adapt_limit[i] < -rho_sat_raw_) ? (-g->adapt_limit[i]) : (rho_sat_raw_));
             const double rho_sat_ = ((g->adapt_limit[i] < rho_sat_lo_) ? (g->adapt_limit[i]) : (rho_sat_lo_));
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         if (!(g->limit_error) && !(g->deadzone != 0.0) && !(g->limit_adaptation) && g->vd_delay != 0.0) {
             const double ed_ = qd[i] - qd_ref[i];
@@ -817,10 +937,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         } else
         {
             const double ed_ = qd[i] - qd_ref[i];
@@ -833,10 +957,14 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
             const double rho_sat_raw_ = rho_;
             const double rho_sat_lo_ = rho_sat_raw_;
             const double rho_sat_ = rho_sat_lo_;
+            const double rho_p_raw_ = rho_;
+            const double rho_p_lo_ = ((rho_p_raw_ < -INFINITY*g->lam[i]) ? (-INFINITY*g->lam[i]) : (rho_p_raw_));
+            const double rho_p_ = ((rho_p_lo_ > INFINITY*g->lam[i]) ? (INFINITY*g->lam[i]) : (rho_p_lo_));
             r[i] = r_;
             v[i] = v_;
             vd[i] = vd_;
             rho_sat[i] = rho_sat_;
+            rho_p[i] = rho_p_;
         }
     }
     status = g->use_base ? planar3_base_regressor(q, qd, v, vd, Y) : planar3_regressor(q, qd, v, vd, Y);
@@ -868,25 +996,25 @@ int planar3_concurrent_rhs(const planar3_concurrent_state *s, const double *q,
         }
         if (g->sigma != 0.0 && g->leak != 0.0) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma) - g->leak*s->p_hat[a * NB + b];
                 dp[a * NB + b] = dp_;
             }
         } else
         if (g->sigma != 0.0 && !(g->leak != 0.0)) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -g->gamma[a]*(f[b]*rho_sat[i] + s->p_hat[a * NB + b]*g->sigma);
+                const double dp_ = -g->gamma[a]*(f[b]*rho_p[i] + s->p_hat[a * NB + b]*g->sigma);
                 dp[a * NB + b] = dp_;
             }
         } else
         if (!(g->sigma != 0.0) && g->leak != 0.0) {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i] - g->leak*s->p_hat[a * NB + b];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i] - g->leak*s->p_hat[a * NB + b];
                 dp[a * NB + b] = dp_;
             }
         } else
         {
             for (b = 0; b < nb; ++b) {
-                const double dp_ = -f[b]*g->gamma[a]*rho_sat[i];
+                const double dp_ = -f[b]*g->gamma[a]*rho_p[i];
                 dp[a * NB + b] = dp_;
             }
         }

@@ -64,7 +64,7 @@ typedef struct {
     double sigma;  /* sigma-modification leakage (0: off), 1, >= 0 */
     double leak;  /* leak rate of theta_hat_ij towards theta_init_ij and of p_hat_ij towards 0 (0: off), 1/s, >= 0 */
     double deadzone;  /* no adaptation while |r_i| <= deadzone (0: off), rad/s | m/s, >= 0 */
-    double adapt_limit[PLANAR3_CC_NJ];  /* theta_hat and p_hat learn from r_i saturated at adapt_limit (a transient's large r drives the estimates no faster than an error of that size), rad/s | m/s, > 0 */
+    double adapt_limit[PLANAR3_CC_NJ];  /* theta_hat learns from r_i saturated at adapt_limit (a transient's large r drives the parameter estimates no faster than an error of that size), rad/s | m/s, > 0 */
     double theta_min[PLANAR3_CC_NP];  /* lower bound of every theta_hat_ij, mixed */
     double theta_max[PLANAR3_CC_NP];  /* upper bound of every theta_hat_ij, mixed */
     double p_min[PLANAR3_CC_NA * PLANAR3_CC_NB];  /* lower bound of p_hat_ijk, N m | N */

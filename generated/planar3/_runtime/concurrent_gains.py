@@ -33,7 +33,8 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   written) unless ``limit_unstated`` is true, then ``v_default`` stands in for the limit (the
   cooperative rule's default, runtime/cooperative_gains.py); ``None`` where no joint is
   limited or ``v_share = 0``;
-- ``adapt_limit = lambda e_adapt``: both estimates learn from ``r`` saturated there, so that a
+- ``adapt_limit = lambda e_adapt``: ``theta_hat`` learns from ``r`` saturated there (``p_hat``
+  at ``lambda e_limit``, the law's), so that a
   transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
   faster than an error of ``e_adapt`` would (docs/controller_defaults.md);
 - ``u_max``: each actuator saturates at its own effort limit: the description's per-actuator
