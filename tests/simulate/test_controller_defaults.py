@@ -175,12 +175,13 @@ def test_constructor_takes_what_is_left_out_from_the_model():
         assert np.allclose(getattr(c, key), d[key]), key
     assert c.leak == pytest.approx(1.0 / 1000.0)
     # the estimates learn from r up to lam * 1 mrad; the velocity-limited error asks for at
-    # most v_share = 0.3 of a joint's stated velocity limit: planar3 states none, so it is off
-    # unless limit_unstated gives those joints the rule's 2 rad/s (docs/controller_defaults.md)
+    # most v_share of a joint's stated velocity limit, off by default (v_share = 0); planar3
+    # states none, so even on it is off unless limit_unstated gives those joints the rule's
+    # 2 rad/s (docs/controller_defaults.md)
     assert c._on["limit_adaptation"] and not c._on["limit_error"]
     assert np.allclose(c.adapt_limit, c.lam * 1e-3)
     assert d["e_limit"] is None
-    d3 = robot.ConcurrentController.default_gains(2e-3, limit_unstated=True)
+    d3 = robot.ConcurrentController.default_gains(2e-3, v_share=0.3, limit_unstated=True)
     assert np.allclose(np.asarray(d3["e_limit"]) * d3["lam"], 0.3 * 2.0)
     c3 = robot.ConcurrentController(dt=2e-3, e_limit=d3["e_limit"])
     assert c3._on["limit_error"] and np.allclose(c3.e_limit, d3["e_limit"])
@@ -200,14 +201,15 @@ def test_constructor_takes_what_is_left_out_from_the_model():
 
 
 def test_velocity_limited_error_follows_the_stated_limits():
-    """``e_limit = v_share v_max / lam`` on the joints whose description states a velocity
-    limit, ``inf`` (the law as written) on the others; ``limit_unstated`` gives those the
-    rule's ``v_default`` and ``v_share = 0`` turns it off (docs/controller_defaults.md)."""
+    """With ``v_share > 0`` (off by default), ``e_limit = v_share v_max / lam`` on the joints
+    whose description states a velocity limit, ``inf`` (the law as written) on the others;
+    ``limit_unstated`` gives those the rule's ``v_default`` (docs/controller_defaults.md)."""
     args = (robot.inertia, robot.regressor, robot.THETA, robot.ACTUATORS, 1e-3)
-    d = default_gains(*args, velocity=[1.5, None, 3.0])
+    assert default_gains(*args, velocity=[1.5, None, 3.0])["e_limit"] is None  # v_share = 0
+    d = default_gains(*args, velocity=[1.5, None, 3.0], v_share=0.3)
     lam = d["lam"]
     np.testing.assert_allclose(np.asarray(d["e_limit"]) * lam, [0.3 * 1.5, np.inf, 0.9])
-    d = default_gains(*args, velocity=[1.5, None, 3.0], limit_unstated=True)
+    d = default_gains(*args, velocity=[1.5, None, 3.0], v_share=0.3, limit_unstated=True)
     np.testing.assert_allclose(np.asarray(d["e_limit"]) * lam, [0.45, 0.6, 0.9])
     assert default_gains(*args, velocity=[1.5, None, 3.0], v_share=0.0)["e_limit"] is None
     assert default_gains(*args)["e_limit"] is None

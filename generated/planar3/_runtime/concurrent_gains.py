@@ -32,7 +32,8 @@ docs/controller_defaults.md; in short, per joint ``i`` with ``m_i`` actuators:
   description states no velocity limit are not limited (``e_limit = inf`` there, the law as
   written) unless ``limit_unstated`` is true, then ``v_default`` stands in for the limit (the
   cooperative rule's default, runtime/cooperative_gains.py); ``None`` where no joint is
-  limited or ``v_share = 0``;
+  limited or ``v_share = 0``, the default: on, it keeps panda's start-ups within its limits
+  but loses payloads the defaults hold (docs/controller_defaults.md, "Start-up transients");
 - ``adapt_limit = lambda e_adapt``: ``theta_hat`` learns from ``r`` saturated there (``p_hat``
   at ``lambda e_limit``, the law's), so that a
   transient's large ``r`` (an offset, a push, a failure) drives the parameter estimates no
@@ -59,7 +60,7 @@ __all__ = ["default_gains", "default_bounds", "actuator_limits", "protected_limi
 #: Constants of the rule (dimensionless unless stated), see docs/controller_defaults.md.
 RULE = dict(c_K=0.45, c_loop=0.9, c_lam=4.0, s_nom=0.3, f_p=0.5, step_limit=0.4,
             motion=1.0, e_sigma=3e-5, leak_time=1000.0, u_scale=5.0, vd_delay=1.0, samples=64,
-            seed=0, v_share=0.3, v_default=2.0, limit_unstated=False, e_adapt=1e-3,
+            seed=0, v_share=0.0, v_default=2.0, limit_unstated=False, e_adapt=1e-3,
             velocity_noise=0.0, noisy_above=3e-3)
 
 #: The constants that replace :data:`RULE`'s when the stated ``velocity_noise`` is at least
