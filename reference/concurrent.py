@@ -350,8 +350,11 @@ class NumpyConcurrentController:
                 th_dot -= self.sigma * np.einsum("mpk,mk->mp", self.Gamma, self._theta)
         # the offsets learn from rho saturated at lam e_limit, the largest error rate the
         # velocity-limited error asks for (rho itself where that option is off)
-        rp = ra if self.e_limit is None else np.clip(
-            ra, -(self.lam * self.e_limit)[self.joint_of], (self.lam * self.e_limit)[self.joint_of])
+        if self.e_limit is None:
+            rp = ra
+        else:
+            cap = (self.lam * self.e_limit)[self.joint_of]
+            rp = np.clip(ra, -cap, cap)
         p_dot = -self.gamma[:, None] * np.outer(rp, self.basis())
         if self.sigma:
             p_dot -= self.sigma * self.gamma[:, None] * self._p
